@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.25)
+project(HGridStudio VERSION 0.1 LANGUAGES CXX)
+
+# A Release build unless the caller asks for another.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(HGRID_BUILD_TESTS "Build the Catch2 tests" ON)
+option(HGRID_WERROR "Treat warnings as errors" OFF)
+
+# Warnings live in one INTERFACE target that every target links privately.
+add_library(hgrid_warnings INTERFACE)
+target_compile_options(hgrid_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion-null)
+if(HGRID_WERROR)
+  target_compile_options(hgrid_warnings INTERFACE -Werror)
+endif()
+
+find_package(glm REQUIRED)
+find_package(TBB REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(assimp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(widgets)
+add_subdirectory(app)
+
+if(HGRID_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,24 @@
+# hgrid_core: the engine, C++20 and no Qt. Layers point one way:
+# math <- geometry <- accel <- io.
+add_library(hgrid_core STATIC
+  math/aabb.cpp
+  geometry/sphere.cpp
+  geometry/triangle.cpp
+  geometry/mesh_asset.cpp
+  geometry/input_check.cpp
+  accel/bvh_tree.cpp
+  accel/scene_geometry.cpp
+  accel/mesh_blas.cpp
+  accel/accelerator.cpp
+  accel/brute_force.cpp
+  accel/hit_check.cpp
+  accel/static_grid.cpp
+  accel/interactive_grid.cpp
+  accel/hierarchical_grid.cpp
+  accel/bvh.cpp
+  accel/embree_accel.cpp
+)
+target_include_directories(hgrid_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hgrid_core
+  PUBLIC glm::glm TBB::tbb
+  PRIVATE embree assimp::assimp hgrid_warnings)

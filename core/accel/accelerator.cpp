@@ -1,0 +1,59 @@
+#include "accel/accelerator.h"
+
+#include <array>
+#include <stdexcept>
+
+#include "accel/brute_force.h"
+#include "accel/bvh.h"
+#include "accel/embree_accel.h"
+#include "accel/hierarchical_grid.h"
+#include "accel/interactive_grid.h"
+#include "accel/static_grid.h"
+
+namespace hgrid {
+
+namespace {
+constexpr std::array<std::pair<AccelKind, std::string_view>, 6> kNames{{
+    {AccelKind::Brute, "brute"},
+    {AccelKind::Grid, "grid"},
+    {AccelKind::InteractiveGrid, "igrid"},
+    {AccelKind::HierarchicalGrid, "hgrid"},
+    {AccelKind::Bvh, "bvh"},
+    {AccelKind::Embree, "embree"},
+}};
+}  // namespace
+
+std::unique_ptr<Accelerator> makeAccelerator(AccelKind kind, const AccelSettings& settings) {
+  switch (kind) {
+    case AccelKind::Brute: return std::make_unique<BruteForce>();
+    case AccelKind::Grid: return std::make_unique<StaticGrid>(settings);
+    case AccelKind::InteractiveGrid: return std::make_unique<InteractiveGrid>(settings);
+    case AccelKind::HierarchicalGrid: return std::make_unique<HierarchicalGrid>(settings);
+    case AccelKind::Bvh: return std::make_unique<Bvh>();
+    case AccelKind::Embree: return std::make_unique<EmbreeAccel>();
+  }
+  throw std::invalid_argument("unknown accelerator kind");
+}
+
+std::string_view accelName(AccelKind kind) {
+  for (const auto& [k, name] : kNames)
+    if (k == kind) return name;
+  return "?";
+}
+
+std::optional<AccelKind> parseAccelKind(std::string_view name) {
+  for (const auto& [k, n] : kNames)
+    if (n == name) return k;
+  return std::nullopt;
+}
+
+const std::vector<AccelKind>& allAccelKinds() {
+  static const std::vector<AccelKind> kinds = [] {
+    std::vector<AccelKind> v;
+    for (const auto& entry : kNames) v.push_back(entry.first);
+    return v;
+  }();
+  return kinds;
+}
+
+}  // namespace hgrid

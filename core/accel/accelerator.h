@@ -1,0 +1,81 @@
+// The one interface of every acceleration structure (DESIGN.md): build from
+// the scene's objects, insert, remove and update one object, commit a batch
+// of edits, closest-hit and any-hit queries, and statistics. The renderer,
+// `hgrid check`, the tests and the benchmarks swap structures through it.
+//
+// Protocol: the structure keeps a reference to the SceneGeometry it was built
+// from. To add an object, add it to the geometry, then insert(id). To move or
+// scale it, set() it in the geometry, then update(id). To delete it, remove(id)
+// here first, then remove it from the geometry. Call commit() after a batch of
+// edits and before tracing; queries are const and thread-safe between commits.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "accel/bvh_tree.h"
+#include "accel/scene_geometry.h"
+#include "geometry/hit.h"
+#include "math/ray.h"
+
+namespace hgrid {
+
+enum class AccelKind { Brute, Grid, InteractiveGrid, HierarchicalGrid, Bvh, Embree };
+
+struct AccelSettings {
+  int resolution = 0;             // cells along the longest axis (leaf level); 0 = automatic
+  int levels = 0;                 // hgrid: number of levels; 0 = from the resolution
+  int branching = 2;              // hgrid: children per axis, 2 or 4
+  float rebuildThreshold = 2.0f;  // igrid/hgrid: rebuild when logical/physical diagonal exceeds this
+};
+
+struct LevelStats {
+  int level = 0;
+  std::uint64_t cells = 0;          // physical cells
+  std::uint64_t occupiedCells = 0;
+  std::uint64_t references = 0;
+  std::uint64_t objects = 0;        // objects whose home is this level
+  float cellSize = 0.0f;            // longest-axis cell edge
+};
+
+struct AccelStats {
+  std::uint64_t objects = 0;
+  std::uint64_t cells = 0;       // grid cells or BVH nodes
+  std::uint64_t references = 0;  // object references in cells or leaves
+  std::uint64_t memoryBytes = 0;
+  std::uint64_t rebuilds = 0;    // automatic rebuilds since build()
+  float logicalOverPhysicalDiagonal = 1.0f;
+  std::vector<LevelStats> levels;  // grids only; one entry for a flat grid
+};
+
+class Accelerator {
+ public:
+  virtual ~Accelerator() = default;
+
+  virtual AccelKind kind() const = 0;
+  virtual void build(const SceneGeometry& geometry) = 0;
+  virtual void insert(ObjectId id) = 0;
+  virtual void remove(ObjectId id) = 0;
+  virtual void update(ObjectId id) = 0;
+  virtual void commit() {}
+
+  virtual bool intersect(const Ray& ray, Hit& hit, TraversalCounters* counters = nullptr) const = 0;
+  virtual bool occluded(const Ray& ray) const = 0;
+
+  virtual AccelStats stats() const = 0;
+  // Cells written by the last insert or update (removals excluded): the count
+  // behind the constant-time claim. Structures without cells report 0.
+  virtual std::uint64_t lastInsertCellCount() const { return 0; }
+};
+
+std::unique_ptr<Accelerator> makeAccelerator(AccelKind kind, const AccelSettings& settings = {});
+
+std::string_view accelName(AccelKind kind);
+std::optional<AccelKind> parseAccelKind(std::string_view name);
+const std::vector<AccelKind>& allAccelKinds();
+
+}  // namespace hgrid

@@ -1,0 +1,57 @@
+#include "accel/brute_force.h"
+
+namespace hgrid {
+
+void BruteForce::build(const SceneGeometry& geometry) {
+  m_geometry = &geometry;
+  m_ids.clear();
+  m_slot.assign(geometry.idCapacity(), ~0u);
+  for (ObjectId id : geometry.liveIds()) insert(id);
+}
+
+void BruteForce::insert(ObjectId id) {
+  if (m_slot.size() <= id) m_slot.resize(id + 1, ~0u);
+  m_slot[id] = std::uint32_t(m_ids.size());
+  m_ids.push_back(id);
+}
+
+void BruteForce::remove(ObjectId id) {
+  const std::uint32_t slot = m_slot[id];
+  m_ids[slot] = m_ids.back();
+  m_slot[m_ids[slot]] = slot;
+  m_ids.pop_back();
+  m_slot[id] = ~0u;
+}
+
+bool BruteForce::intersect(const Ray& r, Hit& hit, TraversalCounters* counters) const {
+  const TraceRay ray(r);
+  float tMax = r.tMax;
+  bool found = false;
+  for (ObjectId id : m_ids) {
+    if (counters) ++counters->objectsTested;
+    Hit h;
+    if (m_geometry->intersect(id, ray, r.tMin, tMax, h, counters)) {
+      tMax = h.t;
+      hit = h;
+      found = true;
+    }
+  }
+  return found;
+}
+
+bool BruteForce::occluded(const Ray& r) const {
+  const TraceRay ray(r);
+  for (ObjectId id : m_ids)
+    if (m_geometry->occluded(id, ray, r.tMin, r.tMax)) return true;
+  return false;
+}
+
+AccelStats BruteForce::stats() const {
+  AccelStats s;
+  s.objects = m_ids.size();
+  s.references = m_ids.size();
+  s.memoryBytes = m_ids.capacity() * sizeof(ObjectId) + m_slot.capacity() * sizeof(std::uint32_t);
+  return s;
+}
+
+}  // namespace hgrid

@@ -1,0 +1,126 @@
+#include "accel/bvh_tree.h"
+
+#include <algorithm>
+#include <array>
+#include <cassert>
+#include <numeric>
+
+namespace hgrid {
+
+namespace {
+constexpr int kBins = 16;
+constexpr float kTraversalCost = 1.0f;  // relative to one primitive test
+
+struct Bin {
+  Aabb bounds;
+  std::uint32_t count = 0;
+};
+}  // namespace
+
+void BvhTree::build(std::span<const Aabb> boxes, int maxLeafSize) {
+  m_nodes.clear();
+  m_primIndices.resize(boxes.size());
+  std::iota(m_primIndices.begin(), m_primIndices.end(), 0u);
+  if (boxes.empty()) return;
+  std::vector<glm::vec3> centroids(boxes.size());
+  for (std::size_t i = 0; i < boxes.size(); ++i) centroids[i] = boxes[i].center();
+  m_nodes.reserve(2 * boxes.size());
+  buildRecursive(boxes, centroids, 0, std::uint32_t(boxes.size()), std::max(1, maxLeafSize));
+}
+
+std::uint32_t BvhTree::buildRecursive(std::span<const Aabb> boxes, std::vector<glm::vec3>& centroids,
+                                      std::uint32_t begin, std::uint32_t end, int maxLeafSize) {
+  const auto nodeIndex = std::uint32_t(m_nodes.size());
+  m_nodes.emplace_back();
+  Aabb bounds, centroidBounds;
+  for (std::uint32_t i = begin; i < end; ++i) {
+    bounds.extend(boxes[m_primIndices[i]]);
+    centroidBounds.extend(centroids[m_primIndices[i]]);
+  }
+  m_nodes[nodeIndex].bounds = bounds;
+  const std::uint32_t n = end - begin;
+
+  const auto makeLeaf = [&] {
+    m_nodes[nodeIndex].first = begin;
+    m_nodes[nodeIndex].count = std::uint16_t(n);
+    return nodeIndex;
+  };
+  if (n <= std::uint32_t(maxLeafSize)) return makeLeaf();
+
+  // Binned SAH along the centroid bounds' longest axis.
+  const int axis = centroidBounds.longestAxis();
+  const float lo = centroidBounds.lo[axis];
+  const float extent = centroidBounds.hi[axis] - lo;
+  std::uint32_t mid = begin;
+  if (extent > 0.0f) {
+    std::array<Bin, kBins> bins{};
+    const float scale = float(kBins) / extent;
+    const auto binOf = [&](std::uint32_t prim) {
+      return std::min(kBins - 1, int((centroids[prim][axis] - lo) * scale));
+    };
+    for (std::uint32_t i = begin; i < end; ++i) {
+      Bin& b = bins[binOf(m_primIndices[i])];
+      b.bounds.extend(boxes[m_primIndices[i]]);
+      ++b.count;
+    }
+    // Sweep from the right for suffix areas, then from the left for the cost.
+    std::array<float, kBins> rightArea{};
+    std::array<std::uint32_t, kBins> rightCount{};
+    Aabb acc;
+    std::uint32_t cnt = 0;
+    for (int i = kBins - 1; i > 0; --i) {
+      acc.extend(bins[i].bounds);
+      cnt += bins[i].count;
+      rightArea[i] = acc.isEmpty() ? 0.0f : acc.surfaceArea();
+      rightCount[i] = cnt;
+    }
+    float bestCost = kInfinity;
+    int bestSplit = -1;
+    acc = Aabb{};
+    cnt = 0;
+    for (int i = 1; i < kBins; ++i) {
+      acc.extend(bins[i - 1].bounds);
+      cnt += bins[i - 1].count;
+      if (cnt == 0 || rightCount[i] == 0) continue;
+      const float cost = acc.surfaceArea() * float(cnt) + rightArea[i] * float(rightCount[i]);
+      if (cost < bestCost) { bestCost = cost; bestSplit = i; }
+    }
+    const float leafCost = bounds.surfaceArea() * float(n);
+    const float splitCost = kTraversalCost * bounds.surfaceArea() + bestCost;
+    if (bestSplit > 0 && (splitCost < leafCost || n > 0xFFFFu)) {
+      mid = std::uint32_t(std::partition(m_primIndices.begin() + begin, m_primIndices.begin() + end,
+                                         [&](std::uint32_t p) { return binOf(p) < bestSplit; }) -
+                          m_primIndices.begin());
+    } else if (n <= 0xFFFFu && n <= std::uint32_t(4 * maxLeafSize)) {
+      return makeLeaf();
+    }
+  }
+  // Coincident centroids or an unhelpful SAH on a big node: split at the median.
+  if (mid == begin || mid == end) {
+    mid = begin + n / 2;
+    std::nth_element(m_primIndices.begin() + begin, m_primIndices.begin() + mid, m_primIndices.begin() + end,
+                     [&](std::uint32_t a, std::uint32_t b) { return centroids[a][axis] < centroids[b][axis]; });
+  }
+  m_nodes[nodeIndex].axis = std::uint16_t(axis);
+  buildRecursive(boxes, centroids, begin, mid, maxLeafSize);
+  const std::uint32_t right = buildRecursive(boxes, centroids, mid, end, maxLeafSize);
+  m_nodes[nodeIndex].first = right;
+  return nodeIndex;
+}
+
+void BvhTree::refit(std::span<const Aabb> boxes) {
+  // Children always follow their parent in the array, so a reverse sweep
+  // sees both children before the parent.
+  for (std::size_t k = m_nodes.size(); k-- > 0;) {
+    BvhNode& node = m_nodes[k];
+    Aabb b;
+    if (node.isLeaf()) {
+      for (std::uint32_t i = 0; i < node.count; ++i) b.extend(boxes[m_primIndices[node.first + i]]);
+    } else {
+      b = unionOf(m_nodes[k + 1].bounds, m_nodes[node.first].bounds);
+    }
+    node.bounds = b;
+  }
+}
+
+}  // namespace hgrid

@@ -1,0 +1,147 @@
+#include "accel/scene_geometry.h"
+
+#include <cassert>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <glm/matrix.hpp>
+
+#include "geometry/input_check.h"
+
+namespace hgrid {
+
+namespace {
+glm::vec3 transformPoint(const glm::mat4& m, const glm::vec3& p) { return glm::vec3(m * glm::vec4(p, 1.0f)); }
+glm::vec3 transformVector(const glm::mat4& m, const glm::vec3& v) { return glm::vec3(m * glm::vec4(v, 0.0f)); }
+
+Aabb transformBox(const glm::mat4& m, const Aabb& b) {
+  Aabb out;
+  if (b.isEmpty()) return out;
+  for (int corner = 0; corner < 8; ++corner)
+    out.extend(transformPoint(m, {corner & 1 ? b.hi.x : b.lo.x, corner & 2 ? b.hi.y : b.lo.y,
+                                  corner & 4 ? b.hi.z : b.lo.z}));
+  // The corners were rounded once each: widen by that error.
+  const glm::vec3 err = gamma(3) * glm::max(glm::abs(out.lo), glm::abs(out.hi));
+  return {out.lo - err, out.hi + err};
+}
+}  // namespace
+
+MeshInstance makeMeshInstance(MeshBlasPtr blas, const glm::mat4& objectToWorld) {
+  if (!blas) throw InvalidGeometry("mesh instance has no mesh");
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r)
+      requireFinite(objectToWorld[c][r], "mesh instance transform element [" + std::to_string(c) + "][" +
+                                             std::to_string(r) + "]");
+  const float det = glm::determinant(glm::mat3(objectToWorld));
+  if (!std::isfinite(det) || det == 0.0f) throw InvalidGeometry("mesh instance transform is singular");
+  return {std::move(blas), objectToWorld};
+}
+
+Aabb shapeBounds(const Shape& shape) {
+  if (const auto* s = std::get_if<Sphere>(&shape)) return s->bounds();
+  if (const auto* t = std::get_if<Triangle>(&shape)) return t->bounds();
+  const auto& m = std::get<MeshInstance>(shape);
+  return transformBox(m.objectToWorld, m.blas->bounds());
+}
+
+ObjectId SceneGeometry::add(Shape shape) {
+  const auto id = ObjectId(m_shapes.size());
+  m_shapes.emplace_back();
+  m_bounds.emplace_back();
+  m_worldToObject.emplace_back(1.0f);
+  m_alive.push_back(1);
+  ++m_liveCount;
+  store(id, std::move(shape));
+  return id;
+}
+
+void SceneGeometry::set(ObjectId id, Shape shape) {
+  if (!alive(id)) throw std::out_of_range("no live object " + std::to_string(id));
+  store(id, std::move(shape));
+}
+
+void SceneGeometry::remove(ObjectId id) {
+  if (!alive(id)) throw std::out_of_range("no live object " + std::to_string(id));
+  m_alive[id] = 0;
+  m_shapes[id] = Sphere{};
+  m_bounds[id] = Aabb{};
+  --m_liveCount;
+}
+
+void SceneGeometry::store(ObjectId id, Shape&& shape) {
+  if (const auto* m = std::get_if<MeshInstance>(&shape)) m_worldToObject[id] = glm::inverse(m->objectToWorld);
+  m_bounds[id] = shapeBounds(shape);
+  m_shapes[id] = std::move(shape);
+}
+
+std::vector<ObjectId> SceneGeometry::liveIds() const {
+  std::vector<ObjectId> ids;
+  ids.reserve(m_liveCount);
+  for (ObjectId id = 0; id < m_alive.size(); ++id)
+    if (m_alive[id]) ids.push_back(id);
+  return ids;
+}
+
+Aabb SceneGeometry::sceneBounds() const {
+  Aabb b;
+  for (ObjectId id = 0; id < m_alive.size(); ++id)
+    if (m_alive[id]) b.extend(m_bounds[id]);
+  return b;
+}
+
+std::size_t SceneGeometry::triangleCount() const {
+  std::size_t n = 0;
+  for (ObjectId id = 0; id < m_alive.size(); ++id) {
+    if (!m_alive[id]) continue;
+    if (std::holds_alternative<Triangle>(m_shapes[id])) ++n;
+    if (const auto* m = std::get_if<MeshInstance>(&m_shapes[id])) n += m->blas->mesh().triangleCount();
+  }
+  return n;
+}
+
+bool SceneGeometry::intersect(ObjectId id, const TraceRay& ray, float tMin, float tMax, Hit& hit,
+                              TraversalCounters* counters) const {
+  const Shape& shape = m_shapes[id];
+  switch (shape.index()) {
+    case 0: {
+      float t;
+      if (!intersectSphere(*std::get_if<Sphere>(&shape), ray.ray, tMin, tMax, t)) return false;
+      hit = Hit{t, id, 0, 0.0f, 0.0f};
+      return true;
+    }
+    case 1: {
+      TriangleHit th;
+      if (!intersectTriangle(*std::get_if<Triangle>(&shape), ray, tMin, tMax, th)) return false;
+      hit = Hit{th.t, id, 0, th.u, th.v};
+      return true;
+    }
+    default: {
+      const auto& inst = *std::get_if<MeshInstance>(&shape);
+      const glm::mat4& toObject = m_worldToObject[id];
+      // Not normalised, so t is the same in both spaces.
+      Ray local{transformPoint(toObject, ray.ray.origin), transformVector(toObject, ray.ray.direction),
+                ray.ray.tMin, ray.ray.tMax};
+      Hit h;
+      if (!inst.blas->intersect(TraceRay(local), tMin, tMax, h, counters)) return false;
+      h.object = id;
+      hit = h;
+      return true;
+    }
+  }
+}
+
+bool SceneGeometry::occluded(ObjectId id, const TraceRay& ray, float tMin, float tMax) const {
+  const Shape& shape = m_shapes[id];
+  if (shape.index() != 2) {
+    Hit unused;
+    return intersect(id, ray, tMin, tMax, unused);
+  }
+  const auto& inst = *std::get_if<MeshInstance>(&shape);
+  const glm::mat4& toObject = m_worldToObject[id];
+  Ray local{transformPoint(toObject, ray.ray.origin), transformVector(toObject, ray.ray.direction), ray.ray.tMin,
+            ray.ray.tMax};
+  return inst.blas->occluded(TraceRay(local), tMin, tMax);
+}
+
+}  // namespace hgrid

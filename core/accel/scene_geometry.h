@@ -1,0 +1,69 @@
+// The objects every acceleration structure indexes: spheres, triangles and
+// mesh instances, each under a stable ObjectId that is never reused. The
+// structures store ids; intersecting an object goes through here, by a switch
+// on its kind (no virtual call per object). Edits change an object here first,
+// then tell the structures which id changed.
+#pragma once
+
+#include <cstdint>
+#include <variant>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+
+#include "accel/bvh_tree.h"
+#include "accel/mesh_blas.h"
+#include "geometry/hit.h"
+#include "geometry/sphere.h"
+#include "geometry/triangle.h"
+
+namespace hgrid {
+
+// A placed copy of a mesh asset: object-to-world affine transform.
+struct MeshInstance {
+  MeshBlasPtr blas;
+  glm::mat4 objectToWorld{1.0f};
+};
+
+// Throws InvalidGeometry for a null mesh or a non-finite/singular transform.
+MeshInstance makeMeshInstance(MeshBlasPtr blas, const glm::mat4& objectToWorld);
+
+using Shape = std::variant<Sphere, Triangle, MeshInstance>;
+enum class ShapeKind : std::uint8_t { Sphere = 0, Triangle = 1, Mesh = 2 };
+
+class SceneGeometry {
+ public:
+  ObjectId add(Shape shape);
+  void set(ObjectId id, Shape shape);  // move, scale, replace
+  void remove(ObjectId id);
+
+  bool alive(ObjectId id) const { return id < m_alive.size() && m_alive[id]; }
+  // One past the largest id ever handed out: per-object tables size to this.
+  std::size_t idCapacity() const { return m_alive.size(); }
+  std::size_t liveCount() const { return m_liveCount; }
+  std::vector<ObjectId> liveIds() const;
+
+  ShapeKind kind(ObjectId id) const { return ShapeKind(m_shapes[id].index()); }
+  const Shape& shape(ObjectId id) const { return m_shapes[id]; }
+  const Aabb& bounds(ObjectId id) const { return m_bounds[id]; }
+  Aabb sceneBounds() const;  // of all live objects
+  std::size_t triangleCount() const;  // triangles + mesh triangles of live objects
+
+  // Closest hit of one object in (tMin, tMax); fills hit (object id included).
+  bool intersect(ObjectId id, const TraceRay& ray, float tMin, float tMax, Hit& hit,
+                 TraversalCounters* counters = nullptr) const;
+  bool occluded(ObjectId id, const TraceRay& ray, float tMin, float tMax) const;
+
+ private:
+  void store(ObjectId id, Shape&& shape);
+
+  std::vector<Shape> m_shapes;
+  std::vector<Aabb> m_bounds;
+  std::vector<glm::mat4> m_worldToObject;  // used by mesh instances only
+  std::vector<std::uint8_t> m_alive;
+  std::size_t m_liveCount = 0;
+};
+
+Aabb shapeBounds(const Shape& shape);
+
+}  // namespace hgrid

@@ -1,0 +1,24 @@
+// The result of a closest-hit query: distance along the ray, which object,
+// which triangle within a mesh, and barycentrics. Plain data, shared by every
+// geometry routine and acceleration structure.
+#pragma once
+
+#include <cstdint>
+
+#include "math/float_util.h"
+
+namespace hgrid {
+
+using ObjectId = std::uint32_t;
+inline constexpr ObjectId kInvalidObject = ~ObjectId(0);
+
+struct Hit {
+  float t = kInfinity;
+  ObjectId object = kInvalidObject;
+  std::uint32_t primitive = 0;  // triangle index inside a mesh, else 0
+  float u = 0.0f, v = 0.0f;     // barycentrics of v1 and v2 (triangles)
+
+  bool valid() const { return object != kInvalidObject; }
+};
+
+}  // namespace hgrid

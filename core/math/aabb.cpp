@@ -1,0 +1,53 @@
+#include "math/aabb.h"
+
+#include <cmath>
+#include <utility>
+
+namespace hgrid {
+
+int Aabb::longestAxis() const {
+  const glm::vec3 e = extent();
+  if (e.x >= e.y && e.x >= e.z) return 0;
+  return e.y >= e.z ? 1 : 2;
+}
+
+WatertightShear makeWatertightShear(const glm::vec3& d) {
+  WatertightShear s;
+  const glm::vec3 a = glm::abs(d);
+  s.kz = a.x > a.y ? (a.x > a.z ? 0 : 2) : (a.y > a.z ? 1 : 2);
+  s.kx = (s.kz + 1) % 3;
+  s.ky = (s.kx + 1) % 3;
+  // Swap kx and ky to keep the winding when the dominant component is negative.
+  if (d[s.kz] < 0.0f) std::swap(s.kx, s.ky);
+  s.sx = d[s.kx] / d[s.kz];
+  s.sy = d[s.ky] / d[s.kz];
+  s.sz = 1.0f / d[s.kz];
+  return s;
+}
+
+TraceRay::TraceRay(const Ray& r)
+    : ray(r), invDirection(safeReciprocal(r.direction)), shear(makeWatertightShear(r.direction)) {}
+
+bool intersectSlabs(const Aabb& box, const TraceRay& r, float tMin, float tMax, float& t0, float& t1) {
+  constexpr float kWiden = 2.0f * gamma(3);
+  for (int a = 0; a < 3; ++a) {
+    const float o = r.ray.origin[a];
+    if (isNegligibleDirection(r.ray.direction[a])) {
+      // The ray runs parallel to this slab: inside it for every t, or never.
+      if (o < box.lo[a] || o > box.hi[a]) return false;
+      continue;
+    }
+    float tNear = (box.lo[a] - o) * r.invDirection[a];
+    float tFar = (box.hi[a] - o) * r.invDirection[a];
+    if (tNear > tFar) std::swap(tNear, tFar);
+    tFar += std::fabs(tFar) * kWiden;
+    tMin = tNear > tMin ? tNear : tMin;
+    tMax = tFar < tMax ? tFar : tMax;
+    if (tMin > tMax) return false;
+  }
+  t0 = tMin;
+  t1 = tMax;
+  return true;
+}
+
+}  // namespace hgrid

@@ -1,0 +1,41 @@
+// A ray with its parametric interval, and the per-ray constants the traversal
+// kernels share (safe reciprocal direction, watertight-triangle shear), so
+// they are computed once per ray rather than once per cell or object.
+#pragma once
+
+#include <cstdint>
+
+#include <glm/vec3.hpp>
+
+#include "math/float_util.h"
+
+namespace hgrid {
+
+struct Ray {
+  glm::vec3 origin{0.0f};
+  glm::vec3 direction{0.0f, 0.0f, 1.0f};
+  float tMin = 0.0f;
+  float tMax = kInfinity;
+
+  glm::vec3 at(float t) const { return origin + t * direction; }
+};
+
+// Woop, Benthin, Wald (JCGT 2013): permute so the dominant direction axis is
+// z, then shear the ray onto +z. Precomputed once per ray.
+struct WatertightShear {
+  int kx = 0, ky = 1, kz = 2;
+  float sx = 0.0f, sy = 0.0f, sz = 1.0f;
+};
+
+WatertightShear makeWatertightShear(const glm::vec3& direction);
+
+// A ray ready for traversal: the ray plus everything derived from it.
+struct TraceRay {
+  Ray ray;
+  glm::vec3 invDirection{0.0f};
+  WatertightShear shear;
+
+  explicit TraceRay(const Ray& r);
+};
+
+}  // namespace hgrid

@@ -1,0 +1,17 @@
+find_package(Catch2 REQUIRED)
+include(Catch)
+
+# Tests of core link only core. One executable mirrors core/.
+add_executable(hgrid_core_tests
+  test_main.cpp
+  math/test_aabb.cpp
+  geometry/test_sphere.cpp
+  geometry/test_triangle.cpp
+  geometry/test_mesh_asset.cpp
+)
+target_link_libraries(hgrid_core_tests PRIVATE hgrid_core Catch2::Catch2 hgrid_warnings)
+target_include_directories(hgrid_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The real meshes live beside the checkout; tests skip visibly without them.
+target_compile_definitions(hgrid_core_tests PRIVATE
+  HGRID_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+catch_discover_tests(hgrid_core_tests)
