@@ -12,6 +12,8 @@ add_library(hgrid_core STATIC
   accel/accelerator.cpp
   accel/brute_force.cpp
   accel/hit_check.cpp
+  accel/ray_families.cpp
+  accel/random_edits.cpp
   accel/static_grid.cpp
   accel/interactive_grid.cpp
   accel/hierarchical_grid.cpp
