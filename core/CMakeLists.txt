@@ -1,5 +1,5 @@
 # hgrid_core: the engine, C++20 and no Qt. Layers point one way:
-# math <- geometry <- accel <- io.
+# math <- geometry <- accel <- scene <- io.
 add_library(hgrid_core STATIC
   math/aabb.cpp
   geometry/sphere.cpp
@@ -19,6 +19,7 @@ add_library(hgrid_core STATIC
   accel/hierarchical_grid.cpp
   accel/bvh.cpp
   accel/embree_accel.cpp
+  scene/builtin_geometry.cpp
 )
 target_include_directories(hgrid_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hgrid_core
