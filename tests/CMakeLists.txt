@@ -9,6 +9,7 @@ add_executable(hgrid_core_tests
   geometry/test_triangle.cpp
   geometry/test_mesh_asset.cpp
   scene/test_builtin_geometry.cpp
+  io/test_mesh_import.cpp
 )
 target_link_libraries(hgrid_core_tests PRIVATE hgrid_core Catch2::Catch2 hgrid_warnings)
 target_include_directories(hgrid_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
