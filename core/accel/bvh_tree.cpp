@@ -25,11 +25,11 @@ void BvhTree::build(std::span<const Aabb> boxes, int maxLeafSize) {
   std::vector<glm::vec3> centroids(boxes.size());
   for (std::size_t i = 0; i < boxes.size(); ++i) centroids[i] = boxes[i].center();
   m_nodes.reserve(2 * boxes.size());
-  buildRecursive(boxes, centroids, 0, std::uint32_t(boxes.size()), std::max(1, maxLeafSize));
+  buildRecursive(boxes, centroids, 0, std::uint32_t(boxes.size()), std::max(1, maxLeafSize), 0);
 }
 
 std::uint32_t BvhTree::buildRecursive(std::span<const Aabb> boxes, std::vector<glm::vec3>& centroids,
-                                      std::uint32_t begin, std::uint32_t end, int maxLeafSize) {
+                                      std::uint32_t begin, std::uint32_t end, int maxLeafSize, int depth) {
   const auto nodeIndex = std::uint32_t(m_nodes.size());
   m_nodes.emplace_back();
   Aabb bounds, centroidBounds;
@@ -52,7 +52,12 @@ std::uint32_t BvhTree::buildRecursive(std::span<const Aabb> boxes, std::vector<g
   const float lo = centroidBounds.lo[axis];
   const float extent = centroidBounds.hi[axis] - lo;
   std::uint32_t mid = begin;
-  if (extent > 0.0f) {
+  // The traversal stack has a fixed size, so the depth is bounded by
+  // construction rather than by the distribution of the boxes: past
+  // kMaxBuildDepth / 2 (which SAH splits of real scenes do not reach) median
+  // splits halve the count per level, and 2^32 primitives need 32 more.
+  const bool medianOnly = depth >= kMaxBuildDepth / 2;
+  if (extent > 0.0f && !medianOnly) {
     std::array<Bin, kBins> bins{};
     const float scale = float(kBins) / extent;
     const auto binOf = [&](std::uint32_t prim) {
@@ -102,8 +107,8 @@ std::uint32_t BvhTree::buildRecursive(std::span<const Aabb> boxes, std::vector<g
                      [&](std::uint32_t a, std::uint32_t b) { return centroids[a][axis] < centroids[b][axis]; });
   }
   m_nodes[nodeIndex].axis = std::uint16_t(axis);
-  buildRecursive(boxes, centroids, begin, mid, maxLeafSize);
-  const std::uint32_t right = buildRecursive(boxes, centroids, mid, end, maxLeafSize);
+  buildRecursive(boxes, centroids, begin, mid, maxLeafSize, depth + 1);
+  const std::uint32_t right = buildRecursive(boxes, centroids, mid, end, maxLeafSize, depth + 1);
   m_nodes[nodeIndex].first = right;
   return nodeIndex;
 }
@@ -121,6 +126,15 @@ void BvhTree::refit(std::span<const Aabb> boxes) {
     }
     node.bounds = b;
   }
+}
+
+float BvhTree::sahCost() const {
+  double cost = 0.0;
+  for (const BvhNode& node : m_nodes) {
+    if (node.bounds.isEmpty()) continue;
+    cost += double(node.bounds.surfaceArea()) * (node.isLeaf() ? double(node.count) : double(kTraversalCost));
+  }
+  return float(cost);
 }
 
 }  // namespace hgrid

@@ -29,12 +29,23 @@ struct TraversalCounters {
 
 class BvhTree {
  public:
+  // Traversal stack size. The build never makes a tree deeper than
+  // kMaxBuildDepth, so the stack (at most one entry per level plus one)
+  // cannot overflow whatever the distribution of the boxes.
   static constexpr int kMaxDepth = 128;
+  static constexpr int kMaxBuildDepth = 96;
 
   // Build over the given boxes; the primitive ids stored are their indices.
   void build(std::span<const Aabb> boxes, int maxLeafSize = 4);
-  // Recompute node boxes bottom-up after the primitive boxes changed.
+  // Recompute node boxes bottom-up after the primitive boxes changed. An
+  // empty box is legal: it is never entered, and does not grow its parents.
   void refit(std::span<const Aabb> boxes);
+  // Surface area heuristic cost of the tree: node areas weighted by one
+  // traversal step (inner) or one test per primitive (leaf). Absolute, not
+  // divided by the root's area, so one box dragged far away, which inflates
+  // every node on its path and the root too, shows as a jump. Refitting after
+  // many moves makes it grow; the world BVH rebuilds when it has.
+  float sahCost() const;
 
   bool empty() const { return m_nodes.empty(); }
   const Aabb& bounds() const { return m_nodes.front().bounds; }
@@ -55,7 +66,7 @@ class BvhTree {
 
  private:
   std::uint32_t buildRecursive(std::span<const Aabb> boxes, std::vector<glm::vec3>& centroids,
-                               std::uint32_t begin, std::uint32_t end, int maxLeafSize);
+                               std::uint32_t begin, std::uint32_t end, int maxLeafSize, int depth);
 
   std::vector<BvhNode> m_nodes;
   std::vector<std::uint32_t> m_primIndices;

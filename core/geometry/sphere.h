@@ -16,7 +16,13 @@ struct Sphere {
   glm::vec3 center{0.0f};
   float radius = 1.0f;
 
-  Aabb bounds() const { return {center - glm::vec3(radius), center + glm::vec3(radius)}; }
+  // Rounded outward: centre +- radius rounds to nearest, which far from the
+  // origin (ulp > radius) would give a box inside the sphere it bounds.
+  Aabb bounds() const {
+    const glm::vec3 lo = center - glm::vec3(radius), hi = center + glm::vec3(radius);
+    return {{nextFloatDown(lo.x), nextFloatDown(lo.y), nextFloatDown(lo.z)},
+            {nextFloatUp(hi.x), nextFloatUp(hi.y), nextFloatUp(hi.z)}};
+  }
   glm::vec3 normalAt(const glm::vec3& p) const;
 };
 
