@@ -1,1 +1,64 @@
-int main() { return 0; }
+// hgrid: the command line of HGrid Studio (DESIGN.md, "Command-line
+// contract"). It dispatches to one subcommand per file (check now; render,
+// info and bench join the table below) and is the one place where errors
+// become messages and exit codes: InputError (bad arguments or input) is
+// exit 2, any other failure exit 1, with one line on stderr naming it.
+#include <exception>
+#include <iostream>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "check_command.h"
+#include "cli_args.h"
+
+namespace {
+
+using namespace hgrid::cli;
+
+struct Command {
+  std::string_view name;
+  std::string_view summary;
+  int (*run)(std::span<const std::string> args);
+  void (*usage)(std::ostream& out);
+};
+
+constexpr Command kCommands[] = {
+    {"check", "compare acceleration structures with an oracle, ray by ray", runCheckCommand, printCheckUsage},
+};
+
+void printUsage(std::ostream& out) {
+  out << "usage: hgrid COMMAND [arguments]   ('hgrid COMMAND --help' for its options)\ncommands:\n";
+  for (const Command& c : kCommands) out << "  " << c.name << "  " << c.summary << "\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty()) {
+    printUsage(std::cerr);
+    return kExitBadInput;
+  }
+  if (args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    printUsage(std::cout);
+    return kExitOk;
+  }
+  for (const Command& command : kCommands) {
+    if (args[0] != command.name) continue;
+    try {
+      return command.run(std::span(args).subspan(1));
+    } catch (const InputError& e) {
+      std::cerr << "hgrid " << command.name << ": " << e.what() << "\n(see 'hgrid " << command.name
+                << " --help')\n";
+      return kExitBadInput;
+    } catch (const std::exception& e) {
+      std::cerr << "hgrid " << command.name << ": error: " << e.what() << "\n";
+      return kExitFailed;
+    }
+  }
+  std::cerr << "hgrid: unknown command '" << args[0] << "'\n";
+  printUsage(std::cerr);
+  return kExitBadInput;
+}

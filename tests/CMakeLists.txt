@@ -18,3 +18,6 @@ target_include_directories(hgrid_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(hgrid_core_tests PRIVATE
   HGRID_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 catch_discover_tests(hgrid_core_tests)
+
+# The hgrid command line, run as a script would run it.
+add_subdirectory(app)

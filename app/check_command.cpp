@@ -1,0 +1,274 @@
+#include "check_command.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include "accel/accelerator.h"
+#include "accel/hit_check.h"
+#include "accel/random_edits.h"
+#include "accel/ray_families.h"
+#include "cli_args.h"
+#include "rays_file.h"
+#include "scene_loader.h"
+
+namespace hgrid::cli {
+
+namespace {
+
+constexpr int kCameraRaysPerAxis = 256;  // camera rays: a 256 x 256 image
+constexpr std::uint64_t kDefaultRandomRays = 100000;
+
+constexpr OptionSpec kOptions[] = {
+    {"--accel", "A[,B..]|all", "structures to check (default all: every one but the oracle)"},
+    {"--oracle", "brute|embree", "the reference answers (default brute)"},
+    {"--rays", "N", "random rays (default 100000), besides camera and hard-case rays"},
+    {"--seed", "S", "seed of the random rays, hard cases and edits (default 1)"},
+    {"--edits", "K", "random add/move/scale/delete edits before tracing (default 0)"},
+    {"--rays-file", "F", "fire only the rays of F: 'ox oy oz dx dy dz [tmin tmax]' a line"},
+    {"--dump-hits", "F", "write 'hit T' or 'miss' per ray of the first structure checked"},
+    {"--resolution", "R", "grid cells along the longest axis (default automatic)"},
+    {"--branching", "2|4", "hierarchical grid children per axis (default 2)"},
+    {"--threads", "N", "worker threads (default all cores)"},
+    {"--as-instance", "", "load a mesh file as one mesh instance, not one object per triangle"},
+    {"--help", "", "this text"},
+};
+
+struct CheckOptions {
+  std::string scene;
+  std::vector<AccelKind> accels;
+  AccelKind oracle = AccelKind::Brute;
+  std::uint64_t randomRays = kDefaultRandomRays;
+  std::uint64_t seed = 1;
+  std::uint64_t edits = 0;
+  std::optional<std::string> raysFile, dumpHits;
+  AccelSettings settings;
+  std::optional<std::uint64_t> threads;
+  bool asInstance = false;
+};
+
+AccelKind parseKind(const std::string& name, std::string_view option) {
+  if (const auto kind = parseAccelKind(name)) return *kind;
+  std::string known;
+  for (AccelKind k : allAccelKinds()) known.append(accelName(k)).append(", ");
+  throw InputError(std::string(option) + ": unknown structure '" + name + "' (known: " + known + "all)");
+}
+
+// "all" is every structure but the oracle; a list is taken as given, once each.
+std::vector<AccelKind> parseAccelList(const std::string& text, AccelKind oracle) {
+  std::vector<AccelKind> kinds;
+  if (text == "all") {
+    for (AccelKind k : allAccelKinds())
+      if (k != oracle) kinds.push_back(k);
+    return kinds;
+  }
+  for (const std::string& name : splitList(text)) {
+    const AccelKind k = parseKind(name, "--accel");
+    if (std::find(kinds.begin(), kinds.end(), k) == kinds.end()) kinds.push_back(k);
+  }
+  if (kinds.empty()) throw InputError("--accel: no structure named");
+  return kinds;
+}
+
+CheckOptions parseCheckOptions(const ParsedArgs& args) {
+  if (args.positional.size() != 1)
+    throw InputError("expected one SCENE, got " + std::to_string(args.positional.size()) + " arguments");
+  CheckOptions o;
+  o.scene = args.positional.front();
+  o.oracle = parseKind(args.valueOr("--oracle", "brute"), "--oracle");
+  if (o.oracle != AccelKind::Brute && o.oracle != AccelKind::Embree)
+    throw InputError("--oracle: must be brute or embree, got " + std::string(accelName(o.oracle)));
+  o.accels = parseAccelList(args.valueOr("--accel", "all"), o.oracle);
+  if (args.has("--rays") && args.has("--rays-file"))
+    throw InputError("--rays and --rays-file exclude each other: a rays file gives all the rays");
+  o.randomRays = args.unsignedOr("--rays", kDefaultRandomRays, 0, 1'000'000'000);
+  o.seed = args.unsignedOr("--seed", 1);
+  o.edits = args.unsignedOr("--edits", 0, 0, 100'000'000);
+  o.raysFile = args.value("--rays-file");
+  o.dumpHits = args.value("--dump-hits");
+  o.settings.resolution = int(args.unsignedOr("--resolution", 0, 1, 65536));
+  o.settings.branching = int(args.unsignedOr("--branching", 2, 2, 4));
+  if (o.settings.branching == 3) throw InputError("--branching: must be 2 or 4, got 3");
+  if (args.has("--threads")) o.threads = args.unsignedOr("--threads", 0, 1, 4096);
+  o.asInstance = args.has("--as-instance");
+  return o;
+}
+
+double millisecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+struct Candidate {
+  AccelKind kind;
+  std::unique_ptr<Accelerator> accel;  // null when it failed to build
+  std::string failure;
+  double buildMs = 0.0;
+};
+
+Candidate buildCandidate(AccelKind kind, const AccelSettings& settings, const SceneGeometry& geometry) {
+  Candidate c{kind, nullptr, {}, 0.0};
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    auto accel = makeAccelerator(kind, settings);
+    accel->build(geometry);
+    c.accel = std::move(accel);
+  } catch (const std::exception& e) {
+    c.failure = e.what();
+  }
+  c.buildMs = millisecondsSince(start);
+  return c;
+}
+
+// The generated rays: random ones, the default camera's, and the hard cases
+// of the scene as it is after the edits.
+std::vector<Ray> makeRays(const CheckOptions& o, const LoadedScene& scene, std::ostream& log) {
+  std::vector<Ray> rays = randomRays(scene.geometry.sceneBounds(), o.randomRays, o.seed);
+  const CameraPose& cam = scene.camera;
+  const std::vector<Ray> camera =
+      cameraRays(cam.from, cam.at, cam.up, cam.fovDegrees, kCameraRaysPerAxis, kCameraRaysPerAxis);
+  const std::vector<Ray> hard = hardCaseRays(scene.geometry, o.seed);
+  log << "rays: " << rays.size() << " random + " << camera.size() << " camera (" << kCameraRaysPerAxis << "x"
+      << kCameraRaysPerAxis << ") + " << hard.size() << " hard cases = " << rays.size() + camera.size() + hard.size()
+      << "\n";
+  rays.insert(rays.end(), camera.begin(), camera.end());
+  rays.insert(rays.end(), hard.begin(), hard.end());
+  return rays;
+}
+
+// One line a ray, `hit T` (9 significant digits) or `miss`, in ray order.
+void writeHits(std::ofstream& out, const Accelerator& accel, const std::vector<Ray>& rays) {
+  std::vector<Answer> answers(rays.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rays.size(), 1024), [&](const auto& range) {
+    for (std::size_t i = range.begin(); i != range.end(); ++i) answers[i] = closestHit(accel, rays[i]);
+  });
+  char line[32];
+  for (const Answer& a : answers) {
+    if (a.hit)
+      std::snprintf(line, sizeof line, "hit %.9g\n", double(a.data.t));
+    else
+      std::snprintf(line, sizeof line, "miss\n");
+    out << line;
+  }
+}
+
+std::string joinNames(const std::vector<Candidate>& candidates) {
+  std::string names;
+  for (const Candidate& c : candidates) names.append(names.empty() ? "" : ",").append(accelName(c.kind));
+  return names;
+}
+
+int check(const CheckOptions& o) {
+  std::optional<tbb::global_control> threadLimit;
+  if (o.threads) threadLimit.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(*o.threads));
+  // Open the dump file first: a bad path should fail before minutes of work.
+  std::ofstream dump;
+  if (o.dumpHits) {
+    dump.open(*o.dumpHits);
+    if (!dump) throw InputError("--dump-hits: cannot write " + *o.dumpHits);
+  }
+
+  // Likewise the rays file, before a large mesh is loaded.
+  std::vector<Ray> fileRays;
+  if (o.raysFile) fileRays = readRaysFile(*o.raysFile);
+
+  LoadedScene scene = loadScene(o.scene, {o.asInstance});
+  std::cout << "scene " << scene.name << ": " << describeContents(scene.geometry) << "\n";
+
+  // The oracle must work; a structure that fails to build is reported and
+  // counted as disagreeing on every ray.
+  Candidate oracle = buildCandidate(o.oracle, o.settings, scene.geometry);
+  if (!oracle.accel)
+    throw std::runtime_error("oracle " + std::string(accelName(o.oracle)) + " failed to build: " + oracle.failure);
+  std::vector<Candidate> candidates;
+  for (AccelKind kind : o.accels) candidates.push_back(buildCandidate(kind, o.settings, scene.geometry));
+
+  if (o.edits > 0) {
+    RandomEditor editor(scene.geometry, o.seed, scene.mesh);
+    editor.addStructure(*oracle.accel);
+    for (Candidate& c : candidates)
+      if (c.accel) editor.addStructure(*c.accel);
+    editor.run(o.edits);
+    oracle.accel->commit();
+    for (Candidate& c : candidates)
+      if (c.accel) c.accel->commit();
+    const EditCounts& n = editor.counts();
+    std::cout << "edits: " << o.edits << " (" << n.adds << " adds, " << n.moves << " moves of which " << n.farMoves
+              << " far, " << n.scales << " scales, " << n.deletes << " deletes); now "
+              << describeContents(scene.geometry) << "\n";
+  }
+
+  const std::vector<Ray> rays = o.raysFile ? std::move(fileRays) : makeRays(o, scene, std::cout);
+  if (o.raysFile) std::cout << "rays: " << rays.size() << " from " << *o.raysFile << "\n";
+  const float tolerance = o.oracle == AccelKind::Embree ? kEmbreeTolerance : kBruteTolerance;
+  std::cout << "oracle " << accelName(o.oracle) << ", tolerance " << tolerance << " relative\n";
+
+  std::uint64_t totalRays = 0, totalMismatches = 0;
+  for (const Candidate& c : candidates) {
+    const std::string name(accelName(c.kind));
+    totalRays += rays.size();
+    if (!c.accel) {
+      totalMismatches += rays.size();
+      std::cout << name << ": FAILED to build (" << c.failure << "): all " << rays.size()
+                << " rays count as mismatches\n";
+      continue;
+    }
+    const auto start = std::chrono::steady_clock::now();
+    const CheckReport r = checkAgainstOracle(scene.geometry, *oracle.accel, *c.accel, rays, tolerance);
+    const std::uint64_t mismatches = r.mismatches + r.occlusionMismatches;
+    totalMismatches += mismatches;
+    std::cout << name << ": " << r.rays << " rays, " << mismatches << " mismatches (" << r.mismatches
+              << " closest hit, " << r.occlusionMismatches << " occlusion), " << r.ties << " ties  [build "
+              << std::fixed << std::setprecision(1) << c.buildMs << " ms, check " << millisecondsSince(start)
+              << " ms]\n"
+              << std::defaultfloat;
+    for (const std::string& example : r.examples) std::cout << "  mismatch: " << example << "\n";
+  }
+
+  if (dump.is_open()) {
+    const Candidate& first = candidates.front();
+    if (first.accel) {
+      writeHits(dump, *first.accel, rays);
+      std::cout << "hits of " << accelName(first.kind) << " written to " << *o.dumpHits << "\n";
+    } else {
+      std::cerr << "hgrid check: --dump-hits: " << accelName(first.kind) << " failed to build; nothing written\n";
+    }
+  }
+
+  std::cout << "checked " << totalRays << " rays on " << joinNames(candidates) << ": " << totalMismatches
+            << " mismatches" << std::endl;
+  return totalMismatches > 0 ? kExitFailed : kExitOk;
+}
+
+}  // namespace
+
+void printCheckUsage(std::ostream& out) {
+  out << "usage: hgrid check SCENE [options]\n"
+         "  SCENE is builtin:NAME (" << builtinSceneList() << ") or a mesh file.\n"
+         "  Fires random, camera (" << kCameraRaysPerAxis << "x" << kCameraRaysPerAxis
+      << ") and hard-case rays, optionally after random\n"
+         "  edits, and compares each structure's hits with the oracle's. The last line is\n"
+         "  'checked R rays on A: M mismatches', R and M summed over the structures;\n"
+         "  exit 0 when M = 0, 1 when not, 2 on bad arguments or input.\n"
+         "options:\n";
+  printOptions(out, kOptions);
+}
+
+int runCheckCommand(std::span<const std::string> args) {
+  const ParsedArgs parsed = parseArgs(args, kOptions);
+  if (parsed.has("--help")) {
+    printCheckUsage(std::cout);
+    return kExitOk;
+  }
+  return check(parseCheckOptions(parsed));
+}
+
+}  // namespace hgrid::cli

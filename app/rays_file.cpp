@@ -1,0 +1,74 @@
+#include "rays_file.h"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "cli_args.h"
+
+namespace hgrid::cli {
+
+namespace {
+
+[[noreturn]] void badLine(const std::string& source, std::size_t line, const std::string& why) {
+  throw InputError(source + ":" + std::to_string(line) + ": " + why);
+}
+
+// One float, as from_chars reads it (which accepts "inf" and "nan"; the
+// caller decides where those are allowed), plus an optional leading '+'.
+bool parseFloat(std::string_view token, float& out) {
+  if (token.starts_with('+')) token.remove_prefix(1);
+  const auto [end, err] = std::from_chars(token.data(), token.data() + token.size(), out);
+  return err == std::errc() && end == token.data() + token.size();
+}
+
+bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+Ray parseRayLine(const std::string& text, const std::string& source, std::size_t line) {
+  std::istringstream words(text);
+  std::vector<float> values;
+  std::string token;
+  while (words >> token) {
+    float v;
+    if (!parseFloat(token, v)) badLine(source, line, "'" + token + "' is not a number");
+    values.push_back(v);
+  }
+  if (values.size() != 6 && values.size() != 8)
+    badLine(source, line,
+            "expected 6 or 8 numbers (ox oy oz dx dy dz [tmin tmax]), got " + std::to_string(values.size()));
+  Ray ray{{values[0], values[1], values[2]}, {values[3], values[4], values[5]}};
+  if (values.size() == 8) {
+    ray.tMin = values[6];
+    ray.tMax = values[7];
+  }
+  if (!finite(ray.origin)) badLine(source, line, "origin is not finite");
+  if (!finite(ray.direction)) badLine(source, line, "direction is not finite");
+  if (ray.direction == glm::vec3(0.0f)) badLine(source, line, "direction is zero");
+  if (!std::isfinite(ray.tMin) || ray.tMin < 0.0f) badLine(source, line, "tmin must be finite and >= 0");
+  if (std::isnan(ray.tMax) || ray.tMax < ray.tMin) badLine(source, line, "tmax must be >= tmin (inf allowed)");
+  return ray;
+}
+
+}  // namespace
+
+std::vector<Ray> readRays(std::istream& in, const std::string& sourceName) {
+  std::vector<Ray> rays;
+  std::string text;
+  for (std::size_t line = 1; std::getline(in, text); ++line) {
+    if (const auto hash = text.find('#'); hash != std::string::npos) text.erase(hash);
+    if (text.find_first_not_of(" \t\r") == std::string::npos) continue;
+    rays.push_back(parseRayLine(text, sourceName, line));
+  }
+  if (in.bad()) throw InputError(sourceName + ": read error");
+  if (rays.empty()) throw InputError(sourceName + ": no rays in the file");
+  return rays;
+}
+
+std::vector<Ray> readRaysFile(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string() + ": cannot open the rays file");
+  return readRays(in, file.string());
+}
+
+}  // namespace hgrid::cli

@@ -1,0 +1,56 @@
+# Tests of the `hgrid` command line through CTest: each runs the real binary
+# and checks its exit code and output the way a script would (run_cli.cmake).
+set(run_cli ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
+set(cli_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(checked_line "^checked [0-9]+ rays on [a-z,]+: 0 mismatches$")
+
+function(hgrid_cli_test name exit_code)
+  cmake_parse_arguments(ARG "" "LAST_LINE;STDERR" "COMMAND;EXTRA" ${ARGN})
+  set(defines -DEXPECT_EXIT=${exit_code})
+  if(ARG_LAST_LINE)
+    list(APPEND defines "-DEXPECT_LAST_LINE=${ARG_LAST_LINE}")
+  endif()
+  if(ARG_STDERR)
+    list(APPEND defines "-DEXPECT_STDERR=${ARG_STDERR}")
+  endif()
+  add_test(NAME cli.${name}
+           COMMAND ${CMAKE_COMMAND} ${defines} ${ARG_EXTRA} -P ${run_cli} -- $<TARGET_FILE:hgrid> ${ARG_COMMAND})
+endfunction()
+
+hgrid_cli_test(check_sphereflake 0 LAST_LINE "^checked [0-9]+ rays on brute: 0 mismatches$"
+  COMMAND check builtin:sphereflake:2 --accel brute --rays 2000)
+hgrid_cli_test(check_triangles_after_edits 0 LAST_LINE "${checked_line}"
+  COMMAND check builtin:triangles --accel brute --rays 1000 --edits 300 --seed 7)
+hgrid_cli_test(check_rays_file 0 LAST_LINE "^checked 5 rays on brute: 0 mismatches$"
+  COMMAND check builtin:sphereflake:1 --accel brute --rays-file ${cli_data}/rays.txt
+          --dump-hits ${CMAKE_CURRENT_BINARY_DIR}/rays_hits.txt
+  EXTRA -DEXPECT_FILE=${CMAKE_CURRENT_BINARY_DIR}/rays_hits.txt
+        -DEXPECT_FILE_CONTENT=${cli_data}/rays_expected_hits.txt)
+hgrid_cli_test(check_bad_rays_file 2 STDERR "bad_rays.txt:4: direction is zero"
+  COMMAND check builtin:sphereflake:1 --accel brute --rays-file ${cli_data}/bad_rays.txt)
+hgrid_cli_test(check_unknown_option 2 STDERR "unknown option '--frobnicate'"
+  COMMAND check builtin:sphereflake:1 --frobnicate)
+hgrid_cli_test(check_bad_number 2 STDERR "--rays: 'many' is not a non-negative integer"
+  COMMAND check builtin:sphereflake:1 --rays many)
+hgrid_cli_test(check_unknown_structure 2 STDERR "unknown structure 'octree'"
+  COMMAND check builtin:sphereflake:1 --accel brute,octree)
+hgrid_cli_test(check_missing_mesh 2 STDERR "no-such-mesh.obj: no such file"
+  COMMAND check ${CMAKE_CURRENT_BINARY_DIR}/no-such-mesh.obj)
+hgrid_cli_test(unknown_command 2 STDERR "unknown command 'frobnicate'" COMMAND frobnicate)
+hgrid_cli_test(help 0 COMMAND --help)
+
+# Real meshes, when the data folder is there (HGRID_DATA_DIR at configure
+# time, else the default beside the checkout, as for the Catch2 tests).
+if(DEFINED ENV{HGRID_DATA_DIR})
+  set(data_dir "$ENV{HGRID_DATA_DIR}")
+else()
+  set(data_dir "${PROJECT_SOURCE_DIR}/../shared/data")
+endif()
+if(EXISTS "${data_dir}/suzanne.obj")
+  hgrid_cli_test(check_mesh_triangles 0 LAST_LINE "${checked_line}"
+    COMMAND check ${data_dir}/suzanne.obj --accel brute --rays 2000)
+  hgrid_cli_test(check_mesh_instance 0 LAST_LINE "${checked_line}"
+    COMMAND check ${data_dir}/stanford-bunny.obj --as-instance --accel brute --rays 2000 --edits 50)
+else()
+  message(STATUS "hgrid CLI tests: ${data_dir} not found, the mesh tests are skipped")
+endif()
