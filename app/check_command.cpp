@@ -9,9 +9,7 @@
 #include <memory>
 #include <optional>
 
-#include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
-#include <tbb/parallel_for.h>
 
 #include "accel/accelerator.h"
 #include "accel/hit_check.h"
@@ -146,12 +144,8 @@ std::vector<Ray> makeRays(const CheckOptions& o, const LoadedScene& scene, std::
 
 // One line a ray, `hit T` (9 significant digits) or `miss`, in ray order.
 void writeHits(std::ofstream& out, const Accelerator& accel, const std::vector<Ray>& rays) {
-  std::vector<Answer> answers(rays.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rays.size(), 1024), [&](const auto& range) {
-    for (std::size_t i = range.begin(); i != range.end(); ++i) answers[i] = closestHit(accel, rays[i]);
-  });
   char line[32];
-  for (const Answer& a : answers) {
+  for (const Answer& a : closestHits(accel, rays)) {
     if (a.hit)
       std::snprintf(line, sizeof line, "hit %.9g\n", double(a.data.t));
     else
@@ -209,7 +203,13 @@ int check(const CheckOptions& o) {
   const std::vector<Ray> rays = o.raysFile ? std::move(fileRays) : makeRays(o, scene, std::cout);
   if (o.raysFile) std::cout << "rays: " << rays.size() << " from " << *o.raysFile << "\n";
   const float tolerance = o.oracle == AccelKind::Embree ? kEmbreeTolerance : kBruteTolerance;
-  std::cout << "oracle " << accelName(o.oracle) << ", tolerance " << tolerance << " relative\n";
+  // The oracle answers once for all structures: brute force is the slow part.
+  const auto oracleStart = std::chrono::steady_clock::now();
+  const std::vector<Answer> expected = closestHits(*oracle.accel, rays);
+  std::cout << "oracle " << accelName(o.oracle) << ": tolerance " << tolerance << " relative  [build "
+            << std::fixed << std::setprecision(1) << oracle.buildMs << " ms, trace "
+            << millisecondsSince(oracleStart) << " ms]\n"
+            << std::defaultfloat;
 
   std::uint64_t totalRays = 0, totalMismatches = 0;
   for (const Candidate& c : candidates) {
@@ -222,7 +222,7 @@ int check(const CheckOptions& o) {
       continue;
     }
     const auto start = std::chrono::steady_clock::now();
-    const CheckReport r = checkAgainstOracle(scene.geometry, *oracle.accel, *c.accel, rays, tolerance);
+    const CheckReport r = checkAgainstAnswers(scene.geometry, expected, *c.accel, rays, tolerance);
     const std::uint64_t mismatches = r.mismatches + r.occlusionMismatches;
     totalMismatches += mismatches;
     std::cout << name << ": " << r.rays << " rays, " << mismatches << " mismatches (" << r.mismatches

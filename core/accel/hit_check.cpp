@@ -3,6 +3,8 @@
 #include <cmath>
 #include <mutex>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -50,14 +52,30 @@ std::string describeRay(const Ray& r) {
   return s.str();
 }
 
+std::vector<Answer> closestHits(const Accelerator& accel, std::span<const Ray> rays) {
+  std::vector<Answer> answers(rays.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rays.size(), 256), [&](const auto& range) {
+    for (std::size_t i = range.begin(); i != range.end(); ++i) answers[i] = closestHit(accel, rays[i]);
+  });
+  return answers;
+}
+
 CheckReport checkAgainstOracle(const SceneGeometry& geometry, const Accelerator& oracle, const Accelerator& actual,
                                std::span<const Ray> rays, float tolerance, bool checkOcclusion) {
+  return checkAgainstAnswers(geometry, closestHits(oracle, rays), actual, rays, tolerance, checkOcclusion);
+}
+
+CheckReport checkAgainstAnswers(const SceneGeometry& geometry, std::span<const Answer> expectedAnswers,
+                                const Accelerator& actual, std::span<const Ray> rays, float tolerance,
+                                bool checkOcclusion) {
+  if (expectedAnswers.size() != rays.size())
+    throw std::invalid_argument("checkAgainstAnswers: " + std::to_string(expectedAnswers.size()) +
+                                " answers for " + std::to_string(rays.size()) + " rays");
   std::vector<Agreement> agreement(rays.size());
   std::vector<std::uint8_t> occlusionWrong(rays.size(), 0);
-  std::vector<Answer> expectedAnswers(rays.size()), actualAnswers(rays.size());
+  std::vector<Answer> actualAnswers(rays.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rays.size(), 256), [&](const auto& range) {
     for (std::size_t i = range.begin(); i != range.end(); ++i) {
-      expectedAnswers[i] = closestHit(oracle, rays[i]);
       actualAnswers[i] = closestHit(actual, rays[i]);
       agreement[i] = compareAnswers(geometry, rays[i], expectedAnswers[i], actualAnswers[i], tolerance);
       // A near-tangent hit may legitimately differ between kernels; any-hit is

@@ -46,6 +46,14 @@ struct CheckReport {
 CheckReport checkAgainstOracle(const SceneGeometry& geometry, const Accelerator& oracle, const Accelerator& actual,
                                std::span<const Ray> rays, float tolerance, bool checkOcclusion = true);
 
+// The same in two steps, so that several structures are checked against one
+// run of a slow oracle: its closest hits once (answers[i] for rays[i]), then
+// each structure against those answers.
+std::vector<Answer> closestHits(const Accelerator& accel, std::span<const Ray> rays);
+CheckReport checkAgainstAnswers(const SceneGeometry& geometry, std::span<const Answer> expected,
+                                const Accelerator& actual, std::span<const Ray> rays, float tolerance,
+                                bool checkOcclusion = true);
+
 std::string describeRay(const Ray& ray);
 
 }  // namespace hgrid
