@@ -9,6 +9,7 @@ add_executable(hgrid_core_tests
   geometry/test_triangle.cpp
   geometry/test_mesh_asset.cpp
   accel/test_bvh.cpp
+  accel/test_embree.cpp
   scene/test_builtin_geometry.cpp
   io/test_mesh_import.cpp
 )
