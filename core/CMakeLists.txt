@@ -14,6 +14,9 @@ add_library(hgrid_core STATIC
   accel/hit_check.cpp
   accel/ray_families.cpp
   accel/random_edits.cpp
+  accel/grid_lattice.cpp
+  accel/cell_lists.cpp
+  accel/wrapped_grid.cpp
   accel/static_grid.cpp
   accel/interactive_grid.cpp
   accel/hierarchical_grid.cpp

@@ -8,6 +8,11 @@ add_executable(hgrid_core_tests
   geometry/test_sphere.cpp
   geometry/test_triangle.cpp
   geometry/test_mesh_asset.cpp
+  accel/test_grid_lattice.cpp
+  accel/test_static_grid.cpp
+  accel/test_interactive_grid.cpp
+  accel/test_hierarchical_grid.cpp
+  accel/test_grid_numerics.cpp
   accel/test_bvh.cpp
   accel/test_embree.cpp
   scene/test_builtin_geometry.cpp

@@ -1,24 +1,42 @@
-// STUB: replaced by the real implementation in this session.
+// The hierarchical grid of the paper, section 4: a balanced octree-like stack
+// of grids (branching 2 or 4 per axis; leaf counts per axis are powers of the
+// branching factor and may differ for flat scenes). Each object lives at the
+// one level its size calls for (grid diagonal / object diagonal, raised until
+// no axis extent exceeds the cell), interior levels and the root included, so
+// it overlaps at most 8 cells: insert and remove take constant time through
+// back-references into those cells. Traversal is the leaf-level 3D-DDA with
+// the bitmask ancestor walk of Fig. 2, stopping at the highest occupied
+// level. Wrap-around, logical bounds, outside tags and the rebuild threshold
+// are the interactive grid's, from the shared engine in wrapped_grid.h.
 #pragma once
 
 #include "accel/accelerator.h"
+#include "accel/wrapped_grid.h"
 
 namespace hgrid {
 
 class HierarchicalGrid final : public Accelerator {
  public:
-  explicit HierarchicalGrid(const AccelSettings& settings) : m_settings(settings) {}
-  AccelKind kind() const override;
-  void build(const SceneGeometry& geometry) override;
-  void insert(ObjectId id) override;
-  void remove(ObjectId id) override;
-  void update(ObjectId id) override;
-  bool intersect(const Ray& ray, Hit& hit, TraversalCounters* counters = nullptr) const override;
-  bool occluded(const Ray& ray) const override;
-  AccelStats stats() const override;
+  // Throws std::invalid_argument unless settings.branching is 2 or 4.
+  explicit HierarchicalGrid(const AccelSettings& settings);
+
+  AccelKind kind() const override { return AccelKind::HierarchicalGrid; }
+  void build(const SceneGeometry& geometry) override { m_grid.build(geometry); }
+  void insert(ObjectId id) override { m_grid.insert(id); }
+  void remove(ObjectId id) override { m_grid.remove(id); }
+  void update(ObjectId id) override { m_grid.update(id); }
+
+  bool intersect(const Ray& ray, Hit& hit, TraversalCounters* counters = nullptr) const override {
+    return m_grid.intersect(ray, hit, counters);
+  }
+  bool occluded(const Ray& ray) const override { return m_grid.occluded(ray); }
+  AccelStats stats() const override { return m_grid.stats(); }
+  std::uint64_t lastInsertCellCount() const override { return m_grid.lastInsertCellCount(); }
+
+  const WrappedGrid& grid() const { return m_grid; }
 
  private:
-  AccelSettings m_settings;
+  WrappedGrid m_grid;
 };
 
 }  // namespace hgrid

@@ -1,15 +1,150 @@
-// STUB: replaced by the real implementation in this session.
 #include "accel/static_grid.h"
 
-#include <stdexcept>
+#include <algorithm>
+
+#include "accel/grid_dda.h"
+#include "accel/ray_mailbox.h"
 
 namespace hgrid {
-AccelKind StaticGrid::kind() const { throw std::logic_error("StaticGrid not implemented"); }
-void StaticGrid::build(const SceneGeometry&) { throw std::logic_error("StaticGrid not implemented"); }
-void StaticGrid::insert(ObjectId) {}
-void StaticGrid::remove(ObjectId) {}
-void StaticGrid::update(ObjectId) {}
-bool StaticGrid::intersect(const Ray&, Hit&, TraversalCounters*) const { return false; }
-bool StaticGrid::occluded(const Ray&) const { return false; }
-AccelStats StaticGrid::stats() const { return {}; }
+
+namespace {
+constexpr std::size_t kMaxStaticCells = std::size_t(1) << 24;  // 64 MiB of offsets
+}  // namespace
+
+void StaticGrid::build(const SceneGeometry& geometry) {
+  m_geometry = &geometry;
+  m_held.assign(geometry.idCapacity(), 0);
+  m_heldCount = 0;
+  for (ObjectId id : geometry.liveIds()) hold(id, true);
+  m_lastInserted = kInvalidObject;
+  rebuild();
+}
+
+void StaticGrid::hold(ObjectId id, bool held) {
+  if (m_held.size() <= id) m_held.resize(std::size_t(id) + 1, 0);
+  if (bool(m_held[id]) == held) return;
+  m_held[id] = held;
+  if (held)
+    ++m_heldCount;
+  else
+    --m_heldCount;
+}
+
+void StaticGrid::insert(ObjectId id) {
+  hold(id, true);
+  m_lastInserted = id;
+  m_lastInsertCells = 0;
+  m_dirty = true;
+}
+
+void StaticGrid::remove(ObjectId id) {
+  hold(id, false);
+  m_dirty = true;
+}
+
+void StaticGrid::update(ObjectId id) { insert(id); }
+
+void StaticGrid::commit() {
+  if (m_dirty) rebuild();
+}
+
+void StaticGrid::rebuild() {
+  m_dirty = false;
+  std::vector<ObjectId> ids;
+  ids.reserve(m_heldCount);
+  Aabb bounds;
+  for (ObjectId id = 0; id < m_held.size(); ++id) {
+    if (!m_held[id]) continue;
+    ids.push_back(id);
+    bounds.extend(m_geometry->bounds(id));
+  }
+  m_objectCount = ids.size();
+  m_lattice = fitLattice(bounds, {.longestAxisCells = m_settings.resolution,
+                                  .objectCount = ids.size(),
+                                  .maxCells = kMaxStaticCells});
+
+  // Counting sort of the references by cell: count, prefix sum, fill.
+  std::vector<CellRange> ranges(ids.size());
+  const CellRange physical = m_lattice.physicalRange();
+  m_cellStart.assign(m_lattice.cellCount() + 1, 0);
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    CellRange r = m_lattice.cellsOverlapping(m_geometry->bounds(ids[i]));
+    if (!r.isEmpty()) r = {glm::clamp(r.lo, physical.lo, physical.hi), glm::clamp(r.hi, physical.lo, physical.hi)};
+    ranges[i] = r;
+    if (ids[i] == m_lastInserted) m_lastInsertCells = r.cellCount();
+    for (int z = r.lo.z; z <= r.hi.z; ++z)
+      for (int y = r.lo.y; y <= r.hi.y; ++y)
+        for (int x = r.lo.x; x <= r.hi.x; ++x) ++m_cellStart[m_lattice.linearIndex({x, y, z}) + 1];
+  }
+  for (std::size_t c = 1; c < m_cellStart.size(); ++c) m_cellStart[c] += m_cellStart[c - 1];
+  m_objectIds.assign(m_cellStart.back(), kInvalidObject);
+  std::vector<std::uint32_t> fill(m_cellStart.begin(), m_cellStart.end() - 1);
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    const CellRange& r = ranges[i];
+    for (int z = r.lo.z; z <= r.hi.z; ++z)
+      for (int y = r.lo.y; y <= r.hi.y; ++y)
+        for (int x = r.lo.x; x <= r.hi.x; ++x) m_objectIds[fill[m_lattice.linearIndex({x, y, z})]++] = ids[i];
+  }
+}
+
+bool StaticGrid::intersect(const Ray& r, Hit& hit, TraversalCounters* counters) const {
+  if (m_objectIds.empty()) return false;
+  const TraceRay ray(r);
+  float best = r.tMax;
+  bool found = false;
+  RayMailbox mailbox;
+  walkGridCells(m_lattice, m_lattice.physicalRange(), r, [&](const DdaCell& c) {
+    if (counters) ++counters->cellsVisited;
+    const std::uint32_t cell = m_lattice.linearIndex(c.cell);
+    for (std::uint32_t i = m_cellStart[cell], end = m_cellStart[cell + 1]; i < end; ++i) {
+      const ObjectId id = m_objectIds[i];
+      if (mailbox.testedBefore(id)) continue;
+      if (counters) ++counters->objectsTested;
+      Hit h;
+      if (m_geometry->intersect(id, ray, r.tMin, best, h, counters)) {
+        best = h.t;
+        hit = h;
+        found = true;
+      }
+    }
+    // Every cell up to here has been searched: nothing closer can follow.
+    return found && double(best) <= c.exitT;
+  });
+  return found;
+}
+
+bool StaticGrid::occluded(const Ray& r) const {
+  if (m_objectIds.empty()) return false;
+  const TraceRay ray(r);
+  bool blocked = false;
+  RayMailbox mailbox;
+  walkGridCells(m_lattice, m_lattice.physicalRange(), r, [&](const DdaCell& c) {
+    const std::uint32_t cell = m_lattice.linearIndex(c.cell);
+    for (std::uint32_t i = m_cellStart[cell], end = m_cellStart[cell + 1]; i < end && !blocked; ++i) {
+      const ObjectId id = m_objectIds[i];
+      if (!mailbox.testedBefore(id)) blocked = m_geometry->occluded(id, ray, r.tMin, r.tMax);
+    }
+    return blocked;
+  });
+  return blocked;
+}
+
+AccelStats StaticGrid::stats() const {
+  AccelStats s;
+  s.objects = m_objectCount;
+  s.cells = m_lattice.cellCount();
+  s.references = m_objectIds.size();
+  s.memoryBytes = m_cellStart.capacity() * sizeof(std::uint32_t) + m_objectIds.capacity() * sizeof(ObjectId) +
+                  m_held.capacity() * sizeof(std::uint8_t);
+  LevelStats level;
+  level.cells = s.cells;
+  for (std::size_t c = 0; c + 1 < m_cellStart.size(); ++c) level.occupiedCells += m_cellStart[c + 1] > m_cellStart[c];
+  level.references = s.references;
+  level.objects = s.objects;
+  const glm::dvec3& size = m_lattice.cellSize();
+  level.cellSize = float(std::max({size.x, size.y, size.z}));
+  s.levels.push_back(level);
+  return s;
+}
+
 }  // namespace hgrid

@@ -1,0 +1,316 @@
+#include "accel/wrapped_grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+#include "accel/grid_dda.h"
+#include "accel/ray_mailbox.h"
+
+namespace hgrid {
+
+namespace {
+// Leaf cells are capped lower than the static grid's: a dynamic cell is a
+// std::vector (24 bytes) rather than one offset.
+constexpr std::size_t kMaxLeafCells = std::size_t(1) << 21;
+
+// Distinct physical coordinates along one axis of a logical range: all N
+// when the range covers N or more cells, else the wrapped run from lo.
+struct WrappedRun {
+  int start;
+  int count;
+  int n;
+  int at(int k) const { return (start + k) % n; }
+};
+
+WrappedRun wrappedRun(int lo, int hi, int n) {
+  const int length = hi - lo + 1;
+  return length >= n ? WrappedRun{0, n, n} : WrappedRun{floorMod(lo, n), length, n};
+}
+}  // namespace
+
+WrappedGrid::WrappedGrid(const WrappedGridConfig& config) : m_config(config) {
+  if (config.hierarchical) {
+    if (config.branching != 2 && config.branching != 4)
+      throw std::invalid_argument("hierarchical grid branching must be 2 or 4, not " +
+                                  std::to_string(config.branching));
+    m_shiftPerLevel = config.branching == 2 ? 1 : 2;
+  }
+  setUpLevels(Aabb{}, 0);
+  m_hasLattice = false;
+}
+
+void WrappedGrid::setUpLevels(const Aabb& bounds, std::size_t objectCount) {
+  const GridLattice leaf = fitLattice(bounds, {.longestAxisCells = m_config.resolution,
+                                               .objectCount = objectCount,
+                                               .maxCells = kMaxLeafCells,
+                                               .powerOf = m_config.hierarchical ? m_config.branching : 0});
+  m_levels.assign(1, leaf);
+  m_fullDepth = 0;
+  if (m_config.hierarchical) {
+    // Levels up to the one whose single cell spans the longest axis.
+    const glm::ivec3& n = leaf.resolution();
+    const int longest = std::max({n.x, n.y, n.z});
+    while ((1 << (m_shiftPerLevel * m_fullDepth)) < longest) ++m_fullDepth;
+    int count = m_fullDepth + 1;
+    if (m_config.maxLevels > 0) count = std::min(count, m_config.maxLevels);
+    for (int l = 1; l < count; ++l) {
+      const int shift = m_shiftPerLevel * l;
+      m_levels.emplace_back(leaf.origin(), leaf.cellSize() * double(1 << shift), glm::max(glm::ivec3(1), n >> shift));
+    }
+  }
+  m_levelStart.assign(m_levels.size() + 1, 0);
+  for (std::size_t l = 0; l < m_levels.size(); ++l)
+    m_levelStart[l + 1] = m_levelStart[l] + std::uint32_t(m_levels[l].cellCount());
+  m_cells.reset(m_levelStart.back());
+  m_logical = leaf.physicalRange();
+  m_physicalDiagonal = leaf.diagonalOf(m_logical);
+  m_levelObjects.assign(m_levels.size(), 0);
+  m_topOccupied = -1;
+  m_hasLattice = true;
+}
+
+void WrappedGrid::build(const SceneGeometry& geometry) {
+  m_geometry = &geometry;
+  m_home.assign(geometry.idCapacity(), -1);
+  m_homeRange.assign(geometry.idCapacity(), CellRange{});
+  m_outside.assign(geometry.idCapacity(), 0);
+  m_objectCount = 0;
+  m_rebuilds = 0;
+  const std::vector<ObjectId> ids = geometry.liveIds();
+  setUpLevels(geometry.sceneBounds(), ids.size());
+  m_hasLattice = !ids.empty();
+  for (ObjectId id : ids) place(id);
+}
+
+void WrappedGrid::insert(ObjectId id) {
+  if (homeLevel(id) >= 0) unplace(id);  // inserted twice: treat as a move
+  if (!m_hasLattice) setUpLevels(m_geometry->bounds(id), 1);
+  place(id);
+  rebuildIfStretched();
+  m_lastInsertCells = m_cells.cellsOf(id);  // after a rebuild: its cells in the new lattice
+}
+
+void WrappedGrid::update(ObjectId id) { insert(id); }
+
+void WrappedGrid::remove(ObjectId id) {
+  if (homeLevel(id) >= 0) unplace(id);
+}
+
+void WrappedGrid::countHome(int level, int delta) {
+  m_levelObjects[std::size_t(level)] += std::uint64_t(std::int64_t(delta));
+  m_topOccupied = -1;
+  for (int l = int(m_levels.size()) - 1; l >= 0 && m_topOccupied < 0; --l)
+    if (m_levelObjects[std::size_t(l)] > 0) m_topOccupied = l;
+}
+
+int WrappedGrid::chooseLevel(const Aabb& box, const CellRange& leafRange) const {
+  const int top = int(m_levels.size()) - 1;
+  if (top == 0) return 0;
+  const glm::dvec3 extent = glm::dvec3(box.hi) - glm::dvec3(box.lo);
+  // The paper's heuristic: grid diagonal / object diagonal says how many
+  // levels below the root the object belongs.
+  int level = 0;
+  const double diagonal = glm::length(extent);
+  if (diagonal > 0.0) {
+    const double ratio = m_physicalDiagonal / diagonal;
+    const int below = ratio <= 1.0 ? 0 : int(std::floor(std::log(ratio) / std::log(double(m_config.branching))));
+    level = std::clamp(m_fullDepth - below, 0, top);
+  }
+  // Raise it until no axis extent exceeds the cell: then the object overlaps
+  // at most 2 cells per axis, 8 in all, whatever its size.
+  const auto fits = [&](int l) {
+    const glm::dvec3& cell = m_levels[std::size_t(l)].cellSize();
+    const glm::ivec3 cells = leafRange.shifted(m_shiftPerLevel * l).size();
+    for (int a = 0; a < 3; ++a)
+      if (extent[a] > cell[a] || cells[a] > 2) return false;
+    return true;
+  };
+  while (level < top && !fits(level)) ++level;
+  return level;
+}
+
+void WrappedGrid::place(ObjectId id) {
+  if (m_home.size() <= id) {
+    m_home.resize(std::size_t(id) + 1, -1);
+    m_homeRange.resize(std::size_t(id) + 1);
+    m_outside.resize(std::size_t(id) + 1, 0);
+  }
+  const Aabb& box = m_geometry->bounds(id);
+  const CellRange leafRange = m_levels[0].cellsOverlapping(box);
+  const int level = leafRange.isEmpty() ? 0 : chooseLevel(box, leafRange);
+  const CellRange range = leafRange.shifted(m_shiftPerLevel * level);
+  const bool outside = !leafRange.isEmpty() && !m_levels[0].physicalRange().contains(leafRange);
+  m_home[id] = std::int8_t(level);
+  m_homeRange[id] = range;
+  m_outside[id] = outside;
+  ++m_objectCount;
+  countHome(level, +1);
+  m_logical.extend(leafRange);
+
+  // Write the distinct physical cells of the logical range (wrapped cells
+  // that land on the same physical cell are written once).
+  if (!range.isEmpty()) {
+    const GridLattice& lattice = m_levels[std::size_t(level)];
+    const glm::ivec3& n = lattice.resolution();
+    const WrappedRun xs = wrappedRun(range.lo.x, range.hi.x, n.x);
+    const WrappedRun ys = wrappedRun(range.lo.y, range.hi.y, n.y);
+    const WrappedRun zs = wrappedRun(range.lo.z, range.hi.z, n.z);
+    const std::uint32_t base = m_levelStart[std::size_t(level)];
+    for (int k = 0; k < zs.count; ++k)
+      for (int j = 0; j < ys.count; ++j)
+        for (int i = 0; i < xs.count; ++i)
+          m_cells.add(id, base + lattice.linearIndex({xs.at(i), ys.at(j), zs.at(k)}), outside);
+  }
+}
+
+void WrappedGrid::unplace(ObjectId id) {
+  m_cells.removeAll(id);
+  countHome(m_home[id], -1);
+  m_home[id] = -1;
+  m_homeRange[id] = {};
+  m_outside[id] = 0;
+  --m_objectCount;
+}
+
+double WrappedGrid::logicalOverPhysicalDiagonal() const {
+  return m_levels[0].diagonalOf(m_logical) / m_physicalDiagonal;
+}
+
+bool WrappedGrid::isOutside(ObjectId id) const { return id < m_outside.size() && m_outside[id]; }
+
+void WrappedGrid::rebuildIfStretched() {
+  if (logicalOverPhysicalDiagonal() > double(m_config.rebuildThreshold)) {
+    rebuild();
+    ++m_rebuilds;
+  }
+}
+
+void WrappedGrid::rebuild() {
+  // Re-home the objects held now over their current bounds.
+  std::vector<ObjectId> ids;
+  ids.reserve(m_objectCount);
+  Aabb bounds;
+  for (ObjectId id = 0; id < m_home.size(); ++id) {
+    if (m_home[id] < 0) continue;
+    ids.push_back(id);
+    bounds.extend(m_geometry->bounds(id));
+    m_home[id] = -1;
+  }
+  m_objectCount = 0;
+  setUpLevels(bounds, ids.size());
+  for (ObjectId id : ids) place(id);
+}
+
+// The traversal of both grids: the 3D-DDA over the leaf cells of the logical
+// box, and for each leaf the level cells of Fig. 2. test(id) -> bool (stop)
+// is called once per candidate object; done(exitT) -> bool after each leaf.
+template <class TestObject, class Done>
+void WrappedGrid::walk(const Ray& ray, TestObject&& test, Done&& done, TraversalCounters* counters) const {
+  RayMailbox mailbox;
+  const int top = m_topOccupied;
+  const unsigned lowBits = (1u << m_shiftPerLevel) - 1u;
+
+  // Test the objects of the level-l cell above a leaf that may meet the ray
+  // there; true when test() asked to stop.
+  const auto visitLevelCell = [&](int l, const glm::ivec3& leaf) {
+    const GridLattice& lattice = m_levels[std::size_t(l)];
+    const glm::ivec3 logical = leaf >> (m_shiftPerLevel * l);
+    const bool insidePhysical = lattice.physicalRange().contains(logical);
+    const std::uint32_t cell = m_levelStart[std::size_t(l)] + lattice.linearIndex(lattice.wrap(logical));
+    if (counters) ++counters->cellsVisited;
+    for (const CellEntry& entry : m_cells.cell(cell)) {
+      // Fig. 1: an outside object only where its logical cells are; an
+      // inside one only inside the physical box.
+      if (entry.outside ? !m_homeRange[entry.id].contains(logical) : !insidePhysical) continue;
+      if (mailbox.testedBefore(entry.id)) continue;
+      if (test(entry.id)) return true;
+    }
+    return false;
+  };
+
+  walkGridCells(m_levels[0], m_logical, ray, [&](const DdaCell& c) {
+    // Fig. 2: after a step along an axis, level l+1's cell changed only if
+    // the low bits of the new index (positive step) or of the previous one
+    // (negative step) are zero up to that level. The first cell visits all.
+    unsigned changed = c.axis < 0 ? 0u : unsigned(c.step > 0 ? c.cell[c.axis] : c.cell[c.axis] + 1);
+    for (int l = 0; l <= top; ++l) {
+      if (m_levelObjects[std::size_t(l)] != 0 && visitLevelCell(l, c.cell)) return true;
+      if (c.axis >= 0) {
+        if (changed & lowBits) break;
+        changed >>= m_shiftPerLevel;
+      }
+    }
+    return done(c.exitT);
+  });
+}
+
+bool WrappedGrid::intersect(const Ray& r, Hit& hit, TraversalCounters* counters) const {
+  if (m_objectCount == 0) return false;
+  const TraceRay ray(r);
+  float best = r.tMax;
+  bool found = false;
+  walk(
+      r,
+      [&](ObjectId id) {
+        if (counters) ++counters->objectsTested;
+        Hit h;
+        if (m_geometry->intersect(id, ray, r.tMin, best, h, counters)) {
+          best = h.t;
+          hit = h;
+          found = true;
+        }
+        return false;
+      },
+      // Every object overlapping a leaf visited so far has been tested over
+      // the whole ray: a hit before this leaf's exit cannot be beaten.
+      [&](double exitT) { return found && double(best) <= exitT; }, counters);
+  return found;
+}
+
+bool WrappedGrid::occluded(const Ray& r) const {
+  if (m_objectCount == 0) return false;
+  const TraceRay ray(r);
+  bool blocked = false;
+  walk(
+      r,
+      [&](ObjectId id) {
+        blocked = m_geometry->occluded(id, ray, r.tMin, r.tMax);
+        return blocked;
+      },
+      [&](double) { return blocked; }, nullptr);
+  return blocked;
+}
+
+AccelStats WrappedGrid::stats() const {
+  AccelStats s;
+  s.objects = m_objectCount;
+  s.cells = m_cells.cellCount();
+  s.references = m_cells.references();
+  s.memoryBytes = m_cells.memoryBytes() + m_home.capacity() * sizeof(std::int8_t) +
+                  m_homeRange.capacity() * sizeof(CellRange) + m_outside.capacity() * sizeof(std::uint8_t) +
+                  m_levels.capacity() * sizeof(GridLattice) + m_levelStart.capacity() * sizeof(std::uint32_t);
+  s.rebuilds = m_rebuilds;
+  s.logicalOverPhysicalDiagonal = float(logicalOverPhysicalDiagonal());
+  for (std::size_t l = 0; l < m_levels.size(); ++l) {
+    LevelStats level;
+    level.level = int(l);
+    level.cells = m_levels[l].cellCount();
+    for (std::uint32_t c = m_levelStart[l]; c < m_levelStart[l + 1]; ++c) {
+      const std::size_t refs = m_cells.cell(c).size();
+      level.occupiedCells += refs > 0;
+      level.references += refs;
+    }
+    level.objects = m_levelObjects[l];
+    const glm::dvec3& size = m_levels[l].cellSize();
+    level.cellSize = float(std::max({size.x, size.y, size.z}));
+    s.levels.push_back(level);
+  }
+  return s;
+}
+
+}  // namespace hgrid

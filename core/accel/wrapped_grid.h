@@ -1,0 +1,104 @@
+// The engine shared by the interactive grid (paper, section 3) and the
+// hierarchical grid (section 4): a stack of wrap-around grid levels over one
+// physical box. Level 0 is the leaf lattice; level l has max(1, N_a / b^l)
+// cells of size leaf_a * b^l per axis. The interactive grid is this engine
+// with a single level, every object written to all the cells it overlaps.
+//
+// What both share, as the paper describes them:
+//  * wrap-around: an object outside the physical box is written to the
+//    physical cells its LOGICAL cells map to (floor-mod per axis), and rays
+//    wrap the same way;
+//  * a logical bounding box, aligned to the leaf lattice, grown to contain
+//    every object and never shrunk; rays walk it with the 3D-DDA;
+//  * outside tags: a ray in logical cell A tests an outside-tagged object only
+//    if A lies in the object's logical cell range, and an inside object only
+//    if A lies in the physical range (Fig. 1);
+//  * a rebuild (new physical box = scene bounds, logical = physical) as soon
+//    as an insert or update makes logical diagonal / physical diagonal exceed
+//    the threshold; it is checked on insert and update, not in commit();
+//  * per-cell lists with back-references (cell_lists.h), so removal costs the
+//    object's cells.
+// The hierarchical part: each object lives at one level, chosen from the grid
+// diagonal / object diagonal ratio and raised until no axis extent exceeds
+// the cell, so it touches at most 2 cells per axis; traversal visits, for each
+// leaf cell of the DDA, the ancestors that changed with the last step (the
+// bitmask walk of Fig. 2), up to the highest level holding any object.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "accel/accelerator.h"
+#include "accel/cell_lists.h"
+#include "accel/grid_lattice.h"
+
+namespace hgrid {
+
+struct WrappedGridConfig {
+  bool hierarchical = false;  // false: the interactive grid (one level)
+  int branching = 2;          // hierarchical: cells per axis per level step, 2 or 4
+  int maxLevels = 0;          // hierarchical: 0 = until the root has one cell per axis
+  int resolution = 0;         // leaf cells along the longest axis; 0 = automatic
+  float rebuildThreshold = 2.0f;
+};
+
+class WrappedGrid {
+ public:
+  explicit WrappedGrid(const WrappedGridConfig& config);
+
+  void build(const SceneGeometry& geometry);
+  void insert(ObjectId id);
+  void remove(ObjectId id);
+  void update(ObjectId id);
+
+  bool intersect(const Ray& ray, Hit& hit, TraversalCounters* counters) const;
+  bool occluded(const Ray& ray) const;
+  AccelStats stats() const;
+  std::uint64_t lastInsertCellCount() const { return m_lastInsertCells; }
+
+  // For tests and overlays.
+  int levelCount() const { return int(m_levels.size()); }
+  const GridLattice& level(int l) const { return m_levels[std::size_t(l)]; }
+  Aabb physicalBounds() const { return m_levels[0].boundsOf(m_levels[0].physicalRange()); }
+  Aabb logicalBounds() const { return m_levels[0].boundsOf(m_logical); }
+  const CellRange& logicalRange() const { return m_logical; }
+  double logicalOverPhysicalDiagonal() const;
+  int homeLevel(ObjectId id) const { return id < m_home.size() ? m_home[id] : -1; }  // -1: not held
+  bool isOutside(ObjectId id) const;
+
+ private:
+  void setUpLevels(const Aabb& bounds, std::size_t objectCount);
+  void place(ObjectId id);
+  void unplace(ObjectId id);
+  int chooseLevel(const Aabb& box, const CellRange& leafRange) const;
+  void rebuildIfStretched();
+  void rebuild();
+  void countHome(int level, int delta);
+
+  template <class TestObject, class Done>
+  void walk(const Ray& ray, TestObject&& test, Done&& done, TraversalCounters* counters) const;
+
+  WrappedGridConfig m_config;
+  int m_shiftPerLevel = 0;  // log2(branching): bits of a leaf index per level
+  const SceneGeometry* m_geometry = nullptr;
+
+  std::vector<GridLattice> m_levels;        // [0] = leaves
+  std::vector<std::uint32_t> m_levelStart;  // first cell of each level in m_cells
+  int m_fullDepth = 0;                      // levels above the leaves until one root cell
+  double m_physicalDiagonal = 1.0;
+  bool m_hasLattice = false;                // false until the first object arrives
+  CellRange m_logical;                      // leaf cells; contains the physical range
+  CellLists m_cells;
+
+  std::vector<std::int8_t> m_home;        // per object id: its level, -1 when not held
+  std::vector<CellRange> m_homeRange;     // per object id: logical cells at its level
+  std::vector<std::uint8_t> m_outside;    // per object id: not contained in the physical box
+  std::vector<std::uint64_t> m_levelObjects;  // objects living at each level
+  int m_topOccupied = -1;                 // highest level holding an object
+  std::size_t m_objectCount = 0;
+
+  std::uint64_t m_rebuilds = 0;
+  std::uint64_t m_lastInsertCells = 0;
+};
+
+}  // namespace hgrid
