@@ -27,7 +27,7 @@ constexpr int kCameraRaysPerAxis = 256;  // camera rays: a 256 x 256 image
 constexpr std::uint64_t kDefaultRandomRays = 100000;
 
 constexpr OptionSpec kOptions[] = {
-    {"--accel", "A[,B..]|all", "structures to check (default all: every one but the oracle)"},
+    {"--accel", "A[,B..]|all", "structures to check (default all: every one but brute and the oracle)"},
     {"--oracle", "brute|embree", "the reference answers (default brute)"},
     {"--rays", "N", "random rays (default 100000), besides camera and hard-case rays"},
     {"--seed", "S", "seed of the random rays, hard cases and edits (default 1)"},
@@ -61,12 +61,15 @@ AccelKind parseKind(const std::string& name, std::string_view option) {
   throw InputError(std::string(option) + ": unknown structure '" + name + "' (known: " + known + "all)");
 }
 
-// "all" is every structure but the oracle; a list is taken as given, once each.
+// "all" is every acceleration structure but the oracle. Brute force is not
+// one (it is the other oracle) and on a 69k-object mesh it would take longer
+// than all the rest together, so it is checked only when named. A list is
+// taken as given, once each.
 std::vector<AccelKind> parseAccelList(const std::string& text, AccelKind oracle) {
   std::vector<AccelKind> kinds;
   if (text == "all") {
     for (AccelKind k : allAccelKinds())
-      if (k != oracle) kinds.push_back(k);
+      if (k != oracle && k != AccelKind::Brute) kinds.push_back(k);
     return kinds;
   }
   for (const std::string& name : splitList(text)) {
@@ -99,6 +102,12 @@ CheckOptions parseCheckOptions(const ParsedArgs& args) {
   if (args.has("--threads")) o.threads = args.unsignedOr("--threads", 0, 1, 4096);
   o.asInstance = args.has("--as-instance");
   return o;
+}
+
+// Where Embree answers, on either side, its own sphere and triangle kernels
+// differ from ours by more than rounding (hit_check.h).
+float toleranceBetween(AccelKind oracle, AccelKind checked) {
+  return oracle == AccelKind::Embree || checked == AccelKind::Embree ? kEmbreeTolerance : kBruteTolerance;
 }
 
 double millisecondsSince(std::chrono::steady_clock::time_point start) {
@@ -160,17 +169,42 @@ std::string joinNames(const std::vector<Candidate>& candidates) {
   return names;
 }
 
+// The same random edits, in the same order, to the geometry, the oracle and
+// every structure that built; then each commits the batch.
+void applyEdits(const CheckOptions& o, LoadedScene& scene, Candidate& oracle, std::vector<Candidate>& candidates) {
+  RandomEditor editor(scene.geometry, o.seed, scene.mesh);
+  editor.addStructure(*oracle.accel);
+  for (Candidate& c : candidates)
+    if (c.accel) editor.addStructure(*c.accel);
+  editor.run(o.edits);
+  oracle.accel->commit();
+  for (Candidate& c : candidates)
+    if (c.accel) c.accel->commit();
+  const EditCounts& n = editor.counts();
+  std::cout << "edits: " << o.edits << " (" << n.adds << " adds, " << n.moves << " moves of which " << n.farMoves
+            << " far, " << n.scales << " scales, " << n.deletes << " deletes); now "
+            << describeContents(scene.geometry) << "\n";
+}
+
+// One line per structure, then the first few mismatches it had.
+void printReport(const Candidate& c, const CheckReport& r, float tolerance, double checkMs) {
+  std::cout << accelName(c.kind) << ": " << r.rays << " rays, " << r.mismatches + r.occlusionMismatches
+            << " mismatches (" << r.mismatches << " closest hit, " << r.occlusionMismatches << " occlusion), "
+            << r.ties << " ties, tolerance " << tolerance << "  [build " << std::fixed << std::setprecision(1)
+            << c.buildMs << " ms, check " << checkMs << " ms]\n"
+            << std::defaultfloat;
+  for (const std::string& example : r.examples) std::cout << "  mismatch: " << example << "\n";
+}
+
 int check(const CheckOptions& o) {
   std::optional<tbb::global_control> threadLimit;
   if (o.threads) threadLimit.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(*o.threads));
-  // Open the dump file first: a bad path should fail before minutes of work.
+  // Bad output paths and rays files fail before minutes of loading and tracing.
   std::ofstream dump;
   if (o.dumpHits) {
     dump.open(*o.dumpHits);
     if (!dump) throw InputError("--dump-hits: cannot write " + *o.dumpHits);
   }
-
-  // Likewise the rays file, before a large mesh is loaded.
   std::vector<Ray> fileRays;
   if (o.raysFile) fileRays = readRaysFile(*o.raysFile);
 
@@ -184,55 +218,36 @@ int check(const CheckOptions& o) {
     throw std::runtime_error("oracle " + std::string(accelName(o.oracle)) + " failed to build: " + oracle.failure);
   std::vector<Candidate> candidates;
   for (AccelKind kind : o.accels) candidates.push_back(buildCandidate(kind, o.settings, scene.geometry));
-
-  if (o.edits > 0) {
-    RandomEditor editor(scene.geometry, o.seed, scene.mesh);
-    editor.addStructure(*oracle.accel);
-    for (Candidate& c : candidates)
-      if (c.accel) editor.addStructure(*c.accel);
-    editor.run(o.edits);
-    oracle.accel->commit();
-    for (Candidate& c : candidates)
-      if (c.accel) c.accel->commit();
-    const EditCounts& n = editor.counts();
-    std::cout << "edits: " << o.edits << " (" << n.adds << " adds, " << n.moves << " moves of which " << n.farMoves
-              << " far, " << n.scales << " scales, " << n.deletes << " deletes); now "
-              << describeContents(scene.geometry) << "\n";
-  }
+  if (o.edits > 0) applyEdits(o, scene, oracle, candidates);
 
   const std::vector<Ray> rays = o.raysFile ? std::move(fileRays) : makeRays(o, scene, std::cout);
   if (o.raysFile) std::cout << "rays: " << rays.size() << " from " << *o.raysFile << "\n";
-  const float tolerance = o.oracle == AccelKind::Embree ? kEmbreeTolerance : kBruteTolerance;
   // The oracle answers once for all structures: brute force is the slow part.
   const auto oracleStart = std::chrono::steady_clock::now();
   const std::vector<Answer> expected = closestHits(*oracle.accel, rays);
-  std::cout << "oracle " << accelName(o.oracle) << ": tolerance " << tolerance << " relative  [build "
-            << std::fixed << std::setprecision(1) << oracle.buildMs << " ms, trace "
-            << millisecondsSince(oracleStart) << " ms]\n"
+  std::cout << "oracle " << accelName(o.oracle) << ": " << expected.size() << " rays  [build " << std::fixed
+            << std::setprecision(1) << oracle.buildMs << " ms, trace " << millisecondsSince(oracleStart)
+            << " ms]\n"
             << std::defaultfloat;
 
   std::uint64_t totalRays = 0, totalMismatches = 0;
   for (const Candidate& c : candidates) {
-    const std::string name(accelName(c.kind));
     totalRays += rays.size();
     if (!c.accel) {
       totalMismatches += rays.size();
-      std::cout << name << ": FAILED to build (" << c.failure << "): all " << rays.size()
+      std::cout << accelName(c.kind) << ": FAILED to build (" << c.failure << "): all " << rays.size()
                 << " rays count as mismatches\n";
       continue;
     }
     const auto start = std::chrono::steady_clock::now();
+    const float tolerance = toleranceBetween(o.oracle, c.kind);
     const CheckReport r = checkAgainstAnswers(scene.geometry, expected, *c.accel, rays, tolerance);
-    const std::uint64_t mismatches = r.mismatches + r.occlusionMismatches;
-    totalMismatches += mismatches;
-    std::cout << name << ": " << r.rays << " rays, " << mismatches << " mismatches (" << r.mismatches
-              << " closest hit, " << r.occlusionMismatches << " occlusion), " << r.ties << " ties  [build "
-              << std::fixed << std::setprecision(1) << c.buildMs << " ms, check " << millisecondsSince(start)
-              << " ms]\n"
-              << std::defaultfloat;
-    for (const std::string& example : r.examples) std::cout << "  mismatch: " << example << "\n";
+    totalMismatches += r.mismatches + r.occlusionMismatches;
+    printReport(c, r, tolerance, millisecondsSince(start));
   }
 
+  // --dump-hits records the first structure named, the one a user bisecting
+  // a mismatch puts first.
   if (dump.is_open()) {
     const Candidate& first = candidates.front();
     if (first.accel) {
