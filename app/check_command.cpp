@@ -106,7 +106,7 @@ CheckOptions parseCheckOptions(const ParsedArgs& args) {
 
 // Where Embree answers, on either side, its own sphere and triangle kernels
 // differ from ours by more than rounding (hit_check.h).
-float toleranceBetween(AccelKind oracle, AccelKind checked) {
+Tolerance toleranceBetween(AccelKind oracle, AccelKind checked) {
   return oracle == AccelKind::Embree || checked == AccelKind::Embree ? kEmbreeTolerance : kBruteTolerance;
 }
 
@@ -187,10 +187,11 @@ void applyEdits(const CheckOptions& o, LoadedScene& scene, Candidate& oracle, st
 }
 
 // One line per structure, then the first few mismatches it had.
-void printReport(const Candidate& c, const CheckReport& r, float tolerance, double checkMs) {
+void printReport(const Candidate& c, const CheckReport& r, Tolerance tolerance, double checkMs) {
   std::cout << accelName(c.kind) << ": " << r.rays << " rays, " << r.mismatches + r.occlusionMismatches
             << " mismatches (" << r.mismatches << " closest hit, " << r.occlusionMismatches << " occlusion), "
-            << r.ties << " ties, tolerance " << tolerance << "  [build " << std::fixed << std::setprecision(1)
+            << r.ties << " ties, " << r.ambiguous << " ambiguous, tolerance " << tolerance.relative
+            << (tolerance.sameKernels ? "" : " (different kernels)") << "  [build " << std::fixed << std::setprecision(1)
             << c.buildMs << " ms, check " << checkMs << " ms]\n"
             << std::defaultfloat;
   for (const std::string& example : r.examples) std::cout << "  mismatch: " << example << "\n";
@@ -240,7 +241,7 @@ int check(const CheckOptions& o) {
       continue;
     }
     const auto start = std::chrono::steady_clock::now();
-    const float tolerance = toleranceBetween(o.oracle, c.kind);
+    const Tolerance tolerance = toleranceBetween(o.oracle, c.kind);
     const CheckReport r = checkAgainstAnswers(scene.geometry, expected, *c.accel, rays, tolerance);
     totalMismatches += r.mismatches + r.occlusionMismatches;
     printReport(c, r, tolerance, millisecondsSince(start));

@@ -8,6 +8,10 @@ add_executable(hgrid_core_tests
   geometry/test_sphere.cpp
   geometry/test_triangle.cpp
   geometry/test_mesh_asset.cpp
+  accel/scene_fixtures.cpp
+  accel/test_differential.cpp
+  accel/test_dynamic.cpp
+  accel/test_hard_cases.cpp
   accel/test_grid_lattice.cpp
   accel/test_static_grid.cpp
   accel/test_interactive_grid.cpp
@@ -15,6 +19,7 @@ add_executable(hgrid_core_tests
   accel/test_grid_numerics.cpp
   accel/test_bvh.cpp
   accel/test_embree.cpp
+  accel/test_real_meshes.cpp
   scene/test_builtin_geometry.cpp
   io/test_mesh_import.cpp
 )

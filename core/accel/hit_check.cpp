@@ -1,5 +1,6 @@
 #include "accel/hit_check.h"
 
+#include <algorithm>
 #include <cmath>
 #include <mutex>
 #include <sstream>
@@ -9,33 +10,83 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
 namespace hgrid {
 
 namespace {
 constexpr std::size_t kMaxExamples = 5;
+constexpr float kEdgeBand = 1e-3f;        // barycentric / relative-radius band of an ambiguous hit
+constexpr float kTinySphere = 1e-4f;      // radius / coordinate magnitude below which a sphere is ambiguous
 
-bool closeEnough(float a, float b, float tolerance) {
-  return std::fabs(a - b) <= tolerance * std::max(1.0f, std::fabs(b));
+float maxAbs(const glm::vec3& v) { return std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)}); }
+
+// The float error a hit distance can carry, in units of t.
+float distanceScale(const Ray& ray, float t) {
+  const float d = glm::length(ray.direction);
+  return std::max({1.0f, std::fabs(t), (maxAbs(ray.origin) + maxAbs(ray.at(t))) / d});
+}
+
+bool closeEnough(const Ray& ray, float a, float b, Tolerance tolerance) {
+  return std::fabs(a - b) <= tolerance.relative * distanceScale(ray, b);
 }
 
 // Does the ray hit this object (on its own) at about distance t?
-bool hitsAt(const SceneGeometry& geometry, ObjectId id, const Ray& ray, float t, float tolerance) {
+bool hitsAt(const SceneGeometry& geometry, ObjectId id, const Ray& ray, float t, Tolerance tolerance) {
   if (!geometry.alive(id)) return false;
   Hit h;
   if (!geometry.intersect(id, TraceRay(ray), ray.tMin, ray.tMax, h)) return false;
-  return closeEnough(h.t, t, tolerance);
+  return closeEnough(ray, h.t, t, tolerance);
+}
+
+bool nearTriangleEdge(const Hit& h, const Triangle& tri, const Ray& ray) {
+  if (std::min({h.u, h.v, 1.0f - h.u - h.v}) <= kEdgeBand) return true;
+  // Seen edge-on, the whole triangle is a decision boundary.
+  const glm::vec3 n = tri.geometricNormal();
+  const float nl = glm::length(n), dl = glm::length(ray.direction);
+  return !(nl > 0.0f) || std::fabs(glm::dot(n, ray.direction)) <= kEdgeBand * nl * dl;
+}
+
+// Is this hit decided by a rounding, so that another correct kernel may differ?
+bool atDecisionBoundary(const SceneGeometry& geometry, const Ray& ray, const Answer& a, Tolerance tolerance) {
+  if (!a.hit) return false;
+  const Hit& h = a.data;
+  if (std::fabs(h.t) * glm::length(ray.direction) <= tolerance.relative * (maxAbs(ray.origin) + 1.0f)) return true;
+  if (!geometry.alive(h.object)) return false;
+  const Shape& shape = geometry.shape(h.object);
+  if (const auto* s = std::get_if<Sphere>(&shape)) {
+    if (s->radius <= kTinySphere * (maxAbs(s->center) + maxAbs(ray.origin))) return true;
+    const glm::vec3 f = ray.origin - s->center;
+    const glm::vec3& d = ray.direction;
+    const glm::vec3 perp = f - (glm::dot(f, d) / glm::dot(d, d)) * d;
+    return glm::length(perp) >= s->radius * (1.0f - kEdgeBand);
+  }
+  if (const auto* tri = std::get_if<Triangle>(&shape)) return nearTriangleEdge(h, *tri, ray);
+  const auto& inst = std::get<MeshInstance>(shape);
+  const MeshAsset& mesh = inst.blas->mesh();
+  if (h.primitive >= mesh.triangleCount()) return false;
+  const glm::mat4 toObject = glm::inverse(inst.objectToWorld);
+  const Ray local{glm::vec3(toObject * glm::vec4(ray.origin, 1.0f)),
+                  glm::vec3(toObject * glm::vec4(ray.direction, 0.0f)), ray.tMin, ray.tMax};
+  return nearTriangleEdge(h, mesh.triangle(h.primitive), local);
 }
 }  // namespace
 
 Agreement compareAnswers(const SceneGeometry& geometry, const Ray& ray, const Answer& expected,
-                         const Answer& actual, float tolerance) {
+                         const Answer& actual, Tolerance tolerance) {
+  const auto disagree = [&] {
+    const bool excused = !tolerance.sameKernels && (atDecisionBoundary(geometry, ray, expected, tolerance) ||
+                                                    atDecisionBoundary(geometry, ray, actual, tolerance));
+    return excused ? Agreement::Ambiguous : Agreement::Mismatch;
+  };
   if (!expected.hit && !actual.hit) return Agreement::Same;
-  if (expected.hit != actual.hit) return Agreement::Mismatch;
-  if (!closeEnough(actual.data.t, expected.data.t, tolerance)) return Agreement::Mismatch;
+  if (expected.hit != actual.hit) return disagree();
+  if (!closeEnough(ray, actual.data.t, expected.data.t, tolerance)) return disagree();
   if (actual.data.object == expected.data.object) return Agreement::Same;
   const bool tie = hitsAt(geometry, expected.data.object, ray, expected.data.t, tolerance) &&
                    hitsAt(geometry, actual.data.object, ray, expected.data.t, tolerance);
-  return tie ? Agreement::Tie : Agreement::Mismatch;
+  return tie ? Agreement::Tie : disagree();
 }
 
 Answer closestHit(const Accelerator& accel, const Ray& ray) {
@@ -61,12 +112,12 @@ std::vector<Answer> closestHits(const Accelerator& accel, std::span<const Ray> r
 }
 
 CheckReport checkAgainstOracle(const SceneGeometry& geometry, const Accelerator& oracle, const Accelerator& actual,
-                               std::span<const Ray> rays, float tolerance, bool checkOcclusion) {
+                               std::span<const Ray> rays, Tolerance tolerance, bool checkOcclusion) {
   return checkAgainstAnswers(geometry, closestHits(oracle, rays), actual, rays, tolerance, checkOcclusion);
 }
 
 CheckReport checkAgainstAnswers(const SceneGeometry& geometry, std::span<const Answer> expectedAnswers,
-                                const Accelerator& actual, std::span<const Ray> rays, float tolerance,
+                                const Accelerator& actual, std::span<const Ray> rays, Tolerance tolerance,
                                 bool checkOcclusion) {
   if (expectedAnswers.size() != rays.size())
     throw std::invalid_argument("checkAgainstAnswers: " + std::to_string(expectedAnswers.size()) +
@@ -88,6 +139,7 @@ CheckReport checkAgainstAnswers(const SceneGeometry& geometry, std::span<const A
   report.rays = rays.size();
   for (std::size_t i = 0; i < rays.size(); ++i) {
     if (agreement[i] == Agreement::Tie) ++report.ties;
+    if (agreement[i] == Agreement::Ambiguous) ++report.ambiguous;
     const bool bad = agreement[i] == Agreement::Mismatch || occlusionWrong[i];
     if (agreement[i] == Agreement::Mismatch) ++report.mismatches;
     if (occlusionWrong[i]) ++report.occlusionMismatches;

@@ -2,10 +2,20 @@
 // that `hgrid check` and the tests share.
 //
 // Two answers agree when both miss, or both hit with distances within
-// tolerance * max(1, t). The object ids must be equal, with one exception: a
-// tie, where the ray really does hit both objects at that distance (checked
-// by intersecting each with the shared geometry routines), as where a
-// sphereflake child touches its parent or two triangles share an edge.
+// relative * scale, where scale = max(1, t, (|origin| + |hit point|) / |d|)
+// (max norms) is the size of the float error a distance can carry. The
+// object ids must be equal, with one exception: a tie, where the ray really
+// does hit both objects at that distance (checked by intersecting each with
+// the shared geometry routines), as where a sphereflake child touches its
+// parent or two triangles share an edge.
+//
+// When the oracle's kernels are not ours (Embree), a ray whose answer is
+// decided by one rounding can come out either way in two correct kernels: a
+// hit within 1e-3 (barycentric) of a triangle's edge or in its plane, a
+// sphere grazed within 1e-3 of its radius or smaller than 1e-4 of its
+// coordinates, or a hit at a distance within rounding of the origin. Such
+// disagreements are counted as ambiguous, apart from mismatches. With the
+// same kernels (brute force) nothing is excused.
 #pragma once
 
 #include <cstdint>
@@ -17,19 +27,24 @@
 
 namespace hgrid {
 
-// Relative distance tolerances, documented in the README.
-inline constexpr float kBruteTolerance = 1e-5f;   // same intersection routines: only ties differ
-inline constexpr float kEmbreeTolerance = 2e-4f;  // Embree's own sphere and triangle kernels
+struct Tolerance {
+  float relative = 1e-5f;
+  bool sameKernels = true;  // false: excuse disagreements at decision boundaries
+};
+
+// Documented in the README.
+inline constexpr Tolerance kBruteTolerance{1e-5f, true};    // same intersection routines: only ties differ
+inline constexpr Tolerance kEmbreeTolerance{2e-4f, false};  // Embree's own sphere and triangle kernels
 
 struct Answer {
   bool hit = false;
   Hit data;
 };
 
-enum class Agreement { Same, Tie, Mismatch };
+enum class Agreement { Same, Tie, Ambiguous, Mismatch };
 
 Agreement compareAnswers(const SceneGeometry& geometry, const Ray& ray, const Answer& expected,
-                         const Answer& actual, float tolerance);
+                         const Answer& actual, Tolerance tolerance);
 
 Answer closestHit(const Accelerator& accel, const Ray& ray);
 
@@ -37,6 +52,7 @@ struct CheckReport {
   std::uint64_t rays = 0;
   std::uint64_t mismatches = 0;
   std::uint64_t ties = 0;
+  std::uint64_t ambiguous = 0;            // different kernels, decided by rounding (see above)
   std::uint64_t occlusionMismatches = 0;  // occluded() against the closest hit
   std::vector<std::string> examples;      // the first few mismatches, described
 };
@@ -44,14 +60,14 @@ struct CheckReport {
 // Fire every ray at both structures (closest hit and, unless disabled, any
 // hit) and count disagreements. Parallel over rays; deterministic result.
 CheckReport checkAgainstOracle(const SceneGeometry& geometry, const Accelerator& oracle, const Accelerator& actual,
-                               std::span<const Ray> rays, float tolerance, bool checkOcclusion = true);
+                               std::span<const Ray> rays, Tolerance tolerance, bool checkOcclusion = true);
 
 // The same in two steps, so that several structures are checked against one
 // run of a slow oracle: its closest hits once (answers[i] for rays[i]), then
 // each structure against those answers.
 std::vector<Answer> closestHits(const Accelerator& accel, std::span<const Ray> rays);
 CheckReport checkAgainstAnswers(const SceneGeometry& geometry, std::span<const Answer> expected,
-                                const Accelerator& actual, std::span<const Ray> rays, float tolerance,
+                                const Accelerator& actual, std::span<const Ray> rays, Tolerance tolerance,
                                 bool checkOcclusion = true);
 
 std::string describeRay(const Ray& ray);

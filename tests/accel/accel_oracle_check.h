@@ -86,7 +86,7 @@ inline std::vector<Ray> oracleRays(const SceneGeometry& geometry, std::size_t ra
 
 // The assertion: no closest-hit or any-hit disagreement with brute force.
 inline void requireMatchesBrute(const SceneGeometry& geometry, const Accelerator& accel, std::span<const Ray> rays,
-                                float tolerance) {
+                                Tolerance tolerance) {
   BruteForce oracle;
   oracle.build(geometry);
   const CheckReport report = checkAgainstOracle(geometry, oracle, accel, rays, tolerance);
@@ -99,7 +99,7 @@ inline void requireMatchesBrute(const SceneGeometry& geometry, const Accelerator
 }
 
 inline void requireMatchesBrute(const SceneGeometry& geometry, const Accelerator& accel, std::size_t randomRayCount,
-                                std::uint64_t seed, float tolerance) {
+                                std::uint64_t seed, Tolerance tolerance) {
   const std::vector<Ray> rays = oracleRays(geometry, randomRayCount, seed);
   requireMatchesBrute(geometry, accel, rays, tolerance);
 }

@@ -53,6 +53,6 @@ std::vector<AccelConfig> structuresUnderTest() {
   };
 }
 
-float toleranceFor(AccelKind kind) { return kind == AccelKind::Embree ? kEmbreeTolerance : kBruteTolerance; }
+Tolerance toleranceFor(AccelKind kind) { return kind == AccelKind::Embree ? kEmbreeTolerance : kBruteTolerance; }
 
 }  // namespace hgrid::test

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "accel/accelerator.h"
+#include "accel/hit_check.h"
 
 namespace hgrid::test {
 
@@ -34,6 +35,6 @@ struct AccelConfig {
 // Every non-oracle structure, hgrid with both branching factors.
 std::vector<AccelConfig> structuresUnderTest();
 
-float toleranceFor(AccelKind kind);
+Tolerance toleranceFor(AccelKind kind);
 
 }  // namespace hgrid::test
