@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
@@ -18,7 +19,6 @@ namespace hgrid {
 namespace {
 constexpr std::size_t kMaxExamples = 5;
 constexpr float kEdgeBand = 1e-3f;        // barycentric / relative-radius band of an ambiguous hit
-constexpr float kTinySphere = 1e-4f;      // radius / coordinate magnitude below which a sphere is ambiguous
 
 float maxAbs(const glm::vec3& v) { return std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)}); }
 
@@ -40,12 +40,24 @@ bool hitsAt(const SceneGeometry& geometry, ObjectId id, const Ray& ray, float t,
   return closeEnough(ray, h.t, t, tolerance);
 }
 
+// The band, in barycentric or relative-radius units, within which two
+// correct float kernels may decide a hit differently: a fixed part, plus the
+// rounding of coordinates of this magnitude measured against the shape's size.
+float ambiguityBand(float coordinateMagnitude, float shapeSize) {
+  constexpr float kRoundingUlps = 8.0f * std::numeric_limits<float>::epsilon();
+  return kEdgeBand + kRoundingUlps * coordinateMagnitude / std::max(shapeSize, 1e-30f);
+}
+
 bool nearTriangleEdge(const Hit& h, const Triangle& tri, const Ray& ray) {
-  if (std::min({h.u, h.v, 1.0f - h.u - h.v}) <= kEdgeBand) return true;
-  // Seen edge-on, the whole triangle is a decision boundary.
   const glm::vec3 n = tri.geometricNormal();
   const float nl = glm::length(n), dl = glm::length(ray.direction);
-  return !(nl > 0.0f) || std::fabs(glm::dot(n, ray.direction)) <= kEdgeBand * nl * dl;
+  // Seen edge-on, the whole triangle is a decision boundary.
+  if (!(nl > 0.0f) || std::fabs(glm::dot(n, ray.direction)) <= kEdgeBand * nl * dl) return true;
+  const float longestEdge = std::max(
+      {glm::length(tri.v1 - tri.v0), glm::length(tri.v2 - tri.v1), glm::length(tri.v0 - tri.v2)});
+  const float altitude = nl / longestEdge;
+  const float band = ambiguityBand(maxAbs(ray.origin) + maxAbs(ray.at(h.t)), altitude);
+  return std::min({h.u, h.v, 1.0f - h.u - h.v}) <= band;
 }
 
 // Is this hit decided by a rounding, so that another correct kernel may differ?
@@ -56,11 +68,11 @@ bool atDecisionBoundary(const SceneGeometry& geometry, const Ray& ray, const Ans
   if (!geometry.alive(h.object)) return false;
   const Shape& shape = geometry.shape(h.object);
   if (const auto* s = std::get_if<Sphere>(&shape)) {
-    if (s->radius <= kTinySphere * (maxAbs(s->center) + maxAbs(ray.origin))) return true;
     const glm::vec3 f = ray.origin - s->center;
     const glm::vec3& d = ray.direction;
     const glm::vec3 perp = f - (glm::dot(f, d) / glm::dot(d, d)) * d;
-    return glm::length(perp) >= s->radius * (1.0f - kEdgeBand);
+    const float band = ambiguityBand(maxAbs(s->center) + maxAbs(ray.origin), s->radius);
+    return glm::length(perp) >= s->radius * (1.0f - band);
   }
   if (const auto* tri = std::get_if<Triangle>(&shape)) return nearTriangleEdge(h, *tri, ray);
   const auto& inst = std::get<MeshInstance>(shape);

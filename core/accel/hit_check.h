@@ -11,11 +11,13 @@
 //
 // When the oracle's kernels are not ours (Embree), a ray whose answer is
 // decided by one rounding can come out either way in two correct kernels: a
-// hit within 1e-3 (barycentric) of a triangle's edge or in its plane, a
-// sphere grazed within 1e-3 of its radius or smaller than 1e-4 of its
-// coordinates, or a hit at a distance within rounding of the origin. Such
-// disagreements are counted as ambiguous, apart from mismatches. With the
-// same kernels (brute force) nothing is excused.
+// hit near a triangle's edge, or a ray in its plane; a sphere grazed near its
+// silhouette; a hit at a distance within rounding of the origin. "Near" is a
+// band of 1e-3 (barycentric, or relative to the radius) plus 8 ulps of the
+// coordinates involved measured against the triangle's smallest altitude or
+// the sphere's radius, so a shape small against its distance from the origin
+// is ambiguous everywhere. Such disagreements are counted as ambiguous, apart
+// from mismatches. With the same kernels (brute force) nothing is excused.
 #pragma once
 
 #include <cstdint>

@@ -22,17 +22,19 @@ void requireAllAgreeWithBrute(const SceneGeometry& geometry, std::uint64_t seed)
   std::vector<Ray> rays = randomRays(geometry.sceneBounds(), kRandomRays, seed);
   const std::vector<Ray> hard = hardCaseRays(geometry, seed + 1);
   rays.insert(rays.end(), hard.begin(), hard.end());
+  const std::vector<Answer> expected = closestHits(oracle, rays);
+  // A plain loop rather than sections: Catch2 re-runs the test case per
+  // section, which would trace the oracle once per structure.
   for (const AccelConfig& config : structuresUnderTest()) {
-    DYNAMIC_SECTION(config.label) {
-      auto accel = makeAccelerator(config.kind, config.settings);
-      accel->build(geometry);
-      accel->commit();
-      const CheckReport report = checkAgainstOracle(geometry, oracle, *accel, rays, toleranceFor(config.kind));
-      for (const std::string& example : report.examples) UNSCOPED_INFO(example);
-      CHECK(report.rays == rays.size());
-      CHECK(report.mismatches == 0);
-      CHECK(report.occlusionMismatches == 0);
-    }
+    INFO("structure: " << config.label);
+    auto accel = makeAccelerator(config.kind, config.settings);
+    accel->build(geometry);
+    accel->commit();
+    const CheckReport report = checkAgainstAnswers(geometry, expected, *accel, rays, toleranceFor(config.kind));
+    for (const std::string& example : report.examples) UNSCOPED_INFO(example);
+    CHECK(report.rays == rays.size());
+    CHECK(report.mismatches == 0);
+    CHECK(report.occlusionMismatches == 0);
   }
 }
 

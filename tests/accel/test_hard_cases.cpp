@@ -15,10 +15,6 @@ using namespace hgrid::test;
 
 namespace {
 
-struct Built {
-  std::unique_ptr<Accelerator> accel;
-};
-
 std::unique_ptr<Accelerator> buildFor(const AccelConfig& config, const SceneGeometry& g) {
   auto accel = makeAccelerator(config.kind, config.settings);
   accel->build(g);
@@ -29,14 +25,14 @@ std::unique_ptr<Accelerator> buildFor(const AccelConfig& config, const SceneGeom
 void requireAgreement(const SceneGeometry& g, const std::vector<Ray>& rays) {
   BruteForce oracle;
   oracle.build(g);
+  const std::vector<Answer> expected = closestHits(oracle, rays);
   for (const AccelConfig& config : structuresUnderTest()) {
-    DYNAMIC_SECTION(config.label) {
-      const auto accel = buildFor(config, g);
-      const CheckReport r = checkAgainstOracle(g, oracle, *accel, rays, toleranceFor(config.kind));
-      for (const std::string& example : r.examples) UNSCOPED_INFO(example);
-      CHECK(r.mismatches == 0);
-      CHECK(r.occlusionMismatches == 0);
-    }
+    INFO("structure: " << config.label);
+    const auto accel = buildFor(config, g);
+    const CheckReport r = checkAgainstAnswers(g, expected, *accel, rays, toleranceFor(config.kind));
+    for (const std::string& example : r.examples) UNSCOPED_INFO(example);
+    CHECK(r.mismatches == 0);
+    CHECK(r.occlusionMismatches == 0);
   }
 }
 

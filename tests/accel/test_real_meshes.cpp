@@ -54,16 +54,15 @@ void checkMesh(const std::filesystem::path& file, std::size_t expectedTriangles)
   CHECK(hits > rays.size() / 10);  // the rays really exercise the mesh
   for (const AccelConfig& config : structuresUnderTest()) {
     if (!useBrute && config.kind == AccelKind::Embree) continue;  // it is the oracle
-    DYNAMIC_SECTION(file.filename().string() << " on " << config.label) {
-      auto accel = makeAccelerator(config.kind, config.settings);
-      accel->build(g);
-      accel->commit();
-      const Tolerance tol = useBrute ? toleranceFor(config.kind) : kEmbreeTolerance;
-      const CheckReport r = checkAgainstAnswers(g, expected, *accel, rays, tol);
-      for (const std::string& example : r.examples) UNSCOPED_INFO(example);
-      CHECK(r.mismatches == 0);
-      CHECK(r.occlusionMismatches == 0);
-    }
+    INFO(file.filename().string() << " on " << config.label);
+    auto accel = makeAccelerator(config.kind, config.settings);
+    accel->build(g);
+    accel->commit();
+    const Tolerance tol = useBrute ? toleranceFor(config.kind) : kEmbreeTolerance;
+    const CheckReport r = checkAgainstAnswers(g, expected, *accel, rays, tol);
+    for (const std::string& example : r.examples) UNSCOPED_INFO(example);
+    CHECK(r.mismatches == 0);
+    CHECK(r.occlusionMismatches == 0);
   }
 }
 
@@ -96,21 +95,20 @@ TEST_CASE("Real meshes: a mesh as one instance equals its triangles as objects",
   const std::vector<Ray> rays = raysFor(triangles, 9);
   const std::vector<Answer> expected = closestHits(oracle, rays);
   for (const AccelConfig& config : structuresUnderTest()) {
-    DYNAMIC_SECTION(config.label) {
-      auto accel = makeAccelerator(config.kind, config.settings);
-      accel->build(instance);
-      accel->commit();
-      std::size_t wrong = 0;
-      for (std::size_t i = 0; i < rays.size(); ++i) {
-        // One instance against many triangle objects: the instance's
-        // triangle index plays the part of the object id.
-        Answer a = closestHit(*accel, rays[i]);
-        a.data.object = a.data.primitive;
-        const bool same =
-            compareAnswers(triangles, rays[i], expected[i], a, toleranceFor(config.kind)) != Agreement::Mismatch;
-        wrong += !same;
-      }
-      CHECK(wrong == 0);
+    INFO("structure: " << config.label);
+    auto accel = makeAccelerator(config.kind, config.settings);
+    accel->build(instance);
+    accel->commit();
+    std::size_t wrong = 0;
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      // One instance against many triangle objects: the instance's
+      // triangle index plays the part of the object id.
+      Answer a = closestHit(*accel, rays[i]);
+      a.data.object = a.data.primitive;
+      const bool same =
+          compareAnswers(triangles, rays[i], expected[i], a, toleranceFor(config.kind)) != Agreement::Mismatch;
+      wrong += !same;
     }
+    CHECK(wrong == 0);
   }
 }
