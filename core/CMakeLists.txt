@@ -23,6 +23,7 @@ add_library(hgrid_core STATIC
   accel/bvh.cpp
   accel/embree_accel.cpp
   scene/builtin_geometry.cpp
+  scene/scene.cpp
   io/mesh_import.cpp
 )
 target_include_directories(hgrid_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
