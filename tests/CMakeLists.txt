@@ -28,7 +28,9 @@ target_include_directories(hgrid_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The real meshes live beside the checkout; tests skip visibly without them.
 target_compile_definitions(hgrid_core_tests PRIVATE
   HGRID_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
-catch_discover_tests(hgrid_core_tests)
+# A test case without its data folder prints the skip warning of
+# tests/test_data.h; CTest then reports it as skipped, not passed.
+catch_discover_tests(hgrid_core_tests PROPERTIES SKIP_REGULAR_EXPRESSION "HGRID_DATA_DIR not found")
 
 # The hgrid command line, run as a script would run it.
 add_subdirectory(app)
