@@ -3,10 +3,11 @@
 namespace hgrid {
 
 HierarchicalGrid::HierarchicalGrid(const AccelSettings& settings)
-    : m_grid(WrappedGridConfig{.hierarchical = true,
-                               .branching = settings.branching,
-                               .maxLevels = settings.levels,
-                               .resolution = settings.resolution,
-                               .rebuildThreshold = settings.rebuildThreshold}) {}
+    : WrappedGridAccelerator(AccelKind::HierarchicalGrid,
+                             WrappedGridConfig{.hierarchical = true,
+                                               .branching = settings.branching,
+                                               .maxLevels = settings.levels,
+                                               .resolution = settings.resolution,
+                                               .rebuildThreshold = settings.rebuildThreshold}) {}
 
 }  // namespace hgrid

@@ -10,33 +10,14 @@
 // are the interactive grid's, from the shared engine in wrapped_grid.h.
 #pragma once
 
-#include "accel/accelerator.h"
 #include "accel/wrapped_grid.h"
 
 namespace hgrid {
 
-class HierarchicalGrid final : public Accelerator {
+class HierarchicalGrid final : public WrappedGridAccelerator {
  public:
   // Throws std::invalid_argument unless settings.branching is 2 or 4.
   explicit HierarchicalGrid(const AccelSettings& settings);
-
-  AccelKind kind() const override { return AccelKind::HierarchicalGrid; }
-  void build(const SceneGeometry& geometry) override { m_grid.build(geometry); }
-  void insert(ObjectId id) override { m_grid.insert(id); }
-  void remove(ObjectId id) override { m_grid.remove(id); }
-  void update(ObjectId id) override { m_grid.update(id); }
-
-  bool intersect(const Ray& ray, Hit& hit, TraversalCounters* counters = nullptr) const override {
-    return m_grid.intersect(ray, hit, counters);
-  }
-  bool occluded(const Ray& ray) const override { return m_grid.occluded(ray); }
-  AccelStats stats() const override { return m_grid.stats(); }
-  std::uint64_t lastInsertCellCount() const override { return m_grid.lastInsertCellCount(); }
-
-  const WrappedGrid& grid() const { return m_grid; }
-
- private:
-  WrappedGrid m_grid;
 };
 
 }  // namespace hgrid

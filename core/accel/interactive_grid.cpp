@@ -3,8 +3,9 @@
 namespace hgrid {
 
 InteractiveGrid::InteractiveGrid(const AccelSettings& settings)
-    : m_grid(WrappedGridConfig{.hierarchical = false,
-                               .resolution = settings.resolution,
-                               .rebuildThreshold = settings.rebuildThreshold}) {}
+    : WrappedGridAccelerator(AccelKind::InteractiveGrid,
+                             WrappedGridConfig{.hierarchical = false,
+                                               .resolution = settings.resolution,
+                                               .rebuildThreshold = settings.rebuildThreshold}) {}
 
 }  // namespace hgrid

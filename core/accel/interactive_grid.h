@@ -9,32 +9,13 @@
 // wrapped_grid.h, run with a single level.
 #pragma once
 
-#include "accel/accelerator.h"
 #include "accel/wrapped_grid.h"
 
 namespace hgrid {
 
-class InteractiveGrid final : public Accelerator {
+class InteractiveGrid final : public WrappedGridAccelerator {
  public:
   explicit InteractiveGrid(const AccelSettings& settings);
-
-  AccelKind kind() const override { return AccelKind::InteractiveGrid; }
-  void build(const SceneGeometry& geometry) override { m_grid.build(geometry); }
-  void insert(ObjectId id) override { m_grid.insert(id); }
-  void remove(ObjectId id) override { m_grid.remove(id); }
-  void update(ObjectId id) override { m_grid.update(id); }
-
-  bool intersect(const Ray& ray, Hit& hit, TraversalCounters* counters = nullptr) const override {
-    return m_grid.intersect(ray, hit, counters);
-  }
-  bool occluded(const Ray& ray) const override { return m_grid.occluded(ray); }
-  AccelStats stats() const override { return m_grid.stats(); }
-  std::uint64_t lastInsertCellCount() const override { return m_grid.lastInsertCellCount(); }
-
-  const WrappedGrid& grid() const { return m_grid; }
-
- private:
-  WrappedGrid m_grid;
 };
 
 }  // namespace hgrid

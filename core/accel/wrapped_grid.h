@@ -101,4 +101,31 @@ class WrappedGrid {
   std::uint64_t m_lastInsertCells = 0;
 };
 
+// The Accelerator face of the engine, shared by the interactive and the
+// hierarchical grid, which differ only in their configuration.
+class WrappedGridAccelerator : public Accelerator {
+ public:
+  AccelKind kind() const override { return m_kind; }
+  void build(const SceneGeometry& geometry) override { m_grid.build(geometry); }
+  void insert(ObjectId id) override { m_grid.insert(id); }
+  void remove(ObjectId id) override { m_grid.remove(id); }
+  void update(ObjectId id) override { m_grid.update(id); }
+
+  bool intersect(const Ray& ray, Hit& hit, TraversalCounters* counters = nullptr) const override {
+    return m_grid.intersect(ray, hit, counters);
+  }
+  bool occluded(const Ray& ray) const override { return m_grid.occluded(ray); }
+  AccelStats stats() const override { return m_grid.stats(); }
+  std::uint64_t lastInsertCellCount() const override { return m_grid.lastInsertCellCount(); }
+
+  const WrappedGrid& grid() const { return m_grid; }
+
+ protected:
+  WrappedGridAccelerator(AccelKind kind, const WrappedGridConfig& config) : m_kind(kind), m_grid(config) {}
+
+ private:
+  AccelKind m_kind;
+  WrappedGrid m_grid;
+};
+
 }  // namespace hgrid

@@ -8,6 +8,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <limits>
 #include <random>
 #include <span>
 #include <string>
@@ -81,6 +82,31 @@ inline std::vector<Ray> oracleRays(const SceneGeometry& geometry, std::size_t ra
   std::vector<Ray> rays = randomRays(bounds, randomCount, seed);
   const std::vector<Ray> hard = hardCaseRays(geometry, seed + 1);
   rays.insert(rays.end(), hard.begin(), hard.end());
+  return rays;
+}
+
+// Axis-dominant rays whose other two components are 0, -0, the smallest
+// denormal or 1e-39 in every combination, from origins in [-1, 8]^3 (on the
+// half-unit lattice when onLattice), so they run along box faces and slabs.
+inline std::vector<Ray> zeroComponentRays(std::size_t count, bool onLattice) {
+  const float denorm = std::numeric_limits<float>::denorm_min();
+  const float zeros[] = {0.0f, -0.0f, denorm, -denorm, 1e-39f, -1e-39f};
+  std::vector<Ray> rays;
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<float> u(-1.0f, 8.0f);
+  while (rays.size() < count) {
+    const float a = zeros[rays.size() % 6], b = zeros[(rays.size() / 6) % 6];
+    const float sign = rays.size() % 2 ? 1.0f : -1.0f;
+    glm::vec3 d;
+    switch ((rays.size() / 36) % 3) {
+      case 0: d = {sign, a, b}; break;
+      case 1: d = {a, sign, b}; break;
+      default: d = {a, b, sign}; break;
+    }
+    glm::vec3 o(u(rng), u(rng), u(rng));
+    if (onLattice && rays.size() % 4 < 2) o = glm::round(o * 2.0f) * 0.5f;
+    rays.push_back({o - 20.0f * d, d, 0.0f, kInfinity});
+  }
   return rays;
 }
 

@@ -129,25 +129,7 @@ TEST_CASE("Bvh: rays with zero, negative-zero and denormal direction components"
   Bvh bvh;
   bvh.build(g);
   bvh.commit();
-  const float denorm = std::numeric_limits<float>::denorm_min();
-  const float zeros[] = {0.0f, -0.0f, denorm, -denorm, 1e-39f, -1e-39f};
-  std::vector<Ray> rays;
-  std::mt19937_64 rng(4);
-  std::uniform_real_distribution<float> u(-1.0f, 8.0f);
-  while (rays.size() < kRays) {
-    const float a = zeros[rays.size() % 6], b = zeros[(rays.size() / 6) % 6];
-    const float sign = rays.size() % 2 ? 1.0f : -1.0f;
-    glm::vec3 d;
-    switch ((rays.size() / 36) % 3) {
-      case 0: d = {sign, a, b}; break;
-      case 1: d = {a, sign, b}; break;
-      default: d = {a, b, sign}; break;
-    }
-    // Origins on lattice planes (box faces) half of the time.
-    glm::vec3 o(u(rng), u(rng), u(rng));
-    if (rays.size() % 4 < 2) o = glm::round(o * 2.0f) * 0.5f;
-    rays.push_back({o - 20.0f * d, d, 0.0f, kInfinity});
-  }
+  const std::vector<Ray> rays = zeroComponentRays(kRays, true);
   requireMatchesBrute(g, bvh, rays, kBruteTolerance);
 }
 

@@ -152,22 +152,7 @@ TEST_CASE("Embree: rays with zero, negative-zero and denormal direction componen
       }
   EmbreeAccel embree;
   embree.build(g);
-  const float denorm = std::numeric_limits<float>::denorm_min();
-  const float zeros[] = {0.0f, -0.0f, denorm, -denorm, 1e-39f, -1e-39f};
-  std::vector<Ray> rays;
-  std::mt19937_64 rng(4);
-  std::uniform_real_distribution<float> u(-1.0f, 8.0f);
-  while (rays.size() < kRays) {
-    const float a = zeros[rays.size() % 6], b = zeros[(rays.size() / 6) % 6];
-    const float sign = rays.size() % 2 ? 1.0f : -1.0f;
-    glm::vec3 d;
-    switch ((rays.size() / 36) % 3) {
-      case 0: d = {sign, a, b}; break;
-      case 1: d = {a, sign, b}; break;
-      default: d = {a, b, sign}; break;
-    }
-    rays.push_back({glm::vec3(u(rng), u(rng), u(rng)) - 20.0f * d, d, 0.0f, kInfinity});
-  }
+  const std::vector<Ray> rays = zeroComponentRays(kRays, false);
   requireMatchesBrute(g, embree, rays, kEmbreeTolerance);
 }
 
