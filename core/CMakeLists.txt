@@ -24,9 +24,13 @@ add_library(hgrid_core STATIC
   accel/embree_accel.cpp
   scene/builtin_geometry.cpp
   scene/scene.cpp
+  io/scene_import.cpp
   io/mesh_import.cpp
+  io/mesh_checks.cpp
 )
+# OpenMesh (mesh checks and normals) is used by core alone.
+find_package(OpenMesh REQUIRED)
 target_include_directories(hgrid_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hgrid_core
   PUBLIC glm::glm TBB::tbb
-  PRIVATE embree assimp::assimp hgrid_warnings)
+  PRIVATE embree assimp::assimp OpenMeshCore hgrid_warnings)

@@ -22,6 +22,8 @@ add_executable(hgrid_core_tests
   accel/test_real_meshes.cpp
   scene/test_builtin_geometry.cpp
   io/test_mesh_import.cpp
+  io/test_scene_import.cpp
+  io/test_mesh_checks.cpp
 )
 target_link_libraries(hgrid_core_tests PRIVATE hgrid_core Catch2::Catch2 hgrid_warnings)
 target_include_directories(hgrid_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -21,6 +21,11 @@ void validateMesh(const MeshAsset& mesh) {
                           " is not a multiple of 3");
   for (std::size_t i = 0; i < mesh.positions.size(); ++i)
     requireFinite(mesh.positions[i], label + " vertex " + std::to_string(i));
+  if (!mesh.normals.empty() && mesh.normals.size() != mesh.positions.size())
+    throw InvalidGeometry(label + ": " + std::to_string(mesh.normals.size()) + " normals for " +
+                          std::to_string(mesh.positions.size()) + " vertices");
+  for (std::size_t i = 0; i < mesh.normals.size(); ++i)
+    requireFinite(mesh.normals[i], label + " normal " + std::to_string(i));
   for (std::size_t i = 0; i < mesh.indices.size(); ++i)
     if (mesh.indices[i] >= mesh.positions.size())
       throw InvalidGeometry(label + ": triangle " + std::to_string(i / 3) + " uses vertex " +

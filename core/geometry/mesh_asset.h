@@ -18,6 +18,10 @@ struct MeshAsset {
   std::string name;
   std::vector<glm::vec3> positions;
   std::vector<std::uint32_t> indices;  // 3 per triangle
+  // Optional shading normals, one per position (unit length), or empty. The
+  // importer fills them from the file or computes them (io/mesh_checks.h);
+  // intersection never reads them.
+  std::vector<glm::vec3> normals;
 
   std::size_t triangleCount() const { return indices.size() / 3; }
   Triangle triangle(std::size_t i) const {

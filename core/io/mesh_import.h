@@ -1,30 +1,20 @@
-// Mesh import through Assimp: any file Assimp reads (OBJ, PLY, STL, OFF,
-// glTF/GLB, FBX, ...) becomes one MeshAsset. The file's node hierarchy is
-// walked and each node's accumulated transform applied to its meshes, so a
-// glTF whose parent node rotates Y-up to Z-up lands where a viewer shows it;
-// all meshes are concatenated for now (named instances come with the scene
-// model). Failures are an ImportError naming the file and the reason, which
-// the command line and the studio turn into a message, never a crash.
+// Mesh import as ONE concatenated MeshAsset, for `hgrid check` and the tests
+// that want a file's triangles in world space: importScene (scene_import.h)
+// followed by flattenImport, so there is one importer and one way to read a
+// file. Failures are an ImportError naming the file and the reason, which the
+// command line and the studio turn into a message, never a crash.
 #pragma once
 
 #include <filesystem>
-#include <stdexcept>
 
 #include "geometry/mesh_asset.h"
+#include "io/scene_import.h"
 
 namespace hgrid {
 
-// A mesh file that cannot be used: missing, unreadable, broken, or without
-// triangles. The message starts with the file's path.
-class ImportError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-// Reads, triangulates and welds identical vertices (aiProcess_Triangulate |
-// aiProcess_JoinIdenticalVertices), bakes node transforms into positions,
-// drops point and line primitives, and validates the result (validateMesh).
-// The mesh is named after the file.
-MeshAsset importMesh(const std::filesystem::path& file);
+// Reads, triangulates and welds identical vertices, applies node transforms,
+// drops point and line primitives, and validates the result. The mesh is
+// named after the file.
+MeshAsset importMesh(const std::filesystem::path& file, const ImportOptions& options = {});
 
 }  // namespace hgrid

@@ -1,0 +1,73 @@
+// Scene import through Assimp (DESIGN.md, "io/"; issue 3, "Mesh import"): a
+// file Assimp reads (OBJ with MTL, PLY, STL, OFF, glTF/GLB, FBX, ...) becomes
+// a fragment of a Scene that keeps the file's node hierarchy as NAMED
+// INSTANCES. Each Assimp mesh with triangles is one MeshResource (one shared
+// MeshBlas); each use of a mesh by a node is one SceneObject of kind Mesh,
+// named after the node, whose Transform is the node's accumulated matrix
+// decomposed into translate/rotate/scale. A matrix that TRS cannot represent
+// (shear, or a projective row) is baked into the vertices of a mesh copy for
+// that one object, whose Transform is then the identity. Materials come from
+// the file; FBX lengths are converted to metres. The progress callback lets
+// the studio show a bar and cancel. Bad input is an ImportError naming the
+// file; a cancel is an ImportCancelled, which is not an error.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "scene/scene.h"
+
+namespace hgrid {
+
+// A mesh file that cannot be used: missing, unreadable, broken, or without
+// triangles. The message starts with the file's path.
+class ImportError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The progress callback returned false. Deliberately not an ImportError:
+// the user asked for it, so nothing should report it as a broken file.
+class ImportCancelled : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Called with a fraction in [0, 1] that never decreases, ending with 1; return
+// false to cancel. Assimp's reading is the first 90 %, building the meshes
+// the rest. It runs on the importing thread.
+using ImportProgress = std::function<bool(float fraction)>;
+
+struct ImportOptions {
+  ImportProgress progress;
+  // Fill MeshAsset::normals for meshes the file gives none (OpenMesh).
+  bool computeMissingNormals = true;
+};
+
+struct ImportedScene {
+  std::string name;       // the file name, "CornellBox-Original.obj"
+  std::string path;       // as given, recorded in each MeshResource
+  float metresPerUnit = 1.0f;  // FBX: the file's unit, already applied to the root transform
+  std::vector<Material> materials;     // the file's, in its order
+  std::vector<MeshResource> meshes;
+  // Kind Mesh; `mesh` indexes `meshes`, `material` indexes `materials`;
+  // names unique within the import; ids unset (appendImport assigns them).
+  std::vector<SceneObject> objects;
+};
+
+// Throws ImportError (bad file) or ImportCancelled (the callback said stop).
+ImportedScene importScene(const std::filesystem::path& file, const ImportOptions& options = {});
+
+// Appends the import to a scene: its materials and meshes after the scene's
+// own (indices shifted), its objects with fresh ids and names made unique
+// against the scene's ("tallBox" → "tallBox 2"). Returns the new ids.
+std::vector<SceneObjectId> appendImport(Scene& scene, const ImportedScene& imported);
+
+// All objects of the import as one world-space mesh (each instance's
+// vertices and normals moved by its transform), named after the file.
+MeshAsset flattenImport(const ImportedScene& imported);
+
+}  // namespace hgrid

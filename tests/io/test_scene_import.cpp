@@ -1,0 +1,185 @@
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "io/mesh_import.h"
+#include "io/scene_import.h"
+#include "test_data.h"
+
+using namespace hgrid;
+
+namespace {
+
+// A scratch file removed at the end of the test case.
+struct TempFile {
+  std::filesystem::path path;
+  explicit TempFile(const std::string& name) : path(std::filesystem::temp_directory_path() / name) {}
+  ~TempFile() {
+    std::error_code ec;
+    std::filesystem::remove(path, ec);
+  }
+};
+
+std::string readBytes(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+std::size_t instancedTriangles(const ImportedScene& s) {
+  std::size_t n = 0;
+  for (const SceneObject& o : s.objects) n += s.meshes[o.mesh].blas->mesh().triangleCount();
+  return n;
+}
+
+const SceneObject* findObject(const ImportedScene& s, const std::string& name) {
+  for (const SceneObject& o : s.objects)
+    if (o.name == name) return &o;
+  return nullptr;
+}
+
+// An import that must fail with an ImportError whose message names the file.
+void requireImportError(const std::filesystem::path& file) {
+  CHECK_THROWS_AS(importScene(file), ImportError);
+  CHECK_THROWS_WITH(importScene(file), Catch::Contains(file.string()));
+}
+
+}  // namespace
+
+TEST_CASE("importScene keeps SOURCES.md's triangle counts as instances", "[io][import][data]") {
+  HGRID_REQUIRE_DATA_DIR(dir);
+  const std::pair<const char*, std::size_t> expected[] = {
+      {"stanford-bunny.obj", 69451},           {"stanford-bunny-binary.ply", 69451},
+      {"bunny-decimated.off", 6966},           {"teapot.obj", 6320},
+      {"suzanne.obj", 968},                    {"spider-binary.stl", 1368},
+      {"BoxTextured.glb", 12},                 {"BoxTextured-glTF/BoxTextured.gltf", 12},
+      {"CornellBox/CornellBox-Original.obj", 36}, {"CornellBox/CornellBox-Mirror.obj", 36},
+      {"cornell_box_embree/cornell_box.obj", 36},
+  };
+  for (const auto& [file, triangles] : expected) {
+    INFO(file);
+    const ImportedScene s = importScene(dir / file);
+    CHECK(instancedTriangles(s) == triangles);
+    CHECK_FALSE(s.objects.empty());
+    CHECK(s.metresPerUnit == 1.0f);
+    // Every mesh carries unit normals, from the file or computed.
+    for (const MeshResource& m : s.meshes) CHECK(m.blas->mesh().normals.size() == m.blas->mesh().positions.size());
+  }
+}
+
+TEST_CASE("The Cornell box keeps its named groups and the light's Ke as emission", "[io][import][data]") {
+  HGRID_REQUIRE_DATA_DIR(dir);
+  const ImportedScene s = importScene(dir / "CornellBox/CornellBox-Original.obj");
+  // The file has 8 `g` groups, but it switches material (usemtl shortBox)
+  // inside `g leftWall` and puts the tall box's faces under `g shortBox`,
+  // leaving `g tallBox` empty. Assimp 5.2 keeps one mesh per group and
+  // ignores the in-group switch, so 7 objects come out, named after the
+  // groups that have faces (a known limitation, see the import report).
+  CHECK(s.objects.size() == 7);
+  for (const char* name : {"floor", "ceiling", "backWall", "rightWall", "leftWall", "shortBox", "light"}) {
+    INFO(name);
+    CHECK(findObject(s, name) != nullptr);
+  }
+  const SceneObject* light = findObject(s, "light");
+  REQUIRE(light);
+  CHECK(s.materials.at(light->material).emission == glm::vec3(17.0f, 12.0f, 4.0f));
+  // The floor's Kd becomes its base colour; it does not glow.
+  const Material& floor = s.materials.at(findObject(s, "floor")->material);
+  CHECK(floor.emission == glm::vec3(0.0f));
+  CHECK(floor.baseColor.x == Approx(0.725f));
+}
+
+TEST_CASE("The glTF box keeps its parent node's rotation as an instance transform", "[io][import][data]") {
+  HGRID_REQUIRE_DATA_DIR(dir);
+  for (const char* file : {"BoxTextured.glb", "BoxTextured-glTF/BoxTextured.gltf"}) {
+    INFO(file);
+    const ImportedScene s = importScene(dir / file);
+    REQUIRE(s.objects.size() == 1);
+    // The parent matrix turns Y-up into Z-up: a quarter turn about X.
+    const glm::quat q = s.objects[0].transform.rotation;
+    CHECK(std::fabs(q.w) == Approx(std::sqrt(0.5f)).margin(1e-5));
+    CHECK(std::fabs(q.x) == Approx(std::sqrt(0.5f)).margin(1e-5));
+    CHECK(s.objects[0].transform.scale == glm::vec3(1.0f));
+    // World bounds as SOURCES.md: [-0.5, 0.5]^3.
+    const Aabb b = flattenImport(s).bounds();
+    for (int a = 0; a < 3; ++a) {
+      CHECK(b.lo[a] == Approx(-0.5f).margin(1e-6));
+      CHECK(b.hi[a] == Approx(0.5f).margin(1e-6));
+    }
+  }
+}
+
+TEST_CASE("appendImport shifts indices and keeps names unique", "[io][import][data]") {
+  HGRID_REQUIRE_DATA_DIR(dir);
+  const ImportedScene box = importScene(dir / "CornellBox/CornellBox-Original.obj");
+  Scene scene;
+  appendImport(scene, box);
+  const std::vector<SceneObjectId> second = appendImport(scene, box);
+  CHECK(second.size() == box.objects.size());
+  CHECK(scene.objects.size() == 2 * box.objects.size());
+  CHECK(scene.meshes.size() == 2 * box.meshes.size());
+  CHECK(scene.find(second.back())->name == "light 2");
+  const SceneObject& light2 = *scene.find(second.back());
+  CHECK(scene.materials.at(light2.material).emission == glm::vec3(17.0f, 12.0f, 4.0f));
+  CHECK(buildGeometry(scene).geometry.triangleCount() == 72);
+}
+
+TEST_CASE("Progress rises to 1, and a false from the callback cancels", "[io][import][data]") {
+  HGRID_REQUIRE_DATA_DIR(dir);
+  const std::filesystem::path bunny = dir / "stanford-bunny.obj";
+  std::vector<float> seen;
+  importScene(bunny, {[&](float f) { return seen.push_back(f), true; }});
+  REQUIRE_FALSE(seen.empty());
+  CHECK(std::is_sorted(seen.begin(), seen.end()));
+  CHECK(seen.back() == 1.0f);
+
+  SECTION("at the first call, while Assimp reads") {
+    CHECK_THROWS_AS(importScene(bunny, {[](float) { return false; }}), ImportCancelled);
+  }
+  SECTION("while the meshes are built") {
+    CHECK_THROWS_AS(importScene(bunny, {[](float f) { return f < 0.9f; }}), ImportCancelled);
+  }
+  SECTION("a cancel is not an ImportError") {
+    CHECK_THROWS_WITH(importScene(bunny, {[](float) { return false; }}), Catch::Contains("cancelled"));
+  }
+}
+
+TEST_CASE("Bad mesh files are ImportErrors naming the file", "[io][import][input]") {
+  SECTION("a missing file") {
+    const std::filesystem::path missing = std::filesystem::temp_directory_path() / "hgrid-no-such-scene.glb";
+    requireImportError(missing);
+    CHECK_THROWS_WITH(importScene(missing), Catch::Contains("no such file"));
+  }
+  SECTION("NaN coordinates in an OBJ") {
+    TempFile tmp("hgrid-nan.obj");
+    std::ofstream(tmp.path) << "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n";
+    requireImportError(tmp.path);
+  }
+  SECTION("an OBJ cut off in the middle of its faces") {
+    TempFile tmp("hgrid-cut.obj");
+    std::ofstream(tmp.path) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 9";
+    requireImportError(tmp.path);
+  }
+  SECTION("real files truncated or with broken GLB chunks") {
+    HGRID_REQUIRE_DATA_DIR(dir);
+    {
+      TempFile tmp("hgrid-truncated-teapot.obj");
+      const std::string bytes = readBytes(dir / "teapot.obj");
+      std::ofstream(tmp.path, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+      requireImportError(tmp.path);
+    }
+    const std::string glb = readBytes(dir / "BoxTextured.glb");
+    REQUIRE(glb.size() > 28);
+    // GLB: 12-byte header, then chunks of (length, type, data); the JSON
+    // chunk's length is at byte 12 and the next chunk's type follows it.
+    for (const auto& [label, offset] : {std::pair{"JSON chunk length", 12}, std::pair{"JSON chunk type", 16}}) {
+      INFO(label);
+      std::string broken = glb;
+      broken.replace(std::size_t(offset), 4, "\xff\xff\xff\x7f");
+      TempFile tmp(std::string("hgrid-broken-") + std::to_string(offset) + ".glb");
+      std::ofstream(tmp.path, std::ios::binary) << broken;
+      requireImportError(tmp.path);
+    }
+  }
+}
