@@ -16,7 +16,9 @@
 #include "accel/random_edits.h"
 #include "accel/ray_families.h"
 #include "cli_args.h"
+#include "geometry/input_check.h"
 #include "rays_file.h"
+#include "scene/builtin_scenes.h"
 #include "scene_loader.h"
 
 namespace hgrid::cli {
@@ -121,6 +123,26 @@ struct Candidate {
   double buildMs = 0.0;
 };
 
+// The scene as check uses it: the engine's geometry, which --edits changes in
+// place, the camera of the camera rays, and the mesh random adds instance.
+struct CheckScene {
+  std::string name;
+  SceneGeometry geometry;
+  Camera camera;
+  MeshBlasPtr mesh;  // the first mesh of the scene, else null
+};
+
+CheckScene loadCheckScene(const CheckOptions& o) {
+  Scene scene = loadSceneSpec(o.scene, {o.asInstance});
+  CheckScene loaded{scene.name, {}, scene.camera, scene.meshes.empty() ? nullptr : scene.meshes.front().blas};
+  try {
+    loaded.geometry = buildGeometry(scene).geometry;
+  } catch (const InvalidGeometry& e) {
+    throw InputError(o.scene + ": " + e.what());
+  }
+  return loaded;
+}
+
 Candidate buildCandidate(AccelKind kind, const AccelSettings& settings, const SceneGeometry& geometry) {
   Candidate c{kind, nullptr, {}, 0.0};
   const auto start = std::chrono::steady_clock::now();
@@ -137,9 +159,9 @@ Candidate buildCandidate(AccelKind kind, const AccelSettings& settings, const Sc
 
 // The generated rays: random ones, the default camera's, and the hard cases
 // of the scene as it is after the edits.
-std::vector<Ray> makeRays(const CheckOptions& o, const LoadedScene& scene, std::ostream& log) {
+std::vector<Ray> makeRays(const CheckOptions& o, const CheckScene& scene, std::ostream& log) {
   std::vector<Ray> rays = randomRays(scene.geometry.sceneBounds(), o.randomRays, o.seed);
-  const CameraPose& cam = scene.camera;
+  const Camera& cam = scene.camera;
   const std::vector<Ray> camera =
       cameraRays(cam.from, cam.at, cam.up, cam.fovDegrees, kCameraRaysPerAxis, kCameraRaysPerAxis);
   const std::vector<Ray> hard = hardCaseRays(scene.geometry, o.seed);
@@ -171,7 +193,7 @@ std::string joinNames(const std::vector<Candidate>& candidates) {
 
 // The same random edits, in the same order, to the geometry, the oracle and
 // every structure that built; then each commits the batch.
-void applyEdits(const CheckOptions& o, LoadedScene& scene, Candidate& oracle, std::vector<Candidate>& candidates) {
+void applyEdits(const CheckOptions& o, CheckScene& scene, Candidate& oracle, std::vector<Candidate>& candidates) {
   RandomEditor editor(scene.geometry, o.seed, scene.mesh);
   editor.addStructure(*oracle.accel);
   for (Candidate& c : candidates)
@@ -209,7 +231,7 @@ int check(const CheckOptions& o) {
   std::vector<Ray> fileRays;
   if (o.raysFile) fileRays = readRaysFile(*o.raysFile);
 
-  LoadedScene scene = loadScene(o.scene, {o.asInstance});
+  CheckScene scene = loadCheckScene(o);
   std::cout << "scene " << scene.name << ": " << describeContents(scene.geometry) << "\n";
 
   // The oracle must work; a structure that fails to build is reported and
@@ -268,7 +290,7 @@ int check(const CheckOptions& o) {
 
 void printCheckUsage(std::ostream& out) {
   out << "usage: hgrid check SCENE [options]\n"
-         "  SCENE is builtin:NAME (" << builtinSceneList() << ") or a mesh file.\n"
+         "  SCENE is builtin:NAME (" << builtinSceneList() << "), a .hgrid project or a mesh file.\n"
          "  Fires random, camera (" << kCameraRaysPerAxis << "x" << kCameraRaysPerAxis
       << ") and hard-case rays, optionally after random\n"
          "  edits, and compares each structure's hits with the oracle's. The last line is\n"

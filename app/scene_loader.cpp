@@ -7,8 +7,9 @@
 #include <glm/geometric.hpp>
 
 #include "cli_args.h"
-#include "geometry/input_check.h"
 #include "io/mesh_import.h"
+#include "io/project_file.h"
+#include "scene/builtin_scenes.h"
 
 namespace hgrid::cli {
 
@@ -16,23 +17,23 @@ namespace {
 
 constexpr std::string_view kBuiltinPrefix = "builtin:";
 
-LoadedScene fromBuiltin(std::string_view spec) {
-  const std::string_view name = spec.substr(kBuiltinPrefix.size());
-  BuiltinScene builtin = [&] {
-    try {
-      return makeBuiltinScene(name);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(e.what());
-    }
-  }();
-  LoadedScene scene;
-  scene.name = builtin.name;
-  scene.camera = builtin.camera;
-  for (Shape& shape : builtin.shapes) scene.geometry.add(std::move(shape));
-  return scene;
+Scene fromBuiltin(std::string_view spec) {
+  try {
+    return makeBuiltinScene(spec.substr(kBuiltinPrefix.size()));
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
 }
 
-LoadedScene fromMeshFile(const std::filesystem::path& file, const SceneLoadOptions& options) {
+Scene fromProject(const std::filesystem::path& file) {
+  try {
+    return loadProject(file);
+  } catch (const ProjectError& e) {
+    throw InputError(e.what());
+  }
+}
+
+Scene fromMeshFile(const std::filesystem::path& file, const SceneLoadOptions& options) {
   MeshAsset mesh = [&] {
     try {
       return importMesh(file);
@@ -40,28 +41,52 @@ LoadedScene fromMeshFile(const std::filesystem::path& file, const SceneLoadOptio
       throw InputError(e.what());
     }
   }();
-  LoadedScene scene;
+  Scene scene;
   scene.name = file.filename().string();
-  scene.camera = framingCamera(mesh.bounds());
+  scene.materials.front().name = "mesh";
+  const Aabb bounds = mesh.bounds();
   if (options.meshAsInstance) {
-    scene.mesh = std::make_shared<const MeshBlas>(std::move(mesh));
-    scene.geometry.add(makeMeshInstance(scene.mesh, glm::mat4(1.0f)));
+    const std::string name = mesh.name;
+    scene.meshes.push_back({name, std::filesystem::absolute(file).lexically_normal().string(),
+                            std::make_shared<const MeshBlas>(std::move(mesh))});
+    SceneObject instance;
+    instance.name = name;
+    instance.kind = ShapeKind::Mesh;
+    instance.mesh = 0;
+    scene.add(std::move(instance));
   } else {
-    for (std::size_t i = 0; i < mesh.triangleCount(); ++i) scene.geometry.add(mesh.triangle(i));
+    scene.objects.reserve(mesh.triangleCount());
+    for (std::size_t i = 0; i < mesh.triangleCount(); ++i) {
+      const Triangle t = mesh.triangle(i);
+      SceneObject o;
+      o.kind = ShapeKind::Triangle;
+      o.vertices[0] = t.v0;
+      o.vertices[1] = t.v1;
+      o.vertices[2] = t.v2;
+      scene.add(std::move(o));
+    }
   }
+  // A light above and beside the camera, bright enough for an irradiance of
+  // about 1 at the centre of the mesh.
+  scene.camera = framingCamera(bounds);
+  const glm::vec3 offset = scene.camera.from - scene.camera.at;
+  const glm::vec3 light = scene.camera.at + offset + 0.5f * glm::length(offset) * scene.camera.up;
+  const glm::vec3 toCentre = light - bounds.center();
+  scene.pointLights.push_back({light, glm::vec3(glm::dot(toCentre, toCentre)), true});
+  scene.background = {0.3f, 0.32f, 0.36f};
   return scene;
 }
 
 }  // namespace
 
-LoadedScene loadScene(std::string_view spec, const SceneLoadOptions& options) {
-  if (spec.starts_with(kBuiltinPrefix)) {
-    if (options.meshAsInstance) throw InputError(std::string(spec) + ": --as-instance applies to mesh files only");
-    return fromBuiltin(spec);
-  }
-  const std::filesystem::path file{std::string(spec)};
-  if (file.extension() == ".hgrid")
-    throw InputError(file.string() + ": project files are not supported by this build yet");
+Scene loadSceneSpec(std::string_view spec, const SceneLoadOptions& options) {
+  const bool builtin = spec.starts_with(kBuiltinPrefix);
+  const std::filesystem::path file = builtin ? std::filesystem::path() : std::filesystem::path(std::string(spec));
+  const bool project = !builtin && file.extension() == ".hgrid";
+  if (options.meshAsInstance && (builtin || project))
+    throw InputError(std::string(spec) + ": --as-instance applies to mesh files only");
+  if (builtin) return fromBuiltin(spec);
+  if (project) return fromProject(file);
   return fromMeshFile(file, options);
 }
 
@@ -80,7 +105,7 @@ std::string describeContents(const SceneGeometry& geometry) {
   return s.str();
 }
 
-CameraPose framingCamera(const Aabb& bounds) {
+Camera framingCamera(const Aabb& bounds) {
   const glm::vec3 center = bounds.center();
   const float diagonal = std::max(bounds.diagonal(), 1e-6f);
   // The bounding sphere (radius diagonal / 2) fits a 45° view from

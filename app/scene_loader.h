@@ -1,39 +1,35 @@
-// Turns a SCENE argument of the command line into the geometry the
-// structures index and a camera to look at it with (DESIGN.md, "Command-line
-// contract"): `builtin:NAME[:ARG]` (see scene/builtin_geometry.h) or a mesh
-// file Assimp reads. A mesh file becomes one world object per triangle by
+// Turns a SCENE argument of the command line into a full scene model
+// (DESIGN.md, "Command-line contract"): `builtin:NAME[:ARG]` (see
+// scene/builtin_scenes.h), a `.hgrid` project (io/project_file.h), or a mesh
+// file Assimp reads. A mesh file becomes one triangle object per triangle by
 // default, so the grids are exercised on tens of thousands of objects; with
-// `asInstance` it becomes ONE mesh instance holding its own BVH, the way the
-// studio places imported meshes. Project files arrive with the project issue.
+// `meshAsInstance` it becomes ONE mesh instance holding its own BVH, the way
+// the studio places imported meshes. Either way it gets a grey material, a
+// camera that frames it and a light beside the camera, so it renders as is.
+// Commands build the engine's geometry from the result with buildGeometry().
 #pragma once
 
 #include <string>
 #include <string_view>
 
 #include "accel/scene_geometry.h"
-#include "scene/builtin_geometry.h"
+#include "scene/scene.h"
 
 namespace hgrid::cli {
 
 struct SceneLoadOptions {
-  bool meshAsInstance = false;
+  bool meshAsInstance = false;  // mesh files only; an error for other scenes
 };
 
-struct LoadedScene {
-  std::string name;  // "sphereflake:4", "stanford-bunny.obj"
-  SceneGeometry geometry;
-  CameraPose camera;
-  MeshBlasPtr mesh;  // the imported mesh when loaded as an instance, else null
-};
-
-// Throws InputError naming the scene and what is wrong with it.
-LoadedScene loadScene(std::string_view spec, const SceneLoadOptions& options = {});
+// Throws InputError naming the scene and what is wrong with it. The scene's
+// name is "sphereflake:4", the project's or the mesh file's name.
+Scene loadSceneSpec(std::string_view spec, const SceneLoadOptions& options = {});
 
 // "7381 spheres, 2 triangles, 0 meshes (0 triangles)": what the geometry holds.
 std::string describeContents(const SceneGeometry& geometry);
 
 // A camera that frames the box: looking at its centre from above and in
 // front (+Y up, as most mesh files are), far enough for a 45° view.
-CameraPose framingCamera(const Aabb& bounds);
+Camera framingCamera(const Aabb& bounds);
 
 }  // namespace hgrid::cli

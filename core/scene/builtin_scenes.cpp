@@ -1,4 +1,4 @@
-#include "scene/builtin_geometry.h"
+#include "scene/builtin_scenes.h"
 
 #include <array>
 #include <charconv>
@@ -8,10 +8,8 @@
 #include <stdexcept>
 
 #include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
-
-#include "geometry/sphere.h"
-#include "geometry/triangle.h"
 
 namespace hgrid {
 
@@ -51,16 +49,53 @@ glm::dvec3 rotateFromZ(const glm::dvec3& dir, const glm::dvec3& v) {
   return v * c + glm::cross(axis, v) * s + axis * glm::dot(axis, v) * (1.0 - c);
 }
 
+// Appends the sphere and, depth first, its descendants: a sphere object is
+// radius 1 at its translation, scaled uniformly by its radius.
 void growSphereflake(const glm::dvec3& center, double radius, const glm::dvec3& dir, int levelsLeft,
-                     const std::array<glm::dvec3, 9>& childDirs, std::vector<Shape>& out) {
-  out.emplace_back(makeSphere(glm::vec3(center), float(radius)));
+                     const std::array<glm::dvec3, 9>& childDirs, std::uint32_t material, Scene& scene) {
+  SceneObject sphere;
+  sphere.name = "sphere " + std::to_string(scene.objects.size());
+  sphere.kind = ShapeKind::Sphere;
+  sphere.transform.translation = glm::vec3(center);
+  sphere.transform.scale = glm::vec3(float(radius));
+  sphere.material = material;
+  scene.add(std::move(sphere));
   if (levelsLeft == 0) return;
   // Each child touches its parent: centre distance r_p + r_p / 3.
   const double childDistance = radius * (1.0 + 1.0 / 3.0);
   for (const glm::dvec3& local : childDirs) {
     const glm::dvec3 world = rotateFromZ(dir, local);
-    growSphereflake(center + world * childDistance, radius / 3.0, world, levelsLeft - 1, childDirs, out);
+    growSphereflake(center + world * childDistance, radius / 3.0, world, levelsLeft - 1, childDirs, material, scene);
   }
+}
+
+// A triangle object whose local vertices are relative to `origin`, its
+// translation: the point an editor moves, turns and scales it about. With
+// origin 0 the vertices are stored, and come out of buildGeometry, exactly.
+SceneObject triangleObject(std::string name, const std::array<glm::vec3, 3>& world, std::uint32_t material,
+                           const glm::vec3& origin = glm::vec3(0.0f)) {
+  SceneObject o;
+  o.name = std::move(name);
+  o.kind = ShapeKind::Triangle;
+  o.transform.translation = origin;
+  for (int k = 0; k < 3; ++k) o.vertices[k] = world[k] - origin;
+  o.material = material;
+  return o;
+}
+
+// The quad a, b, c, d (in order around it) as the triangles abc and acd.
+void addQuad(Scene& scene, const std::string& name, const std::array<glm::vec3, 4>& q, std::uint32_t material) {
+  scene.add(triangleObject(name + " 0", {q[0], q[1], q[2]}, material));
+  scene.add(triangleObject(name + " 1", {q[0], q[2], q[3]}, material));
+}
+
+Material makeMaterial(std::string name, const glm::vec3& color, float ambient, float diffuse) {
+  Material m;
+  m.name = std::move(name);
+  m.baseColor = color;
+  m.ambient = ambient;
+  m.diffuse = diffuse;
+  return m;
 }
 
 // A portable uniform [0, 1) from the top 53 bits: std distributions differ
@@ -75,7 +110,12 @@ class UnitRandom {
   std::mt19937_64 m_engine;
 };
 
-Triangle randomTriangle(UnitRandom& rnd) {
+struct RandomTriangle {
+  std::array<glm::vec3, 3> corners;
+  glm::vec3 centroid;
+};
+
+RandomTriangle randomTriangle(UnitRandom& rnd) {
   const glm::dvec3 centroid{rnd(-4.0, 4.0), rnd(-4.0, 4.0), rnd(0.8, 3.2)};
   const double radius = rnd(0.25, 0.6);
   // A uniformly distributed normal, then an orthonormal basis of its plane.
@@ -92,7 +132,7 @@ Triangle randomTriangle(UnitRandom& rnd) {
     const double r = radius * rnd(0.8, 1.2), da = rnd(-0.2, 0.2);
     v[k] = glm::vec3(centroid + r * (std::cos(a + da) * e1 + std::sin(a + da) * e2));
   }
-  return makeTriangle(v[0], v[1], v[2]);
+  return {v, glm::vec3(centroid)};
 }
 
 [[noreturn]] void badSpec(std::string_view spec, std::string_view why) {
@@ -117,55 +157,167 @@ std::size_t sphereflakeSphereCount(int level) {
   return count;
 }
 
-BuiltinScene makeSphereflake(int level) {
+float phongExponentFromHalfAngle(float halfAngleDegrees) {
+  return float(std::log(0.5) / std::log(std::cos(radians(halfAngleDegrees))));
+}
+
+Scene makeSphereflakeScene(int level) {
   if (level < 0 || level > kMaxSphereflakeLevel)
     throw std::invalid_argument("sphereflake level " + std::to_string(level) + " is outside [0, " +
                                 std::to_string(kMaxSphereflakeLevel) + "]");
-  BuiltinScene scene;
+  Scene scene;
   scene.name = "sphereflake:" + std::to_string(level);
-  scene.shapes.reserve(sphereflakeSphereCount(level) + 2);
-  growSphereflake(glm::dvec3(0.0), 0.5, glm::dvec3(0, 0, 1), level, sphereflakeChildDirections(), scene.shapes);
+  // SPD balls.c: the floor is matte; the spheres are half diffuse, half mirror,
+  // with a highlight of strength 0.5 and half-angle 37°.
+  Material floor = makeMaterial("spd floor", {1.0f, 0.75f, 0.33f}, 0.2f, 0.8f);
+  Material ball = makeMaterial("spd sphere", {1.0f, 0.9f, 0.7f}, 0.0f, 0.5f);
+  ball.specular = 0.5f;
+  ball.mirror = 0.5f;
+  ball.phongExponent = phongExponentFromHalfAngle(37.0f);
+  scene.materials = {floor, ball};
+  scene.objects.reserve(sphereflakeSphereCount(level) + 2);
+  growSphereflake(glm::dvec3(0.0), 0.5, glm::dvec3(0, 0, 1), level, sphereflakeChildDirections(), 1, scene);
   // The floor square at z = -0.5 (the root's lowest point), split on a diagonal.
-  const glm::vec3 a{-12, -12, -0.5f}, b{12, -12, -0.5f}, c{12, 12, -0.5f}, d{-12, 12, -0.5f};
-  scene.shapes.emplace_back(makeTriangle(a, b, c));
-  scene.shapes.emplace_back(makeTriangle(a, c, d));
+  addQuad(scene, "floor", {{{-12, -12, -0.5f}, {12, -12, -0.5f}, {12, 12, -0.5f}, {-12, 12, -0.5f}}}, 0);
+  // Three lights of intensity 1/sqrt(3) each, unattenuated as in NFF.
+  const float intensity = float(1.0 / std::sqrt(3.0));
+  for (const glm::vec3& p : {glm::vec3(4, 3, 2), glm::vec3(1, -4, 4), glm::vec3(-3, 1, 5)})
+    scene.pointLights.push_back({p, glm::vec3(intensity), false});
   scene.camera = {{2.1f, 1.3f, 1.7f}, {0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 1.0f}, 45.0f};
+  scene.background = {0.078f, 0.361f, 0.753f};
+  scene.settings.accel = AccelKind::HierarchicalGrid;
   return scene;
 }
 
-BuiltinScene makeTrianglesScene(std::uint64_t seed) {
-  BuiltinScene scene;
-  scene.name = "triangles:" + std::to_string(seed);
-  scene.shapes.reserve(kTrianglesSceneCount + 1);
-  // The ground plane: one equilateral triangle with inradius 12 about the origin.
+namespace {
+
+// The triangles scene over a ground triangle of the given inradius; the
+// cloud does not depend on it, so both variants share their triangles.
+Scene trianglesOverGround(std::uint64_t seed, double groundInradius) {
+  Scene scene;
+  scene.materials = {makeMaterial("ground", {0.75f, 0.75f, 0.72f}, 0.1f, 0.8f),
+                     makeMaterial("triangle", {0.85f, 0.35f, 0.2f}, 0.1f, 0.7f)};
+  scene.materials[1].specular = 0.3f;
+  scene.materials[1].phongExponent = 32.0f;
+  scene.objects.reserve(kTrianglesSceneCount + 1);
+  // The ground plane: one equilateral triangle about the origin (circumradius
+  // is twice the inradius).
   std::array<glm::vec3, 3> ground;
   for (int k = 0; k < 3; ++k) {
     const double a = radians(90.0 + 120.0 * k);
-    ground[k] = glm::vec3(float(24.0 * std::cos(a)), float(24.0 * std::sin(a)), 0.0f);
+    ground[k] = glm::vec3(float(2.0 * groundInradius * std::cos(a)), float(2.0 * groundInradius * std::sin(a)), 0.0f);
   }
-  scene.shapes.emplace_back(makeTriangle(ground[0], ground[1], ground[2]));
+  scene.add(triangleObject("ground", ground, 0));
   UnitRandom rnd(seed);
-  for (int i = 0; i < kTrianglesSceneCount; ++i) scene.shapes.emplace_back(randomTriangle(rnd));
+  for (int i = 0; i < kTrianglesSceneCount; ++i) {
+    const RandomTriangle t = randomTriangle(rnd);
+    scene.add(triangleObject("triangle " + std::to_string(i), t.corners, 1, t.centroid));
+  }
+  // A key light high over one corner, a dimmer fill from the other side.
+  scene.pointLights = {{{6.0f, -4.0f, 12.0f}, glm::vec3(160.0f), true}, {{-8.0f, 6.0f, 8.0f}, glm::vec3(50.0f), true}};
   scene.camera = {{7.0f, -9.0f, 5.5f}, {0.0f, 0.0f, 1.2f}, {0.0f, 0.0f, 1.0f}, 45.0f};
+  scene.background = {0.25f, 0.3f, 0.4f};
+  scene.settings.accel = AccelKind::HierarchicalGrid;
   return scene;
 }
 
-BuiltinScene makeBuiltinScene(std::string_view spec) {
+}  // namespace
+
+Scene makeTrianglesScene(std::uint64_t seed) {
+  Scene scene = trianglesOverGround(seed, 12.0);
+  scene.name = "triangles:" + std::to_string(seed);
+  return scene;
+}
+
+Scene makeExpandingTrianglesScene(std::uint64_t seed) {
+  Scene scene = trianglesOverGround(seed, 6.0);
+  scene.name = "triangles-expanding:" + std::to_string(seed);
+  // Away from the origin, the centre of the ground plane under the cloud:
+  // every direction points up and out, so no triangle passes through the plane.
+  for (const SceneObject& o : scene.objects) {
+    if (o.name == "ground") continue;
+    MotionPath path;
+    path.object = o.id;
+    path.base = o.transform.translation;
+    path.velocity = kExpandingSpeed * glm::normalize(o.transform.translation);
+    scene.motions.push_back(path);
+  }
+  return scene;
+}
+
+Scene makeCornellScene() {
+  // Published at http://www.graphics.cornell.edu/online/box/data.html, in
+  // millimetres (also ../shared/data/cornell_box_embree/cornell_box.obj).
+  // Reflectances and the light's emission are those of McGuire and Cardenas'
+  // CornellBox-Original.mtl (Computer Graphics Archive, 2011).
+  Scene scene;
+  scene.name = "cornell";
+  enum : std::uint32_t { kWhite, kRed, kGreen, kLight };
+  scene.materials = {makeMaterial("white", {0.725f, 0.71f, 0.68f}, 0.0f, 1.0f),
+                     makeMaterial("red", {1.0f, 0.065f, 0.05f}, 0.0f, 1.0f),
+                     makeMaterial("green", {0.14f, 0.45f, 0.091f}, 0.0f, 1.0f),
+                     makeMaterial("light", {0.78f, 0.78f, 0.78f}, 0.0f, 1.0f)};
+  const glm::vec3 lightRadiance{17.0f, 12.0f, 4.0f};
+  scene.materials[kLight].emission = lightRadiance;
+
+  addQuad(scene, "floor", {{{552.8f, 0, 0}, {0, 0, 0}, {0, 0, 559.2f}, {549.6f, 0, 559.2f}}}, kWhite);
+  addQuad(scene, "ceiling", {{{556, 548.8f, 0}, {556, 548.8f, 559.2f}, {0, 548.8f, 559.2f}, {0, 548.8f, 0}}}, kWhite);
+  addQuad(scene, "back wall", {{{549.6f, 0, 559.2f}, {0, 0, 559.2f}, {0, 548.8f, 559.2f}, {556, 548.8f, 559.2f}}},
+          kWhite);
+  addQuad(scene, "right wall", {{{0, 0, 559.2f}, {0, 0, 0}, {0, 548.8f, 0}, {0, 548.8f, 559.2f}}}, kGreen);
+  addQuad(scene, "left wall", {{{552.8f, 0, 0}, {549.6f, 0, 559.2f}, {556, 548.8f, 559.2f}, {556, 548.8f, 0}}}, kRed);
+
+  // A block is its top quad and four sides; each side runs from a footprint
+  // corner up to the top.
+  const auto addBlock = [&](const std::string& name, const std::array<glm::vec2, 4>& footprint, float height) {
+    const auto at = [&](int k, float y) { return glm::vec3(footprint[k].x, y, footprint[k].y); };
+    addQuad(scene, name + " top", {at(0, height), at(1, height), at(2, height), at(3, height)}, kWhite);
+    for (int k = 0; k < 4; ++k) {
+      const int previous = (k + 3) % 4;  // as published: corner k up, across to corner k - 1, down
+      addQuad(scene, name + " side " + std::to_string(k),
+              {at(k, 0), at(k, height), at(previous, height), at(previous, 0)}, kWhite);
+    }
+  };
+  addBlock("short block", {{{130, 65}, {82, 225}, {240, 272}, {290, 114}}}, 165.0f);
+  addBlock("tall block", {{{423, 247}, {265, 296}, {314, 456}, {472, 406}}}, 330.0f);
+
+  // The light: 130 x 105 mm at y = 548, 0.8 mm below the ceiling, facing down.
+  const std::array<glm::vec3, 4> light{{{343, 548, 227}, {343, 548, 332}, {213, 548, 332}, {213, 548, 227}}};
+  addQuad(scene, "light", light, kLight);
+  scene.areaLights.push_back({light[0], light[1] - light[0], light[3] - light[0], lightRadiance});
+
+  // The published camera: 35 mm focal length, 25 mm film, so a field of view
+  // of 2 atan(12.5 / 35) = 39.3°.
+  scene.camera = {{278, 273, -800}, {278, 273, 0}, {0, 1, 0}, float(2.0 * std::atan(12.5 / 35.0) * 180.0 / kPi)};
+  scene.background = glm::vec3(0.0f);
+  scene.settings.accel = AccelKind::HierarchicalGrid;
+  return scene;
+}
+
+Scene makeBuiltinScene(std::string_view spec) {
   const auto colon = spec.find(':');
   const std::string_view name = spec.substr(0, colon);
   const bool hasArg = colon != std::string_view::npos;
   const std::string_view arg = hasArg ? spec.substr(colon + 1) : std::string_view{};
+  const auto seed = [&] { return hasArg ? parseArgument<std::uint64_t>(spec, arg) : std::uint64_t(1); };
   if (name == "sphereflake") {
     const int level = hasArg ? parseArgument<int>(spec, arg) : 4;
     if (level > kMaxSphereflakeLevel)
       badSpec(spec, "level " + std::to_string(level) + " is above the maximum " +
                         std::to_string(kMaxSphereflakeLevel));
-    return makeSphereflake(level);
+    return makeSphereflakeScene(level);
   }
-  if (name == "triangles") return makeTrianglesScene(hasArg ? parseArgument<std::uint64_t>(spec, arg) : 1);
+  if (name == "triangles") return makeTrianglesScene(seed());
+  if (name == "triangles-expanding") return makeExpandingTrianglesScene(seed());
+  if (name == "cornell") {
+    if (hasArg) badSpec(spec, "cornell takes no argument");
+    return makeCornellScene();
+  }
   badSpec(spec, "unknown scene");
 }
 
-std::string builtinSceneList() { return "sphereflake[:LEVEL], triangles[:SEED]"; }
+std::string builtinSceneList() {
+  return "sphereflake[:LEVEL], triangles[:SEED], triangles-expanding[:SEED], cornell";
+}
 
 }  // namespace hgrid

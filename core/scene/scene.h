@@ -66,6 +66,9 @@ struct SceneObject {
 struct PointLight {
   glm::vec3 position{0.0f};
   glm::vec3 intensity{1.0f};  // radiant intensity: irradiance = intensity * cos / r^2
+  // false: irradiance = intensity * cos, no distance falloff. The SPD scenes
+  // (sphereflake) define their lights that way, as NFF renderers shade them.
+  bool falloff = true;
 };
 
 // A parallelogram light: corner + s*edgeU + t*edgeV for s, t in [0, 1],

@@ -1,18 +1,28 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <numbers>
+#include <set>
 #include <variant>
 
 #include <glm/geometric.hpp>
 
-#include "scene/builtin_geometry.h"
+#include "scene/builtin_scenes.h"
 
 using namespace hgrid;
 
 namespace {
-std::size_t countSpheres(const BuiltinScene& scene) {
+// The engine's shapes of a built-in scene: what `hgrid check` traces.
+std::vector<Shape> shapesOf(const Scene& scene) {
+  const SceneGeometryView view = buildGeometry(scene);
+  std::vector<Shape> shapes;
+  for (ObjectId id : view.geometry.liveIds()) shapes.push_back(view.geometry.shape(id));
+  return shapes;
+}
+
+std::size_t countSpheres(const std::vector<Shape>& shapes) {
   std::size_t n = 0;
-  for (const Shape& s : scene.shapes) n += std::holds_alternative<Sphere>(s);
+  for (const Shape& s : shapes) n += std::holds_alternative<Sphere>(s);
   return n;
 }
 
@@ -38,20 +48,21 @@ TEST_CASE("Sphereflake sphere counts are sum 9^n", "[scene][builtin]") {
     for (int n = 0; n <= level; ++n) formula += std::size_t(std::pow(9.0, n));
     CHECK(formula == expected[level]);
     CHECK(sphereflakeSphereCount(level) == formula);
-    const BuiltinScene scene = makeSphereflake(level);
-    CHECK(countSpheres(scene) == formula);
-    CHECK(scene.shapes.size() == formula + 2);  // plus the two floor triangles
+    const std::vector<Shape> shapes = shapesOf(makeSphereflakeScene(level));
+    CHECK(countSpheres(shapes) == formula);
+    CHECK(shapes.size() == formula + 2);  // plus the two floor triangles
   }
 }
 
 TEST_CASE("Sphereflake root, floor and camera follow SPD balls", "[scene][builtin]") {
-  const BuiltinScene scene = makeSphereflake();
+  const Scene scene = makeSphereflakeScene();
+  const std::vector<Shape> shapes = shapesOf(scene);
   CHECK(scene.name == "sphereflake:4");
-  const auto& root = std::get<Sphere>(scene.shapes.front());
+  const auto& root = std::get<Sphere>(shapes.front());
   CHECK(root.center == glm::vec3(0.0f));
   CHECK(root.radius == 0.5f);
-  for (std::size_t i = scene.shapes.size() - 2; i < scene.shapes.size(); ++i) {
-    const auto& t = std::get<Triangle>(scene.shapes[i]);
+  for (std::size_t i = shapes.size() - 2; i < shapes.size(); ++i) {
+    const auto& t = std::get<Triangle>(shapes[i]);
     for (const glm::vec3& v : {t.v0, t.v1, t.v2}) {
       CHECK(v.z == -0.5f);
       CHECK(std::fabs(v.x) == 12.0f);
@@ -66,11 +77,11 @@ TEST_CASE("Sphereflake root, floor and camera follow SPD balls", "[scene][builti
 
 TEST_CASE("Sphereflake children touch their parent, a third its size, never pointing down", "[scene][builtin]") {
   const int level = 4;
-  const BuiltinScene scene = makeSphereflake(level);
+  const std::vector<Shape> shapes = shapesOf(makeSphereflakeScene(level));
   // Growth direction of every sphere: +Z for the root, else from its parent.
-  std::vector<glm::vec3> growth(scene.shapes.size(), glm::vec3(0, 0, 1));
+  std::vector<glm::vec3> growth(shapes.size(), glm::vec3(0, 0, 1));
   std::size_t children = 0;
-  forEachChild(scene.shapes, 0, level, [&](const Sphere& p, const Sphere& c, std::size_t parent, std::size_t child) {
+  forEachChild(shapes, 0, level, [&](const Sphere& p, const Sphere& c, std::size_t parent, std::size_t child) {
     ++children;
     CHECK(c.radius == Approx(p.radius / 3.0f).epsilon(1e-6));
     const glm::vec3 offset = c.center - p.center;
@@ -85,23 +96,25 @@ TEST_CASE("Sphereflake children touch their parent, a third its size, never poin
 }
 
 TEST_CASE("Sphereflake levels out of range are rejected", "[scene][builtin][input]") {
-  CHECK_THROWS_AS(makeSphereflake(-1), std::invalid_argument);
-  CHECK_THROWS_AS(makeSphereflake(kMaxSphereflakeLevel + 1), std::invalid_argument);
+  CHECK_THROWS_AS(makeSphereflakeScene(-1), std::invalid_argument);
+  CHECK_THROWS_AS(makeSphereflakeScene(kMaxSphereflakeLevel + 1), std::invalid_argument);
   CHECK_THROWS_WITH(makeBuiltinScene("sphereflake:x"), Catch::Contains("'x'"));
   CHECK_THROWS_WITH(makeBuiltinScene("teapot"), Catch::Contains("unknown scene") && Catch::Contains("sphereflake"));
-  CHECK(makeBuiltinScene("sphereflake:2").shapes.size() == 91 + 2);
+  CHECK(makeBuiltinScene("sphereflake:2").objects.size() == 91 + 2);
+  CHECK_THROWS_WITH(makeBuiltinScene("cornell:2"), Catch::Contains("no argument"));
 }
 
 TEST_CASE("Triangles scene: 200 triangles over a one-object ground plane, deterministic", "[scene][builtin]") {
-  const BuiltinScene a = makeTrianglesScene(7), b = makeTrianglesScene(7), c = makeTrianglesScene(8);
-  REQUIRE(a.shapes.size() == 201);
-  const auto tri = [](const BuiltinScene& s, std::size_t i) { return std::get<Triangle>(s.shapes[i]); };
+  const Scene scene = makeTrianglesScene(7);
+  REQUIRE(scene.objects.size() == 201);
+  const std::vector<Shape> a = shapesOf(scene), b = shapesOf(makeTrianglesScene(7)), c = shapesOf(makeTrianglesScene(8));
+  const auto tri = [](const std::vector<Shape>& s, std::size_t i) { return std::get<Triangle>(s[i]); };
   // Object 0 is the ground plane, far larger than any other triangle.
   const Triangle ground = tri(a, 0);
   CHECK(ground.v0.z == 0.0f);
   CHECK(ground.bounds().diagonal() > 40.0f);
   bool differs = false;
-  for (std::size_t i = 0; i < a.shapes.size(); ++i) {
+  for (std::size_t i = 0; i < a.size(); ++i) {
     const Triangle ta = tri(a, i), tb = tri(b, i);
     CHECK((ta.v0 == tb.v0 && ta.v1 == tb.v1 && ta.v2 == tb.v2));
     differs |= ta.v0 != tri(c, i).v0;
@@ -112,4 +125,101 @@ TEST_CASE("Triangles scene: 200 triangles over a one-object ground plane, determ
   }
   CHECK(differs);
   CHECK(makeBuiltinScene("triangles").name == "triangles:1");
+}
+
+TEST_CASE("Sphereflake materials, lights and background are SPD's", "[scene][builtin]") {
+  const Scene scene = makeSphereflakeScene(1);
+  REQUIRE(scene.materials.size() == 2);
+  const Material& floor = scene.materials[scene.objects.back().material];
+  CHECK(floor.baseColor == glm::vec3(1.0f, 0.75f, 0.33f));
+  CHECK(floor.ambient == 0.2f);
+  CHECK(floor.diffuse == 0.8f);
+  CHECK(floor.mirror == 0.0f);
+  const Material& ball = scene.materials[scene.objects.front().material];
+  CHECK(ball.baseColor == glm::vec3(1.0f, 0.9f, 0.7f));
+  CHECK(ball.ambient == 0.0f);
+  CHECK(ball.diffuse == 0.5f);
+  CHECK(ball.specular == 0.5f);
+  CHECK(ball.mirror == 0.5f);
+  // The highlight falls to one half at 37° off the mirror direction.
+  CHECK(std::pow(std::cos(37.0 * std::numbers::pi / 180.0), double(ball.phongExponent)) == Approx(0.5));
+  CHECK(ball.phongExponent == Approx(3.0827).epsilon(1e-4));
+
+  REQUIRE(scene.pointLights.size() == 3);
+  const glm::vec3 positions[] = {{4, 3, 2}, {1, -4, 4}, {-3, 1, 5}};
+  for (int i = 0; i < 3; ++i) {
+    CHECK(scene.pointLights[i].position == positions[i]);
+    CHECK(scene.pointLights[i].intensity == glm::vec3(float(1.0 / std::sqrt(3.0))));
+    CHECK_FALSE(scene.pointLights[i].falloff);
+  }
+  CHECK(scene.background == glm::vec3(0.078f, 0.361f, 0.753f));
+  CHECK(scene.settings.accel == AccelKind::HierarchicalGrid);
+  CHECK(scene.camera.from == glm::vec3(2.1f, 1.3f, 1.7f));
+}
+
+TEST_CASE("Expanding triangles move every triangle strictly away from the centre", "[scene][builtin]") {
+  const Scene still = makeTrianglesScene(3), scene = makeExpandingTrianglesScene(3);
+  REQUIRE(scene.objects.size() == 201);
+  REQUIRE(scene.motions.size() == 200);
+  // The same cloud as the triangles scene, over a smaller ground plane.
+  for (std::size_t i = 1; i < scene.objects.size(); ++i)
+    CHECK(scene.objects[i].transform.translation == still.objects[i].transform.translation);
+  const Aabb ground = shapeBounds(shapeOf(scene, scene.objects[0]));
+  CHECK(ground.diagonal() < shapeBounds(shapeOf(still, still.objects[0])).diagonal() / 1.5f);
+  std::set<SceneObjectId> moved;
+  for (const MotionPath& path : scene.motions) {
+    const SceneObject* object = scene.find(path.object);
+    REQUIRE(object != nullptr);
+    CHECK(object->name != "ground");
+    CHECK(path.positionAt(0.0f) == object->transform.translation);
+    float previous = glm::length(path.positionAt(0.0f));
+    for (float t : {0.25f, 1.0f, 4.0f, 20.0f}) {
+      const float distance = glm::length(path.positionAt(t));
+      CHECK(distance > previous);
+      previous = distance;
+      // Up and out: never down through the ground plane.
+      CHECK(path.positionAt(t).z >= object->transform.translation.z);
+    }
+    moved.insert(path.object);
+  }
+  CHECK(moved.size() == 200);
+}
+
+TEST_CASE("Cornell box: the published measurements, a ceiling light, the published camera", "[scene][builtin]") {
+  const Scene scene = makeCornellScene();
+  const std::vector<Shape> shapes = shapesOf(scene);
+  // 5 walls, 2 blocks of 5 quads and the light quad, two triangles each.
+  CHECK(shapes.size() == 2 * (5 + 10 + 1));
+  const auto hasVertex = [&](const glm::vec3& p) {
+    for (const Shape& s : shapes) {
+      const Triangle& t = std::get<Triangle>(s);
+      if (t.v0 == p || t.v1 == p || t.v2 == p) return true;
+    }
+    return false;
+  };
+  CHECK(hasVertex({552.8f, 0.0f, 0.0f}));       // floor and red wall
+  CHECK(hasVertex({556.0f, 548.8f, 559.2f}));   // ceiling, back and red wall
+  CHECK(hasVertex({240.0f, 165.0f, 272.0f}));   // short block top
+  CHECK(hasVertex({314.0f, 330.0f, 456.0f}));   // tall block top
+  CHECK(scene.materials[0].name == "white");
+  REQUIRE(scene.areaLights.size() == 1);
+  const AreaLight& light = scene.areaLights.front();
+  CHECK(light.corner == glm::vec3(343.0f, 548.0f, 227.0f));
+  CHECK(glm::length(glm::cross(light.edgeU, light.edgeV)) == Approx(130.0 * 105.0));
+  CHECK(glm::cross(light.edgeU, light.edgeV).y < 0.0f);  // it shines down into the box
+  bool emissive = false;
+  for (const SceneObject& o : scene.objects) emissive |= scene.materials[o.material].emission != glm::vec3(0.0f);
+  CHECK(emissive);
+  CHECK(scene.camera.from == glm::vec3(278.0f, 273.0f, -800.0f));
+  CHECK(scene.camera.at == glm::vec3(278.0f, 273.0f, 0.0f));
+  CHECK(scene.camera.fovDegrees == Approx(39.3f).margin(0.05f));
+}
+
+TEST_CASE("Every built-in scene builds its geometry and lists itself", "[scene][builtin]") {
+  for (const char* spec : {"sphereflake:1", "triangles", "triangles-expanding", "cornell"}) {
+    const Scene scene = makeBuiltinScene(spec);
+    CHECK(buildGeometry(scene).geometry.liveCount() == scene.objects.size());
+    CHECK(scene.nextId == scene.objects.size());
+    CHECK(builtinSceneList().find(std::string(spec).substr(0, std::string(spec).find(':'))) != std::string::npos);
+  }
 }

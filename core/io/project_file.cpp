@@ -1,0 +1,471 @@
+#include "io/project_file.h"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <unordered_set>
+
+#include <unistd.h>
+
+#include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
+
+#include "geometry/input_check.h"
+#include "io/mesh_import.h"
+
+namespace hgrid {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Keys in the order they were written, so the text is deterministic and
+// reads in a sensible order ("format" and "version" first).
+using Json = nlohmann::ordered_json;
+
+constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t(1) << 31;  // 2 GiB
+constexpr std::size_t kMaxArrayLength = 100'000'000;
+
+// ---------------------------------------------------------------- reading
+
+// A value in the document with its JSON path, so that every complaint names
+// the file and the field ("/objects/3/transform/scale").
+class Node {
+ public:
+  Node(const Json& value, std::string path, const std::string& file)
+      : m_value(value), m_path(std::move(path)), m_file(file) {}
+
+  [[noreturn]] void fail(const std::string& why) const {
+    throw ProjectError(m_file + ": " + (m_path.empty() ? "/" : m_path) + ": " + why);
+  }
+  const std::string& path() const { return m_path; }
+
+  bool has(const char* key) const { return object().contains(key); }
+  Node operator[](const char* key) const {
+    const Json& obj = object();
+    const auto it = obj.find(key);
+    if (it == obj.end()) Node(m_value, m_path + "/" + key, m_file).fail("missing");
+    return {*it, m_path + "/" + key, m_file};
+  }
+  // Calls read(member) when the member is there: optional fields keep the
+  // scene model's defaults.
+  template <typename Read>
+  void optional(const char* key, Read&& read) const {
+    if (has(key)) read((*this)[key]);
+  }
+
+  // The elements of an array of at most maxLength (exactly `length` if given).
+  std::vector<Node> elements(std::size_t maxLength = kMaxArrayLength, std::size_t exactLength = 0) const {
+    if (!m_value.is_array()) fail("expected an array, got " + typeName());
+    const std::size_t n = m_value.size();
+    if (exactLength != 0 && n != exactLength)
+      fail("expected " + std::to_string(exactLength) + " elements, got " + std::to_string(n));
+    if (n > maxLength) fail(std::to_string(n) + " elements is more than the limit " + std::to_string(maxLength));
+    std::vector<Node> out;
+    out.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) out.emplace_back(m_value[i], m_path + "/" + std::to_string(i), m_file);
+    return out;
+  }
+
+  // A finite number that fits a float.
+  float number() const {
+    if (!m_value.is_number()) fail("expected a number, got " + typeName());
+    const double d = m_value.get<double>();
+    const float f = float(d);
+    if (!std::isfinite(d) || !std::isfinite(f)) fail("number is not finite or out of float range");
+    return f;
+  }
+  float number(float lo, float hi) const {
+    const float f = number();
+    if (!(f >= lo && f <= hi))
+      fail("value " + std::to_string(f) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return f;
+  }
+  std::uint64_t integer(std::uint64_t lo, std::uint64_t hi) const {
+    if (!m_value.is_number_integer()) fail("expected an integer, got " + typeName());
+    if (m_value.is_number_unsigned() || m_value.get<std::int64_t>() >= 0) {
+      const std::uint64_t v = m_value.get<std::uint64_t>();
+      if (v >= lo && v <= hi) return v;
+    }
+    fail("value " + m_value.dump() + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  }
+  std::string string() const {
+    if (!m_value.is_string()) fail("expected a string, got " + typeName());
+    return m_value.get<std::string>();
+  }
+  bool boolean() const {
+    if (!m_value.is_boolean()) fail("expected true or false, got " + typeName());
+    return m_value.get<bool>();
+  }
+  glm::vec3 vec3() const {
+    const std::vector<Node> e = elements(3, 3);
+    return {e[0].number(), e[1].number(), e[2].number()};
+  }
+
+ private:
+  const Json& object() const {
+    if (!m_value.is_object()) fail("expected an object, got " + typeName());
+    return m_value;
+  }
+  std::string typeName() const { return m_value.type_name(); }
+
+  const Json& m_value;
+  std::string m_path;
+  const std::string& m_file;
+};
+
+constexpr std::array<std::pair<ShapeKind, std::string_view>, 3> kKindNames{{
+    {ShapeKind::Sphere, "sphere"},
+    {ShapeKind::Triangle, "triangle"},
+    {ShapeKind::Mesh, "mesh"},
+}};
+
+std::string_view kindName(ShapeKind kind) {
+  for (const auto& [k, name] : kKindNames)
+    if (k == kind) return name;
+  return "?";
+}
+
+ShapeKind readKind(const Node& node) {
+  const std::string name = node.string();
+  for (const auto& [k, n] : kKindNames)
+    if (n == name) return k;
+  node.fail("unknown kind '" + name + "' (known: sphere, triangle, mesh)");
+}
+
+AccelKind readAccel(const Node& node) {
+  const std::string name = node.string();
+  if (const auto kind = parseAccelKind(name)) return *kind;
+  std::string known;
+  for (AccelKind k : allAccelKinds()) known.append(known.empty() ? "" : ", ").append(accelName(k));
+  node.fail("unknown structure '" + name + "' (known: " + known + ")");
+}
+
+Transform readTransform(const Node& node) {
+  Transform t;
+  node.optional("translation", [&](const Node& n) { t.translation = n.vec3(); });
+  node.optional("rotation", [&](const Node& n) {
+    const std::vector<Node> e = n.elements(4, 4);
+    t.rotation = glm::quat(e[0].number(), e[1].number(), e[2].number(), e[3].number());
+    if (std::fabs(glm::length(t.rotation) - 1.0f) > 1e-3f) n.fail("rotation is not a unit quaternion [w, x, y, z]");
+  });
+  node.optional("scale", [&](const Node& n) { t.scale = n.vec3(); });
+  return t;
+}
+
+Material readMaterial(const Node& node) {
+  Material m;
+  node.optional("name", [&](const Node& n) { m.name = n.string(); });
+  node.optional("baseColor", [&](const Node& n) { m.baseColor = n.vec3(); });
+  node.optional("ambient", [&](const Node& n) { m.ambient = n.number(); });
+  node.optional("diffuse", [&](const Node& n) { m.diffuse = n.number(); });
+  node.optional("specular", [&](const Node& n) { m.specular = n.number(); });
+  node.optional("phongExponent", [&](const Node& n) { m.phongExponent = n.number(0.0f, 1e6f); });
+  node.optional("mirror", [&](const Node& n) { m.mirror = n.number(); });
+  node.optional("emission", [&](const Node& n) { m.emission = n.vec3(); });
+  return m;
+}
+
+// Resolves the mesh's path against the project's folder and imports it.
+MeshResource readMesh(const Node& node, const fs::path& projectDir) {
+  MeshResource mesh;
+  node.optional("name", [&](const Node& n) { mesh.name = n.string(); });
+  const Node pathNode = node["path"];
+  const fs::path relative = fs::path(pathNode.string());
+  if (relative.empty()) pathNode.fail("empty mesh path");
+  const fs::path resolved = (projectDir / relative).lexically_normal();
+  std::error_code ec;
+  if (!fs::is_regular_file(resolved, ec)) pathNode.fail("no such mesh file: " + resolved.string());
+  try {
+    mesh.blas = std::make_shared<const MeshBlas>(importMesh(resolved));
+  } catch (const std::exception& e) {  // ImportError, InvalidGeometry
+    pathNode.fail(e.what());
+  }
+  mesh.path = resolved.string();
+  if (mesh.name.empty()) mesh.name = resolved.filename().string();
+  return mesh;
+}
+
+SceneObject readObject(const Node& node, const Scene& scene) {
+  SceneObject o;
+  o.id = SceneObjectId(node["id"].integer(0, std::numeric_limits<SceneObjectId>::max() - 1));
+  node.optional("name", [&](const Node& n) { o.name = n.string(); });
+  o.kind = readKind(node["kind"]);
+  node.optional("transform", [&](const Node& n) { o.transform = readTransform(n); });
+  node.optional("material", [&](const Node& n) {
+    if (scene.materials.empty()) n.fail("the project has no materials");
+    o.material = std::uint32_t(n.integer(0, scene.materials.size() - 1));
+  });
+  if (o.kind == ShapeKind::Triangle) {
+    const std::vector<Node> v = node["vertices"].elements(3, 3);
+    for (int k = 0; k < 3; ++k) o.vertices[k] = v[k].vec3();
+  }
+  if (o.kind == ShapeKind::Mesh) {
+    const Node mesh = node["mesh"];
+    if (scene.meshes.empty()) mesh.fail("the project has no meshes");
+    o.mesh = std::uint32_t(mesh.integer(0, scene.meshes.size() - 1));
+  }
+  // The engine must accept the shape too (a zero scale, a degenerate
+  // transform): reject the file now, not in the first render.
+  try {
+    shapeOf(scene, o);
+  } catch (const InvalidGeometry& e) {
+    node.fail(e.what());
+  }
+  return o;
+}
+
+MotionPath readMotion(const Node& node, const std::unordered_set<SceneObjectId>& ids) {
+  MotionPath m;
+  const Node object = node["object"];
+  m.object = SceneObjectId(object.integer(0, std::numeric_limits<SceneObjectId>::max()));
+  if (!ids.contains(m.object)) object.fail("no object has id " + std::to_string(m.object));
+  node.optional("base", [&](const Node& n) { m.base = n.vec3(); });
+  node.optional("velocity", [&](const Node& n) { m.velocity = n.vec3(); });
+  node.optional("amplitude", [&](const Node& n) { m.amplitude = n.vec3(); });
+  node.optional("frequency", [&](const Node& n) { m.frequency = n.number(); });
+  node.optional("phase", [&](const Node& n) { m.phase = n.number(); });
+  return m;
+}
+
+void readCamera(const Node& node, Camera& camera) {
+  node.optional("from", [&](const Node& n) { camera.from = n.vec3(); });
+  node.optional("at", [&](const Node& n) { camera.at = n.vec3(); });
+  node.optional("up", [&](const Node& n) { camera.up = n.vec3(); });
+  node.optional("fov", [&](const Node& n) { camera.fovDegrees = n.number(0.01f, 179.0f); });
+  if (camera.from == camera.at) node.fail("camera 'from' and 'at' are the same point");
+}
+
+void readSettings(const Node& node, SceneSettings& settings) {
+  AccelSettings& a = settings.accelSettings;
+  node.optional("accel", [&](const Node& n) { settings.accel = readAccel(n); });
+  node.optional("resolution", [&](const Node& n) { a.resolution = int(n.integer(0, 65536)); });
+  node.optional("levels", [&](const Node& n) { a.levels = int(n.integer(0, 32)); });
+  node.optional("branching", [&](const Node& n) {
+    a.branching = int(n.integer(2, 4));
+    if (a.branching == 3) n.fail("branching must be 2 or 4");
+  });
+  node.optional("rebuildThreshold", [&](const Node& n) { a.rebuildThreshold = n.number(1.0f, 1e6f); });
+}
+
+// Brings an older document up to kProjectVersion, one step per version: a
+// change to the format bumps kProjectVersion and adds the step from the
+// version before it here. Version 1 is the first, so there is none yet.
+using UpgradeStep = void (*)(Json& document);
+constexpr std::array<UpgradeStep, kProjectVersion - 1> kUpgradeSteps{};
+
+void upgrade(Json& document, int version) {
+  for (int v = version; v < kProjectVersion; ++v) kUpgradeSteps[std::size_t(v - 1)](document);
+  document["version"] = kProjectVersion;
+}
+
+Scene readScene(const Node& root, const fs::path& projectDir) {
+  Scene scene;
+  root.optional("name", [&](const Node& n) { scene.name = n.string(); });
+  root.optional("settings", [&](const Node& n) { readSettings(n, scene.settings); });
+  root.optional("camera", [&](const Node& n) { readCamera(n, scene.camera); });
+  root.optional("background", [&](const Node& n) { scene.background = n.vec3(); });
+  root.optional("materials", [&](const Node& n) {
+    scene.materials.clear();
+    for (const Node& m : n.elements()) scene.materials.push_back(readMaterial(m));
+  });
+  root.optional("meshes", [&](const Node& n) {
+    for (const Node& m : n.elements()) scene.meshes.push_back(readMesh(m, projectDir));
+  });
+  std::unordered_set<SceneObjectId> ids;
+  SceneObjectId maxId = 0;
+  for (const Node& o : root["objects"].elements()) {
+    SceneObject object = readObject(o, scene);
+    if (!ids.insert(object.id).second) o["id"].fail("id " + std::to_string(object.id) + " is used twice");
+    maxId = std::max(maxId, object.id);
+    scene.objects.push_back(std::move(object));
+  }
+  scene.nextId = scene.objects.empty() ? 0 : maxId + 1;
+  root.optional("nextId", [&](const Node& n) {
+    const auto next = SceneObjectId(n.integer(0, std::numeric_limits<SceneObjectId>::max()));
+    if (next < scene.nextId) n.fail("nextId " + std::to_string(next) + " is not above every object id");
+    scene.nextId = next;
+  });
+  root.optional("pointLights", [&](const Node& n) {
+    for (const Node& l : n.elements()) {
+      PointLight light;
+      light.position = l["position"].vec3();
+      l.optional("intensity", [&](const Node& v) { light.intensity = v.vec3(); });
+      l.optional("falloff", [&](const Node& v) { light.falloff = v.boolean(); });
+      scene.pointLights.push_back(light);
+    }
+  });
+  root.optional("areaLights", [&](const Node& n) {
+    for (const Node& l : n.elements()) {
+      AreaLight light;
+      light.corner = l["corner"].vec3();
+      light.edgeU = l["edgeU"].vec3();
+      light.edgeV = l["edgeV"].vec3();
+      l.optional("radiance", [&](const Node& v) { light.radiance = v.vec3(); });
+      if (glm::length(glm::cross(light.edgeU, light.edgeV)) == 0.0f) l.fail("the light's edges span no area");
+      scene.areaLights.push_back(light);
+    }
+  });
+  root.optional("motions", [&](const Node& n) {
+    for (const Node& m : n.elements()) scene.motions.push_back(readMotion(m, ids));
+  });
+  return scene;
+}
+
+// ---------------------------------------------------------------- writing
+
+// The double whose shortest decimal form is the float's shortest form, so the
+// file says 0.9, not 0.8999999761581421, and reads back as the same float.
+double shortest(float f) {
+  char buffer[32];
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, f).ptr;
+  double d = 0.0;
+  std::from_chars(buffer, end, d);
+  return d;
+}
+
+Json toJson(const glm::vec3& v) { return Json::array({shortest(v.x), shortest(v.y), shortest(v.z)}); }
+
+Json toJson(const Material& m) {
+  return {{"name", m.name},
+          {"baseColor", toJson(m.baseColor)},
+          {"ambient", shortest(m.ambient)},
+          {"diffuse", shortest(m.diffuse)},
+          {"specular", shortest(m.specular)},
+          {"phongExponent", shortest(m.phongExponent)},
+          {"mirror", shortest(m.mirror)},
+          {"emission", toJson(m.emission)}};
+}
+
+Json toJson(const SceneObject& o) {
+  const glm::quat& q = o.transform.rotation;
+  Json j = {{"id", o.id},
+            {"name", o.name},
+            {"kind", kindName(o.kind)},
+            {"transform",
+             {{"translation", toJson(o.transform.translation)},
+              {"rotation", Json::array({shortest(q.w), shortest(q.x), shortest(q.y), shortest(q.z)})},
+              {"scale", toJson(o.transform.scale)}}},
+            {"material", o.material}};
+  if (o.kind == ShapeKind::Triangle)
+    j["vertices"] = Json::array({toJson(o.vertices[0]), toJson(o.vertices[1]), toJson(o.vertices[2])});
+  if (o.kind == ShapeKind::Mesh) j["mesh"] = o.mesh;
+  return j;
+}
+
+// A mesh path relative to the project's folder, with '/' on every platform.
+std::string relativeMeshPath(const MeshResource& mesh, const fs::path& projectDir, const fs::path& file) {
+  if (mesh.path.empty())
+    throw ProjectError(file.string() + ": mesh '" + mesh.name + "' was generated, not imported: it has no file to refer to");
+  const fs::path absolute = fs::absolute(mesh.path).lexically_normal();
+  const fs::path relative = absolute.lexically_relative(projectDir);
+  return (relative.empty() ? absolute : relative).generic_string();
+}
+
+fs::path projectFolder(const fs::path& file) { return fs::absolute(file).lexically_normal().parent_path(); }
+
+}  // namespace
+
+std::string serializeProject(const Scene& scene, const fs::path& file) {
+  const fs::path dir = projectFolder(file);
+  const AccelSettings& a = scene.settings.accelSettings;
+  Json root = {{"format", kProjectFormat},
+               {"version", kProjectVersion},
+               {"name", scene.name},
+               {"settings",
+                {{"accel", accelName(scene.settings.accel)},
+                 {"resolution", a.resolution},
+                 {"levels", a.levels},
+                 {"branching", a.branching},
+                 {"rebuildThreshold", shortest(a.rebuildThreshold)}}},
+               {"camera",
+                {{"from", toJson(scene.camera.from)},
+                 {"at", toJson(scene.camera.at)},
+                 {"up", toJson(scene.camera.up)},
+                 {"fov", shortest(scene.camera.fovDegrees)}}},
+               {"background", toJson(scene.background)}};
+  Json& materials = root["materials"] = Json::array();
+  for (const Material& m : scene.materials) materials.push_back(toJson(m));
+  Json& meshes = root["meshes"] = Json::array();
+  for (const MeshResource& m : scene.meshes)
+    meshes.push_back({{"name", m.name}, {"path", relativeMeshPath(m, dir, file)}});
+  Json& objects = root["objects"] = Json::array();
+  for (const SceneObject& o : scene.objects) objects.push_back(toJson(o));
+  root["nextId"] = scene.nextId;
+  Json& points = root["pointLights"] = Json::array();
+  for (const PointLight& l : scene.pointLights)
+    points.push_back({{"position", toJson(l.position)}, {"intensity", toJson(l.intensity)}, {"falloff", l.falloff}});
+  Json& areas = root["areaLights"] = Json::array();
+  for (const AreaLight& l : scene.areaLights)
+    areas.push_back({{"corner", toJson(l.corner)},
+                     {"edgeU", toJson(l.edgeU)},
+                     {"edgeV", toJson(l.edgeV)},
+                     {"radiance", toJson(l.radiance)}});
+  Json& motions = root["motions"] = Json::array();
+  for (const MotionPath& m : scene.motions)
+    motions.push_back({{"object", m.object},
+                       {"base", toJson(m.base)},
+                       {"velocity", toJson(m.velocity)},
+                       {"amplitude", toJson(m.amplitude)},
+                       {"frequency", shortest(m.frequency)},
+                       {"phase", shortest(m.phase)}});
+  return root.dump(2) + "\n";
+}
+
+Scene parseProject(std::string_view text, const fs::path& file) {
+  const std::string name = file.string();
+  Json document;
+  try {
+    document = Json::parse(text.begin(), text.end());
+  } catch (const Json::parse_error& e) {
+    throw ProjectError(name + ": not valid JSON (byte " + std::to_string(e.byte) + "): " + e.what());
+  }
+  const Node root(document, "", name);
+  if (root["format"].string() != kProjectFormat)
+    root["format"].fail("expected \"" + std::string(kProjectFormat) + "\"");
+  const int version = int(root["version"].integer(1, std::numeric_limits<int>::max()));
+  if (version > kProjectVersion)
+    root["version"].fail("version " + std::to_string(version) + " is newer than this build reads (up to " +
+                         std::to_string(kProjectVersion) + ")");
+  upgrade(document, version);
+  return readScene(root, projectFolder(file));
+}
+
+Scene loadProject(const fs::path& file) {
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(file, ec);
+  if (ec) throw ProjectError(file.string() + ": cannot read: " + ec.message());
+  if (size > kMaxFileBytes)
+    throw ProjectError(file.string() + ": " + std::to_string(size) + " bytes is larger than a project can be");
+  std::ifstream in(file, std::ios::binary);
+  std::string text(size, '\0');
+  if (!in.read(text.data(), std::streamsize(size))) throw ProjectError(file.string() + ": cannot read");
+  return parseProject(text, file);
+}
+
+void saveProject(const Scene& scene, const fs::path& file) {
+  const std::string text = serializeProject(scene, file);
+  // The temporary lives beside the project, so the rename stays on one file
+  // system and is atomic; the pid keeps two processes' saves apart.
+  fs::path temporary = file;
+  temporary += ".tmp-" + std::to_string(::getpid());
+  const auto failed = [&](const std::string& why) {
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+    return ProjectError(file.string() + ": cannot save: " + why);
+  };
+  std::FILE* out = std::fopen(temporary.c_str(), "wb");
+  if (!out) throw failed("cannot create " + temporary.string());
+  const bool written = std::fwrite(text.data(), 1, text.size(), out) == text.size() && std::fflush(out) == 0 &&
+                       ::fsync(::fileno(out)) == 0;
+  if (std::fclose(out) != 0 || !written) throw failed("writing " + temporary.string() + " failed");
+  std::error_code ec;
+  fs::rename(temporary, file, ec);
+  if (ec) throw failed(ec.message());
+}
+
+}  // namespace hgrid
