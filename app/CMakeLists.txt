@@ -7,5 +7,6 @@ add_executable(hgrid
   scene_loader.cpp
   rays_file.cpp
   check_command.cpp
+  render_command.cpp
 )
 target_link_libraries(hgrid PRIVATE hgrid_core hgrid_warnings)

@@ -12,6 +12,7 @@
 
 #include "check_command.h"
 #include "cli_args.h"
+#include "render_command.h"
 
 namespace {
 
@@ -26,6 +27,7 @@ struct Command {
 
 constexpr Command kCommands[] = {
     {"check", "compare acceleration structures with an oracle, ray by ray", runCheckCommand, printCheckUsage},
+    {"render", "ray trace a scene into a PNG or PFM image", runRenderCommand, printRenderUsage},
 };
 
 void printUsage(std::ostream& out) {

@@ -22,15 +22,21 @@ add_library(hgrid_core STATIC
   accel/hierarchical_grid.cpp
   accel/bvh.cpp
   accel/embree_accel.cpp
-  scene/builtin_geometry.cpp
+  scene/builtin_scenes.cpp
   scene/scene.cpp
+  render/film.cpp
+  render/tracer.cpp
+  render/progressive_renderer.cpp
   io/scene_import.cpp
   io/mesh_import.cpp
+  io/project_file.cpp
+  io/image_io.cpp
   io/mesh_checks.cpp
 )
 # OpenMesh (mesh checks and normals) is used by core alone.
 find_package(OpenMesh REQUIRED)
+find_package(PNG REQUIRED)
 target_include_directories(hgrid_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hgrid_core
   PUBLIC glm::glm TBB::tbb
-  PRIVATE embree assimp::assimp OpenMeshCore hgrid_warnings)
+  PRIVATE embree assimp::assimp nlohmann_json::nlohmann_json OpenMeshCore PNG::PNG hgrid_warnings)

@@ -20,16 +20,21 @@ add_executable(hgrid_core_tests
   accel/test_bvh.cpp
   accel/test_embree.cpp
   accel/test_real_meshes.cpp
-  scene/test_builtin_geometry.cpp
+  scene/test_builtin_scenes.cpp
   io/test_mesh_import.cpp
   io/test_scene_import.cpp
   io/test_mesh_checks.cpp
+  render/render_fixtures.cpp
+  render/test_tracer.cpp
+  render/test_progressive.cpp
+  render/test_image_io.cpp
 )
 target_link_libraries(hgrid_core_tests PRIVATE hgrid_core Catch2::Catch2 hgrid_warnings)
 target_include_directories(hgrid_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The real meshes live beside the checkout; tests skip visibly without them.
 target_compile_definitions(hgrid_core_tests PRIVATE
-  HGRID_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+  HGRID_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+  HGRID_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
 # A test case without its data folder prints the skip warning of
 # tests/test_data.h; CTest then reports it as skipped, not passed.
 catch_discover_tests(hgrid_core_tests PROPERTIES SKIP_REGULAR_EXPRESSION "HGRID_DATA_DIR not found")

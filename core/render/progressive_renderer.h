@@ -1,0 +1,103 @@
+// The progressive schedule of the viewport and the one-shot render of the
+// command line (DESIGN.md, "render/"). A ProgressiveRenderer runs one pass
+// per renderPass() call: previews at 1/8, 1/4 and 1/2 resolution (one ray
+// per block of 8x8, 4x4, 2x2 pixels, the block filled with its value), then
+// full resolution passes of one jittered sample per pixel, accumulated in a
+// Film until the target samples per pixel. A pass is tile-parallel on oneTBB
+// and checks a cancel flag before each tile; a cancelled pass is not counted
+// and runs again on the next call. Each sample's random numbers come from
+// (seed, pixel, sample index), so the image is bit-identical whatever the
+// number of threads. RenderSession (the worker thread) drives this class.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "accel/accelerator.h"
+#include "render/film.h"
+#include "render/image.h"
+#include "render/pinhole_camera.h"
+#include "render/tracer.h"
+#include "scene/scene.h"
+
+namespace hgrid {
+
+enum class RenderMode {
+  Shaded,   // Whitted shading (tracer.h)
+  Cost,     // heat map of cells visited + objects tested by the primary ray (heat_ramp.h)
+  Normals,  // primary rays only: the facing geometric normal as colour
+};
+
+std::string_view renderModeName(RenderMode mode);
+std::optional<RenderMode> parseRenderMode(std::string_view name);
+
+struct RenderOptions {
+  int width = 512;
+  int height = 512;
+  int spp = 4;  // full-resolution samples per pixel
+  RenderMode mode = RenderMode::Shaded;
+  std::uint64_t seed = 1;
+  TraceOptions trace;
+  bool previews = true;    // run the 1/8, 1/4, 1/2 passes first
+  float costScale = 0.0f;  // cost mode: the cost at the top of the ramp; 0 = the image's largest
+  int tileSize = 16;       // pixels of the pass per tile side
+};
+
+struct PassResult {
+  enum class Kind { Preview, Full, Cancelled, Finished };
+  Kind kind = Kind::Finished;
+  int blockSize = 1;        // pixels per preview pixel side; 1 for a full pass
+  int samplesPerPixel = 0;  // full-resolution samples accumulated after the pass
+};
+
+// Called from worker threads after each tile (thread-safe callbacks only).
+using TileProgress = std::function<void(std::size_t tilesDone, std::size_t tilesInPass)>;
+
+class ProgressiveRenderer {
+ public:
+  // The view must be the geometry the accelerator was built from; all three
+  // must outlive the renderer and stay unchanged while a pass runs.
+  ProgressiveRenderer(const Scene& scene, const SceneGeometryView& view, const Accelerator& accel,
+                      RenderOptions options);
+
+  PassResult renderPass(const std::atomic<bool>* cancel = nullptr, const TileProgress& progress = {});
+  void restart();  // back to the first pass, film cleared
+
+  bool finished() const;
+  int samplesPerPixel() const { return m_fullPasses; }
+  const RenderOptions& options() const { return m_options; }
+  // The displayable image so far: the latest preview until the first full
+  // pass, then the film's mean; in cost mode, mapped through the heat ramp.
+  Image image() const;
+  // The raw film mean (cost mode: cells, objects, their sum per pixel).
+  Image rawImage() const;
+
+ private:
+  int currentBlockSize() const;  // of the next pass: 8, 4, 2 or 1
+  glm::vec3 sample(float px, float py, Pcg32& rng) const;
+
+  RenderOptions m_options;
+  Tracer m_tracer;
+  PinholeCamera m_camera;
+  Film m_film;
+  Image m_preview;
+  std::vector<int> m_previewBlocks;  // still to run, in order
+  std::size_t m_previewsDone = 0;
+  int m_fullPasses = 0;
+};
+
+// The whole render at once (the command line): no previews, `options.spp`
+// full passes. Progress reports tiles done over all passes. Returns the
+// displayable image (see ProgressiveRenderer::image); a cancelled render
+// returns what was accumulated.
+Image render(const Scene& scene, const SceneGeometryView& view, const Accelerator& accel, RenderOptions options,
+             const std::atomic<bool>* cancel = nullptr, const TileProgress& progress = {});
+
+// Cost mode: raw per-pixel counts (channel z = cells + objects) to colours.
+Image costHeatMap(const Image& raw, float scale);
+
+}  // namespace hgrid

@@ -1,0 +1,130 @@
+#include "render/tracer.h"
+
+#include <cmath>
+#include <variant>
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+#include "math/float_util.h"
+
+namespace hgrid {
+
+Tracer::Tracer(const Scene& scene, const SceneGeometryView& view, const Accelerator& accel, TraceOptions options)
+    : m_scene(scene), m_view(view), m_accel(accel), m_options(options) {
+  // Normals of mesh instances transform by the inverse transpose; computed
+  // once per instance here rather than once per hit.
+  const SceneGeometry& g = view.geometry;
+  m_normalMatrix.assign(g.idCapacity(), glm::mat3(1.0f));
+  for (ObjectId id : g.liveIds())
+    if (const auto* mesh = std::get_if<MeshInstance>(&g.shape(id)))
+      m_normalMatrix[id] = glm::transpose(glm::inverse(glm::mat3(mesh->objectToWorld)));
+}
+
+SurfacePoint Tracer::surfaceAt(const Ray& ray, const Hit& hit) const {
+  SurfacePoint s;
+  s.position = ray.at(hit.t);
+  const Shape& shape = m_view.geometry.shape(hit.object);
+  glm::vec3 n;
+  if (const auto* sphere = std::get_if<Sphere>(&shape)) {
+    n = (s.position - sphere->center) / sphere->radius;
+  } else if (const auto* tri = std::get_if<Triangle>(&shape)) {
+    n = tri->geometricNormal();
+  } else {
+    const auto& mesh = std::get<MeshInstance>(shape);
+    n = m_normalMatrix[hit.object] * mesh.blas->mesh().triangle(hit.primitive).geometricNormal();
+  }
+  n = glm::normalize(n);
+  // Turn the normal to the side the ray came from: shadow and mirror rays
+  // leave from that side (there is no transmission).
+  s.normal = glm::dot(n, ray.direction) > 0.0f ? -n : n;
+  s.material = &m_scene.materials[m_scene.objects[m_view.objectIndex[hit.object]].material];
+  return s;
+}
+
+glm::vec3 Tracer::lightFrom(const SurfacePoint& s, const glm::vec3& origin, const glm::vec3& toEye,
+                            const glm::vec3& target, const glm::vec3& intensity, bool falloff) const {
+  // Shade from the surface point itself; only the shadow ray starts at the
+  // offset origin. Far from the world origin the offset spans many ulps of
+  // each coordinate, which on a small object would skew the light direction.
+  const glm::vec3 toLight = target - s.position;
+  const float distance2 = glm::dot(toLight, toLight);
+  if (!(distance2 > 0.0f)) return glm::vec3(0.0f);
+  const glm::vec3 wi = toLight / std::sqrt(distance2);
+  const float cosTheta = glm::dot(s.normal, wi);
+  if (cosTheta <= 0.0f) return glm::vec3(0.0f);
+  const glm::vec3 shadowPath = target - origin;
+  const float shadowLength = glm::length(shadowPath);
+  if (m_accel.occluded(Ray{origin, shadowPath / shadowLength, 0.0f, shadowLength * (1.0f - kShadowRayShortening)}))
+    return glm::vec3(0.0f);
+
+  const Material& m = *s.material;
+  const glm::vec3 irradiance = intensity * (falloff ? cosTheta / distance2 : cosTheta);
+  float highlight = 0.0f;
+  if (m.specular > 0.0f) {
+    const glm::vec3 mirrored = 2.0f * cosTheta * s.normal - wi;
+    const float rv = glm::dot(mirrored, toEye);
+    if (rv > 0.0f) highlight = m.specular * std::pow(rv, m.phongExponent);
+  }
+  return (m.diffuse * m.baseColor + glm::vec3(highlight)) * irradiance;
+}
+
+glm::vec3 Tracer::directLight(const SurfacePoint& s, const glm::vec3& toEye, Pcg32& rng) const {
+  const glm::vec3 origin = offsetRayOrigin(s.position, s.normal);
+  glm::vec3 sum(0.0f);
+  for (const PointLight& light : m_scene.pointLights) sum += lightFrom(s, origin, toEye, light.position, light.intensity, light.falloff);
+
+  // Stratified n x n jittered points on each parallelogram; each stands for
+  // A/N of its area and radiates L cos(theta_l) towards the surface.
+  const int n = m_options.areaLightSamplesPerAxis;
+  const float invN = 1.0f / float(n);
+  for (const AreaLight& light : m_scene.areaLights) {
+    const glm::vec3 cross = glm::cross(light.edgeU, light.edgeV);
+    const float area = glm::length(cross);
+    if (!(area > 0.0f)) continue;
+    const glm::vec3 lightNormal = cross / area;
+    const float weight = area * invN * invN;
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const float su = (float(i) + rng.uniform()) * invN, sv = (float(j) + rng.uniform()) * invN;
+        const glm::vec3 target = light.corner + su * light.edgeU + sv * light.edgeV;
+        const float lightCos = glm::dot(lightNormal, glm::normalize(s.position - target));
+        if (lightCos <= 0.0f) continue;  // the surface is behind the light
+        sum += lightFrom(s, origin, toEye, target, light.radiance * (lightCos * weight), true);
+      }
+  }
+  return sum;
+}
+
+glm::vec3 Tracer::radiance(const Ray& primary, Pcg32& rng) const {
+  // Mirror bounces as a loop with a throughput, not recursion.
+  glm::vec3 result(0.0f), throughput(1.0f);
+  Ray ray = primary;
+  for (int depth = 0;; ++depth) {
+    Hit hit;
+    if (!m_accel.intersect(ray, hit)) return result + throughput * m_scene.background;
+    const SurfacePoint s = surfaceAt(ray, hit);
+    const Material& m = *s.material;
+    const glm::vec3 toEye = -ray.direction;
+    result += throughput * (m.emission + m.ambient * m.baseColor + directLight(s, toEye, rng));
+    if (m.mirror <= 0.0f || depth >= m_options.maxDepth) return result;
+    throughput *= m.mirror;
+    const glm::vec3 reflected = ray.direction - 2.0f * glm::dot(ray.direction, s.normal) * s.normal;
+    ray = Ray{offsetRayOrigin(s.position, s.normal), glm::normalize(reflected)};
+  }
+}
+
+glm::vec3 Tracer::normalColor(const Ray& ray) const {
+  Hit hit;
+  if (!m_accel.intersect(ray, hit)) return glm::vec3(0.0f);
+  return 0.5f * (surfaceAt(ray, hit).normal + glm::vec3(1.0f));
+}
+
+TraversalCounters Tracer::cost(const Ray& ray) const {
+  TraversalCounters counters;
+  Hit hit;
+  m_accel.intersect(ray, hit, &counters);
+  return counters;
+}
+
+}  // namespace hgrid

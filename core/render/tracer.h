@@ -1,0 +1,86 @@
+// Whitted-style ray tracing of a Scene through any Accelerator (DESIGN.md,
+// "render/"). At each hit: emission, ambient (ka * baseColor), direct light
+// from point lights and from area lights (stratified, jittered samples on
+// the parallelogram) with shadow rays, Lambert diffuse and Phong highlights,
+// then a mirror ray to a set depth; a miss returns the background.
+//
+// Shading convention (documented, and what the closed-form test checks). It
+// is the Whitted/NFF one the SPD scenes are defined in: kd scales irradiance
+// straight into radiance (a physical Lambert BRDF would be kd baseColor / pi,
+// so a scene in physical units divides its light intensities by pi).
+//   irradiance of a point light    E = I cos(theta) / r^2, or I cos(theta)
+//                                  for a light without falloff (scene.h)
+//   irradiance of an area sample   E = L cos(theta) cos(theta_l) A / (N d^2)
+//   diffuse radiance               kd * baseColor * E
+//   Phong highlight radiance       ks * max(0, R.V)^n * E    (R: mirrored light direction)
+//   ambient radiance               ka * baseColor            (unit ambient light)
+//   mirror                         mirror * radiance of the reflected ray (untinted)
+// Shadow and reflection rays start at offsetRayOrigin (Ray Tracing Gems ch. 6)
+// of the hit point along the geometric normal turned to the side the ray
+// leaves from: ulps that scale with the point, never a scene epsilon. Rays to
+// a light stop short of it by kShadowRayShortening of their length, so the
+// light's own emissive geometry, which sits at the light, does not shadow it.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/mat3x3.hpp>
+#include <glm/vec3.hpp>
+
+#include "accel/accelerator.h"
+#include "render/sampler.h"
+#include "scene/scene.h"
+
+namespace hgrid {
+
+// Relative: a shadow ray to a light point at distance d ends at d * (1 - 1e-4).
+// Far above float rounding of the hit distance (~1e-7 relative), far below
+// any gap a scene would model between a light and an occluder.
+inline constexpr float kShadowRayShortening = 1e-4f;
+
+struct TraceOptions {
+  int maxDepth = 5;                 // mirror bounces after the primary hit
+  int areaLightSamplesPerAxis = 2;  // stratified n x n shadow rays per area light per sample
+};
+
+// A hit made ready for shading: position, unit geometric normal facing the
+// incoming ray, and the object's material.
+struct SurfacePoint {
+  glm::vec3 position{0.0f};
+  glm::vec3 normal{0.0f, 0.0f, 1.0f};
+  const Material* material = nullptr;
+};
+
+class Tracer {
+ public:
+  // The view must be the geometry the accelerator was built from. Keeps
+  // references; all three must outlive the tracer.
+  Tracer(const Scene& scene, const SceneGeometryView& view, const Accelerator& accel, TraceOptions options = {});
+
+  // Radiance along a camera ray; rng draws the area light samples.
+  glm::vec3 radiance(const Ray& ray, Pcg32& rng) const;
+  // Normals mode: the first hit's facing geometric normal n as 0.5 (n + 1); black on a miss.
+  glm::vec3 normalColor(const Ray& ray) const;
+  // Cost mode: cells visited and objects tested by the primary ray.
+  TraversalCounters cost(const Ray& ray) const;
+
+  // The shading frame of a hit of `ray` (exposed for tests).
+  SurfacePoint surfaceAt(const Ray& ray, const Hit& hit) const;
+
+ private:
+  glm::vec3 directLight(const SurfacePoint& s, const glm::vec3& toEye, Pcg32& rng) const;
+  // Diffuse + Phong radiance from a light point `target` whose irradiance is
+  // intensity * cos / d^2 (or intensity * cos without falloff), or zero when
+  // it is behind the surface or occluded.
+  glm::vec3 lightFrom(const SurfacePoint& s, const glm::vec3& origin, const glm::vec3& toEye, const glm::vec3& target,
+                      const glm::vec3& intensity, bool falloff) const;
+
+  const Scene& m_scene;
+  const SceneGeometryView& m_view;
+  const Accelerator& m_accel;
+  TraceOptions m_options;
+  std::vector<glm::mat3> m_normalMatrix;  // per geometry id: inverse transpose of a mesh's object-to-world
+};
+
+}  // namespace hgrid
