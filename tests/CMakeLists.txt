@@ -22,6 +22,7 @@ add_executable(hgrid_core_tests
   accel/test_real_meshes.cpp
   scene/test_builtin_scenes.cpp
   io/test_mesh_import.cpp
+  io/test_project_file.cpp
   io/test_scene_import.cpp
   io/test_mesh_checks.cpp
   render/render_fixtures.cpp

@@ -423,6 +423,8 @@ Scene parseProject(std::string_view text, const fs::path& file) {
     document = Json::parse(text.begin(), text.end());
   } catch (const Json::parse_error& e) {
     throw ProjectError(name + ": not valid JSON (byte " + std::to_string(e.byte) + "): " + e.what());
+  } catch (const Json::exception& e) {  // a number too large for a double
+    throw ProjectError(name + ": not valid JSON: " + e.what());
   }
   const Node root(document, "", name);
   if (root["format"].string() != kProjectFormat)

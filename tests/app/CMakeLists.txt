@@ -54,3 +54,11 @@ if(EXISTS "${data_dir}/suzanne.obj")
 else()
   message(STATUS "hgrid CLI tests: ${data_dir} not found, the mesh tests are skipped")
 endif()
+
+# Projects: the README's example, through the same loader as every SCENE.
+hgrid_cli_test(check_project 0 LAST_LINE "^checked [0-9]+ rays on brute,hgrid: 0 mismatches$"
+  COMMAND check ${PROJECT_SOURCE_DIR}/resources/examples/two-spheres.hgrid --accel brute,hgrid --rays 1000)
+hgrid_cli_test(check_bad_project 2 STDERR "bad_project.hgrid: /objects/0/kind: unknown kind 'cube'"
+  COMMAND check ${cli_data}/bad_project.hgrid --accel brute)
+hgrid_cli_test(check_cornell 0 LAST_LINE "${checked_line}"
+  COMMAND check builtin:cornell --accel brute,hgrid --rays 1000)

@@ -1,0 +1,223 @@
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <variant>
+
+#include "io/project_file.h"
+#include "scene/builtin_scenes.h"
+
+using namespace hgrid;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string readText(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void writeText(const fs::path& file, const std::string& text) {
+  fs::create_directories(file.parent_path());
+  std::ofstream(file, std::ios::binary) << text;
+}
+
+// A fresh, empty folder per test case, removed afterwards.
+struct TempDir {
+  fs::path path;
+  explicit TempDir(const std::string& name) : path(fs::temp_directory_path() / ("hgrid-project-test-" + name)) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ignored;
+    fs::remove_all(path, ignored);
+  }
+};
+
+const fs::path kExample = fs::path(HGRID_RESOURCES_DIR) / "examples" / "two-spheres.hgrid";
+
+// The oracle of a load: the engine's shapes, compared exactly.
+void requireSameGeometry(const Scene& a, const Scene& b) {
+  const SceneGeometryView ga = buildGeometry(a), gb = buildGeometry(b);
+  REQUIRE(ga.geometry.liveCount() == gb.geometry.liveCount());
+  for (ObjectId id : ga.geometry.liveIds()) {
+    const Shape &sa = ga.geometry.shape(id), &sb = gb.geometry.shape(id);
+    REQUIRE(sa.index() == sb.index());
+    if (const auto* s = std::get_if<Sphere>(&sa)) {
+      CHECK(s->center == std::get<Sphere>(sb).center);
+      CHECK(s->radius == std::get<Sphere>(sb).radius);
+    } else if (const auto* t = std::get_if<Triangle>(&sa)) {
+      const Triangle& u = std::get<Triangle>(sb);
+      CHECK((t->v0 == u.v0 && t->v1 == u.v1 && t->v2 == u.v2));
+    } else {
+      const auto& m = std::get<MeshInstance>(sa);
+      const auto& n = std::get<MeshInstance>(sb);
+      CHECK(m.objectToWorld == n.objectToWorld);
+      CHECK(m.blas->mesh().positions == n.blas->mesh().positions);
+      CHECK(m.blas->mesh().indices == n.blas->mesh().indices);
+    }
+  }
+}
+
+// A tetrahedron as OBJ text: a mesh file for the tests to refer to.
+constexpr const char* kTetrahedronObj =
+    "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+
+}  // namespace
+
+TEST_CASE("The README's example project loads", "[io][project]") {
+  const Scene scene = loadProject(kExample);
+  CHECK(scene.name == "two spheres");
+  REQUIRE(scene.objects.size() == 3);
+  CHECK(scene.objects[1].name == "mirror ball");
+  CHECK(scene.objects[1].kind == ShapeKind::Sphere);
+  CHECK(scene.objects[1].transform.scale == glm::vec3(0.75f));
+  CHECK(scene.materials.size() == 3);
+  CHECK(scene.materials[1].mirror == 0.7f);
+  CHECK(scene.pointLights.size() == 1);
+  CHECK(scene.nextId == 3);  // not given: one past the largest id
+  CHECK(scene.settings.accel == AccelKind::HierarchicalGrid);
+  CHECK(buildGeometry(scene).geometry.liveCount() == 3);
+  // The README shows exactly this file.
+  const std::string readme = readText(fs::path(HGRID_RESOURCES_DIR).parent_path() / "README.md");
+  CHECK(readme.find("```json\n" + readText(kExample) + "```") != std::string::npos);
+}
+
+TEST_CASE("Projects round-trip: save, load, save is byte-identical and the geometry is the same", "[io][project]") {
+  TempDir dir("roundtrip");
+  for (const char* spec : {"sphereflake:2", "triangles-expanding", "cornell"}) {
+    INFO(spec);
+    Scene original = makeBuiltinScene(spec);
+    original.objects[1].transform.rotation = glm::normalize(glm::quat(0.3f, 0.1f, -0.7f, 0.2f));
+    const fs::path file = dir.path / "scene.hgrid";
+    saveProject(original, file);
+    const std::string first = readText(file);
+    const Scene loaded = loadProject(file);
+    saveProject(loaded, file);
+    CHECK(readText(file) == first);
+    requireSameGeometry(original, loaded);
+    CHECK(loaded.motions.size() == original.motions.size());
+    CHECK(loaded.pointLights.size() == original.pointLights.size());
+    CHECK(loaded.areaLights.size() == original.areaLights.size());
+    CHECK(loaded.nextId == original.nextId);
+    CHECK(loaded.background == original.background);
+  }
+  // The example, as a person wrote it, settles after one save.
+  const Scene example = loadProject(kExample);
+  saveProject(example, dir.path / "example.hgrid");
+  const std::string first = readText(dir.path / "example.hgrid");
+  saveProject(loadProject(dir.path / "example.hgrid"), dir.path / "example.hgrid");
+  CHECK(readText(dir.path / "example.hgrid") == first);
+  // Nothing but the projects is left in the folder: no temporary files.
+  for (const auto& entry : fs::directory_iterator(dir.path)) CHECK(entry.path().extension() == ".hgrid");
+}
+
+TEST_CASE("Mesh paths are saved relative to the project and resolved against it", "[io][project]") {
+  TempDir dir("meshes");
+  writeText(dir.path / "meshes" / "tet.obj", kTetrahedronObj);
+  const std::string project = R"({"format": "hgrid-project", "version": 1,
+    "meshes": [{"name": "tet", "path": "meshes/tet.obj"}],
+    "objects": [{"id": 4, "kind": "mesh", "mesh": 0,
+                 "transform": {"translation": [1, 2, 3], "scale": [2, 2, 2]}}]})";
+  writeText(dir.path / "p.hgrid", project);
+  const Scene scene = loadProject(dir.path / "p.hgrid");
+  REQUIRE(scene.meshes.size() == 1);
+  CHECK(scene.meshes[0].blas->mesh().triangleCount() == 4);
+  CHECK(scene.nextId == 5);
+  // Saved from another folder, the path is relative to the new file.
+  fs::create_directories(dir.path / "sub");
+  saveProject(scene, dir.path / "sub" / "copy.hgrid");
+  const std::string saved = readText(dir.path / "sub" / "copy.hgrid");
+  CHECK(saved.find("\"path\": \"../meshes/tet.obj\"") != std::string::npos);
+  const Scene copy = loadProject(dir.path / "sub" / "copy.hgrid");
+  requireSameGeometry(scene, copy);
+  saveProject(copy, dir.path / "sub" / "copy.hgrid");
+  CHECK(readText(dir.path / "sub" / "copy.hgrid") == saved);
+}
+
+TEST_CASE("A failed save leaves the old project as it was", "[io][project][input]") {
+  TempDir dir("atomic");
+  const fs::path file = dir.path / "keep.hgrid";
+  saveProject(makeSphereflakeScene(0), file);
+  const std::string before = readText(file);
+  Scene generated = makeSphereflakeScene(0);
+  generated.meshes.push_back({"sphere", "", std::make_shared<const MeshBlas>(makeUvSphereMesh({}, 1.0f, 8, 8))});
+  CHECK_THROWS_AS(saveProject(generated, file), ProjectError);
+  CHECK(readText(file) == before);
+  CHECK_THROWS_WITH(saveProject(generated, dir.path / "no-such-folder" / "x.hgrid"), Catch::Contains("x.hgrid"));
+  CHECK_THROWS_AS(saveProject(makeSphereflakeScene(0), dir.path / "no-such-folder" / "x.hgrid"), ProjectError);
+  for (const auto& entry : fs::directory_iterator(dir.path)) CHECK(entry.path().filename() == "keep.hgrid");
+}
+
+TEST_CASE("A bad project is an error naming the file and the JSON path", "[io][project][input]") {
+  const std::string good = readText(kExample);
+  REQUIRE(!good.empty());
+  struct Case {
+    const char* find;
+    const char* replace;
+    const char* expected;  // in the message, after the file name
+  };
+  const Case cases[] = {
+      {R"("scale": [0.75, 0.75, 0.75])", R"("scale": "big")", "/objects/1/transform/scale: expected an array"},
+      {R"("scale": [0.75, 0.75, 0.75])", R"("scale": [0.75, 0.75])", "/objects/1/transform/scale: expected 3"},
+      {R"("kind": "sphere", "material": 0,)", R"("material": 0,)", "/objects/0/kind: missing"},
+      {R"("kind": "triangle")", R"("kind": "cube")", "/objects/2/kind: unknown kind 'cube'"},
+      {R"("accel": "hgrid")", R"("accel": "octree")", "/settings/accel: unknown structure 'octree'"},
+      {R"("accel": "hgrid")", R"("accel": 7)", "/settings/accel: expected a string"},
+      {R"("fov": 40)", R"("fov": 1e999)", "number overflow"},
+      {R"("translation": [-1, 0, 1])", R"("translation": [-1, 0, 1e39])",
+       "/objects/0/transform/translation/2: number is not finite or out of float range"},
+      {R"("material": 2,)", R"("material": 4000000000,)", "/objects/2/material: value 4000000000 is outside"},
+      {R"("id": 1,)", R"("id": 0,)", "/objects/1/id: id 0 is used twice"},
+      {R"("id": 2,)", R"("id": -2,)", "/objects/2/id: value -2 is outside"},
+      {R"("version": 1,)", R"("version": 99,)", "/version: version 99 is newer"},
+      {R"("version": 1,)", R"("version": "1",)", "/version: expected an integer"},
+      {R"("format": "hgrid-project")", R"("format": "blender")", "/format: expected \"hgrid-project\""},
+      {R"("objects": [)", R"("nextId": 1, "objects": [)", "/nextId: nextId 1 is not above every object id"},
+      {R"([[-20, -20, 0], [20, -20, 0], [0, 20, 0]])", R"([[-20, -20, 0], [20, -20, 0]])",
+       "/objects/2/vertices: expected 3 elements, got 2"},
+      {R"("scale": [1, 1, 1])", R"("scale": [0, 0, 0])", "/objects/0: "},
+      {R"("diffuse": 0.9 })", R"("diffuse": NaN })", "not valid JSON"},
+  };
+  const fs::path name = "projects/bad.hgrid";
+  for (const Case& c : cases) {
+    std::string text = good;
+    const auto at = text.find(c.find);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, std::string_view(c.find).size(), c.replace);
+    INFO(c.replace);
+    CHECK_THROWS_AS(parseProject(text, name), ProjectError);
+    CHECK_THROWS_WITH(parseProject(text, name), Catch::StartsWith(name.string() + ": ") && Catch::Contains(c.expected));
+  }
+
+  // Absurd sizes: a vertex list of a thousand entries.
+  std::string many = R"({"format": "hgrid-project", "version": 1, "objects": [{"id": 0, "kind": "triangle", "vertices": [)";
+  for (int i = 0; i < 1000; ++i) many += std::string(i ? "," : "") + "[0,0,0]";
+  many += "]}]}";
+  CHECK_THROWS_WITH(parseProject(many, name), Catch::Contains("/objects/0/vertices: expected 3 elements, got 1000"));
+
+  // Truncated JSON, at every length.
+  for (std::size_t n = 0; n < good.size(); n += 37)
+    CHECK_THROWS_WITH(parseProject(good.substr(0, n), name), Catch::StartsWith(name.string() + ": "));
+
+  // The top level is not an object; a missing project; a missing mesh file.
+  CHECK_THROWS_WITH(parseProject("[1, 2]", name), Catch::Contains(": /: expected an object"));
+  CHECK_THROWS_WITH(loadProject("no-such-project.hgrid"), Catch::StartsWith("no-such-project.hgrid: cannot read"));
+  const std::string missingMesh = R"({"format": "hgrid-project", "version": 1,
+    "meshes": [{"path": "gone.obj"}], "objects": []})";
+  CHECK_THROWS_WITH(parseProject(missingMesh, name), Catch::Contains("/meshes/0/path: no such mesh file") &&
+                                                         Catch::Contains("gone.obj"));
+}
+
+TEST_CASE("A failed load leaves the caller's scene untouched", "[io][project][input]") {
+  TempDir dir("untouched");
+  writeText(dir.path / "bad.hgrid", R"({"format": "hgrid-project", "version": 1, "objects": [{"id": 0}]})");
+  Scene scene = makeSphereflakeScene(1);
+  CHECK_THROWS_WITH(scene = loadProject(dir.path / "bad.hgrid"), Catch::Contains("/objects/0/kind: missing"));
+  CHECK(scene.objects.size() == 12);
+  CHECK(scene.name == "sphereflake:1");
+}
