@@ -7,6 +7,7 @@ add_executable(hgrid
   scene_loader.cpp
   rays_file.cpp
   check_command.cpp
+  info_command.cpp
   render_command.cpp
 )
-target_link_libraries(hgrid PRIVATE hgrid_core hgrid_warnings)
+target_link_libraries(hgrid PRIVATE hgrid_core nlohmann_json::nlohmann_json hgrid_warnings)

@@ -12,6 +12,7 @@
 
 #include "check_command.h"
 #include "cli_args.h"
+#include "info_command.h"
 #include "render_command.h"
 
 namespace {
@@ -27,6 +28,7 @@ struct Command {
 
 constexpr Command kCommands[] = {
     {"check", "compare acceleration structures with an oracle, ray by ray", runCheckCommand, printCheckUsage},
+    {"info", "counts, bounds, grid levels and occupancy, and mesh validation reports", runInfoCommand, printInfoUsage},
     {"render", "ray trace a scene into a PNG or PFM image", runRenderCommand, printRenderUsage},
 };
 

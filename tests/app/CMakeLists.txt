@@ -36,6 +36,8 @@ hgrid_cli_test(check_unknown_structure 2 STDERR "unknown structure 'octree'"
   COMMAND check builtin:sphereflake:1 --accel brute,octree)
 hgrid_cli_test(check_missing_mesh 2 STDERR "no-such-mesh.obj: no such file"
   COMMAND check ${CMAKE_CURRENT_BINARY_DIR}/no-such-mesh.obj)
+hgrid_cli_test(info_sphereflake_json 0 COMMAND info builtin:sphereflake:2 --json
+  EXTRA -DEXPECT_JSON_COUNTS=spheres=91,triangles=2,objects=93)
 hgrid_cli_test(unknown_command 2 STDERR "unknown command 'frobnicate'" COMMAND frobnicate)
 hgrid_cli_test(help 0 COMMAND --help)
 

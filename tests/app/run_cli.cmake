@@ -3,6 +3,7 @@
 # stderr. Used as
 #   cmake -DEXPECT_EXIT=N [-DEXPECT_LAST_LINE=regex] [-DEXPECT_STDERR=regex]
 #         [-DEXPECT_FILE=path -DEXPECT_FILE_CONTENT=path]
+#         [-DEXPECT_JSON_COUNTS=key=value,...]   (stdout is JSON; checks its "counts")
 #         -P run_cli.cmake -- PROGRAM ARGS...
 # Everything after "--" is the command, passed through unparsed.
 set(command)
@@ -42,4 +43,14 @@ if(DEFINED EXPECT_FILE)
     message(FATAL_ERROR "${EXPECT_FILE} differs from ${EXPECT_FILE_CONTENT}:\n${actual}\n${report}")
   endif()
 endif()
+string(REPLACE "," ";" json_counts "${EXPECT_JSON_COUNTS}")
+foreach(pair IN LISTS json_counts)
+  string(REPLACE "=" ";" key_value "${pair}")
+  list(GET key_value 0 key)
+  list(GET key_value 1 expected_value)
+  string(JSON actual_value ERROR_VARIABLE json_error GET "${out}" counts ${key})
+  if(json_error OR NOT actual_value STREQUAL expected_value)
+    message(FATAL_ERROR "JSON counts.${key}: expected ${expected_value}, got '${actual_value}' ${json_error}\n${report}")
+  endif()
+endforeach()
 message(STATUS "${report}")
