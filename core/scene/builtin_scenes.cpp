@@ -145,7 +145,7 @@ Int parseArgument(std::string_view spec, std::string_view arg) {
   Int value{};
   const auto [end, err] = std::from_chars(arg.data(), arg.data() + arg.size(), value);
   if (err != std::errc() || end != arg.data() + arg.size() || arg.empty())
-    badSpec(spec, "'" + std::string(arg) + "' is not a non-negative integer");
+    badSpec(spec, std::string("'").append(arg).append("' is not a non-negative integer"));
   return value;
 }
 

@@ -6,6 +6,7 @@
 #include <variant>
 
 #include "io/project_file.h"
+#include "render/progressive_renderer.h"
 #include "scene/builtin_scenes.h"
 
 using namespace hgrid;
@@ -114,6 +115,31 @@ TEST_CASE("Projects round-trip: save, load, save is byte-identical and the geome
   CHECK(readText(dir.path / "example.hgrid") == first);
   // Nothing but the projects is left in the folder: no temporary files.
   for (const auto& entry : fs::directory_iterator(dir.path)) CHECK(entry.path().extension() == ".hgrid");
+}
+
+TEST_CASE("Projects round-trip: the loaded project renders the same image", "[io][project][render]") {
+  TempDir dir("roundtrip-render");
+  const auto renderScene = [](const Scene& scene) {
+    const SceneGeometryView view = buildGeometry(scene);
+    auto accel = makeAccelerator(scene.settings.accel, scene.settings.accelSettings);
+    accel->build(view.geometry);
+    accel->commit();
+    RenderOptions options;
+    options.width = options.height = 32;
+    options.spp = 2;
+    return render(scene, view, *accel, options);
+  };
+  for (const char* spec : {"sphereflake:2", "cornell"}) {
+    INFO(spec);
+    const Scene original = makeBuiltinScene(spec);
+    saveProject(original, dir.path / "scene.hgrid");
+    const Image before = renderScene(original);
+    const Image after = renderScene(loadProject(dir.path / "scene.hgrid"));
+    REQUIRE(after.pixels.size() == before.pixels.size());
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < before.pixels.size(); ++i) differing += before.pixels[i] != after.pixels[i];
+    CHECK(differing == 0);
+  }
 }
 
 TEST_CASE("Mesh paths are saved relative to the project and resolved against it", "[io][project]") {
