@@ -131,12 +131,6 @@ void printText(const Json& info, std::ostream& out) {
       << " bytes meshes\n";
 }
 
-// A mesh file is loaded as instances, the way the studio places it, so its
-// meshes have validation reports; builtins and projects as they are.
-bool isMeshFile(const std::string& spec) {
-  return !spec.starts_with("builtin:") && std::filesystem::path(spec).extension() != ".hgrid";
-}
-
 }  // namespace
 
 void printInfoUsage(std::ostream& out) {
@@ -161,7 +155,9 @@ int runInfoCommand(std::span<const std::string> args) {
   const std::optional<AccelKind> kind = parseAccelKind(accel);
   if (!kind) throw InputError("--accel: unknown structure '" + accel + "'");
 
-  const Scene scene = loadSceneSpec(spec, {isMeshFile(spec)});
+  // A mesh file is loaded as instances, the way the studio places it, so its
+  // meshes have validation reports.
+  const Scene scene = loadSceneSpec(spec, {isMeshFileSpec(spec)});
   const Json info = describeScene(scene, *kind);
   if (parsed.has("--json"))
     std::cout << info.dump(2) << "\n";

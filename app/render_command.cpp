@@ -127,7 +127,9 @@ int render(const RenderCommandOptions& o) {
   std::optional<tbb::global_control> threadLimit;
   if (o.threads) threadLimit.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(*o.threads));
 
-  const Scene scene = loadSceneSpec(o.scene);
+  // A mesh file renders as the studio shows it: named instances with the
+  // file's materials.
+  const Scene scene = loadSceneSpec(o.scene, {isMeshFileSpec(o.scene)});
   SceneGeometryView view;
   try {
     view = buildGeometry(scene);

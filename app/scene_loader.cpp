@@ -7,8 +7,8 @@
 #include <glm/geometric.hpp>
 
 #include "cli_args.h"
-#include "io/mesh_import.h"
 #include "io/project_file.h"
+#include "io/scene_import.h"
 #include "scene/builtin_scenes.h"
 
 namespace hgrid::cli {
@@ -34,30 +34,25 @@ Scene fromProject(const std::filesystem::path& file) {
 }
 
 Scene fromMeshFile(const std::filesystem::path& file, const SceneLoadOptions& options) {
-  MeshAsset mesh = [&] {
+  const ImportedScene imported = [&] {
     try {
-      return importMesh(file);
+      return importScene(file);
     } catch (const ImportError& e) {
       throw InputError(e.what());
     }
   }();
+  const MeshAsset flat = flattenImport(imported);
   Scene scene;
   scene.name = file.filename().string();
   scene.materials.front().name = "mesh";
-  const Aabb bounds = mesh.bounds();
+  const Aabb bounds = flat.bounds();
   if (options.meshAsInstance) {
-    const std::string name = mesh.name;
-    scene.meshes.push_back({name, std::filesystem::absolute(file).lexically_normal().string(),
-                            std::make_shared<const MeshBlas>(std::move(mesh))});
-    SceneObject instance;
-    instance.name = name;
-    instance.kind = ShapeKind::Mesh;
-    instance.mesh = 0;
-    scene.add(std::move(instance));
+    // The file's node hierarchy as named instances, with its materials.
+    appendImport(scene, imported);
   } else {
-    scene.objects.reserve(mesh.triangleCount());
-    for (std::size_t i = 0; i < mesh.triangleCount(); ++i) {
-      const Triangle t = mesh.triangle(i);
+    scene.objects.reserve(flat.triangleCount());
+    for (std::size_t i = 0; i < flat.triangleCount(); ++i) {
+      const Triangle t = flat.triangle(i);
       SceneObject o;
       o.kind = ShapeKind::Triangle;
       o.vertices[0] = t.v0;
@@ -79,15 +74,15 @@ Scene fromMeshFile(const std::filesystem::path& file, const SceneLoadOptions& op
 
 }  // namespace
 
+bool isMeshFileSpec(std::string_view spec) {
+  return !spec.starts_with(kBuiltinPrefix) && std::filesystem::path(std::string(spec)).extension() != ".hgrid";
+}
+
 Scene loadSceneSpec(std::string_view spec, const SceneLoadOptions& options) {
-  const bool builtin = spec.starts_with(kBuiltinPrefix);
-  const std::filesystem::path file = builtin ? std::filesystem::path() : std::filesystem::path(std::string(spec));
-  const bool project = !builtin && file.extension() == ".hgrid";
-  if (options.meshAsInstance && (builtin || project))
-    throw InputError(std::string(spec) + ": --as-instance applies to mesh files only");
-  if (builtin) return fromBuiltin(spec);
-  if (project) return fromProject(file);
-  return fromMeshFile(file, options);
+  if (isMeshFileSpec(spec)) return fromMeshFile(std::filesystem::path(std::string(spec)), options);
+  if (options.meshAsInstance) throw InputError(std::string(spec) + ": --as-instance applies to mesh files only");
+  if (spec.starts_with(kBuiltinPrefix)) return fromBuiltin(spec);
+  return fromProject(std::filesystem::path(std::string(spec)));
 }
 
 std::string describeContents(const SceneGeometry& geometry) {

@@ -3,9 +3,10 @@
 // scene/builtin_scenes.h), a `.hgrid` project (io/project_file.h), or a mesh
 // file Assimp reads. A mesh file becomes one triangle object per triangle by
 // default, so the grids are exercised on tens of thousands of objects; with
-// `meshAsInstance` it becomes ONE mesh instance holding its own BVH, the way
-// the studio places imported meshes. Either way it gets a grey material, a
-// camera that frames it and a light beside the camera, so it renders as is.
+// `meshAsInstance` it keeps the file's node hierarchy as named mesh
+// instances, each holding its own BVH, with the file's materials: the way
+// the studio places imported meshes. Either way it gets a camera that frames
+// it and a light beside the camera, so it renders as is.
 // Commands build the engine's geometry from the result with buildGeometry().
 #pragma once
 
@@ -20,6 +21,9 @@ namespace hgrid::cli {
 struct SceneLoadOptions {
   bool meshAsInstance = false;  // mesh files only; an error for other scenes
 };
+
+// True when SCENE names a mesh file (neither builtin:NAME nor a .hgrid project).
+bool isMeshFileSpec(std::string_view spec);
 
 // Throws InputError naming the scene and what is wrong with it. The scene's
 // name is "sphereflake:4", the project's or the mesh file's name.
