@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <memory>
 #include <unordered_set>
 
@@ -15,7 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "geometry/input_check.h"
-#include "io/mesh_import.h"
+#include "io/scene_import.h"
 
 namespace hgrid {
 
@@ -170,8 +171,14 @@ Material readMaterial(const Node& node) {
   return m;
 }
 
-// Resolves the mesh's path against the project's folder and imports it.
-MeshResource readMesh(const Node& node, const fs::path& projectDir) {
+// The files a project's meshes come from, each imported once per load.
+using ImportCache = std::map<fs::path, ImportedScene>;
+
+// Resolves the mesh's path against the project's folder and takes the mesh
+// of that name from the file (a file may hold several meshes, each saved as
+// its own entry); a name the file does not have means the whole file as one
+// flattened mesh, as a hand-written project naming just a file expects.
+MeshResource readMesh(const Node& node, const fs::path& projectDir, ImportCache& imports) {
   MeshResource mesh;
   node.optional("name", [&](const Node& n) { mesh.name = n.string(); });
   const Node pathNode = node["path"];
@@ -181,7 +188,12 @@ MeshResource readMesh(const Node& node, const fs::path& projectDir) {
   std::error_code ec;
   if (!fs::is_regular_file(resolved, ec)) pathNode.fail("no such mesh file: " + resolved.string());
   try {
-    mesh.blas = std::make_shared<const MeshBlas>(importMesh(resolved));
+    auto found = imports.find(resolved);
+    if (found == imports.end()) found = imports.emplace(resolved, importScene(resolved)).first;
+    const ImportedScene& imported = found->second;
+    for (const MeshResource& candidate : imported.meshes)
+      if (candidate.name == mesh.name) mesh.blas = candidate.blas;
+    if (!mesh.blas) mesh.blas = std::make_shared<const MeshBlas>(flattenImport(imported));
   } catch (const std::exception& e) {  // ImportError, InvalidGeometry
     pathNode.fail(e.what());
   }
@@ -274,7 +286,8 @@ Scene readScene(const Node& root, const fs::path& projectDir) {
     for (const Node& m : n.elements()) scene.materials.push_back(readMaterial(m));
   });
   root.optional("meshes", [&](const Node& n) {
-    for (const Node& m : n.elements()) scene.meshes.push_back(readMesh(m, projectDir));
+    ImportCache imports;
+    for (const Node& m : n.elements()) scene.meshes.push_back(readMesh(m, projectDir, imports));
   });
   std::unordered_set<SceneObjectId> ids;
   SceneObjectId maxId = 0;

@@ -285,13 +285,15 @@ ImportedScene importScene(const std::filesystem::path& file, const ImportOptions
   if (out.materials.empty()) out.materials.push_back(Material{});
 
   std::vector<int> meshIndex(scene->mNumMeshes, -1);
+  // Unique mesh names: a project finds a file's mesh again by its name.
+  std::unordered_set<std::string> meshNames;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     if (!progress.report(kReadShare + (1.0f - kReadShare) * float(m) / float(scene->mNumMeshes)))
       progress.throwIfStopped(file);
     std::optional<MeshAsset> mesh = toMeshAsset(file, *scene->mMeshes[m], m, options);
     if (!mesh) continue;
     meshIndex[m] = int(out.meshes.size());
-    std::string name = mesh->name;
+    std::string name = takeUniqueName(mesh->name, meshNames);
     out.meshes.push_back({std::move(name), out.path, std::make_shared<const MeshBlas>(std::move(*mesh))});
   }
   if (out.meshes.empty()) fail(file, "contains no triangles");

@@ -6,8 +6,10 @@
 #include <variant>
 
 #include "io/project_file.h"
+#include "io/scene_import.h"
 #include "render/progressive_renderer.h"
 #include "scene/builtin_scenes.h"
+#include "test_data.h"
 
 using namespace hgrid;
 namespace fs = std::filesystem;
@@ -140,6 +142,24 @@ TEST_CASE("Projects round-trip: the loaded project renders the same image", "[io
     for (std::size_t i = 0; i < before.pixels.size(); ++i) differing += before.pixels[i] != after.pixels[i];
     CHECK(differing == 0);
   }
+}
+
+TEST_CASE("Projects round-trip: a file of several meshes keeps each instance's own mesh", "[io][project][data]") {
+  HGRID_REQUIRE_DATA_DIR(data);
+  TempDir dir("multi-mesh");
+  Scene original;
+  appendImport(original, importScene(data / "CornellBox" / "CornellBox-Original.obj"));
+  REQUIRE(original.meshes.size() > 1);
+  saveProject(original, dir.path / "box.hgrid");
+  const Scene loaded = loadProject(dir.path / "box.hgrid");
+  REQUIRE(loaded.meshes.size() == original.meshes.size());
+  for (std::size_t m = 0; m < original.meshes.size(); ++m) {
+    INFO("mesh " << original.meshes[m].name);
+    CHECK(loaded.meshes[m].blas->mesh().triangleCount() == original.meshes[m].blas->mesh().triangleCount());
+    CHECK(loaded.meshes[m].blas->bounds().lo == original.meshes[m].blas->bounds().lo);
+    CHECK(loaded.meshes[m].blas->bounds().hi == original.meshes[m].blas->bounds().hi);
+  }
+  requireSameGeometry(original, loaded);
 }
 
 TEST_CASE("Mesh paths are saved relative to the project and resolved against it", "[io][project]") {
