@@ -109,7 +109,8 @@ CheckOptions parseCheckOptions(const ParsedArgs& args) {
 // Where Embree answers, on either side, its own sphere and triangle kernels
 // differ from ours by more than rounding (hit_check.h).
 Tolerance toleranceBetween(AccelKind oracle, AccelKind checked) {
-  return oracle == AccelKind::Embree || checked == AccelKind::Embree ? kEmbreeTolerance : kBruteTolerance;
+  if (oracle == AccelKind::Embree) return checked == AccelKind::Embree ? kBruteTolerance : kEmbreeOracleTolerance;
+  return checked == AccelKind::Embree ? kEmbreeTolerance : kBruteTolerance;
 }
 
 double millisecondsSince(std::chrono::steady_clock::time_point start) {
@@ -213,7 +214,7 @@ void printReport(const Candidate& c, const CheckReport& r, Tolerance tolerance, 
   std::cout << accelName(c.kind) << ": " << r.rays << " rays, " << r.mismatches + r.occlusionMismatches
             << " mismatches (" << r.mismatches << " closest hit, " << r.occlusionMismatches << " occlusion), "
             << r.ties << " ties, " << r.ambiguous << " ambiguous, tolerance " << tolerance.relative
-            << (tolerance.sameKernels ? "" : " (different kernels)") << "  [build " << std::fixed << std::setprecision(1)
+            << (tolerance.sameKernels() ? "" : " (different kernels)") << "  [build " << std::fixed << std::setprecision(1)
             << c.buildMs << " ms, check " << checkMs << " ms]\n"
             << std::defaultfloat;
   for (const std::string& example : r.examples) std::cout << "  mismatch: " << example << "\n";

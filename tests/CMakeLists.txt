@@ -20,6 +20,7 @@ add_executable(hgrid_core_tests
   accel/test_bvh.cpp
   accel/test_embree.cpp
   accel/test_real_meshes.cpp
+  accel/test_scene_geometry.cpp
   scene/test_builtin_scenes.cpp
   io/test_mesh_import.cpp
   io/test_project_file.cpp

@@ -7,7 +7,10 @@
 // from. To add an object, add it to the geometry, then insert(id). To move or
 // scale it, set() it in the geometry, then update(id). To delete it, remove(id)
 // here first, then remove it from the geometry. Call commit() after a batch of
-// edits and before tracing; queries are const and thread-safe between commits.
+// edits and before tracing. Queries are const and thread-safe between a
+// commit() and the next edit; no query may run during an edit or between an
+// edit and its commit() (Embree shares its buffers with the structure, and a
+// grid is mid-update then): the caller stops tracing to edit.
 #pragma once
 
 #include <cstdint>

@@ -32,12 +32,48 @@ bool closeEnough(const Ray& ray, float a, float b, Tolerance tolerance) {
   return std::fabs(a - b) <= tolerance.relative * distanceScale(ray, b);
 }
 
-// Does the ray hit this object (on its own) at about distance t?
-bool hitsAt(const SceneGeometry& geometry, ObjectId id, const Ray& ray, float t, Tolerance tolerance) {
+// Does the ray hit this object (on its own), and where?
+bool ownHit(const SceneGeometry& geometry, ObjectId id, const Ray& ray, float& t) {
   if (!geometry.alive(id)) return false;
   Hit h;
   if (!geometry.intersect(id, TraceRay(ray), ray.tMin, ray.tMax, h)) return false;
-  return closeEnough(ray, h.t, t, tolerance);
+  t = h.t;
+  return true;
+}
+
+// A genuine tie: our kernels hit both objects, at distances equal to within
+// the same-kernel tolerance.
+bool isTie(const SceneGeometry& geometry, const Ray& ray, ObjectId a, ObjectId b) {
+  float ta, tb;
+  return ownHit(geometry, a, ray, ta) && ownHit(geometry, b, ray, tb) &&
+         closeEnough(ray, ta, tb, kBruteTolerance);
+}
+
+// Our kernels' answer with every live object tested: the referee when two
+// different kernels disagree.
+Answer ownBruteForceAnswer(const SceneGeometry& geometry, const Ray& ray) {
+  const TraceRay traceRay(ray);
+  Answer best;
+  float tMax = ray.tMax;
+  for (ObjectId id : geometry.liveIds()) {
+    Hit h;
+    if (geometry.intersect(id, traceRay, ray.tMin, tMax, h)) {
+      tMax = h.t;
+      best = {true, h};
+    }
+  }
+  return best;
+}
+
+// The same-kernel rule: both miss, or the same object (or a genuine tie) at
+// the same distance.
+Agreement sameKernelAgreement(const SceneGeometry& geometry, const Ray& ray, const Answer& expected,
+                              const Answer& actual, Tolerance tolerance) {
+  if (!expected.hit && !actual.hit) return Agreement::Same;
+  if (expected.hit != actual.hit || !closeEnough(ray, actual.data.t, expected.data.t, tolerance))
+    return Agreement::Mismatch;
+  if (actual.data.object == expected.data.object) return Agreement::Same;
+  return isTie(geometry, ray, expected.data.object, actual.data.object) ? Agreement::Tie : Agreement::Mismatch;
 }
 
 // The band, in barycentric or relative-radius units, within which two
@@ -61,10 +97,12 @@ bool nearTriangleEdge(const Hit& h, const Triangle& tri, const Ray& ray) {
 }
 
 // Is this hit decided by a rounding, so that another correct kernel may differ?
-bool atDecisionBoundary(const SceneGeometry& geometry, const Ray& ray, const Answer& a, Tolerance tolerance) {
+bool atDecisionBoundary(const SceneGeometry& geometry, const Ray& ray, const Answer& a) {
   if (!a.hit) return false;
   const Hit& h = a.data;
-  if (std::fabs(h.t) * glm::length(ray.direction) <= tolerance.relative * (maxAbs(ray.origin) + 1.0f)) return true;
+  // An origin on a surface: the hit is within a few ulps of the origin.
+  constexpr float kOriginUlps = 16.0f * std::numeric_limits<float>::epsilon();
+  if (std::fabs(h.t) * glm::length(ray.direction) <= kOriginUlps * (maxAbs(ray.origin) + 1.0f)) return true;
   if (!geometry.alive(h.object)) return false;
   const Shape& shape = geometry.shape(h.object);
   if (const auto* s = std::get_if<Sphere>(&shape)) {
@@ -78,27 +116,31 @@ bool atDecisionBoundary(const SceneGeometry& geometry, const Ray& ray, const Ans
   const auto& inst = std::get<MeshInstance>(shape);
   const MeshAsset& mesh = inst.blas->mesh();
   if (h.primitive >= mesh.triangleCount()) return false;
-  const glm::mat4 toObject = glm::inverse(inst.objectToWorld);
-  const Ray local{glm::vec3(toObject * glm::vec4(ray.origin, 1.0f)),
-                  glm::vec3(toObject * glm::vec4(ray.direction, 0.0f)), ray.tMin, ray.tMax};
-  return nearTriangleEdge(h, mesh.triangle(h.primitive), local);
+  // Barycentrics are affine invariant, and the rounding that matters is that
+  // of world coordinates: judge the instance's triangle in world space.
+  const Triangle local = mesh.triangle(h.primitive);
+  const auto toWorld = [&](const glm::vec3& p) { return glm::vec3(inst.objectToWorld * glm::vec4(p, 1.0f)); };
+  return nearTriangleEdge(h, Triangle{toWorld(local.v0), toWorld(local.v1), toWorld(local.v2)}, ray);
 }
 }  // namespace
 
 Agreement compareAnswers(const SceneGeometry& geometry, const Ray& ray, const Answer& expected,
                          const Answer& actual, Tolerance tolerance) {
-  const auto disagree = [&] {
-    const bool excused = !tolerance.sameKernels && (atDecisionBoundary(geometry, ray, expected, tolerance) ||
-                                                    atDecisionBoundary(geometry, ray, actual, tolerance));
-    return excused ? Agreement::Ambiguous : Agreement::Mismatch;
-  };
-  if (!expected.hit && !actual.hit) return Agreement::Same;
-  if (expected.hit != actual.hit) return disagree();
-  if (!closeEnough(ray, actual.data.t, expected.data.t, tolerance)) return disagree();
-  if (actual.data.object == expected.data.object) return Agreement::Same;
-  const bool tie = hitsAt(geometry, expected.data.object, ray, expected.data.t, tolerance) &&
-                   hitsAt(geometry, actual.data.object, ray, expected.data.t, tolerance);
-  return tie ? Agreement::Tie : disagree();
+  const Agreement agreement = sameKernelAgreement(geometry, ray, expected, actual, tolerance);
+  if (agreement != Agreement::Mismatch || tolerance.sameKernels()) return agreement;
+  // Different kernels. Excused only when a hit of either side is decided by
+  // a rounding...
+  const bool atBoundary =
+      atDecisionBoundary(geometry, ray, expected) || atDecisionBoundary(geometry, ray, actual);
+  if (!atBoundary) return Agreement::Mismatch;
+  // ...and when our own kernels, testing every object, give exactly the
+  // answer of the side that uses them: a traversal error of ours is never
+  // excused.
+  const Answer& ours = tolerance.foreign == ForeignKernels::Oracle ? actual : expected;
+  const Answer referee = ownBruteForceAnswer(geometry, ray);
+  return sameKernelAgreement(geometry, ray, referee, ours, kBruteTolerance) != Agreement::Mismatch
+             ? Agreement::Ambiguous
+             : Agreement::Mismatch;
 }
 
 Answer closestHit(const Accelerator& accel, const Ray& ray) {
@@ -141,9 +183,9 @@ CheckReport checkAgainstAnswers(const SceneGeometry& geometry, std::span<const A
     for (std::size_t i = range.begin(); i != range.end(); ++i) {
       actualAnswers[i] = closestHit(actual, rays[i]);
       agreement[i] = compareAnswers(geometry, rays[i], expectedAnswers[i], actualAnswers[i], tolerance);
-      // A near-tangent hit may legitimately differ between kernels; any-hit is
-      // compared only where the closest hit is clear of tolerance trouble.
-      if (checkOcclusion && agreement[i] == Agreement::Same)
+      // Any-hit is compared where the closest hits agree (ties included);
+      // an ambiguous ray has no single right answer to compare with.
+      if (checkOcclusion && (agreement[i] == Agreement::Same || agreement[i] == Agreement::Tie))
         occlusionWrong[i] = actual.occluded(rays[i]) != expectedAnswers[i].hit;
     }
   });

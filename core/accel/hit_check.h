@@ -4,20 +4,22 @@
 // Two answers agree when both miss, or both hit with distances within
 // relative * scale, where scale = max(1, t, (|origin| + |hit point|) / |d|)
 // (max norms) is the size of the float error a distance can carry. The
-// object ids must be equal, with one exception: a tie, where the ray really
-// does hit both objects at that distance (checked by intersecting each with
-// the shared geometry routines), as where a sphereflake child touches its
-// parent or two triangles share an edge.
+// object ids must be equal, with one exception: a tie, where our kernels hit
+// both objects, each on its own, at distances equal within the same-kernel
+// tolerance (a sphereflake child touching its parent, two triangles sharing
+// an edge).
 //
 // When the oracle's kernels are not ours (Embree), a ray whose answer is
-// decided by one rounding can come out either way in two correct kernels: a
-// hit near a triangle's edge, or a ray in its plane; a sphere grazed near its
-// silhouette; a hit at a distance within rounding of the origin. "Near" is a
-// band of 1e-3 (barycentric, or relative to the radius) plus 8 ulps of the
-// coordinates involved measured against the triangle's smallest altitude or
-// the sphere's radius, so a shape small against its distance from the origin
-// is ambiguous everywhere. Such disagreements are counted as ambiguous, apart
-// from mismatches. With the same kernels (brute force) nothing is excused.
+// decided by one rounding can come out either way in two correct kernels.
+// Such a disagreement is counted as ambiguous, apart from mismatches, only
+// when (1) a hit of either side is at a decision boundary: near a triangle's
+// edge or in its plane, a sphere grazed near its silhouette, or within 16
+// ulps of the origin ("near" is a band of 1e-3, barycentric or relative to
+// the radius, plus 8 ulps of the coordinates involved against the triangle's
+// smallest altitude or the sphere's radius), and (2) our own kernels, testing
+// every object, give exactly the answer of the side that uses them, so a
+// traversal error of ours is never excused. With the same kernels (brute
+// force) nothing is excused.
 #pragma once
 
 #include <cstdint>
@@ -29,14 +31,19 @@
 
 namespace hgrid {
 
+// Whose kernels are not ours: where Embree answers.
+enum class ForeignKernels { None, Oracle, Checked };
+
 struct Tolerance {
   float relative = 1e-5f;
-  bool sameKernels = true;  // false: excuse disagreements at decision boundaries
+  ForeignKernels foreign = ForeignKernels::None;
+  bool sameKernels() const { return foreign == ForeignKernels::None; }
 };
 
 // Documented in the README.
-inline constexpr Tolerance kBruteTolerance{1e-5f, true};    // same intersection routines: only ties differ
-inline constexpr Tolerance kEmbreeTolerance{2e-4f, false};  // Embree's own sphere and triangle kernels
+inline constexpr Tolerance kBruteTolerance{1e-5f, ForeignKernels::None};  // same routines: only ties differ
+inline constexpr Tolerance kEmbreeTolerance{2e-4f, ForeignKernels::Checked};      // Embree checked against ours
+inline constexpr Tolerance kEmbreeOracleTolerance{2e-4f, ForeignKernels::Oracle};  // ours checked against Embree
 
 struct Answer {
   bool hit = false;

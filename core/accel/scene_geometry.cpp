@@ -45,20 +45,28 @@ Aabb shapeBounds(const Shape& shape) {
   return transformBox(m.objectToWorld, m.blas->bounds());
 }
 
+Aabb checkedBounds(const Shape& shape) {
+  const Aabb b = shapeBounds(shape);
+  if (!isFinite(b.lo) || !isFinite(b.hi)) throw InvalidGeometry("object bounds exceed the float range");
+  return b;
+}
+
 ObjectId SceneGeometry::add(Shape shape) {
+  const Aabb bounds = checkedBounds(shape);  // before anything changes
   const auto id = ObjectId(m_shapes.size());
   m_shapes.emplace_back();
   m_bounds.emplace_back();
   m_worldToObject.emplace_back(1.0f);
   m_alive.push_back(1);
   ++m_liveCount;
-  store(id, std::move(shape));
+  store(id, std::move(shape), bounds);
   return id;
 }
 
 void SceneGeometry::set(ObjectId id, Shape shape) {
   if (!alive(id)) throw std::out_of_range("no live object " + std::to_string(id));
-  store(id, std::move(shape));
+  const Aabb bounds = checkedBounds(shape);
+  store(id, std::move(shape), bounds);
 }
 
 void SceneGeometry::remove(ObjectId id) {
@@ -69,9 +77,9 @@ void SceneGeometry::remove(ObjectId id) {
   --m_liveCount;
 }
 
-void SceneGeometry::store(ObjectId id, Shape&& shape) {
+void SceneGeometry::store(ObjectId id, Shape&& shape, const Aabb& bounds) {
   if (const auto* m = std::get_if<MeshInstance>(&shape)) m_worldToObject[id] = glm::inverse(m->objectToWorld);
-  m_bounds[id] = shapeBounds(shape);
+  m_bounds[id] = bounds;
   m_shapes[id] = std::move(shape);
 }
 

@@ -33,6 +33,7 @@ enum class ShapeKind : std::uint8_t { Sphere = 0, Triangle = 1, Mesh = 2 };
 
 class SceneGeometry {
  public:
+  // Both throw InvalidGeometry, changing nothing, for bounds past the float range.
   ObjectId add(Shape shape);
   void set(ObjectId id, Shape shape);  // move, scale, replace
   void remove(ObjectId id);
@@ -55,7 +56,7 @@ class SceneGeometry {
   bool occluded(ObjectId id, const TraceRay& ray, float tMin, float tMax) const;
 
  private:
-  void store(ObjectId id, Shape&& shape);
+  void store(ObjectId id, Shape&& shape, const Aabb& bounds);
 
   std::vector<Shape> m_shapes;
   std::vector<Aabb> m_bounds;
@@ -65,5 +66,9 @@ class SceneGeometry {
 };
 
 Aabb shapeBounds(const Shape& shape);
+// The same, but throws InvalidGeometry for bounds past the float range (a
+// centre of 3e38 with a radius of 1e38): the grids' cell arithmetic must
+// never see those.
+Aabb checkedBounds(const Shape& shape);
 
 }  // namespace hgrid

@@ -9,6 +9,9 @@ namespace hgrid {
 
 namespace {
 constexpr std::size_t kMaxStaticCells = std::size_t(1) << 24;  // 64 MiB of offsets
+// References (4 bytes each) beyond this halve the resolution; also keeps the
+// 32-bit offsets from overflowing.
+constexpr std::uint64_t kMaxStaticReferences = std::uint64_t(1) << 28;
 }  // namespace
 
 void StaticGrid::build(const SceneGeometry& geometry) {
@@ -59,18 +62,32 @@ void StaticGrid::rebuild() {
     bounds.extend(m_geometry->bounds(id));
   }
   m_objectCount = ids.size();
-  m_lattice = fitLattice(bounds, {.longestAxisCells = m_settings.resolution,
-                                  .objectCount = ids.size(),
-                                  .maxCells = kMaxStaticCells});
+
+  // The cells of every object. Offsets are 32-bit: a resolution whose
+  // references would not fit is halved until they do.
+  std::vector<CellRange> ranges(ids.size());
+  int resolution = m_settings.resolution;
+  for (;;) {
+    m_lattice = fitLattice(bounds, {.longestAxisCells = resolution,
+                                    .objectCount = ids.size(),
+                                    .maxCells = kMaxStaticCells});
+    const CellRange physical = m_lattice.physicalRange();
+    std::uint64_t references = 0;
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+      CellRange r = m_lattice.cellsOverlapping(m_geometry->bounds(ids[i]));
+      if (!r.isEmpty()) r = {glm::clamp(r.lo, physical.lo, physical.hi), glm::clamp(r.hi, physical.lo, physical.hi)};
+      ranges[i] = r;
+      references += r.cellCount();
+    }
+    const int longest = std::max({m_lattice.resolution().x, m_lattice.resolution().y, m_lattice.resolution().z});
+    if (references <= kMaxStaticReferences || longest <= 1) break;
+    resolution = std::max(1, longest / 2);
+  }
 
   // Counting sort of the references by cell: count, prefix sum, fill.
-  std::vector<CellRange> ranges(ids.size());
-  const CellRange physical = m_lattice.physicalRange();
   m_cellStart.assign(m_lattice.cellCount() + 1, 0);
   for (std::size_t i = 0; i < ids.size(); ++i) {
-    CellRange r = m_lattice.cellsOverlapping(m_geometry->bounds(ids[i]));
-    if (!r.isEmpty()) r = {glm::clamp(r.lo, physical.lo, physical.hi), glm::clamp(r.hi, physical.lo, physical.hi)};
-    ranges[i] = r;
+    const CellRange& r = ranges[i];
     if (ids[i] == m_lastInserted) m_lastInsertCells = r.cellCount();
     for (int z = r.lo.z; z <= r.hi.z; ++z)
       for (int y = r.lo.y; y <= r.hi.y; ++y)

@@ -1,6 +1,7 @@
 #include "io/project_file.h"
 
 #include <array>
+#include <atomic>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -76,9 +77,10 @@ class Node {
   float number() const {
     if (!m_value.is_number()) fail("expected a number, got " + typeName());
     const double d = m_value.get<double>();
-    const float f = float(d);
-    if (!std::isfinite(d) || !std::isfinite(f)) fail("number is not finite or out of float range");
-    return f;
+    // Tested in double: converting a double past the float range is undefined.
+    if (!std::isfinite(d) || std::fabs(d) > double(std::numeric_limits<float>::max()))
+      fail("number is not finite or out of float range");
+    return float(d);
   }
   float number(float lo, float hi) const {
     const float f = number();
@@ -176,8 +178,8 @@ using ImportCache = std::map<fs::path, ImportedScene>;
 
 // Resolves the mesh's path against the project's folder and takes the mesh
 // of that name from the file (a file may hold several meshes, each saved as
-// its own entry); a name the file does not have means the whole file as one
-// flattened mesh, as a hand-written project naming just a file expects.
+// its own entry); no name, the file's own name, or a file of one mesh means
+// the whole file as one flattened mesh, as a hand-written project expects.
 MeshResource readMesh(const Node& node, const fs::path& projectDir, ImportCache& imports) {
   MeshResource mesh;
   node.optional("name", [&](const Node& n) { mesh.name = n.string(); });
@@ -193,10 +195,13 @@ MeshResource readMesh(const Node& node, const fs::path& projectDir, ImportCache&
     const ImportedScene& imported = found->second;
     for (const MeshResource& candidate : imported.meshes)
       if (candidate.name == mesh.name) mesh.blas = candidate.blas;
-    if (!mesh.blas) mesh.blas = std::make_shared<const MeshBlas>(flattenImport(imported));
+    const bool wholeFile =
+        mesh.name.empty() || mesh.name == resolved.filename().string() || imported.meshes.size() == 1;
+    if (!mesh.blas && wholeFile) mesh.blas = std::make_shared<const MeshBlas>(flattenImport(imported));
   } catch (const std::exception& e) {  // ImportError, InvalidGeometry
     pathNode.fail(e.what());
   }
+  if (!mesh.blas) pathNode.fail("the file has no mesh named '" + mesh.name + "'");
   mesh.path = resolved.string();
   if (mesh.name.empty()) mesh.name = resolved.filename().string();
   return mesh;
@@ -250,6 +255,9 @@ void readCamera(const Node& node, Camera& camera) {
   node.optional("up", [&](const Node& n) { camera.up = n.vec3(); });
   node.optional("fov", [&](const Node& n) { camera.fovDegrees = n.number(0.01f, 179.0f); });
   if (camera.from == camera.at) node.fail("camera 'from' and 'at' are the same point");
+  const glm::vec3 forward = camera.at - camera.from;
+  if (!(glm::length(glm::cross(camera.up, forward)) > 1e-6f * glm::length(camera.up) * glm::length(forward)))
+    node.fail("camera 'up' is zero or parallel to the view direction");
 }
 
 void readSettings(const Node& node, SceneSettings& settings) {
@@ -284,6 +292,8 @@ Scene readScene(const Node& root, const fs::path& projectDir) {
   root.optional("materials", [&](const Node& n) {
     scene.materials.clear();
     for (const Node& m : n.elements()) scene.materials.push_back(readMaterial(m));
+    // Objects without a "material" use material 0, so there must be one.
+    if (scene.materials.empty()) n.fail("a project needs at least one material");
   });
   root.optional("meshes", [&](const Node& n) {
     ImportCache imports;
@@ -467,7 +477,9 @@ void saveProject(const Scene& scene, const fs::path& file) {
   // The temporary lives beside the project, so the rename stays on one file
   // system and is atomic; the pid keeps two processes' saves apart.
   fs::path temporary = file;
-  temporary += ".tmp-" + std::to_string(::getpid());
+  // Unique per process and per save, so two saves never share a temporary.
+  static std::atomic<unsigned> saveCount{0};
+  temporary += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(saveCount++);
   const auto failed = [&](const std::string& why) {
     std::error_code ignored;
     fs::remove(temporary, ignored);

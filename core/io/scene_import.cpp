@@ -216,7 +216,11 @@ struct NodeWalk {
   ImportedScene& out;
   std::unordered_set<std::string> usedNames;
 
-  void visit(const aiNode& node, const aiMatrix4x4& parentToWorld) {
+  // Deeper than any real file; a hostile one must not overflow the stack.
+  static constexpr int kMaxDepth = 1024;
+
+  void visit(const aiNode& node, const aiMatrix4x4& parentToWorld, int depth = 0) {
+    if (depth > kMaxDepth) fail(file, "node hierarchy deeper than " + std::to_string(kMaxDepth));
     const aiMatrix4x4 toWorld = parentToWorld * node.mTransformation;
     const std::string nodeName = node.mName.length > 0 ? node.mName.C_Str() : "object";
     for (unsigned k = 0; k < node.mNumMeshes; ++k) {
@@ -237,7 +241,7 @@ struct NodeWalk {
       }
       out.objects.push_back(std::move(object));
     }
-    for (unsigned c = 0; c < node.mNumChildren; ++c) visit(*node.mChildren[c], toWorld);
+    for (unsigned c = 0; c < node.mNumChildren; ++c) visit(*node.mChildren[c], toWorld, depth + 1);
   }
 
   // A matrix TRS cannot hold goes into the vertices of a copy of the mesh

@@ -31,8 +31,9 @@ const SceneObject* Scene::find(SceneObjectId id) const {
   return nullptr;
 }
 
-Shape shapeOf(const Scene& scene, const SceneObject& object) {
-  const std::string label = "object '" + object.name + "'";
+namespace {
+// The shape from the object's fields, before the check of its bounds.
+Shape shapeFromFields(const Scene& scene, const SceneObject& object, const std::string& label) {
   requireFinite(object.transform.translation, label + " translation");
   requireFinite(object.transform.scale, label + " scale");
   switch (object.kind) {
@@ -50,6 +51,19 @@ Shape shapeOf(const Scene& scene, const SceneObject& object) {
       return makeMeshInstance(scene.meshes[object.mesh].blas, object.transform.matrix());
   }
   throw InvalidGeometry(label + " has an unknown kind");
+}
+}  // namespace
+
+
+Shape shapeOf(const Scene& scene, const SceneObject& object) {
+  const std::string label = "object '" + object.name + "'";
+  Shape shape = shapeFromFields(scene, object, label);
+  try {
+    checkedBounds(shape);
+  } catch (const InvalidGeometry& e) {
+    throw InvalidGeometry(label + ": " + e.what());
+  }
+  return shape;
 }
 
 SceneGeometryView buildGeometry(const Scene& scene) {

@@ -31,8 +31,8 @@ void requireAllAgreeWithBrute(const SceneGeometry& geometry, std::uint64_t seed)
     accel->build(geometry);
     accel->commit();
     const CheckReport report = checkAgainstAnswers(geometry, expected, *accel, rays, toleranceFor(config.kind));
-    for (const std::string& example : report.examples) UNSCOPED_INFO(example);
     CHECK(report.rays == rays.size());
+    for (const std::string& example : report.examples) UNSCOPED_INFO(example);
     CHECK(report.mismatches == 0);
     CHECK(report.occlusionMismatches == 0);
   }

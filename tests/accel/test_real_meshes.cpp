@@ -58,7 +58,7 @@ void checkMesh(const std::filesystem::path& file, std::size_t expectedTriangles)
     auto accel = makeAccelerator(config.kind, config.settings);
     accel->build(g);
     accel->commit();
-    const Tolerance tol = useBrute ? toleranceFor(config.kind) : kEmbreeTolerance;
+    const Tolerance tol = useBrute ? toleranceFor(config.kind) : kEmbreeOracleTolerance;
     const CheckReport r = checkAgainstAnswers(g, expected, *accel, rays, tol);
     for (const std::string& example : r.examples) UNSCOPED_INFO(example);
     CHECK(r.mismatches == 0);

@@ -228,6 +228,9 @@ TEST_CASE("A bad project is an error naming the file and the JSON path", "[io][p
        "/objects/2/vertices: expected 3 elements, got 2"},
       {R"("scale": [1, 1, 1])", R"("scale": [0, 0, 0])", "/objects/0: "},
       {R"("diffuse": 0.9 })", R"("diffuse": NaN })", "not valid JSON"},
+      {R"("up": [0, 0, 1])", R"("up": [0, 6, -1.5])", "/camera: camera 'up' is zero or parallel"},
+      {R"("translation": [-1, 0, 1], "scale": [1, 1, 1])", R"("translation": [-1, 0, 3e38], "scale": [1e38, 1, 1])",
+       "exceed the float range"},
   };
   const fs::path name = "projects/bad.hgrid";
   for (const Case& c : cases) {
@@ -239,6 +242,10 @@ TEST_CASE("A bad project is an error naming the file and the JSON path", "[io][p
     CHECK_THROWS_AS(parseProject(text, name), ProjectError);
     CHECK_THROWS_WITH(parseProject(text, name), Catch::StartsWith(name.string() + ": ") && Catch::Contains(c.expected));
   }
+
+  // No materials at all, while objects use material 0 by default.
+  CHECK_THROWS_WITH(parseProject(R"({"format": "hgrid-project", "version": 1, "materials": [], "objects": []})", name),
+                    Catch::Contains("/materials: a project needs at least one material"));
 
   // Absurd sizes: a vertex list of a thousand entries.
   std::string many = R"({"format": "hgrid-project", "version": 1, "objects": [{"id": 0, "kind": "triangle", "vertices": [)";
