@@ -85,6 +85,22 @@ inline std::vector<Ray> oracleRays(const SceneGeometry& geometry, std::size_t ra
   return rays;
 }
 
+// Collinear, zero-area and single-point triangles mixed with real ones,
+// inserted into every structure given (commit() is the caller's).
+inline void insertDegenerateTriangles(SceneGeometry& g, std::initializer_list<Accelerator*> structures) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<float> u(0.0f, 4.0f);
+  for (int i = 0; i < 300; ++i) {
+    const glm::vec3 p(u(rng), u(rng), u(rng)), q(u(rng), u(rng), u(rng));
+    switch (i % 4) {
+      case 0: insertObject(g, makeTriangle(p, q, 0.5f * (p + q)), structures); break;
+      case 1: insertObject(g, makeTriangle(p, p, q), structures); break;
+      case 2: insertObject(g, makeTriangle(p, p, p), structures); break;
+      default: insertObject(g, makeTriangle(p, q, glm::vec3(u(rng), u(rng), u(rng))), structures);
+    }
+  }
+}
+
 // Axis-dominant rays whose other two components are 0, -0, the smallest
 // denormal or 1e-39 in every combination, from origins in [-1, 8]^3 (on the
 // half-unit lattice when onLattice), so they run along box faces and slabs.

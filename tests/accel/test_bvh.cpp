@@ -152,18 +152,7 @@ TEST_CASE("Bvh: empty scene, single object and degenerate triangles", "[accel][b
   CHECK(h.t == Approx(7.5f));
   requireMatchesBrute(g, bvh, kRays, 51, kBruteTolerance);
 
-  // Collinear, zero-area and single-point triangles mixed with real ones.
-  std::mt19937_64 rng(5);
-  std::uniform_real_distribution<float> u(0.0f, 4.0f);
-  for (int i = 0; i < 300; ++i) {
-    const glm::vec3 p(u(rng), u(rng), u(rng)), q(u(rng), u(rng), u(rng));
-    switch (i % 4) {
-      case 0: insertObject(g, makeTriangle(p, q, 0.5f * (p + q)), {&bvh}); break;
-      case 1: insertObject(g, makeTriangle(p, p, q), {&bvh}); break;
-      case 2: insertObject(g, makeTriangle(p, p, p), {&bvh}); break;
-      default: insertObject(g, makeTriangle(p, q, glm::vec3(u(rng), u(rng), u(rng))), {&bvh});
-    }
-  }
+  insertDegenerateTriangles(g, {&bvh});
   bvh.commit();
   requireMatchesBrute(g, bvh, kRays, 52, kBruteTolerance);
 }

@@ -173,17 +173,7 @@ TEST_CASE("Embree: empty scene, single object and degenerate triangles", "[accel
   CHECK(h.t == Approx(7.5f));
   requireEmbreeMatchesBrute(g, embree, 51);
 
-  std::mt19937_64 rng(5);
-  std::uniform_real_distribution<float> u(0.0f, 4.0f);
-  for (int i = 0; i < 300; ++i) {
-    const glm::vec3 p(u(rng), u(rng), u(rng)), q(u(rng), u(rng), u(rng));
-    switch (i % 4) {
-      case 0: insertObject(g, makeTriangle(p, q, 0.5f * (p + q)), {&embree}); break;
-      case 1: insertObject(g, makeTriangle(p, p, q), {&embree}); break;
-      case 2: insertObject(g, makeTriangle(p, p, p), {&embree}); break;
-      default: insertObject(g, makeTriangle(p, q, glm::vec3(u(rng), u(rng), u(rng))), {&embree});
-    }
-  }
+  insertDegenerateTriangles(g, {&embree});
   embree.commit();
   requireEmbreeMatchesBrute(g, embree, 52);
 }
