@@ -38,6 +38,18 @@ hgrid_cli_test(check_missing_mesh 2 STDERR "no-such-mesh.obj: no such file"
   COMMAND check ${CMAKE_CURRENT_BINARY_DIR}/no-such-mesh.obj)
 hgrid_cli_test(info_sphereflake_json 0 COMMAND info builtin:sphereflake:2 --json
   EXTRA -DEXPECT_JSON_COUNTS=spheres=91,triangles=2,objects=93)
+hgrid_cli_test(render_png 0 LAST_LINE "^wrote .*sphereflake1.png$"
+  COMMAND render builtin:sphereflake:1 -o ${CMAKE_CURRENT_BINARY_DIR}/sphereflake1.png --size 32x32 --spp 1)
+hgrid_cli_test(render_pfm 0 LAST_LINE "^wrote .*cornell.pfm$"
+  COMMAND render builtin:cornell -o ${CMAKE_CURRENT_BINARY_DIR}/cornell.pfm --size 16x16 --spp 1 --mode normals)
+hgrid_cli_test(render_bad_mode 2 STDERR "--mode: must be shaded, cost or normals, got 'sketch'"
+  COMMAND render builtin:sphereflake:1 -o ${CMAKE_CURRENT_BINARY_DIR}/x.png --mode sketch)
+hgrid_cli_test(render_bad_size 2 STDERR "--size width: 0 is outside"
+  COMMAND render builtin:sphereflake:1 -o ${CMAKE_CURRENT_BINARY_DIR}/x.png --size 0x10)
+hgrid_cli_test(render_unwritable 2 STDERR "cannot write /nonexistent-dir/x.png"
+  COMMAND render builtin:sphereflake:1 -o /nonexistent-dir/x.png)
+hgrid_cli_test(render_unknown_scene 2 STDERR "builtin scene 'nosuch': unknown scene"
+  COMMAND render builtin:nosuch -o ${CMAKE_CURRENT_BINARY_DIR}/x.png)
 hgrid_cli_test(unknown_command 2 STDERR "unknown command 'frobnicate'" COMMAND frobnicate)
 hgrid_cli_test(help 0 COMMAND --help)
 

@@ -183,3 +183,37 @@ TEST_CASE("Bad mesh files are ImportErrors naming the file", "[io][import][input
     }
   }
 }
+
+namespace {
+// A one-triangle ASCII FBX (7.4) whose GlobalSettings give UnitScaleFactor,
+// the centimetres per file unit. Written here: no FBX ships in the data.
+std::string oneTriangleFbx(const std::string& unitScaleFactor) {
+  return "; FBX 7.4.0 project file\n"
+         "FBXHeaderExtension:  {\n\tFBXHeaderVersion: 1003\n\tFBXVersion: 7400\n}\n"
+         "GlobalSettings:  {\n\tVersion: 1000\n\tProperties70:  {\n"
+         "\t\tP: \"UnitScaleFactor\", \"double\", \"Number\", \"\"," + unitScaleFactor + "\n\t}\n}\n"
+         "Objects:  {\n"
+         "\tGeometry: 1000, \"Geometry::tri\", \"Mesh\" {\n"
+         "\t\tVertices: *9 {\n\t\t\ta: 0,0,0,1,0,0,0,1,0\n\t\t}\n"
+         "\t\tPolygonVertexIndex: *3 {\n\t\t\ta: 0,1,-3\n\t\t}\n"
+         "\t\tGeometryVersion: 124\n\t}\n"
+         "\tModel: 2000, \"Model::tri\", \"Mesh\" {\n\t\tVersion: 232\n\t}\n"
+         "}\n"
+         "Connections:  {\n\tC: \"OO\",2000,0\n\tC: \"OO\",1000,2000\n}\n";
+}
+}  // namespace
+
+TEST_CASE("FBX units: UnitScaleFactor (cm per unit) becomes metres", "[io][import]") {
+  TempFile tmp("hgrid-units.fbx");
+  // Inches (2.54 cm), centimetres (1) and metres (100) per file unit.
+  for (const auto& [factor, metres] : {std::pair{"2.54", 0.0254f}, std::pair{"1", 0.01f}, std::pair{"100", 1.0f}}) {
+    INFO("UnitScaleFactor " << factor);
+    std::ofstream(tmp.path) << oneTriangleFbx(factor);
+    const ImportedScene imported = importScene(tmp.path);
+    CHECK(imported.metresPerUnit == Approx(metres));
+    // The unit edge of the file is `metres` long in the scene.
+    const Aabb b = flattenImport(imported).bounds();
+    CHECK(b.hi.x - b.lo.x == Approx(metres).epsilon(1e-5));
+    CHECK(b.hi.y - b.lo.y == Approx(metres).epsilon(1e-5));
+  }
+}
