@@ -25,18 +25,10 @@ void BruteForce::remove(ObjectId id) {
 
 bool BruteForce::intersect(const Ray& r, Hit& hit, TraversalCounters* counters) const {
   const TraceRay ray(r);
-  float tMax = r.tMax;
-  bool found = false;
-  for (ObjectId id : m_ids) {
-    if (counters) ++counters->objectsTested;
-    Hit h;
-    if (m_geometry->intersect(id, ray, r.tMin, tMax, h, counters)) {
-      tMax = h.t;
-      hit = h;
-      found = true;
-    }
-  }
-  return found;
+  ClosestHitSearch search(*m_geometry, ray, counters);
+  for (ObjectId id : m_ids) search.test(id);
+  if (search.found()) hit = search.hit();
+  return search.found();
 }
 
 bool BruteForce::occluded(const Ray& r) const {

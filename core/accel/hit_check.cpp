@@ -53,16 +53,9 @@ bool isTie(const SceneGeometry& geometry, const Ray& ray, ObjectId a, ObjectId b
 // different kernels disagree.
 Answer ownBruteForceAnswer(const SceneGeometry& geometry, const Ray& ray) {
   const TraceRay traceRay(ray);
-  Answer best;
-  float tMax = ray.tMax;
-  for (ObjectId id : geometry.liveIds()) {
-    Hit h;
-    if (geometry.intersect(id, traceRay, ray.tMin, tMax, h)) {
-      tMax = h.t;
-      best = {true, h};
-    }
-  }
-  return best;
+  ClosestHitSearch search(geometry, traceRay, nullptr);
+  for (ObjectId id : geometry.liveIds()) search.test(id);
+  return {search.found(), search.hit()};
 }
 
 // The same-kernel rule: both miss, or the same object (or a genuine tie) at

@@ -71,4 +71,33 @@ Aabb shapeBounds(const Shape& shape);
 // never see those.
 Aabb checkedBounds(const Shape& shape);
 
+// The running closest hit of one ray over candidate objects, each tested
+// over (tMin, best so far): the inner step every structure shares.
+class ClosestHitSearch {
+ public:
+  ClosestHitSearch(const SceneGeometry& geometry, const TraceRay& ray, TraversalCounters* counters)
+      : m_geometry(geometry), m_ray(ray), m_best(ray.ray.tMax), m_counters(counters) {}
+
+  void test(ObjectId id) {
+    if (m_counters) ++m_counters->objectsTested;
+    Hit h;
+    if (m_geometry.intersect(id, m_ray, m_ray.ray.tMin, m_best, h, m_counters)) {
+      m_best = h.t;
+      m_hit = h;
+      m_found = true;
+    }
+  }
+  bool found() const { return m_found; }
+  float best() const { return m_best; }  // tMax until something is hit
+  const Hit& hit() const { return m_hit; }
+
+ private:
+  const SceneGeometry& m_geometry;
+  const TraceRay& m_ray;
+  float m_best;
+  TraversalCounters* m_counters;
+  Hit m_hit;
+  bool m_found = false;
+};
+
 }  // namespace hgrid

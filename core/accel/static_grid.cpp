@@ -107,27 +107,18 @@ void StaticGrid::rebuild() {
 bool StaticGrid::intersect(const Ray& r, Hit& hit, TraversalCounters* counters) const {
   if (m_objectIds.empty()) return false;
   const TraceRay ray(r);
-  float best = r.tMax;
-  bool found = false;
+  ClosestHitSearch search(*m_geometry, ray, counters);
   RayMailbox mailbox;
   walkGridCells(m_lattice, m_lattice.physicalRange(), r, [&](const DdaCell& c) {
     if (counters) ++counters->cellsVisited;
     const std::uint32_t cell = m_lattice.linearIndex(c.cell);
-    for (std::uint32_t i = m_cellStart[cell], end = m_cellStart[cell + 1]; i < end; ++i) {
-      const ObjectId id = m_objectIds[i];
-      if (mailbox.testedBefore(id)) continue;
-      if (counters) ++counters->objectsTested;
-      Hit h;
-      if (m_geometry->intersect(id, ray, r.tMin, best, h, counters)) {
-        best = h.t;
-        hit = h;
-        found = true;
-      }
-    }
+    for (std::uint32_t i = m_cellStart[cell], end = m_cellStart[cell + 1]; i < end; ++i)
+      if (!mailbox.testedBefore(m_objectIds[i])) search.test(m_objectIds[i]);
     // Every cell up to here has been searched: nothing closer can follow.
-    return found && double(best) <= c.exitT;
+    return search.found() && double(search.best()) <= c.exitT;
   });
-  return found;
+  if (search.found()) hit = search.hit();
+  return search.found();
 }
 
 bool StaticGrid::occluded(const Ray& r) const {

@@ -252,24 +252,18 @@ void WrappedGrid::walk(const Ray& ray, TestObject&& test, Done&& done, Traversal
 bool WrappedGrid::intersect(const Ray& r, Hit& hit, TraversalCounters* counters) const {
   if (m_objectCount == 0) return false;
   const TraceRay ray(r);
-  float best = r.tMax;
-  bool found = false;
+  ClosestHitSearch search(*m_geometry, ray, counters);
   walk(
       r,
       [&](ObjectId id) {
-        if (counters) ++counters->objectsTested;
-        Hit h;
-        if (m_geometry->intersect(id, ray, r.tMin, best, h, counters)) {
-          best = h.t;
-          hit = h;
-          found = true;
-        }
+        search.test(id);
         return false;
       },
       // Every object overlapping a leaf visited so far has been tested over
       // the whole ray: a hit before this leaf's exit cannot be beaten.
-      [&](double exitT) { return found && double(best) <= exitT; }, counters);
-  return found;
+      [&](double exitT) { return search.found() && double(search.best()) <= exitT; }, counters);
+  if (search.found()) hit = search.hit();
+  return search.found();
 }
 
 bool WrappedGrid::occluded(const Ray& r) const {
