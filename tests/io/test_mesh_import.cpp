@@ -5,20 +5,13 @@
 #include <string>
 
 #include "io/mesh_import.h"
+#include "temp_file.h"
 #include "test_data.h"
 
 using namespace hgrid;
 
 namespace {
-// A scratch file removed at the end of the test case.
-struct TempFile {
-  std::filesystem::path path;
-  explicit TempFile(const std::string& name) : path(std::filesystem::temp_directory_path() / name) {}
-  ~TempFile() {
-    std::error_code ec;
-    std::filesystem::remove(path, ec);
-  }
-};
+using test::TempFile;
 
 // The first `fraction` of a file's bytes, written to `out`.
 void writeTruncated(const std::filesystem::path& in, const std::filesystem::path& out, double fraction) {

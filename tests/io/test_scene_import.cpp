@@ -6,21 +6,14 @@
 
 #include "io/mesh_import.h"
 #include "io/scene_import.h"
+#include "temp_file.h"
 #include "test_data.h"
 
 using namespace hgrid;
 
 namespace {
 
-// A scratch file removed at the end of the test case.
-struct TempFile {
-  std::filesystem::path path;
-  explicit TempFile(const std::string& name) : path(std::filesystem::temp_directory_path() / name) {}
-  ~TempFile() {
-    std::error_code ec;
-    std::filesystem::remove(path, ec);
-  }
-};
+using test::TempFile;
 
 std::string readBytes(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
