@@ -16,7 +16,9 @@ option(HGRID_WERROR "Treat warnings as errors" OFF)
 
 # Warnings live in one INTERFACE target that every target links privately.
 add_library(hgrid_warnings INTERFACE)
-target_compile_options(hgrid_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion-null)
+target_compile_options(hgrid_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion-null
+  # Designated initialisers leave the other members at their defaults on purpose.
+  -Wno-missing-field-initializers)
 if(HGRID_WERROR)
   target_compile_options(hgrid_warnings INTERFACE -Werror)
 endif()

@@ -1,4 +1,4 @@
-# hgrid: the command-line front end (check now; render, info and bench later).
+# hgrid: the command-line front end (check, info, render, bench).
 # One file pair per job: argument parsing, scene loading, the rays file, and
 # one per subcommand.
 add_executable(hgrid
@@ -9,5 +9,20 @@ add_executable(hgrid
   check_command.cpp
   info_command.cpp
   render_command.cpp
+  bench/bench_command.cpp
+  bench/bench_context.cpp
+  bench/bench_report.cpp
+  bench/bench_timing.cpp
+  bench/ray_batches.cpp
+  bench/suite_embree.cpp
 )
 target_link_libraries(hgrid PRIVATE hgrid_core nlohmann_json::nlohmann_json hgrid_warnings)
+target_include_directories(hgrid PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The benchmarks find the data folder and the plot script, and record how
+# they were built, through these.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" HGRID_BUILD_TYPE_UPPER)
+target_compile_definitions(hgrid PRIVATE
+  HGRID_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+  HGRID_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/bench/plot_bench.py"
+  HGRID_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+  HGRID_BUILD_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${HGRID_BUILD_TYPE_UPPER}}")

@@ -1,6 +1,6 @@
 // hgrid: the command line of HGrid Studio (DESIGN.md, "Command-line
-// contract"). It dispatches to one subcommand per file (check now; render,
-// info and bench join the table below) and is the one place where errors
+// contract"). It dispatches to one subcommand per file (check, info, render,
+// bench) and is the one place where errors
 // become messages and exit codes: InputError (bad arguments or input) is
 // exit 2, any other failure exit 1, with one line on stderr naming it.
 #include <exception>
@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "bench/bench_command.h"
 #include "check_command.h"
 #include "cli_args.h"
 #include "info_command.h"
@@ -27,6 +28,8 @@ struct Command {
 };
 
 constexpr Command kCommands[] = {
+    {"bench", "benchmark suites: the paper's figures, Embree side by side, speed against error", runBenchCommand,
+     printBenchUsage},
     {"check", "compare acceleration structures with an oracle, ray by ray", runCheckCommand, printCheckUsage},
     {"info", "counts, bounds, grid levels and occupancy, and mesh validation reports", runInfoCommand, printInfoUsage},
     {"render", "ray trace a scene into a PNG or PFM image", runRenderCommand, printRenderUsage},

@@ -1,0 +1,84 @@
+#include "bench/bench_command.h"
+
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+
+#include "bench/bench_suites.h"
+#include "cli_args.h"
+
+namespace hgrid::cli {
+
+namespace {
+
+using bench::BenchContext;
+using bench::BenchReport;
+
+struct Suite {
+  std::string_view name;
+  std::string_view summary;
+  BenchReport (*run)(const BenchContext&);
+};
+
+constexpr Suite kSuites[] = {
+    {"embree", "Mrays/s of primary and shadow rays, every structure, 1 and 2 threads", bench::runEmbreeSuite},
+};
+
+constexpr OptionSpec kOptions[] = {
+    {"--out", "DIR", "where the JSON, CSV and PNG files go (default bench-results)"},
+    {"--quick", "", "smaller sizes and fewer repeats: each suite in under a minute"},
+    {"--help", "", "this text"},
+};
+
+const Suite* findSuite(std::string_view name) {
+  for (const Suite& s : kSuites)
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+void runSuite(const Suite& suite, const BenchContext& context, const std::filesystem::path& out) {
+  context.log << "bench " << suite.name << (context.quick ? " (quick)" : "") << ": running\n";
+  const auto start = std::chrono::steady_clock::now();
+  const BenchReport report = suite.run(context);
+  const double seconds = bench::secondsSince(start);
+  for (const auto& path : report.write(out, context.log)) std::cout << "wrote " << path.string() << "\n";
+  std::cout << "bench " << suite.name << " (" << std::fixed << std::setprecision(1) << seconds << " s):";
+  for (const auto& [name, value] : report.headline().items())
+    std::cout << " " << name << "=" << std::setprecision(4) << std::defaultfloat << value.get<double>();
+  std::cout << "\n";
+}
+
+}  // namespace
+
+void printBenchUsage(std::ostream& out) {
+  out << "usage: hgrid bench SUITE|all [options]\n"
+         "Runs a benchmark suite; writes DIR/SUITE.json, DIR/SUITE.csv and its plots.\n"
+         "Every ratio is measured in one run: warm-up, then the median of repeated runs.\n"
+         "suites:\n";
+  for (const Suite& s : kSuites) out << "  " << std::left << std::setw(18) << s.name << s.summary << "\n";
+  out << "  " << std::left << std::setw(18) << "all" << "every suite above, in order\noptions:\n";
+  printOptions(out, kOptions);
+}
+
+int runBenchCommand(std::span<const std::string> args) {
+  const ParsedArgs parsed = parseArgs(args, kOptions);
+  if (parsed.has("--help")) {
+    printBenchUsage(std::cout);
+    return kExitOk;
+  }
+  if (parsed.positional.size() != 1)
+    throw InputError("expected one SUITE (or all), got " + std::to_string(parsed.positional.size()) + " arguments");
+  const std::string& name = parsed.positional[0];
+  if (name != "all" && !findSuite(name)) {
+    std::string known;
+    for (const Suite& s : kSuites) known += std::string(known.empty() ? "" : ", ") + std::string(s.name);
+    throw InputError("unknown suite '" + name + "' (known: " + known + ", all)");
+  }
+  const BenchContext context{.quick = parsed.has("--quick"), .log = std::cerr, .dataDir = bench::findDataDir()};
+  const std::filesystem::path out = parsed.valueOr("--out", "bench-results");
+  for (const Suite& s : kSuites)
+    if (name == "all" || name == s.name) runSuite(s, context, out);
+  return kExitOk;
+}
+
+}  // namespace hgrid::cli

@@ -1,0 +1,59 @@
+#include "bench/bench_context.h"
+
+#include <cstdlib>
+
+#include "scene_loader.h"
+
+namespace hgrid::bench {
+
+std::optional<std::filesystem::path> findDataDir() {
+  const char* env = std::getenv("HGRID_DATA_DIR");
+  const std::filesystem::path dir = env ? std::filesystem::path(env) : std::filesystem::path(HGRID_DEFAULT_DATA_DIR);
+  std::error_code error;
+  if (!std::filesystem::is_directory(dir, error)) return std::nullopt;
+  return dir;
+}
+
+std::optional<std::filesystem::path> BenchContext::dataFile(std::string_view name) const {
+  if (!dataDir) {
+    log << "  skipped " << name << ": HGRID_DATA_DIR not found\n";
+    return std::nullopt;
+  }
+  const std::filesystem::path file = *dataDir / std::string(name);
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(file, error)) {
+    log << "  skipped " << name << ": not in " << dataDir->string() << "\n";
+    return std::nullopt;
+  }
+  return file;
+}
+
+LoadedScene loadBenchScene(std::string_view spec, bool asInstances) {
+  LoadedScene loaded;
+  loaded.scene = cli::loadSceneSpec(spec, {.meshAsInstance = asInstances});
+  loaded.name = loaded.scene.name;
+  loaded.view = std::make_unique<SceneGeometryView>(buildGeometry(loaded.scene));
+  return loaded;
+}
+
+std::unique_ptr<Accelerator> buildAccel(AccelKind kind, const SceneGeometry& geometry, const AccelSettings& settings) {
+  std::unique_ptr<Accelerator> accel = makeAccelerator(kind, settings);
+  accel->build(geometry);
+  accel->commit();
+  return accel;
+}
+
+RenderOptions frameOptions(int width, int height, int spp) {
+  RenderOptions options;
+  options.width = width;
+  options.height = height;
+  options.spp = spp;
+  options.previews = false;
+  return options;
+}
+
+void renderFrame(const LoadedScene& scene, const Accelerator& accel, const RenderOptions& options) {
+  (void)render(scene.scene, *scene.view, accel, options);
+}
+
+}  // namespace hgrid::bench

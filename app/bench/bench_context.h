@@ -1,0 +1,63 @@
+// What every benchmark suite gets and the helpers they share: the run's
+// options, the scenes (built-ins and the meshes of HGRID_DATA_DIR), a
+// structure built over a scene with given settings, and a rendered frame's
+// time. Suites are functions from a context to a report (bench_suites.h).
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <string_view>
+
+#include "accel/accelerator.h"
+#include "bench/bench_report.h"
+#include "bench/bench_timing.h"
+#include "render/progressive_renderer.h"
+#include "scene/scene.h"
+
+namespace hgrid::bench {
+
+struct BenchContext {
+  bool quick = false;  // the --quick sizes: every suite under a minute
+  std::ostream& log;   // progress lines (stderr)
+  std::optional<std::filesystem::path> dataDir;  // HGRID_DATA_DIR, if it exists
+
+  RepeatPolicy repeats() const { return quick ? RepeatPolicy{1, 3} : RepeatPolicy{2, 7}; }
+  // The mesh file, or nullopt (and a line on the log saying it is skipped)
+  // when the data folder or the file is missing.
+  std::optional<std::filesystem::path> dataFile(std::string_view name) const;
+};
+
+// HGRID_DATA_DIR, else ../shared/data beside the source tree; nullopt when
+// the folder does not exist.
+std::optional<std::filesystem::path> findDataDir();
+
+// A scene model with its engine geometry. The geometry lives on the heap so
+// a structure built over it survives moves of the LoadedScene.
+struct LoadedScene {
+  std::string name;
+  Scene scene;
+  std::unique_ptr<SceneGeometryView> view;
+  SceneGeometry& geometry() { return view->geometry; }
+  const SceneGeometry& geometry() const { return view->geometry; }
+};
+
+// "builtin:NAME[:ARG]" or a mesh file (one triangle object per triangle, or
+// mesh instances with `asInstances`), with a framing camera for mesh files.
+LoadedScene loadBenchScene(std::string_view spec, bool asInstances = false);
+
+// A structure of `kind` built over the scene's geometry and committed.
+std::unique_ptr<Accelerator> buildAccel(AccelKind kind, const SceneGeometry& geometry,
+                                        const AccelSettings& settings = {});
+
+// One full-resolution frame (no previews) of `spp` samples, as the viewport
+// renders it: the scene's shading, all threads.
+RenderOptions frameOptions(int width, int height, int spp = 1);
+void renderFrame(const LoadedScene& scene, const Accelerator& accel, const RenderOptions& options);
+
+// Bytes as a JSON number of the nearest integer, for rows.
+inline double perItem(double total, double count) { return count > 0 ? total / count : 0.0; }
+
+}  // namespace hgrid::bench
