@@ -13,9 +13,12 @@ add_executable(hgrid
   bench/bench_context.cpp
   bench/bench_report.cpp
   bench/bench_timing.cpp
+  bench/bench_suites.cpp
   bench/ray_batches.cpp
-  bench/suite_embree.cpp
 )
+# Every benchmark suite is one file that registers itself (bench/bench_suites.h).
+file(GLOB HGRID_BENCH_SUITES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/suite_*.cpp)
+target_sources(hgrid PRIVATE ${HGRID_BENCH_SUITES})
 target_link_libraries(hgrid PRIVATE hgrid_core nlohmann_json::nlohmann_json hgrid_warnings)
 target_include_directories(hgrid PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The benchmarks find the data folder and the plot script, and record how

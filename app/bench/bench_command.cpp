@@ -13,16 +13,7 @@ namespace {
 
 using bench::BenchContext;
 using bench::BenchReport;
-
-struct Suite {
-  std::string_view name;
-  std::string_view summary;
-  BenchReport (*run)(const BenchContext&);
-};
-
-constexpr Suite kSuites[] = {
-    {"embree", "Mrays/s of primary and shadow rays, every structure, 1 and 2 threads", bench::runEmbreeSuite},
-};
+using Suite = bench::SuiteInfo;
 
 constexpr OptionSpec kOptions[] = {
     {"--out", "DIR", "where the JSON, CSV and PNG files go (default bench-results)"},
@@ -30,10 +21,10 @@ constexpr OptionSpec kOptions[] = {
     {"--help", "", "this text"},
 };
 
-const Suite* findSuite(std::string_view name) {
-  for (const Suite& s : kSuites)
-    if (s.name == name) return &s;
-  return nullptr;
+bool isSuite(std::string_view name) {
+  for (const Suite& s : bench::registeredSuites())
+    if (s.name == name) return true;
+  return false;
 }
 
 void runSuite(const Suite& suite, const BenchContext& context, const std::filesystem::path& out) {
@@ -55,7 +46,7 @@ void printBenchUsage(std::ostream& out) {
          "Runs a benchmark suite; writes DIR/SUITE.json, DIR/SUITE.csv and its plots.\n"
          "Every ratio is measured in one run: warm-up, then the median of repeated runs.\n"
          "suites:\n";
-  for (const Suite& s : kSuites) out << "  " << std::left << std::setw(18) << s.name << s.summary << "\n";
+  for (const Suite& s : bench::registeredSuites()) out << "  " << std::left << std::setw(18) << s.name << s.summary << "\n";
   out << "  " << std::left << std::setw(18) << "all" << "every suite above, in order\noptions:\n";
   printOptions(out, kOptions);
 }
@@ -69,14 +60,14 @@ int runBenchCommand(std::span<const std::string> args) {
   if (parsed.positional.size() != 1)
     throw InputError("expected one SUITE (or all), got " + std::to_string(parsed.positional.size()) + " arguments");
   const std::string& name = parsed.positional[0];
-  if (name != "all" && !findSuite(name)) {
+  if (name != "all" && !isSuite(name)) {
     std::string known;
-    for (const Suite& s : kSuites) known += std::string(known.empty() ? "" : ", ") + std::string(s.name);
+    for (const Suite& s : bench::registeredSuites()) known += std::string(known.empty() ? "" : ", ") + std::string(s.name);
     throw InputError("unknown suite '" + name + "' (known: " + known + ", all)");
   }
   const BenchContext context{.quick = parsed.has("--quick"), .log = std::cerr, .dataDir = bench::findDataDir()};
   const std::filesystem::path out = parsed.valueOr("--out", "bench-results");
-  for (const Suite& s : kSuites)
+  for (const Suite& s : bench::registeredSuites())
     if (name == "all" || name == s.name) runSuite(s, context, out);
   return kExitOk;
 }

@@ -27,8 +27,6 @@ std::vector<SceneCase> sceneCases(const BenchContext& context) {
 
 const char* kindName(bool shadow) { return shadow ? "shadow" : "primary"; }
 
-}  // namespace
-
 BenchReport runEmbreeSuite(const BenchContext& context) {
   BenchReport report("embree");
   const int side = context.quick ? 256 : 512;
@@ -82,5 +80,10 @@ BenchReport runEmbreeSuite(const BenchContext& context) {
   report.addNote("speed_vs_embree = Embree's median time / the structure's median time on the same rays");
   return report;
 }
+
+const SuiteRegistration kSuite{
+    {80, "embree", "Mrays/s of primary and shadow rays, every structure, 1 and 2 threads", runEmbreeSuite}};
+
+}  // namespace
 
 }  // namespace hgrid::bench
