@@ -1,6 +1,7 @@
 #include "accel/grid_lattice.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -49,7 +50,12 @@ std::uint64_t CellRange::cellCount() const {
 }
 
 GridLattice::GridLattice(const glm::dvec3& origin, const glm::dvec3& cellSize, const glm::ivec3& resolution)
-    : m_origin(origin), m_cellSize(cellSize), m_invCellSize(1.0 / cellSize), m_resolution(resolution) {}
+    : m_origin(origin),
+      m_cellSize(cellSize),
+      m_invCellSize(1.0 / cellSize),
+      m_resolution(resolution),
+      m_powerOfTwo(std::has_single_bit(unsigned(resolution.x)) && std::has_single_bit(unsigned(resolution.y)) &&
+                   std::has_single_bit(unsigned(resolution.z))) {}
 
 int GridLattice::cellCoordinate(int axis, double x) const {
   const double c = std::floor((x - m_origin[axis]) * m_invCellSize[axis]);

@@ -69,7 +69,12 @@ class GridLattice {
   // traversal can never skip the cell that holds a hit.
   CellRange cellsOverlapping(const Aabb& box) const;
 
+  // The physical cell of a logical one. A power-of-two count wraps with a
+  // mask (two's complement makes that a floor modulo for negative indices
+  // too), which spares the hierarchical grid's traversal three divisions per
+  // cell: its counts are always powers of two.
   glm::ivec3 wrap(const glm::ivec3& logical) const {
+    if (m_powerOfTwo) return logical & (m_resolution - 1);
     return {floorMod(logical.x, m_resolution.x), floorMod(logical.y, m_resolution.y),
             floorMod(logical.z, m_resolution.z)};
   }
@@ -86,6 +91,7 @@ class GridLattice {
   glm::dvec3 m_cellSize{1.0};
   glm::dvec3 m_invCellSize{1.0};
   glm::ivec3 m_resolution{1};
+  bool m_powerOfTwo = true;  // every axis count a power of two
 };
 
 // How to pick the cells of a lattice fitted over a set of objects.
