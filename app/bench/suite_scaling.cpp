@@ -1,0 +1,324 @@
+// Suite `scaling`: the constant-time claim of the hierarchical grid (Reinhard,
+// Smits, Hansen, EGWR 2000, section 4: "insertion and deletion can be
+// achieved in constant time") measured against the scene size and against
+// the object size, beside the interactive grid, the BVH and Embree, and what
+// each structure costs in memory.
+//  * vs N: N random small objects (spheres and triangles of edge log-uniform
+//    in [1e-3, 1e-2] of the unit box they fill), N = 10^2 ... 10^6 (quick:
+//    10^5); each structure is built over them at its automatic resolution,
+//    then a batch of M = N/10 (10 to 1,000) more such objects, added to the
+//    geometry beforehand, is inserted and committed, then removed and
+//    committed, round after round. The figure is the median over repeats of
+//    phase time / M. The grids' commit is a no-op; the BVH rebuilds on a
+//    commit after inserts and refits after removals, Embree rebuilds its
+//    BVH on every commit, so their figures are per object of a batch of M.
+//  * vs object size: N = 10^4 objects as above, then batches of 50 objects of
+//    edge log-uniform within one of eight half-decade bins from 1e-4 to 1 of
+//    the box edge, placed wholly inside the box (no rebuild, no wrap).
+//  * memory: stats().memoryBytes right after the build, per object and per
+//    cell (grid cells, BVH nodes; Embree has no cells). For Embree it is what
+//    Embree's memory monitor counted for the device plus our shared buffers.
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "bench/bench_suites.h"
+
+namespace hgrid::bench {
+
+namespace {
+
+// How many repetitions of `job(count)` take about `target` seconds. The
+// first run only warms the structure up (its per-object tables grow to the
+// new ids, its lists to their working size); one round as long as the
+// target (a BVH or Embree round at 10^6 objects) is run once. Otherwise
+// doubled from 1 until one run is measurable, and scaled by the fastest of
+// three runs at that count.
+int calibrateCount(const std::function<void(int)>& job, double target) {
+  const auto timeOnce = [&](int count) {
+    const auto start = std::chrono::steady_clock::now();
+    job(count);
+    return secondsSince(start);
+  };
+  timeOnce(1);
+  int count = 1;
+  double seconds = timeOnce(count);
+  if (seconds >= target) return 1;
+  while (seconds < 0.1 * target && count < (1 << 16)) seconds = timeOnce(count *= 2);
+  seconds = std::min({seconds, timeOnce(count), timeOnce(count)});
+  return int(std::clamp(double(count) * target / std::max(seconds, 1e-9), 1.0, double(1 << 18)));
+}
+
+struct Variant {
+  std::string label;
+  AccelKind kind;
+};
+
+std::vector<Variant> variants() {
+  return {{"igrid", AccelKind::InteractiveGrid},
+          {"hgrid", AccelKind::HierarchicalGrid},
+          {"bvh", AccelKind::Bvh},
+          {"embree", AccelKind::Embree}};
+}
+
+// A sphere (40%) or a triangle of edge `size` wholly inside the unit box.
+Shape randomShape(std::mt19937_64& rng, float size) {
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  const float half = 0.5f * size;
+  const glm::vec3 c(half + u(rng) * (1.0f - size), half + u(rng) * (1.0f - size), half + u(rng) * (1.0f - size));
+  if (u(rng) < 0.4f) return makeSphere(c, half);
+  const auto corner = [&] { return c + size * glm::vec3(u(rng) - 0.5f, u(rng) - 0.5f, u(rng) - 0.5f); };
+  return makeTriangle(corner(), corner(), corner());
+}
+
+float logUniform(std::mt19937_64& rng, float lo, float hi) {
+  return lo * std::pow(hi / lo, std::uniform_real_distribution<float>(0.0f, 1.0f)(rng));
+}
+
+std::vector<ObjectId> addObjects(SceneGeometry& geometry, std::mt19937_64& rng, std::size_t count, float sizeLo,
+                                 float sizeHi) {
+  std::vector<ObjectId> ids;
+  ids.reserve(count);
+  for (std::size_t i = 0; i < count; ++i) ids.push_back(geometry.add(randomShape(rng, logUniform(rng, sizeLo, sizeHi))));
+  return ids;
+}
+
+// Seconds spent inserting and removing, per run of a job.
+struct PhaseTimes {
+  std::vector<double> insert, remove;
+};
+
+// `rounds` rounds of: insert the probes, commit; remove them, commit.
+void insertRemoveRounds(Accelerator& accel, const std::vector<ObjectId>& probes, int rounds, PhaseTimes* times) {
+  double insertSeconds = 0.0, removeSeconds = 0.0;
+  for (int r = 0; r < rounds; ++r) {
+    auto start = std::chrono::steady_clock::now();
+    for (ObjectId id : probes) accel.insert(id);
+    accel.commit();
+    insertSeconds += secondsSince(start);
+    start = std::chrono::steady_clock::now();
+    for (ObjectId id : probes) accel.remove(id);
+    accel.commit();
+    removeSeconds += secondsSince(start);
+  }
+  if (times) {
+    times->insert.push_back(insertSeconds);
+    times->remove.push_back(removeSeconds);
+  }
+}
+
+// Mean cells written per probe insert (grids; 0 for the others), untimed.
+double meanCellsWritten(Accelerator& accel, const std::vector<ObjectId>& probes) {
+  double cells = 0.0;
+  for (ObjectId id : probes) {
+    accel.insert(id);
+    cells += double(accel.lastInsertCellCount());
+  }
+  accel.commit();
+  for (ObjectId id : probes) accel.remove(id);
+  accel.commit();
+  return cells / double(probes.size());
+}
+
+struct OpResult {
+  double insertUs = 0.0, removeUs = 0.0;
+  int rounds = 0;
+  double cellsPerInsert = 0.0;
+  std::uint64_t rebuilds = 0;
+};
+
+// Insert/remove cost of the probes in every structure, interleaved.
+std::vector<OpResult> timeInsertRemove(const std::vector<std::unique_ptr<Accelerator>>& accels,
+                                       const std::vector<ObjectId>& probes, double target, RepeatPolicy policy) {
+  std::vector<OpResult> results(accels.size());
+  std::vector<PhaseTimes> times(accels.size());
+  std::vector<std::function<void()>> jobs;
+  for (std::size_t a = 0; a < accels.size(); ++a) {
+    Accelerator* accel = accels[a].get();
+    results[a].rounds = calibrateCount([&, accel](int n) { insertRemoveRounds(*accel, probes, n, nullptr); }, target);
+    jobs.push_back([&, a, accel] { insertRemoveRounds(*accel, probes, results[a].rounds, &times[a]); });
+  }
+  timeInterleaved(jobs, policy);
+  for (std::size_t a = 0; a < accels.size(); ++a) {
+    // The warm-up runs recorded their times too: drop them.
+    const auto timed = [&](const std::vector<double>& all) {
+      return std::vector<double>(all.begin() + policy.warmup, all.end());
+    };
+    const double perOp = 1e6 / (double(results[a].rounds) * double(probes.size()));
+    results[a].insertUs = median(timed(times[a].insert)) * perOp;
+    results[a].removeUs = median(timed(times[a].remove)) * perOp;
+    results[a].cellsPerInsert = meanCellsWritten(*accels[a], probes);
+    results[a].rebuilds = accels[a]->stats().rebuilds;
+  }
+  return results;
+}
+
+// Least-squares slope of log(y) against log(x).
+double logLogSlope(const std::vector<double>& x, const std::vector<double>& y) {
+  const std::size_t n = x.size();
+  if (n < 2) return 0.0;
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double lx = std::log(x[i]), ly = std::log(y[i]);
+    sx += lx;
+    sy += ly;
+    sxx += lx * lx;
+    sxy += lx * ly;
+  }
+  return (double(n) * sxy - sx * sy) / (double(n) * sxx - sx * sx);
+}
+
+void sweepN(const BenchContext& context, BenchReport& report) {
+  std::vector<std::size_t> counts;
+  const std::size_t largest = context.quick ? 100'000 : 1'000'000;
+  for (std::size_t n = 100; n <= largest; n *= 10) counts.push_back(n);
+  const double target = context.quick ? 0.01 : 0.03;
+  const std::vector<Variant> vs = variants();
+  std::vector<std::vector<double>> insertUs(vs.size()), removeUs(vs.size());
+  std::vector<double> ns;
+  for (std::size_t n : counts) {
+    SceneGeometry geometry;
+    std::mt19937_64 rng(n);
+    addObjects(geometry, rng, n, 1e-3f, 1e-2f);
+    std::vector<std::unique_ptr<Accelerator>> accels;
+    for (const Variant& v : vs) {
+      accels.push_back(buildAccel(v.kind, geometry));
+      const AccelStats stats = accels.back()->stats();
+      Json row{{"sweep", "memory"},
+               {"n", n},
+               {"accel", v.label},
+               {"memory_bytes", stats.memoryBytes},
+               {"bytes_per_object", perItem(double(stats.memoryBytes), double(stats.objects))},
+               {"cells", stats.cells},
+               {"references_per_object", perItem(double(stats.references), double(stats.objects))},
+               {"levels", stats.levels.size()}};
+      if (stats.cells > 0) row["bytes_per_cell"] = perItem(double(stats.memoryBytes), double(stats.cells));
+      report.addRow(std::move(row));
+      if (n == largest) report.setHeadline(v.label + "_bytes_per_object", perItem(double(stats.memoryBytes), double(n)));
+    }
+    // The probes join the geometry after the builds, so no structure holds them yet.
+    const std::size_t batch = std::clamp<std::size_t>(n / 10, 10, 1000);
+    const std::vector<ObjectId> probes = addObjects(geometry, rng, batch, 1e-3f, 1e-2f);
+    // Fewer repeats for the largest scene: a BVH or Embree round is a rebuild of 10^6 objects.
+    RepeatPolicy policy = context.repeats();
+    if (n >= 1'000'000) policy = {1, 3};
+    const std::vector<OpResult> results = timeInsertRemove(accels, probes, target, policy);
+    ns.push_back(double(n));
+    for (std::size_t a = 0; a < vs.size(); ++a) {
+      insertUs[a].push_back(results[a].insertUs);
+      removeUs[a].push_back(results[a].removeUs);
+      for (bool insert : {true, false})
+        report.addRow({{"sweep", "n"},
+                       {"n", n},
+                       {"accel", vs[a].label},
+                       {"op", insert ? "insert" : "delete"},
+                       {"batch", batch},
+                       {"rounds", results[a].rounds},
+                       {"us_per_op", insert ? results[a].insertUs : results[a].removeUs},
+                       {"cells_per_insert", results[a].cellsPerInsert},
+                       {"rebuilds", results[a].rebuilds}});
+      if (n == largest) {
+        report.setHeadline(vs[a].label + "_insert_us", results[a].insertUs);
+        report.setHeadline(vs[a].label + "_delete_us", results[a].removeUs);
+      }
+    }
+    context.log << "  N = " << n << ": hgrid insert " << results[1].insertUs << " us, delete " << results[1].removeUs
+                << " us; igrid " << results[0].insertUs << " / " << results[0].removeUs << " us\n";
+  }
+  for (std::size_t a = 0; a < 2; ++a) {  // the grids: the constant-time claim
+    report.setHeadline(vs[a].label + "_insert_slope", logLogSlope(ns, insertUs[a]));
+    report.setHeadline(vs[a].label + "_delete_slope", logLogSlope(ns, removeUs[a]));
+  }
+}
+
+void sweepSize(const BenchContext& context, BenchReport& report) {
+  constexpr std::size_t kPopulation = 10'000;
+  constexpr std::size_t kBatch = 50;
+  constexpr int kBins = 8;  // half decades from 1e-4 to 1
+  const double target = context.quick ? 0.01 : 0.03;
+  SceneGeometry geometry;
+  std::mt19937_64 rng(7);
+  addObjects(geometry, rng, kPopulation, 1e-3f, 1e-2f);
+  const std::vector<Variant> vs = variants();
+  std::vector<std::unique_ptr<Accelerator>> accels;
+  for (const Variant& v : vs) accels.push_back(buildAccel(v.kind, geometry));
+  std::vector<std::vector<double>> insertUs(vs.size());
+  for (int bin = 0; bin < kBins; ++bin) {
+    const float lo = std::pow(10.0f, -4.0f + 0.5f * float(bin)), hi = std::pow(10.0f, -4.0f + 0.5f * float(bin + 1));
+    const std::vector<ObjectId> probes = addObjects(geometry, rng, kBatch, lo, hi);
+    const std::vector<OpResult> results = timeInsertRemove(accels, probes, target, context.repeats());
+    for (std::size_t a = 0; a < vs.size(); ++a) {
+      insertUs[a].push_back(results[a].insertUs);
+      for (bool insert : {true, false})
+        report.addRow({{"sweep", "size"},
+                       {"n", kPopulation},
+                       {"size_lo", lo},
+                       {"size_hi", hi},
+                       {"size", std::sqrt(lo * hi)},
+                       {"accel", vs[a].label},
+                       {"op", insert ? "insert" : "delete"},
+                       {"batch", kBatch},
+                       {"rounds", results[a].rounds},
+                       {"us_per_op", insert ? results[a].insertUs : results[a].removeUs},
+                       {"cells_per_insert", results[a].cellsPerInsert},
+                       {"rebuilds", results[a].rebuilds}});
+    }
+    // Out of the geometry again, so the next bin's population is the same.
+    for (ObjectId id : probes) geometry.remove(id);
+  }
+  for (std::size_t a = 0; a < 2; ++a)
+    report.setHeadline(vs[a].label + "_insert_largest_over_smallest_size", insertUs[a].back() / insertUs[a].front());
+}
+
+BenchReport runScalingSuite(const BenchContext& context) {
+  BenchReport report("scaling");
+  sweepN(context, report);
+  sweepSize(context, report);
+  report.addPlot({.file = "scaling-n.png",
+                  .title = "Cost of one insert / delete vs scene size (small random objects)",
+                  .x = "n",
+                  .y = "us_per_op",
+                  .xLabel = "objects in the structure",
+                  .yLabel = "us per object",
+                  .series = {"accel"},
+                  .panel = "op",
+                  .where = {{"sweep", "n"}},
+                  .logX = true,
+                  .logY = true});
+  report.addPlot({.file = "scaling-size.png",
+                  .title = "Cost of one insert / delete vs object size (10^4 objects present)",
+                  .x = "size",
+                  .y = "us_per_op",
+                  .xLabel = "object edge / scene edge",
+                  .yLabel = "us per object",
+                  .series = {"accel"},
+                  .panel = "op",
+                  .where = {{"sweep", "size"}},
+                  .logX = true,
+                  .logY = true});
+  report.addPlot({.file = "scaling-memory.png",
+                  .title = "Memory per object after the build",
+                  .x = "n",
+                  .y = "bytes_per_object",
+                  .xLabel = "objects",
+                  .yLabel = "bytes per object",
+                  .series = {"accel"},
+                  .where = {{"sweep", "memory"}},
+                  .logX = true,
+                  .logY = true});
+  report.addNote("us_per_op = median over repeats of (phase time / batch objects); a phase is `batch` inserts "
+                 "(or removals) and one commit: for bvh and embree the commit's rebuild or refit, shared by the batch");
+  report.addNote("cells_per_insert = mean lastInsertCellCount over the batch (grids only)");
+  report.addNote("memory rows: stats().memoryBytes after the build; embree = its device memory monitor plus our "
+                 "shared buffers; bytes_per_cell is per grid cell or BVH node");
+  report.addNote("*_slope = least-squares slope of log(us) against log(N): 0 is constant time");
+  return report;
+}
+
+const SuiteRegistration kSuite{
+    {60, "scaling", "insert/delete cost vs scene size and object size; memory per object and per cell", runScalingSuite}};
+
+}  // namespace
+
+}  // namespace hgrid::bench
