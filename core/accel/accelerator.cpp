@@ -30,7 +30,7 @@ std::unique_ptr<Accelerator> makeAccelerator(AccelKind kind, const AccelSettings
     case AccelKind::InteractiveGrid: return std::make_unique<InteractiveGrid>(settings);
     case AccelKind::HierarchicalGrid: return std::make_unique<HierarchicalGrid>(settings);
     case AccelKind::Bvh: return std::make_unique<Bvh>();
-    case AccelKind::Embree: return std::make_unique<EmbreeAccel>();
+    case AccelKind::Embree: return std::make_unique<EmbreeAccel>(settings.embreeMode);
   }
   throw std::invalid_argument("unknown accelerator kind");
 }

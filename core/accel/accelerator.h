@@ -29,11 +29,17 @@ namespace hgrid {
 
 enum class AccelKind { Brute, Grid, InteractiveGrid, HierarchicalGrid, Bvh, Embree };
 
+// How the Embree adapter hands edits to Embree (embree_accel.h says what
+// Embree does in each): rebuild the flat geometries, refit them, or give
+// every object its own scene under a two-level instance scene.
+enum class EmbreeMode { Rebuild, Refit, Instanced };
+
 struct AccelSettings {
   int resolution = 0;             // cells along the longest axis (leaf level); 0 = automatic
   int levels = 0;                 // hgrid: number of levels; 0 = from the resolution
   int branching = 2;              // hgrid: children per axis, 2 or 4
   float rebuildThreshold = 2.0f;  // igrid/hgrid: rebuild when logical/physical diagonal exceeds this
+  EmbreeMode embreeMode = EmbreeMode::Rebuild;  // embree: how edits reach Embree
 };
 
 struct LevelStats {

@@ -1,11 +1,17 @@
 #include "accel/embree_accel.h"
 
+#include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include <embree3/rtcore.h>
+#include <glm/common.hpp>
+#include <tbb/parallel_for.h>
 
 namespace hgrid {
 
@@ -25,6 +31,44 @@ struct EmbreeAccel::Callbacks {
 };
 
 namespace {
+
+constexpr std::array<std::pair<EmbreeMode, std::string_view>, 3> kModeNames{{
+    {EmbreeMode::Rebuild, "rebuild"},
+    {EmbreeMode::Refit, "refit"},
+    {EmbreeMode::Instanced, "instanced"},
+}};
+
+// The Embree vertices of a sphere (1: x, y, z, r) or a triangle (3, w = 0);
+// returns how many.
+unsigned primitiveVertices(const Shape& shape, glm::vec4* v) {
+  if (const auto* s = std::get_if<Sphere>(&shape)) {
+    v[0] = glm::vec4(s->center, s->radius);
+    return 1;
+  }
+  const auto& t = std::get<Triangle>(shape);
+  v[0] = glm::vec4(t.v0, 0.0f);
+  v[1] = glm::vec4(t.v1, 0.0f);
+  v[2] = glm::vec4(t.v2, 0.0f);
+  return 3;
+}
+
+// An own triangle's buffer (Instanced): the triangle, then two vertices just
+// outside its box, each a point-triangle Embree never hits (zero normal,
+// rejected by its kernel). They widen the bounds Embree gives the instance,
+// by 2^-16 of the largest coordinate or extent: Embree traverses instance
+// BVHs with its fast box test, not the robust one, which can cull a ray
+// through an edge or vertex lying on the box (holes in a closed mesh).
+constexpr unsigned kOwnTriangleVertices = 5;
+constexpr std::uint32_t kOwnTriangleIndices[9] = {0, 1, 2, 3, 3, 3, 4, 4, 4};
+
+void padOwnTriangle(glm::vec4* v) {
+  const glm::vec3 lo = glm::min(glm::min(glm::vec3(v[0]), glm::vec3(v[1])), glm::vec3(v[2]));
+  const glm::vec3 hi = glm::max(glm::max(glm::vec3(v[0]), glm::vec3(v[1])), glm::vec3(v[2]));
+  const glm::vec3 size = glm::max(glm::max(glm::abs(lo), glm::abs(hi)), hi - lo);
+  const float pad = std::ldexp(std::max({size.x, size.y, size.z, std::numeric_limits<float>::min()}), -16);
+  v[3] = glm::vec4(lo - pad, 0.0f);
+  v[4] = glm::vec4(hi + pad, 0.0f);
+}
 
 // Embree wants tnear in [0, inf]. A negative tMin is honoured by moving the
 // origin back to it; the shift is added to Embree's distances. Embree's
@@ -64,7 +108,18 @@ bool toEmbreeRay(const Ray& r, RTCRay& out, float& shift) {
 
 }  // namespace
 
-EmbreeAccel::EmbreeAccel() {
+std::string_view embreeModeName(EmbreeMode mode) {
+  for (const auto& [m, name] : kModeNames)
+    if (m == mode) return name;
+  return "?";
+}
+
+const std::vector<EmbreeMode>& allEmbreeModes() {
+  static const std::vector<EmbreeMode> modes{EmbreeMode::Rebuild, EmbreeMode::Refit, EmbreeMode::Instanced};
+  return modes;
+}
+
+EmbreeAccel::EmbreeAccel(EmbreeMode mode) : m_mode(mode) {
   m_device = rtcNewDevice(nullptr);
   if (!m_device)
     throw std::runtime_error("Embree: cannot create a device (error " + std::to_string(int(rtcGetDeviceError(nullptr))) +
@@ -90,12 +145,18 @@ void EmbreeAccel::releaseWorld() {
     flat->handle = nullptr;
     flat->vertices.clear();
     flat->objects.clear();
-    flat->resized = flat->changed = false;
+    flat->sharedCount = 0;
+    flat->sharedVertices = nullptr;
+    flat->changed = false;
   }
-  for (Instance& inst : m_instances)
+  for (Instance& inst : m_instances) {
     if (inst.handle) rtcReleaseGeometry(inst.handle);
+    if (inst.ownGeometry) rtcReleaseGeometry(inst.ownGeometry);
+    if (inst.own) rtcReleaseScene(inst.own);
+  }
   m_instances.clear();
   m_freeInstances.clear();
+  m_ownChanged.clear();
   if (m_scene) rtcReleaseScene(m_scene);
   m_scene = nullptr;
   m_entries.clear();
@@ -108,8 +169,12 @@ void EmbreeAccel::build(const SceneGeometry& geometry) {
   m_scene = rtcNewScene(m_device);
   rtcSetSceneFlags(m_scene, RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_DYNAMIC);
   // Embree's advice for scenes edited between frames: a fast build each
-  // commit rather than the best tree.
-  rtcSetSceneBuildQuality(m_scene, RTC_BUILD_QUALITY_LOW);
+  // commit rather than the best tree. LOW makes it two-level, a BVH per
+  // geometry, which per-geometry refit needs. A world of instances only
+  // (Instanced) gains nothing from that: its top BVH is rebuilt on every
+  // commit either way, and Embree's single-level SAH over 10^4 instances
+  // rebuilds in about half the time of the two-level one, tracing as fast.
+  rtcSetSceneBuildQuality(m_scene, m_mode == EmbreeMode::Instanced ? RTC_BUILD_QUALITY_MEDIUM : RTC_BUILD_QUALITY_LOW);
   // Keep the mesh scenes of the previous build: the assets are likely the
   // same. Those no instance uses any more are dropped below.
   for (auto& [mesh, blas] : m_blas) blas.users = 0;
@@ -149,6 +214,8 @@ void EmbreeAccel::update(ObjectId id) {
     addEntry(id);
   } else if (e.kind == ShapeKind::Mesh) {
     setInstance(m_instances[e.slot], std::get<MeshInstance>(shape));
+  } else if (instanced(e.kind)) {
+    setOwnShape(e.slot, shape);
   } else {
     writePrimitive(flatFor(e.kind), e.slot, shape);
     flatFor(e.kind).changed = true;
@@ -160,8 +227,8 @@ void EmbreeAccel::addEntry(ObjectId id) {
   Entry& e = m_entries[id];
   e.present = true;
   e.kind = ShapeKind(shape.index());
-  if (e.kind == ShapeKind::Mesh) {
-    addInstance(id, std::get<MeshInstance>(shape));
+  if (instanced(e.kind)) {
+    e.slot = addInstance(id, shape);
     return;
   }
   FlatGeometry& flat = flatFor(e.kind);
@@ -169,13 +236,13 @@ void EmbreeAccel::addEntry(ObjectId id) {
   flat.objects.push_back(id);
   flat.vertices.resize(flat.vertices.size() + flat.verticesPerPrimitive);
   writePrimitive(flat, e.slot, shape);
-  flat.resized = true;
+  flat.changed = true;
 }
 
 void EmbreeAccel::removeEntry(ObjectId id) {
   Entry& e = m_entries[id];
   e.present = false;
-  if (e.kind == ShapeKind::Mesh) {
+  if (instanced(e.kind)) {
     removeInstance(e.slot);
     return;
   }
@@ -190,19 +257,11 @@ void EmbreeAccel::removeEntry(ObjectId id) {
   }
   flat.objects.pop_back();
   flat.vertices.resize(flat.vertices.size() - flat.verticesPerPrimitive);
-  flat.resized = true;
+  flat.changed = true;
 }
 
 void EmbreeAccel::writePrimitive(FlatGeometry& flat, std::uint32_t slot, const Shape& shape) {
-  glm::vec4* v = &flat.vertices[std::size_t(slot) * flat.verticesPerPrimitive];
-  if (const auto* s = std::get_if<Sphere>(&shape)) {
-    v[0] = glm::vec4(s->center, s->radius);
-  } else {
-    const auto& t = std::get<Triangle>(shape);
-    v[0] = glm::vec4(t.v0, 0.0f);
-    v[1] = glm::vec4(t.v1, 0.0f);
-    v[2] = glm::vec4(t.v2, 0.0f);
-  }
+  primitiveVertices(shape, &flat.vertices[std::size_t(slot) * flat.verticesPerPrimitive]);
 }
 
 RTCScene EmbreeAccel::acquireBlas(const MeshBlasPtr& mesh) {
@@ -242,7 +301,7 @@ void EmbreeAccel::releaseBlas(const MeshBlas* mesh) {
   m_blas.erase(it);
 }
 
-void EmbreeAccel::addInstance(ObjectId id, const MeshInstance& instance) {
+std::uint32_t EmbreeAccel::addInstance(ObjectId id, const Shape& shape) {
   std::uint32_t slot;
   if (!m_freeInstances.empty()) {
     slot = m_freeInstances.back();
@@ -251,12 +310,54 @@ void EmbreeAccel::addInstance(ObjectId id, const MeshInstance& instance) {
     slot = std::uint32_t(m_instances.size());
     m_instances.emplace_back();
   }
-  m_entries[id].slot = slot;
   Instance& inst = m_instances[slot];
   inst.object = id;
+  inst.kind = ShapeKind(shape.index());
   inst.handle = rtcNewGeometry(m_device, RTC_GEOMETRY_TYPE_INSTANCE);
-  setInstance(inst, instance);
+  if (inst.kind == ShapeKind::Mesh) {
+    setInstance(inst, std::get<MeshInstance>(shape));
+  } else {
+    makeOwnScene(slot, shape);
+  }
   rtcAttachGeometryByID(m_scene, inst.handle, kFirstInstanceGeomID + slot);
+  return slot;
+}
+
+void EmbreeAccel::makeOwnScene(std::uint32_t slot, const Shape& shape) {
+  Instance& inst = m_instances[slot];
+  const bool sphere = inst.kind == ShapeKind::Sphere;
+  inst.own = rtcNewScene(m_device);
+  rtcSetSceneFlags(inst.own, RTC_SCENE_FLAG_ROBUST);
+  inst.ownGeometry = rtcNewGeometry(m_device, sphere ? RTC_GEOMETRY_TYPE_SPHERE_POINT : RTC_GEOMETRY_TYPE_TRIANGLE);
+  // Embree's own buffers, which it pads for its 16-byte loads; ours would
+  // move whenever m_instances grows.
+  inst.ownVertices = static_cast<glm::vec4*>(
+      rtcSetNewGeometryBuffer(inst.ownGeometry, RTC_BUFFER_TYPE_VERTEX, 0, sphere ? RTC_FORMAT_FLOAT4 : RTC_FORMAT_FLOAT3,
+                              sizeof(glm::vec4), sphere ? 1 : kOwnTriangleVertices));
+  if (!sphere) {
+    auto* indices = static_cast<std::uint32_t*>(rtcSetNewGeometryBuffer(
+        inst.ownGeometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(std::uint32_t), 3));
+    if (indices) std::memcpy(indices, kOwnTriangleIndices, sizeof(kOwnTriangleIndices));
+  }
+  rtcAttachGeometry(inst.own, inst.ownGeometry);
+  rtcSetGeometryInstancedScene(inst.handle, inst.own);
+  const glm::mat4 identity(1.0f);
+  rtcSetGeometryTransform(inst.handle, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, &identity[0][0]);
+  setOwnShape(slot, shape);
+}
+
+void EmbreeAccel::setOwnShape(std::uint32_t slot, const Shape& shape) {
+  // Every edit rewrites the buffer, moves included: as a transform a move
+  // would shift the ray's origin by one rounding, and the answers would
+  // then depend on the edit history, not only on the scene.
+  Instance& inst = m_instances[slot];
+  if (!inst.ownVertices) return;  // Embree failed to allocate: commit() reports it
+  if (primitiveVertices(shape, inst.ownVertices) == 3) padOwnTriangle(inst.ownVertices);
+  rtcUpdateGeometryBuffer(inst.ownGeometry, RTC_BUFFER_TYPE_VERTEX, 0);
+  if (!inst.ownChanged) {
+    inst.ownChanged = true;
+    m_ownChanged.push_back(slot);
+  }
 }
 
 void EmbreeAccel::setInstance(Instance& inst, const MeshInstance& instance) {
@@ -275,7 +376,10 @@ void EmbreeAccel::removeInstance(std::uint32_t slot) {
   Instance& inst = m_instances[slot];
   rtcDetachGeometry(m_scene, kFirstInstanceGeomID + slot);
   rtcReleaseGeometry(inst.handle);
-  releaseBlas(inst.mesh);
+  if (inst.mesh) releaseBlas(inst.mesh);
+  // Embree counts references: the own scene goes with the last of them.
+  if (inst.ownGeometry) rtcReleaseGeometry(inst.ownGeometry);
+  if (inst.own) rtcReleaseScene(inst.own);
   inst = Instance{};
   m_freeInstances.push_back(slot);
 }
@@ -288,37 +392,64 @@ void EmbreeAccel::syncFlat(FlatGeometry& flat, int type) {
       rtcReleaseGeometry(flat.handle);
       flat.handle = nullptr;
     }
-    flat.resized = flat.changed = false;
+    flat.sharedCount = 0;
+    flat.sharedVertices = nullptr;
+    flat.changed = false;
     return;
   }
   if (!flat.handle) {
     flat.handle = rtcNewGeometry(m_device, RTCGeometryType(type));
+    // Embree honours this for triangles only (see the header).
+    if (m_mode == EmbreeMode::Refit) rtcSetGeometryBuildQuality(flat.handle, RTC_BUILD_QUALITY_REFIT);
     rtcAttachGeometryByID(m_scene, flat.handle, flat.geomID);
-    flat.resized = true;
+    flat.sharedCount = 0;
+    flat.sharedVertices = nullptr;
+    flat.changed = true;
   }
+  if (!flat.changed) return;
   const std::size_t count = flat.objects.size();
-  if (flat.resized) {
-    // The buffers may have moved or changed length: share them anew.
-    const bool spheres = flat.verticesPerPrimitive == 1;
+  const bool spheres = flat.verticesPerPrimitive == 1;
+  if (count != flat.sharedCount || flat.vertices.data() != flat.sharedVertices) {
+    // The buffer moved or changed length: share it anew.
     rtcSetSharedGeometryBuffer(flat.handle, RTC_BUFFER_TYPE_VERTEX, 0, spheres ? RTC_FORMAT_FLOAT4 : RTC_FORMAT_FLOAT3,
                                flat.vertices.data(), 0, sizeof(glm::vec4), flat.vertices.size());
-    if (!spheres) {
-      // Triangle i uses vertices 3i, 3i+1, 3i+2; the pattern only ever grows.
-      for (std::size_t i = flat.indices.size(); i < 3 * count; ++i) flat.indices.push_back(std::uint32_t(i));
-      rtcSetSharedGeometryBuffer(flat.handle, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, flat.indices.data(), 0,
-                                 3 * sizeof(std::uint32_t), count);
-    }
-  } else if (flat.changed) {
+    flat.sharedVertices = flat.vertices.data();
+  } else {
     rtcUpdateGeometryBuffer(flat.handle, RTC_BUFFER_TYPE_VERTEX, 0);
   }
-  if (flat.resized || flat.changed) rtcCommitGeometry(flat.handle);
-  flat.resized = flat.changed = false;
+  // The index buffer is set again only when the count changed: that is
+  // what Embree's refit takes for a change of topology (a rebuild).
+  if (!spheres && count != flat.sharedCount) {
+    // Triangle i uses vertices 3i, 3i+1, 3i+2; the pattern only ever grows.
+    for (std::size_t i = flat.indices.size(); i < 3 * count; ++i) flat.indices.push_back(std::uint32_t(i));
+    rtcSetSharedGeometryBuffer(flat.handle, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, flat.indices.data(), 0,
+                               3 * sizeof(std::uint32_t), count);
+  }
+  flat.sharedCount = count;
+  rtcCommitGeometry(flat.handle);
+  flat.changed = false;
+}
+
+void EmbreeAccel::commitOwnScenes() {
+  // Each changed object's own scene, in parallel (Embree supports commits
+  // from TBB workers; these scenes share nothing), then its instance, so
+  // the world scene sees the new bounds. A slot listed twice (freed and
+  // reused) is committed once.
+  std::erase_if(m_ownChanged, [&](std::uint32_t slot) { return !std::exchange(m_instances[slot].ownChanged, false); });
+  tbb::parallel_for(std::size_t(0), m_ownChanged.size(), [&](std::size_t i) {
+    const Instance& inst = m_instances[m_ownChanged[i]];
+    rtcCommitGeometry(inst.ownGeometry);
+    rtcCommitScene(inst.own);
+  });
+  for (std::uint32_t slot : m_ownChanged) rtcCommitGeometry(m_instances[slot].handle);
+  m_ownChanged.clear();
 }
 
 void EmbreeAccel::commit() {
   if (!m_scene) throw std::logic_error("EmbreeAccel::commit before build");
   syncFlat(m_spheres, RTC_GEOMETRY_TYPE_SPHERE_POINT);
   syncFlat(m_triangles, RTC_GEOMETRY_TYPE_TRIANGLE);
+  commitOwnScenes();
   rtcCommitScene(m_scene);
   throwIfFailed("commit");
 }
@@ -346,10 +477,14 @@ bool EmbreeAccel::intersect(const Ray& r, Hit& hit, TraversalCounters*) const {
   Hit h;
   h.t = rh.ray.tfar + shift;
   if (rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID) {
-    h.object = m_instances[rh.hit.instID[0] - kFirstInstanceGeomID].object;
-    h.primitive = rh.hit.primID;
-    h.u = rh.hit.u;
-    h.v = rh.hit.v;
+    // A mesh names its triangle; an own sphere or triangle reads as a flat one.
+    const Instance& inst = m_instances[rh.hit.instID[0] - kFirstInstanceGeomID];
+    h.object = inst.object;
+    if (inst.kind == ShapeKind::Mesh) h.primitive = rh.hit.primID;
+    if (inst.kind != ShapeKind::Sphere) {
+      h.u = rh.hit.u;
+      h.v = rh.hit.v;
+    }
   } else if (rh.hit.geomID == kTriangleGeomID) {
     h.object = m_triangles.objects[rh.hit.primID];
     h.u = rh.hit.u;
@@ -373,7 +508,8 @@ bool EmbreeAccel::occluded(const Ray& r) const {
 
 std::size_t EmbreeAccel::hostBytes() const {
   std::size_t bytes = m_entries.capacity() * sizeof(Entry) + m_instances.capacity() * sizeof(Instance) +
-                      m_freeInstances.capacity() * sizeof(std::uint32_t) + m_blas.size() * sizeof(Blas);
+                      m_freeInstances.capacity() * sizeof(std::uint32_t) +
+                      m_ownChanged.capacity() * sizeof(std::uint32_t) + m_blas.size() * sizeof(Blas);
   for (const FlatGeometry* flat : {&m_spheres, &m_triangles})
     bytes += flat->vertices.capacity() * sizeof(glm::vec4) + flat->indices.capacity() * sizeof(std::uint32_t) +
              flat->objects.capacity() * sizeof(ObjectId);

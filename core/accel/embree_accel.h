@@ -1,11 +1,36 @@
 // The Embree 3 adapter (`embree`): what a user would pick instead of the
 // paper's grids, and the second oracle of `hgrid check`. Spheres are native
 // RTC_GEOMETRY_TYPE_SPHERE_POINT primitives and world triangles native
-// triangles, each kind one Embree geometry over a flat buffer we own (shared
-// with Embree, primitive id -> ObjectId); a mesh instance is a two-level
-// instance of one static Embree scene per distinct MeshBlas asset, so moving
-// a mesh is a transform update. The world scene is ROBUST | DYNAMIC (edits
-// happen there), the per-asset scenes ROBUST and built at HIGH quality once.
+// triangles; a mesh instance is a two-level instance of one static Embree
+// scene per distinct MeshBlas asset (built at HIGH quality once), so moving a
+// mesh is a transform update. The world scene is ROBUST | DYNAMIC at
+// RTC_BUILD_QUALITY_LOW, which makes Embree build it two-level: a BVH per
+// geometry, and a top BVH over them rebuilt on every commit.
+//
+// How spheres and triangles are edited is the EmbreeMode (AccelSettings).
+// What Embree 3.13 does in each, from its sources (kernels/common/scene.cpp,
+// bvh_builder_twolevel, bvh_refit) and checked by timing commits:
+//  * Rebuild: each kind is one Embree geometry over a flat buffer we own
+//    (shared with Embree, primitive id -> ObjectId). A commit rebuilds the
+//    triangle geometry's BVH when it changed, with the binned SAH of the
+//    geometry's default quality (MEDIUM: the scene's LOW only selects the
+//    two-level build; LOW on a geometry would mean Morton). Points have no two-level or per-geometry builder in Embree: all spheres
+//    sit in one BVH (the curve/point OBB builder) that is rebuilt whole on
+//    any commit of a modified scene, even one that moved only triangles.
+//  * Refit: the same buffers at RTC_BUILD_QUALITY_REFIT. A triangle commit
+//    refits the BVH when the topology is unchanged (Embree compares the index
+//    buffer's modification counter), and rebuilds it (SAH) when the index
+//    buffer was set again, which we do exactly when the primitive count
+//    changed. Embree ignores REFIT for points: the spheres are rebuilt as in
+//    Rebuild.
+//  * Instanced: every sphere and triangle is its own one-primitive Embree
+//    scene, instanced in the world scene like the meshes. Editing an object
+//    (a move included) rewrites its own buffer and recommits its own scene
+//    (in parallel with the others changed), then the world scene, whose top
+//    BVH over all instances is rebuilt (SAH: this world is at MEDIUM).
+//    Embree traverses instance BVHs with its fast box test (its instance
+//    intersectors have no robust variant), so an own triangle's bounds are
+//    widened by two vertices Embree never hits; see padOwnTriangle.
 // Edits are applied to our buffers at once and handed to Embree by commit();
 // Embree's errors arrive through the device error callback and are thrown
 // from build() and commit(), never from a query. Queries are const and may
@@ -19,6 +44,7 @@
 #include <cstdint>
 #include <mutex>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -33,9 +59,13 @@ struct RTCGeometryTy;
 
 namespace hgrid {
 
+std::string_view embreeModeName(EmbreeMode mode);  // "rebuild", "refit", "instanced"
+const std::vector<EmbreeMode>& allEmbreeModes();
+
 class EmbreeAccel final : public Accelerator {
  public:
-  EmbreeAccel();  // throws std::runtime_error when Embree cannot make a device
+  // Throws std::runtime_error when Embree cannot make a device.
+  explicit EmbreeAccel(EmbreeMode mode = EmbreeMode::Rebuild);
   ~EmbreeAccel() override;
   EmbreeAccel(const EmbreeAccel&) = delete;
   EmbreeAccel& operator=(const EmbreeAccel&) = delete;
@@ -52,6 +82,8 @@ class EmbreeAccel final : public Accelerator {
   bool occluded(const Ray& ray) const override;
   AccelStats stats() const override;
 
+  EmbreeMode mode() const { return m_mode; }
+
  private:
   // The spheres or the world triangles: one Embree geometry whose primitives
   // are stored in `vertices` (1 vertex a sphere: x, y, z, r; 3 a triangle,
@@ -64,8 +96,9 @@ class EmbreeAccel final : public Accelerator {
     std::vector<glm::vec4> vertices;
     std::vector<std::uint32_t> indices;  // triangles: 0, 1, 2, 3, ... (Embree wants an index buffer)
     std::vector<ObjectId> objects;       // primID -> ObjectId
-    bool resized = false;                // primitive count or buffer address changed
-    bool changed = false;                // contents changed in place
+    std::size_t sharedCount = 0;         // the primitive count Embree was last given
+    const void* sharedVertices = nullptr;  // and the vertex buffer's address
+    bool changed = false;                // contents, count or address changed since commit()
   };
   // One static Embree scene per distinct mesh asset, shared by its instances.
   struct Blas {
@@ -73,9 +106,16 @@ class EmbreeAccel final : public Accelerator {
     RTCSceneTy* scene = nullptr;
     std::uint32_t users = 0;
   };
+  // An instance in the world scene: of a mesh asset's scene, or (Instanced
+  // mode) of the object's own scene holding its one sphere or triangle.
   struct Instance {
     RTCGeometryTy* handle = nullptr;
     const MeshBlas* mesh = nullptr;
+    RTCSceneTy* own = nullptr;             // the object's own scene (Instanced)
+    RTCGeometryTy* ownGeometry = nullptr;  // its one geometry; Embree owns the buffer
+    glm::vec4* ownVertices = nullptr;      // that buffer, as for a FlatGeometry
+    ShapeKind kind = ShapeKind::Mesh;
+    bool ownChanged = false;  // own scene to recommit in commit()
     ObjectId object = kInvalidObject;
   };
   // Where an object lives: in a FlatGeometry (slot = primID) or an instance
@@ -93,12 +133,16 @@ class EmbreeAccel final : public Accelerator {
   void addEntry(ObjectId id);
   void removeEntry(ObjectId id);
   void writePrimitive(FlatGeometry& flat, std::uint32_t slot, const Shape& shape);
-  void addInstance(ObjectId id, const MeshInstance& instance);
+  bool instanced(ShapeKind kind) const { return kind == ShapeKind::Mesh || m_mode == EmbreeMode::Instanced; }
+  std::uint32_t addInstance(ObjectId id, const Shape& shape);
   void setInstance(Instance& inst, const MeshInstance& instance);
+  void makeOwnScene(std::uint32_t slot, const Shape& shape);
+  void setOwnShape(std::uint32_t slot, const Shape& shape);
   void removeInstance(std::uint32_t slot);
   RTCSceneTy* acquireBlas(const MeshBlasPtr& mesh);
   void releaseBlas(const MeshBlas* mesh);
   void syncFlat(FlatGeometry& flat, int type);
+  void commitOwnScenes();
   void releaseWorld();
   void throwIfFailed(const char* where);
   FlatGeometry& flatFor(ShapeKind kind) { return kind == ShapeKind::Sphere ? m_spheres : m_triangles; }
@@ -108,12 +152,14 @@ class EmbreeAccel final : public Accelerator {
   struct Callbacks;
   friend struct Callbacks;
 
+  EmbreeMode m_mode;
   const SceneGeometry* m_geometry = nullptr;
   RTCDeviceTy* m_device = nullptr;
   RTCSceneTy* m_scene = nullptr;
   FlatGeometry m_spheres, m_triangles;
   std::vector<Instance> m_instances;          // by geomID - kFirstInstanceGeomID; holes are free
   std::vector<std::uint32_t> m_freeInstances;  // reusable instance slots
+  std::vector<std::uint32_t> m_ownChanged;     // slots whose own scene awaits commit()
   std::unordered_map<const MeshBlas*, Blas> m_blas;
   std::vector<Entry> m_entries;  // by ObjectId
   std::size_t m_liveCount = 0;

@@ -5,6 +5,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "accel/embree_accel.h"
 #include "accel/hit_check.h"
 
 namespace hgrid::test {
@@ -43,14 +44,19 @@ void populate(SceneGeometry& geometry, const SceneSpec& spec) {
 std::vector<AccelConfig> structuresUnderTest() {
   AccelSettings b4;
   b4.branching = 4;
-  return {
+  std::vector<AccelConfig> configs{
       {AccelKind::Grid, {}, "grid"},
       {AccelKind::InteractiveGrid, {}, "igrid"},
       {AccelKind::HierarchicalGrid, {}, "hgrid (branching 2)"},
       {AccelKind::HierarchicalGrid, b4, "hgrid (branching 4)"},
       {AccelKind::Bvh, {}, "bvh"},
-      {AccelKind::Embree, {}, "embree"},
   };
+  for (EmbreeMode mode : allEmbreeModes()) {
+    AccelSettings settings;
+    settings.embreeMode = mode;
+    configs.push_back({AccelKind::Embree, settings, "embree (" + std::string(embreeModeName(mode)) + ")"});
+  }
+  return configs;
 }
 
 Tolerance toleranceFor(AccelKind kind) { return kind == AccelKind::Embree ? kEmbreeTolerance : kBruteTolerance; }

@@ -32,7 +32,8 @@ struct AccelConfig {
   std::string label;
 };
 
-// Every non-oracle structure, hgrid with both branching factors.
+// Every non-oracle structure: hgrid with both branching factors, Embree in
+// each of its edit modes.
 std::vector<AccelConfig> structuresUnderTest();
 
 Tolerance toleranceFor(AccelKind kind);

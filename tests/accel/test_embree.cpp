@@ -1,12 +1,15 @@
-// The Embree adapter against brute force: mixed static scenes with shared
-// mesh assets, moves of spheres, triangles and mesh instances (buffer updates
-// and transform updates), inserts and deletes (dense buffers, reused instance
-// ids), replacement by another kind of shape, and the hard cases: 0 / -0 /
-// denormal direction components, an empty scene, one object, degenerate
-// triangles, a tiny sphere 1e5 away, and ray intervals (tMin, tMax). The
-// rays are random and targeted ones; see requireEmbreeMatchesBrute for why
-// the ambiguous hard-case families are left to the structures sharing our
-// kernels.
+// The Embree adapter against brute force, in each of its edit modes
+// (rebuild, refit, instanced; every test runs once per mode): mixed static
+// scenes with shared mesh assets, moves of spheres, triangles and mesh
+// instances (buffer updates and transform updates), exact moves with scales
+// between them, inserts and deletes (dense buffers, reused instance ids; a
+// batch that keeps the count, which Refit refits), replacement by another
+// kind of shape, and the hard cases: 0 / -0 / denormal direction
+// components, an empty scene, one object, degenerate triangles, a tiny
+// sphere 1e5 away, and ray intervals (tMin, tMax). The rays are random and
+// targeted ones; see requireEmbreeMatchesBrute for why the ambiguous
+// hard-case families are left to the structures sharing our kernels (they
+// run on every structure, Embree's modes included, in test_hard_cases.cpp).
 #include <catch2/catch.hpp>
 
 #include <limits>
@@ -30,12 +33,19 @@ void requireEmbreeMatchesBrute(const SceneGeometry& g, const EmbreeAccel& embree
 }
 }  // namespace
 
+// Declares the mode the test case runs in: GENERATE runs the case once per
+// mode, and every assertion after this names it.
+#define FOR_EVERY_EMBREE_MODE(mode)                               \
+  const EmbreeMode mode = GENERATE(from_range(allEmbreeModes())); \
+  INFO("Embree mode: " << embreeModeName(mode))
+
 TEST_CASE("Embree: a mixed scene of spheres, triangles and mesh instances matches brute force", "[accel][embree]") {
   const auto meshes = twoTestMeshes();
   std::mt19937_64 rng(1);
   SceneGeometry g;
   addRandomObjects(g, rng, 600, kRegion, 1.0f, meshes);
-  EmbreeAccel embree;
+  FOR_EVERY_EMBREE_MODE(mode);
+  EmbreeAccel embree(mode);
   embree.build(g);
   embree.commit();
   requireEmbreeMatchesBrute(g, embree, 10);
@@ -56,7 +66,7 @@ TEST_CASE("Embree: a mixed scene of spheres, triangles and mesh instances matche
     if (!g.intersect(id, TraceRay(ray), ray.tMin, ray.tMax, expected)) continue;
     SceneGeometry alone;
     alone.add(inst);
-    EmbreeAccel one;
+    EmbreeAccel one(mode);
     one.build(alone);
     REQUIRE(one.intersect(ray, actual));
     CHECK(actual.primitive == expected.primitive);
@@ -71,7 +81,8 @@ TEST_CASE("Embree: moves of spheres, triangles and mesh instances still match br
   std::mt19937_64 rng(2);
   SceneGeometry g;
   addRandomObjects(g, rng, 450, kRegion, 1.0f, meshes);
-  EmbreeAccel embree;
+  FOR_EVERY_EMBREE_MODE(mode);
+  EmbreeAccel embree(mode);
   embree.build(g);
   std::uniform_real_distribution<float> jitter(-2.0f, 2.0f);
   const std::size_t memoryBefore = embree.stats().memoryBytes;
@@ -96,7 +107,8 @@ TEST_CASE("Embree: inserts, deletes and replacements still match brute force", "
   std::mt19937_64 rng(3);
   SceneGeometry g;
   addRandomObjects(g, rng, 300, kRegion, 1.0f, meshes);
-  EmbreeAccel embree;
+  FOR_EVERY_EMBREE_MODE(mode);
+  EmbreeAccel embree(mode);
   embree.build(g);
 
   // Ids beyond the build-time tables, deletes of every kind (instance ids and
@@ -132,6 +144,48 @@ TEST_CASE("Embree: inserts, deletes and replacements still match brute force", "
   }
 }
 
+TEST_CASE("Embree: exact moves, scales between them, twice-moved objects and a batch that keeps the count",
+          "[accel][embree]") {
+  FOR_EVERY_EMBREE_MODE(mode);
+  const auto meshes = twoTestMeshes();
+  // Spheres and triangles on the quarter-unit lattice: moves by multiples of
+  // 0.25 are exact in float, so the moved shape is exactly the old one
+  // translated (what an instance transform would make of it), and after a
+  // scale no longer is.
+  SceneGeometry g;
+  for (int i = 0; i < 200; ++i) {
+    const glm::vec3 c(float(i % 10), float((i / 10) % 10), 2.0f * float(i / 100));
+    if (i % 2)
+      g.add(makeSphere(c, 0.25f));
+    else
+      g.add(makeTriangle(c, c + glm::vec3(0.5f, 0.0f, 0.0f), c + glm::vec3(0.0f, 0.5f, 0.25f)));
+  }
+  EmbreeAccel embree(mode);
+  embree.build(g);
+  std::mt19937_64 rng(8);
+  std::uniform_int_distribution<int> step(-8, 8);
+  for (int round = 0; round < 4; ++round) {
+    for (ObjectId id : g.liveIds()) {
+      Shape moved = translated(g.shape(id), 0.25f * glm::vec3(step(rng), step(rng), step(rng)));
+      if ((id + round) % 7 == 0) moved = scaled(moved, 1.25f);  // no translation: the object's buffer changes
+      setObject(g, id, std::move(moved), {&embree});
+      if ((id + round) % 5 == 0) setObject(g, id, translated(g.shape(id), {0.5f, 0.0f, 0.0f}), {&embree});
+    }
+    embree.commit();
+    requireEmbreeMatchesBrute(g, embree, 70 + round);
+  }
+  // Deletes and as many inserts in one batch: the count is unchanged, so
+  // Refit refits over primitives swapped in the buffer.
+  const auto live = g.liveIds();
+  for (std::size_t i = 0; i < live.size(); i += 3) {
+    removeObject(g, live[i], {&embree});
+    insertObject(g, randomShape(rng, ShapeKind(i % 2), kRegion, 1.0f, meshes), {&embree});
+  }
+  embree.commit();
+  CHECK(embree.stats().objects == 200);
+  requireEmbreeMatchesBrute(g, embree, 80);
+}
+
 TEST_CASE("Embree: rays with zero, negative-zero and denormal direction components", "[accel][embree][numerics]") {
   const auto meshes = twoTestMeshes();
   SceneGeometry g;
@@ -150,7 +204,8 @@ TEST_CASE("Embree: rays with zero, negative-zero and denormal direction componen
                                                   glm::scale(glm::mat4(1.0f), glm::vec3(0.3f))));
         }
       }
-  EmbreeAccel embree;
+  FOR_EVERY_EMBREE_MODE(mode);
+  EmbreeAccel embree(mode);
   embree.build(g);
   const std::vector<Ray> rays = zeroComponentRays(kRays, false);
   requireMatchesBrute(g, embree, rays, kEmbreeTolerance);
@@ -158,7 +213,8 @@ TEST_CASE("Embree: rays with zero, negative-zero and denormal direction componen
 
 TEST_CASE("Embree: empty scene, single object and degenerate triangles", "[accel][embree][numerics]") {
   SceneGeometry g;
-  EmbreeAccel embree;
+  FOR_EVERY_EMBREE_MODE(mode);
+  EmbreeAccel embree(mode);
   embree.build(g);
   Hit h;
   CHECK_FALSE(embree.intersect({{0, 0, -5}, {0, 0, 1}}, h));
@@ -185,7 +241,8 @@ TEST_CASE("Embree: a tiny sphere 1e5 away among ordinary objects", "[accel][embr
   addRandomObjects(g, rng, 200, kRegion, 1.0f, meshes);
   const glm::vec3 farCentre(1e5f, 3.0f, -2.0f);
   const ObjectId tiny = g.add(makeSphere(farCentre, 1e-3f));
-  EmbreeAccel embree;
+  FOR_EVERY_EMBREE_MODE(mode);
+  EmbreeAccel embree(mode);
   embree.build(g);
 
   // Along an axis the ray's coordinates stay exact: the closed-form distance.
@@ -226,7 +283,8 @@ TEST_CASE("Embree: the ray interval (tMin, tMax) is honoured, negative tMin incl
   SceneGeometry g;
   const ObjectId nearId = g.add(makeSphere({0, 0, 5}, 1.0f));
   const ObjectId farId = g.add(makeSphere({0, 0, 15}, 1.0f));
-  EmbreeAccel embree;
+  FOR_EVERY_EMBREE_MODE(mode);
+  EmbreeAccel embree(mode);
   embree.build(g);
   Hit h;
   REQUIRE(embree.intersect({{0, 0, 0}, {0, 0, 1}, 0.0f, kInfinity}, h));
@@ -260,7 +318,8 @@ TEST_CASE("Embree: the ray interval (tMin, tMax) is honoured, negative tMin incl
 TEST_CASE("Embree: queries never throw, bad rays miss, commit before build is an error", "[accel][embree]") {
   SceneGeometry g;
   g.add(makeSphere({0, 0, 0}, 1.0f));
-  EmbreeAccel embree;
+  FOR_EVERY_EMBREE_MODE(mode);
+  EmbreeAccel embree(mode);
   REQUIRE_NOTHROW(embree.build(g));
   Hit h;
   CHECK_NOTHROW(embree.intersect({{0, 0, -5}, {0, 0, 1}}, h));
@@ -268,6 +327,6 @@ TEST_CASE("Embree: queries never throw, bad rays miss, commit before build is an
   CHECK_FALSE(embree.intersect({{std::nanf(""), 0, -5}, {0, 0, 1}}, h));
   CHECK_FALSE(embree.occluded({{0, 0, -5}, {0, kInfinity, 1}}));
   // Committing before any build is a usage error, reported as one.
-  EmbreeAccel unbuilt;
+  EmbreeAccel unbuilt(mode);
   CHECK_THROWS_AS(unbuilt.commit(), std::logic_error);
 }
