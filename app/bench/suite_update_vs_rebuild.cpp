@@ -17,11 +17,15 @@
 // steps its own bounding-box diagonal along +x and back on alternate frames,
 // so it changes cells as an animated object does, and the scene does not
 // drift (an even number of frames per run). Structures: igrid, hgrid, bvh
-// (update = refit at commit), and Embree.
+// (update = refit at commit), and Embree in its three edit modes: rebuild
+// (commit rebuilds the changed geometry's BVH), refit (commit refits the
+// triangles; Embree has no refit for points, so spheres are rebuilt) and
+// instanced (each object its own scene, commit rebuilds the top level).
 #include <algorithm>
 #include <cmath>
 #include <string>
 
+#include "accel/embree_accel.h"
 #include "accel/random_edits.h"
 #include "bench/bench_suites.h"
 
@@ -51,11 +55,20 @@ struct Variant {
   AccelSettings settings;
 };
 
+// The grids, the BVH, and Embree in each of its edit modes (embree_accel.h).
 std::vector<Variant> variants() {
-  return {{"igrid", AccelKind::InteractiveGrid, {}},
-          {"hgrid", AccelKind::HierarchicalGrid, {}},
-          {"bvh", AccelKind::Bvh, {}},
-          {"embree", AccelKind::Embree, {}}};
+  std::vector<Variant> vs{{"igrid", AccelKind::InteractiveGrid, {}},
+                          {"hgrid", AccelKind::HierarchicalGrid, {}},
+                          {"bvh", AccelKind::Bvh, {}}};
+  for (EmbreeMode mode : allEmbreeModes())
+    vs.push_back({"embree-" + std::string(embreeModeName(mode)), AccelKind::Embree, {.embreeMode = mode}});
+  return vs;
+}
+
+// "embree-refit" -> "embree_refit", for headline keys.
+std::string keyName(std::string label) {
+  std::replace(label.begin(), label.end(), '-', '_');
+  return label;
 }
 
 struct MovingSet {
@@ -162,7 +175,7 @@ BenchReport runUpdateVsRebuildSuite(const BenchContext& context) {
                        {"rebuild_over_update", rebuildMs / updateMs},
                        {"update_path_rebuilds", stats.rebuilds},
                        {"memory_bytes", stats.memoryBytes}});
-      report.setHeadline(vs[v].label + "_rebuild_over_update_" + c.name, rebuildMs / updateMs);
+      report.setHeadline(keyName(vs[v].label) + "_rebuild_over_update_" + c.name, rebuildMs / updateMs);
       context.log << "  " << c.name << " " << vs[v].label << ": update " << updateMs << " ms, rebuild " << rebuildMs
                   << " ms\n";
     }
