@@ -10,11 +10,14 @@
 //    geometry beforehand, is inserted and committed, then removed and
 //    committed, round after round. The figure is the median over repeats of
 //    phase time / M. The grids' commit is a no-op; the BVH rebuilds on a
-//    commit after inserts and refits after removals, Embree rebuilds its
-//    BVH on every commit, so their figures are per object of a batch of M.
+//    commit after inserts and refits after removals, and Embree (in each of
+//    its edit modes, the instanced one up to 10^5 objects) rebuilds a BVH on
+//    every commit that adds or removes, so their figures are per object of a
+//    batch of M.
 //  * vs object size: N = 10^4 objects as above, then batches of 50 objects of
 //    edge log-uniform within one of eight half-decade bins from 1e-4 to 1 of
-//    the box edge, placed wholly inside the box (no rebuild, no wrap).
+//    the box edge, placed wholly inside the box (no rebuild, no wrap); Embree
+//    in its default mode only.
 //  * memory: stats().memoryBytes right after the build, per object and per
 //    cell (grid cells, BVH nodes; Embree has no cells). For Embree it is what
 //    Embree's memory monitor counted for the device plus our shared buffers.
@@ -23,6 +26,7 @@
 #include <random>
 #include <string>
 
+#include "accel/embree_accel.h"
 #include "bench/bench_suites.h"
 
 namespace hgrid::bench {
@@ -31,8 +35,9 @@ namespace {
 
 // How many repetitions of `job(count)` take about `target` seconds. The
 // first run only warms the structure up (its per-object tables grow to the
-// new ids, its lists to their working size); one round as long as the
-// target (a BVH or Embree round at 10^6 objects) is run once. Otherwise
+// new ids, its lists to their working size), unless it took ten targets (a
+// BVH or Embree round at 10^6 objects): then one round is the answer, as it
+// is when the second run takes a target. Otherwise
 // doubled from 1 until one run is measurable, and scaled by the fastest of
 // three runs at that count.
 int calibrateCount(const std::function<void(int)>& job, double target) {
@@ -41,7 +46,7 @@ int calibrateCount(const std::function<void(int)>& job, double target) {
     job(count);
     return secondsSince(start);
   };
-  timeOnce(1);
+  if (timeOnce(1) >= 10.0 * target) return 1;
   int count = 1;
   double seconds = timeOnce(count);
   if (seconds >= target) return 1;
@@ -53,13 +58,28 @@ int calibrateCount(const std::function<void(int)>& job, double target) {
 struct Variant {
   std::string label;
   AccelKind kind;
+  AccelSettings settings;
+  std::size_t maxObjects = 0;  // largest N of the N sweep; 0 = all
 };
 
+// The grids first (the slopes are theirs), the BVH, and Embree in each of its
+// edit modes (embree_accel.h).
 std::vector<Variant> variants() {
-  return {{"igrid", AccelKind::InteractiveGrid},
-          {"hgrid", AccelKind::HierarchicalGrid},
-          {"bvh", AccelKind::Bvh},
-          {"embree", AccelKind::Embree}};
+  std::vector<Variant> vs{{"igrid", AccelKind::InteractiveGrid, {}},
+                          {"hgrid", AccelKind::HierarchicalGrid, {}},
+                          {"bvh", AccelKind::Bvh, {}}};
+  // An instanced Embree object is a scene of its own, some 1.4 kB: at 10^6
+  // objects that is beyond what a benchmark should take of a shared machine.
+  for (EmbreeMode mode : allEmbreeModes())
+    vs.push_back({"embree-" + std::string(embreeModeName(mode)), AccelKind::Embree, {.embreeMode = mode},
+                  mode == EmbreeMode::Instanced ? std::size_t(100'000) : 0});
+  return vs;
+}
+
+// "embree-refit" -> "embree_refit", for headline keys.
+std::string keyName(std::string label) {
+  std::replace(label.begin(), label.end(), '-', '_');
+  return label;
 }
 
 // A sphere (40%) or a triangle of edge `size` wholly inside the unit box.
@@ -74,6 +94,17 @@ Shape randomShape(std::mt19937_64& rng, float size) {
 
 float logUniform(std::mt19937_64& rng, float lo, float hi) {
   return lo * std::pow(hi / lo, std::uniform_real_distribution<float>(0.0f, 1.0f)(rng));
+}
+
+// The largest N of the sweep a variant runs at, and its headline keys there:
+// "hgrid_insert_us", or "embree_instanced_insert_us_n100000" when it stops
+// short of the sweep's largest N.
+std::size_t lastN(const Variant& v, std::size_t largest) {
+  return v.maxObjects ? std::min(largest, v.maxObjects) : largest;
+}
+std::string headlineKey(const Variant& v, std::size_t largest, const std::string& what) {
+  const std::size_t n = lastN(v, largest);
+  return keyName(v.label) + what + (n == largest ? "" : "_n" + std::to_string(n));
 }
 
 std::vector<ObjectId> addObjects(SceneGeometry& geometry, std::mt19937_64& rng, std::size_t count, float sizeLo,
@@ -148,7 +179,9 @@ std::vector<OpResult> timeInsertRemove(const std::vector<std::unique_ptr<Acceler
     const double perOp = 1e6 / (double(results[a].rounds) * double(probes.size()));
     results[a].insertUs = median(timed(times[a].insert)) * perOp;
     results[a].removeUs = median(timed(times[a].remove)) * perOp;
-    results[a].cellsPerInsert = meanCellsWritten(*accels[a], probes);
+    const AccelKind kind = accels[a]->kind();
+    if (kind == AccelKind::InteractiveGrid || kind == AccelKind::HierarchicalGrid)
+      results[a].cellsPerInsert = meanCellsWritten(*accels[a], probes);
     results[a].rebuilds = accels[a]->stats().rebuilds;
   }
   return results;
@@ -174,16 +207,19 @@ void sweepN(const BenchContext& context, BenchReport& report) {
   const std::size_t largest = context.quick ? 100'000 : 1'000'000;
   for (std::size_t n = 100; n <= largest; n *= 10) counts.push_back(n);
   const double target = context.quick ? 0.01 : 0.03;
-  const std::vector<Variant> vs = variants();
-  std::vector<std::vector<double>> insertUs(vs.size()), removeUs(vs.size());
+  const std::vector<Variant> all = variants();
+  std::vector<std::vector<double>> insertUs(2), removeUs(2);  // the grids, for the slopes
   std::vector<double> ns;
   for (std::size_t n : counts) {
+    std::vector<Variant> vs;
+    for (const Variant& v : all)
+      if (v.maxObjects == 0 || n <= v.maxObjects) vs.push_back(v);
     SceneGeometry geometry;
     std::mt19937_64 rng(n);
     addObjects(geometry, rng, n, 1e-3f, 1e-2f);
     std::vector<std::unique_ptr<Accelerator>> accels;
     for (const Variant& v : vs) {
-      accels.push_back(buildAccel(v.kind, geometry));
+      accels.push_back(buildAccel(v.kind, geometry, v.settings));
       const AccelStats stats = accels.back()->stats();
       Json row{{"sweep", "memory"},
                {"n", n},
@@ -195,19 +231,27 @@ void sweepN(const BenchContext& context, BenchReport& report) {
                {"levels", stats.levels.size()}};
       if (stats.cells > 0) row["bytes_per_cell"] = perItem(double(stats.memoryBytes), double(stats.cells));
       report.addRow(std::move(row));
-      if (n == largest) report.setHeadline(v.label + "_bytes_per_object", perItem(double(stats.memoryBytes), double(n)));
+      if (n == lastN(v, largest)) {
+        const double bytes = perItem(double(stats.memoryBytes), double(n));
+        report.setHeadline(headlineKey(v, largest, "_bytes_per_object"), bytes);
+        if (v.kind == AccelKind::Embree && v.settings.embreeMode == AccelSettings{}.embreeMode)
+          report.setHeadline("embree_bytes_per_object", bytes);  // the default mode's
+      }
     }
     // The probes join the geometry after the builds, so no structure holds them yet.
     const std::size_t batch = std::clamp<std::size_t>(n / 10, 10, 1000);
     const std::vector<ObjectId> probes = addObjects(geometry, rng, batch, 1e-3f, 1e-2f);
-    // Fewer repeats for the largest scene: a BVH or Embree round is a rebuild of 10^6 objects.
+    // Fewer repeats for the large scenes, where a BVH or Embree round is a
+    // rebuild of 10^5 or 10^6 objects; the calibration has warmed all up.
     RepeatPolicy policy = context.repeats();
-    if (n >= 1'000'000) policy = {1, 3};
+    if (n >= 100'000) policy = {0, 3};
     const std::vector<OpResult> results = timeInsertRemove(accels, probes, target, policy);
     ns.push_back(double(n));
     for (std::size_t a = 0; a < vs.size(); ++a) {
-      insertUs[a].push_back(results[a].insertUs);
-      removeUs[a].push_back(results[a].removeUs);
+      if (a < 2) {
+        insertUs[a].push_back(results[a].insertUs);
+        removeUs[a].push_back(results[a].removeUs);
+      }
       for (bool insert : {true, false})
         report.addRow({{"sweep", "n"},
                        {"n", n},
@@ -218,17 +262,17 @@ void sweepN(const BenchContext& context, BenchReport& report) {
                        {"us_per_op", insert ? results[a].insertUs : results[a].removeUs},
                        {"cells_per_insert", results[a].cellsPerInsert},
                        {"rebuilds", results[a].rebuilds}});
-      if (n == largest) {
-        report.setHeadline(vs[a].label + "_insert_us", results[a].insertUs);
-        report.setHeadline(vs[a].label + "_delete_us", results[a].removeUs);
+      if (n == lastN(vs[a], largest)) {
+        report.setHeadline(headlineKey(vs[a], largest, "_insert_us"), results[a].insertUs);
+        report.setHeadline(headlineKey(vs[a], largest, "_delete_us"), results[a].removeUs);
       }
     }
     context.log << "  N = " << n << ": hgrid insert " << results[1].insertUs << " us, delete " << results[1].removeUs
                 << " us; igrid " << results[0].insertUs << " / " << results[0].removeUs << " us\n";
   }
   for (std::size_t a = 0; a < 2; ++a) {  // the grids: the constant-time claim
-    report.setHeadline(vs[a].label + "_insert_slope", logLogSlope(ns, insertUs[a]));
-    report.setHeadline(vs[a].label + "_delete_slope", logLogSlope(ns, removeUs[a]));
+    report.setHeadline(all[a].label + "_insert_slope", logLogSlope(ns, insertUs[a]));
+    report.setHeadline(all[a].label + "_delete_slope", logLogSlope(ns, removeUs[a]));
   }
 }
 
@@ -240,9 +284,13 @@ void sweepSize(const BenchContext& context, BenchReport& report) {
   SceneGeometry geometry;
   std::mt19937_64 rng(7);
   addObjects(geometry, rng, kPopulation, 1e-3f, 1e-2f);
-  const std::vector<Variant> vs = variants();
+  // Embree's other modes cost the same whatever the size (a commit rebuilds
+  // a BVH over all objects): the default one stands for them here.
+  std::vector<Variant> vs;
+  for (const Variant& v : variants())
+    if (v.kind != AccelKind::Embree || v.settings.embreeMode == AccelSettings{}.embreeMode) vs.push_back(v);
   std::vector<std::unique_ptr<Accelerator>> accels;
-  for (const Variant& v : vs) accels.push_back(buildAccel(v.kind, geometry));
+  for (const Variant& v : vs) accels.push_back(buildAccel(v.kind, geometry, v.settings));
   std::vector<std::vector<double>> insertUs(vs.size());
   for (int bin = 0; bin < kBins; ++bin) {
     const float lo = std::pow(10.0f, -4.0f + 0.5f * float(bin)), hi = std::pow(10.0f, -4.0f + 0.5f * float(bin + 1));
@@ -264,6 +312,8 @@ void sweepSize(const BenchContext& context, BenchReport& report) {
                        {"cells_per_insert", results[a].cellsPerInsert},
                        {"rebuilds", results[a].rebuilds}});
     }
+    context.log << "  size " << lo << " .. " << hi << ": hgrid insert " << results[1].insertUs << " us, igrid "
+                << results[0].insertUs << " us\n";
     // Out of the geometry again, so the next bin's population is the same.
     for (ObjectId id : probes) geometry.remove(id);
   }
