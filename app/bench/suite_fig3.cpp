@@ -64,8 +64,8 @@ double bestSeconds(const std::vector<Setting>& all, const std::vector<Timing>& t
 BenchReport runFig3Suite(const BenchContext& context) {
   BenchReport report("fig3");
   // 512 x 512 as in the paper would not fit the five minutes of a full run on
-  // two shared cores.
-  const int side = context.quick ? 96 : 256;
+  // two shared cores (about 40 structures, 9 frames each).
+  const int side = context.quick ? 96 : 160;
   const RenderOptions options = frameOptions(side, side, 1);
 
   for (const char* sceneName : {"sphereflake", "triangles"}) {

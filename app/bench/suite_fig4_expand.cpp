@@ -52,10 +52,10 @@ double medianOver(const std::vector<Json>& rows, std::string_view accel, const c
 BenchReport runFig4ExpandSuite(const BenchContext& context) {
   BenchReport report("fig4-expand");
   // Small frames: every frame renders each structure context.repeats() times.
-  const int side = context.quick ? 80 : 160;
+  const int side = context.quick ? 80 : 128;
   const int stillFrames = context.quick ? 4 : 8;
-  const int frames = context.quick ? 45 : 100;
-  const float dt = context.quick ? 0.6f : 0.3f;  // scene seconds a frame; the rebuild comes near t = 15
+  const int frames = context.quick ? 45 : 75;
+  const float dt = context.quick ? 0.6f : 0.4f;  // scene seconds a frame; the rebuild comes near t = 15
   const int window = context.quick ? 4 : 8;      // frames of the medians before and after the rebuild
   const RenderOptions options = frameOptions(side, side, 1);
 
