@@ -16,6 +16,7 @@ add_library(hgrid_core STATIC
   accel/random_edits.cpp
   accel/grid_lattice.cpp
   accel/cell_lists.cpp
+  accel/cell_occupancy.cpp
   accel/wrapped_grid.cpp
   accel/static_grid.cpp
   accel/interactive_grid.cpp

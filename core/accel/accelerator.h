@@ -39,6 +39,7 @@ struct AccelSettings {
   int levels = 0;                 // hgrid: number of levels; 0 = from the resolution
   int branching = 2;              // hgrid: children per axis, 2 or 4
   float rebuildThreshold = 2.0f;  // igrid/hgrid: rebuild when logical/physical diagonal exceeds this
+  bool skipEmptySpace = true;     // hgrid: jump over cells with nothing below them (ours, not the paper's)
   EmbreeMode embreeMode = EmbreeMode::Rebuild;  // embree: how edits reach Embree
 };
 

@@ -1,50 +1,77 @@
 #include "accel/cell_lists.h"
 
-#include <cassert>
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
 
 namespace hgrid {
 
+template <class T>
+void PooledArrays<T>::reset(std::size_t arrays) {
+  // A lattice much smaller than the last one (the empty grid's default, a
+  // rebuild over a shrunk scene) gives its per-array memory back.
+  if (m_spans.capacity() > arrays + arrays / 2 + 64) {
+    m_spans = std::vector<Span>();  // (= {} would keep the capacity)
+    m_classes = std::vector<std::uint8_t>();
+  }
+  m_spans.assign(arrays, Span{});
+  m_classes.assign(arrays, 0);
+  m_pool.clear();
+  m_freeBlocks = freeListsEmpty();
+}
+
+template <class T>
+void PooledArrays<T>::grow(std::size_t arrays) {
+  m_spans.resize(arrays);
+  m_classes.resize(arrays, 0);
+}
+
+template <class T>
+void PooledArrays<T>::relocate(std::uint32_t a) {
+  Span& s = m_spans[a];
+  const int from = m_classes[a];
+  if (from + 1 >= kClasses) throw std::length_error("grid cell list longer than 2^31 entries");
+  const std::uint32_t offset = takeBlock(from + 1);
+  std::copy_n(m_pool.data() + s.offset, s.count, m_pool.data() + offset);
+  if (from > 0) releaseBlock(from, s.offset);
+  s.offset = offset;
+  m_classes[a] = std::uint8_t(from + 1);
+}
+
+template <class T>
+std::uint32_t PooledArrays<T>::takeBlock(int sizeClass) {
+  std::uint32_t& head = m_freeBlocks[std::size_t(sizeClass)];
+  if (head != kNoBlock) {
+    const std::uint32_t offset = head;
+    std::memcpy(&head, static_cast<const void*>(m_pool.data() + offset), sizeof(std::uint32_t));
+    return offset;
+  }
+  const std::size_t offset = m_pool.size();
+  const std::size_t end = offset + capacity(std::uint8_t(sizeClass));
+  if (end > kNoBlock) throw std::length_error("grid cell lists past 2^32 entries");
+  m_pool.resize(end);
+  return std::uint32_t(offset);
+}
+
+template <class T>
+void PooledArrays<T>::releaseBlock(int sizeClass, std::uint32_t offset) {
+  std::uint32_t& head = m_freeBlocks[std::size_t(sizeClass)];
+  std::memcpy(static_cast<void*>(m_pool.data() + offset), &head, sizeof(std::uint32_t));
+  head = offset;
+}
+
+template class PooledArrays<CellEntry>;
+template class PooledArrays<CellRef>;
+
 void CellLists::reset(std::size_t cellCount) {
-  m_cells.clear();
-  m_cells.resize(cellCount);
-  for (auto& refs : m_refs) refs.clear();
+  m_cells.reset(cellCount);
+  m_refs.reset(m_refs.arrayCount());
   m_references = 0;
 }
 
-void CellLists::add(ObjectId id, std::uint32_t cell, bool outside) {
-  if (m_refs.size() <= id) m_refs.resize(std::size_t(id) + 1);
-  auto& refs = m_refs[id];
-  auto& entries = m_cells[cell];
-  CellEntry entry;
-  entry.id = id;
-  entry.refIndex = std::uint32_t(refs.size());
-  entry.outside = outside ? 1u : 0u;
-  refs.push_back({cell, std::uint32_t(entries.size())});
-  entries.push_back(entry);
-  ++m_references;
-}
-
-void CellLists::removeAll(ObjectId id) {
-  if (id >= m_refs.size()) return;
-  auto& refs = m_refs[id];
-  for (const CellRef& ref : refs) {
-    auto& entries = m_cells[ref.cell];
-    assert(ref.slot < entries.size() && entries[ref.slot].id == id);
-    // Swap-remove, and point the moved entry's object at its new slot.
-    const CellEntry moved = entries.back();
-    entries[ref.slot] = moved;
-    entries.pop_back();
-    if (moved.id != id) m_refs[moved.id][moved.refIndex].slot = ref.slot;
-  }
-  m_references -= refs.size();
-  refs.clear();
-}
-
-std::uint64_t CellLists::memoryBytes() const {
-  std::uint64_t bytes = m_cells.capacity() * sizeof(m_cells[0]) + m_refs.capacity() * sizeof(m_refs[0]);
-  for (const auto& entries : m_cells) bytes += entries.capacity() * sizeof(CellEntry);
-  for (const auto& refs : m_refs) bytes += refs.capacity() * sizeof(CellRef);
-  return bytes;
+void CellLists::setOutside(ObjectId id, bool outside) {
+  if (id >= m_refs.arrayCount()) return;
+  for (const CellRef& ref : m_refs[id]) m_cells.data(ref.cell)[ref.slot].outside = outside ? 1u : 0u;
 }
 
 }  // namespace hgrid

@@ -8,9 +8,16 @@
 // negligible (0, -0, denormal) never steps. The visitor also learns which
 // axis the last step was along and in which direction: what the hierarchical
 // grid's ancestor walk (Fig. 2) needs.
+//
+// A visitor may also ask to skip: to jump to the exit of the aligned block of
+// 2^k x 2^k x 2^k cells around the current one (a hierarchical grid cell with
+// nothing below it). The walk then resumes in the cell the ray enters next,
+// chosen by the same boundary t values the steps use, so it is the cell the
+// plain walk would have reached.
 #pragma once
 
 #include <algorithm>
+#include <type_traits>
 #include <utility>
 
 #include "accel/grid_lattice.h"
@@ -27,7 +34,17 @@ struct DdaCell {
   int step = 0;        // direction of that step, +1 or -1
 };
 
-// visit(const DdaCell&) -> bool: true stops the walk.
+// What a visitor returns: go on to the next cell, stop, or skip the block
+// of 2^skipShift cells per axis holding this one.
+struct DdaAction {
+  static DdaAction next() { return {}; }
+  static DdaAction stop() { return {true, 0}; }
+  static DdaAction skip(int shift) { return {false, shift}; }
+  bool stopWalk = false;
+  int skipShift = 0;
+};
+
+// visit(const DdaCell&) -> bool (true stops the walk) or DdaAction.
 template <class Visit>
 void walkGridCells(const GridLattice& lattice, const CellRange& range, const Ray& ray, Visit&& visit) {
   if (range.isEmpty() || !isFinite(ray.origin) || !isFinite(ray.direction)) return;
@@ -67,17 +84,67 @@ void walkGridCells(const GridLattice& lattice, const CellRange& range, const Ray
                             : (lattice.boundary(a, c.cell[a] + (step[a] > 0 ? 1 : 0)) - origin[a]) * invDirection[a];
   }
 
+  // Where the ray crosses the boundary of cell index i along axis a on its
+  // way out (its far face in the step direction).
+  const auto exitBoundaryT = [&](int a, int i) {
+    return (lattice.boundary(a, i + (step[a] > 0 ? 1 : 0)) - origin[a]) * invDirection[a];
+  };
+
   for (;;) {
     const int axis = nextT[0] < nextT[1] ? (nextT[0] < nextT[2] ? 0 : 2) : (nextT[1] < nextT[2] ? 1 : 2);
     c.exitT = nextT[axis] < tExit ? nextT[axis] : tExit;
-    if (visit(std::as_const(c))) return;
+    DdaAction action;
+    if constexpr (std::is_same_v<std::invoke_result_t<Visit&, const DdaCell&>, bool>)
+      action.stopWalk = visit(std::as_const(c));
+    else
+      action = visit(std::as_const(c));
+    if (action.stopWalk) return;
+
+    if (action.skipShift > 0) {
+      // The block's cells along each axis, within the range; its exit is the
+      // first far face the ray reaches.
+      glm::ivec3 blockLo, blockHi;
+      int exitAxis = -1;
+      double blockExitT = tExit;
+      for (int a = 0; a < 3; ++a) {
+        blockLo[a] = std::max((c.cell[a] >> action.skipShift) << action.skipShift, range.lo[a]);
+        blockHi[a] = std::min(blockLo[a] | ((1 << action.skipShift) - 1), range.hi[a]);
+        if (step[a] == 0) continue;
+        const double t = exitBoundaryT(a, step[a] > 0 ? blockHi[a] : blockLo[a]);
+        if (t < blockExitT) {
+          blockExitT = t;
+          exitAxis = a;
+        }
+      }
+      if (exitAxis < 0) return;  // the block reaches past the end of the ray
+      // The cell entered at blockExitT: one past the block along the exit
+      // axis; along the others, the cell whose entry t is <= blockExitT < its
+      // exit t, found from the position and settled by those same t values.
+      const double tCross = std::max(blockExitT, tEnter);
+      for (int a = 0; a < 3; ++a) {
+        if (a == exitAxis) {
+          c.cell[a] = step[a] > 0 ? blockHi[a] + 1 : blockLo[a] - 1;
+        } else if (step[a] != 0) {
+          int i = std::clamp(lattice.cellCoordinate(a, origin[a] + tCross * double(ray.direction[a])), blockLo[a],
+                             blockHi[a]);
+          while (i != (step[a] > 0 ? blockLo[a] : blockHi[a]) && exitBoundaryT(a, i - step[a]) > tCross) i -= step[a];
+          while (i != (step[a] > 0 ? blockHi[a] : blockLo[a]) && exitBoundaryT(a, i) <= tCross) i += step[a];
+          c.cell[a] = i;
+        }
+        if (step[a] != 0) nextT[a] = exitBoundaryT(a, c.cell[a]);
+      }
+      c.axis = -1;  // a jump: the visitor sees it as a fresh start
+      c.step = 0;
+      continue;
+    }
+
     // At the range's last cell along `axis`, nextT equals that axis's clip,
     // which is >= tExit: the walk ends without looking at indices.
     if (nextT[axis] >= tExit) return;
     c.cell[axis] += step[axis];
     c.axis = axis;
     c.step = step[axis];
-    nextT[axis] = (lattice.boundary(axis, c.cell[axis] + (step[axis] > 0 ? 1 : 0)) - origin[axis]) * invDirection[axis];
+    nextT[axis] = exitBoundaryT(axis, c.cell[axis]);
   }
 }
 

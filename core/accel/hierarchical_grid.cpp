@@ -8,6 +8,7 @@ HierarchicalGrid::HierarchicalGrid(const AccelSettings& settings)
                                                .branching = settings.branching,
                                                .maxLevels = settings.levels,
                                                .resolution = settings.resolution,
-                                               .rebuildThreshold = settings.rebuildThreshold}) {}
+                                               .rebuildThreshold = settings.rebuildThreshold,
+                                               .skipEmptySpace = settings.skipEmptySpace}) {}
 
 }  // namespace hgrid

@@ -1,6 +1,7 @@
 #include "accel/wrapped_grid.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -15,7 +16,7 @@ namespace hgrid {
 
 namespace {
 // Leaf cells are capped lower than the static grid's: a dynamic cell is a
-// std::vector (24 bytes) rather than one offset.
+// list header and a size class (cell_lists.h) rather than one offset.
 constexpr std::size_t kMaxLeafCells = std::size_t(1) << 21;
 
 // Distinct physical coordinates along one axis of a logical range: all N
@@ -24,12 +25,24 @@ struct WrappedRun {
   int start;
   int count;
   int n;
-  int at(int k) const { return (start + k) % n; }
+  int at(int k) const {  // start < n and k < count <= n: one wrap at most
+    const int i = start + k;
+    return i < n ? i : i - n;
+  }
 };
 
-WrappedRun wrappedRun(int lo, int hi, int n) {
+bool sameRange(const CellRange& a, const CellRange& b) { return a.lo == b.lo && a.hi == b.hi; }
+
+// floor(log_b(x)) for b = 2^shift and x >= 1: the binary exponent of x, exact
+// (no log() rounding at powers of b), and large but finite for x = inf.
+int floorLogPowerOfTwo(double x, int shift) {
+  return (int(std::bit_cast<std::uint64_t>(x) >> 52) - 1023) / shift;
+}
+
+// `start` is lo wrapped (floorMod(lo, n)).
+WrappedRun wrappedRun(int lo, int hi, int start, int n) {
   const int length = hi - lo + 1;
-  return length >= n ? WrappedRun{0, n, n} : WrappedRun{floorMod(lo, n), length, n};
+  return length >= n ? WrappedRun{0, n, n} : WrappedRun{start, length, n};
 }
 }  // namespace
 
@@ -67,6 +80,10 @@ void WrappedGrid::setUpLevels(const Aabb& bounds, std::size_t objectCount) {
   for (std::size_t l = 0; l < m_levels.size(); ++l)
     m_levelStart[l + 1] = m_levelStart[l] + std::uint32_t(m_levels[l].cellCount());
   m_cells.reset(m_levelStart.back());
+  std::vector<CellOccupancy::Level> occupancyLevels;
+  for (std::size_t l = 0; l < m_levels.size(); ++l)
+    occupancyLevels.push_back({m_levelStart[l], m_levels[l].resolution()});
+  m_occupied.reset(std::move(occupancyLevels), m_shiftPerLevel);
   m_logical = leaf.physicalRange();
   m_physicalDiagonal = leaf.diagonalOf(m_logical);
   m_levelObjects.assign(m_levels.size(), 0);
@@ -84,14 +101,26 @@ void WrappedGrid::build(const SceneGeometry& geometry) {
   const std::vector<ObjectId> ids = geometry.liveIds();
   setUpLevels(geometry.sceneBounds(), ids.size());
   m_hasLattice = !ids.empty();
-  for (ObjectId id : ids) place(id);
+  for (ObjectId id : ids) place(id, locate(id));
 }
 
 void WrappedGrid::insert(ObjectId id) {
-  if (homeLevel(id) >= 0) unplace(id);  // inserted twice: treat as a move
   if (!m_hasLattice) setUpLevels(m_geometry->bounds(id), 1);
-  place(id);
-  rebuildIfStretched();
+  const Placement at = locate(id);
+  bool grew;
+  if (homeLevel(id) == at.level && sameRange(m_homeRange[id], at.range)) {
+    // Moved within its cells (a drag's small steps): the lists hold what a
+    // remove and insert would write, only the outside tag may change.
+    if (m_outside[id] != std::uint8_t(at.outside)) {
+      m_cells.setOutside(id, at.outside);
+      m_outside[id] = at.outside;
+    }
+    grew = extendLogical(at.leafRange);
+  } else {
+    if (homeLevel(id) >= 0) unplace(id);  // inserted twice: treat as a move
+    grew = place(id, at);
+  }
+  rebuildIfStretched(grew);
   m_lastInsertCells = m_cells.cellsOf(id);  // after a rebuild: its cells in the new lattice
 }
 
@@ -102,10 +131,13 @@ void WrappedGrid::remove(ObjectId id) {
 }
 
 void WrappedGrid::countHome(int level, int delta) {
-  m_levelObjects[std::size_t(level)] += std::uint64_t(std::int64_t(delta));
-  m_topOccupied = -1;
-  for (int l = int(m_levels.size()) - 1; l >= 0 && m_topOccupied < 0; --l)
-    if (m_levelObjects[std::size_t(l)] > 0) m_topOccupied = l;
+  std::uint64_t& count = m_levelObjects[std::size_t(level)];
+  count += std::uint64_t(std::int64_t(delta));
+  // The top moves up with an arrival above it, down past emptied levels.
+  if (delta > 0)
+    m_topOccupied = std::max(m_topOccupied, level);
+  else if (count == 0 && level == m_topOccupied)
+    while (m_topOccupied >= 0 && m_levelObjects[std::size_t(m_topOccupied)] == 0) --m_topOccupied;
 }
 
 int WrappedGrid::chooseLevel(const Aabb& box, const CellRange& leafRange) const {
@@ -118,7 +150,7 @@ int WrappedGrid::chooseLevel(const Aabb& box, const CellRange& leafRange) const 
   const double diagonal = glm::length(extent);
   if (diagonal > 0.0) {
     const double ratio = m_physicalDiagonal / diagonal;
-    const int below = ratio <= 1.0 ? 0 : int(std::floor(std::log(ratio) / std::log(double(m_config.branching))));
+    const int below = ratio <= 1.0 ? 0 : floorLogPowerOfTwo(ratio, m_shiftPerLevel);
     level = std::clamp(m_fullDepth - below, 0, top);
   }
   // Raise it until no axis extent exceeds the cell: then the object overlaps
@@ -134,42 +166,58 @@ int WrappedGrid::chooseLevel(const Aabb& box, const CellRange& leafRange) const 
   return level;
 }
 
-void WrappedGrid::place(ObjectId id) {
+WrappedGrid::Placement WrappedGrid::locate(ObjectId id) const {
+  const Aabb& box = m_geometry->bounds(id);
+  Placement at;
+  at.leafRange = m_levels[0].cellsOverlapping(box);
+  at.level = at.leafRange.isEmpty() ? 0 : chooseLevel(box, at.leafRange);
+  at.range = at.leafRange.shifted(m_shiftPerLevel * at.level);
+  at.outside = !at.leafRange.isEmpty() && !m_levels[0].physicalRange().contains(at.leafRange);
+  return at;
+}
+
+bool WrappedGrid::place(ObjectId id, const Placement& at) {
   if (m_home.size() <= id) {
     m_home.resize(std::size_t(id) + 1, -1);
     m_homeRange.resize(std::size_t(id) + 1);
     m_outside.resize(std::size_t(id) + 1, 0);
   }
-  const Aabb& box = m_geometry->bounds(id);
-  const CellRange leafRange = m_levels[0].cellsOverlapping(box);
-  const int level = leafRange.isEmpty() ? 0 : chooseLevel(box, leafRange);
-  const CellRange range = leafRange.shifted(m_shiftPerLevel * level);
-  const bool outside = !leafRange.isEmpty() && !m_levels[0].physicalRange().contains(leafRange);
-  m_home[id] = std::int8_t(level);
-  m_homeRange[id] = range;
-  m_outside[id] = outside;
+  m_home[id] = std::int8_t(at.level);
+  m_homeRange[id] = at.range;
+  m_outside[id] = at.outside;
   ++m_objectCount;
-  countHome(level, +1);
-  m_logical.extend(leafRange);
+  countHome(at.level, +1);
 
-  // Write the distinct physical cells of the logical range (wrapped cells
-  // that land on the same physical cell are written once).
-  if (!range.isEmpty()) {
-    const GridLattice& lattice = m_levels[std::size_t(level)];
-    const glm::ivec3& n = lattice.resolution();
-    const WrappedRun xs = wrappedRun(range.lo.x, range.hi.x, n.x);
-    const WrappedRun ys = wrappedRun(range.lo.y, range.hi.y, n.y);
-    const WrappedRun zs = wrappedRun(range.lo.z, range.hi.z, n.z);
-    const std::uint32_t base = m_levelStart[std::size_t(level)];
-    for (int k = 0; k < zs.count; ++k)
-      for (int j = 0; j < ys.count; ++j)
-        for (int i = 0; i < xs.count; ++i)
-          m_cells.add(id, base + lattice.linearIndex({xs.at(i), ys.at(j), zs.at(k)}), outside);
-  }
+  forEachPhysicalCell(at.level, at.range, [&](std::uint32_t cell) {
+    m_cells.add(id, cell, at.outside);
+    m_occupied.set(cell);
+  });
+  return extendLogical(at.leafRange);
+}
+
+bool WrappedGrid::extendLogical(const CellRange& leafRange) {
+  if (leafRange.isEmpty() || m_logical.contains(leafRange)) return false;
+  m_logical.extend(leafRange);
+  return true;
+}
+
+template <class F>
+void WrappedGrid::forEachPhysicalCell(int level, const CellRange& range, F&& f) const {
+  if (range.isEmpty()) return;
+  const GridLattice& lattice = m_levels[std::size_t(level)];
+  const glm::ivec3& n = lattice.resolution();
+  const glm::ivec3 start = lattice.wrap(range.lo);
+  const WrappedRun xs = wrappedRun(range.lo.x, range.hi.x, start.x, n.x);
+  const WrappedRun ys = wrappedRun(range.lo.y, range.hi.y, start.y, n.y);
+  const WrappedRun zs = wrappedRun(range.lo.z, range.hi.z, start.z, n.z);
+  const std::uint32_t base = m_levelStart[std::size_t(level)];
+  for (int k = 0; k < zs.count; ++k)
+    for (int j = 0; j < ys.count; ++j)
+      for (int i = 0; i < xs.count; ++i) f(base + lattice.linearIndex({xs.at(i), ys.at(j), zs.at(k)}));
 }
 
 void WrappedGrid::unplace(ObjectId id) {
-  m_cells.removeAll(id);
+  m_cells.removeAll(id, [&](std::uint32_t emptied) { m_occupied.clear(emptied); });
   countHome(m_home[id], -1);
   m_home[id] = -1;
   m_homeRange[id] = {};
@@ -183,7 +231,10 @@ double WrappedGrid::logicalOverPhysicalDiagonal() const {
 
 bool WrappedGrid::isOutside(ObjectId id) const { return id < m_outside.size() && m_outside[id]; }
 
-void WrappedGrid::rebuildIfStretched() {
+void WrappedGrid::rebuildIfStretched(bool logicalGrew) {
+  // The ratio is 1 after setUpLevels and changes only when the logical box
+  // grows: without growth it cannot have crossed a threshold of 1 or more.
+  if (!logicalGrew && m_config.rebuildThreshold >= 1.0f) return;
   if (logicalOverPhysicalDiagonal() > double(m_config.rebuildThreshold)) {
     rebuild();
     ++m_rebuilds;
@@ -203,7 +254,7 @@ void WrappedGrid::rebuild() {
   }
   m_objectCount = 0;
   setUpLevels(bounds, ids.size());
-  for (ObjectId id : ids) place(id);
+  for (ObjectId id : ids) place(id, locate(id));
 }
 
 // The traversal of both grids: the 3D-DDA over the leaf cells of the logical
@@ -223,6 +274,7 @@ void WrappedGrid::walk(const Ray& ray, TestObject&& test, Done&& done, Traversal
     const bool insidePhysical = lattice.physicalRange().contains(logical);
     const std::uint32_t cell = m_levelStart[std::size_t(l)] + lattice.linearIndex(lattice.wrap(logical));
     if (counters) ++counters->cellsVisited;
+    if (!m_occupied.test(cell)) return false;
     for (const CellEntry& entry : m_cells.cell(cell)) {
       // Fig. 1: an outside object only where its logical cells are; an
       // inside one only inside the physical box.
@@ -233,19 +285,42 @@ void WrappedGrid::walk(const Ray& ray, TestObject&& test, Done&& done, Traversal
     return false;
   };
 
+  bool started = false;
+  glm::ivec3 previous(0);
   walkGridCells(m_levels[0], m_logical, ray, [&](const DdaCell& c) {
     // Fig. 2: after a step along an axis, level l+1's cell changed only if
     // the low bits of the new index (positive step) or of the previous one
-    // (negative step) are zero up to that level. The first cell visits all.
+    // (negative step) are zero up to that level. The first cell visits all;
+    // after a jump over empty space, the levels whose cell differs from the
+    // one before the jump.
+    const bool jumped = c.axis < 0 && started;
     unsigned changed = c.axis < 0 ? 0u : unsigned(c.step > 0 ? c.cell[c.axis] : c.cell[c.axis] + 1);
     for (int l = 0; l <= top; ++l) {
-      if (m_levelObjects[std::size_t(l)] != 0 && visitLevelCell(l, c.cell)) return true;
+      if (m_levelObjects[std::size_t(l)] != 0 && visitLevelCell(l, c.cell)) return DdaAction::stop();
       if (c.axis >= 0) {
         if (changed & lowBits) break;
         changed >>= m_shiftPerLevel;
+      } else if (jumped) {
+        const int above = m_shiftPerLevel * (l + 1);
+        if ((previous >> above) == (c.cell >> above)) break;
       }
     }
-    return done(c.exitT);
+    started = true;
+    previous = c.cell;
+    if (done(c.exitT)) return DdaAction::stop();
+    // Empty space: the highest ancestor with nothing occupied below it has
+    // had its own objects (and those of the levels above) tested here, and
+    // no cell under it holds anything, so the walk may jump past it.
+    int skipLevel = 0;
+    if (m_config.skipEmptySpace && m_occupied.hasCountsAbove())
+      for (int l = 1; l < int(m_levels.size()); ++l) {
+        const GridLattice& lattice = m_levels[std::size_t(l)];
+        const std::uint32_t cell =
+            m_levelStart[std::size_t(l)] + lattice.linearIndex(lattice.wrap(c.cell >> (m_shiftPerLevel * l)));
+        if (m_occupied.occupiedBelow(cell) != 0) break;
+        skipLevel = l;
+      }
+    return skipLevel > 0 ? DdaAction::skip(m_shiftPerLevel * skipLevel) : DdaAction::next();
   });
 }
 
@@ -285,7 +360,7 @@ AccelStats WrappedGrid::stats() const {
   s.objects = m_objectCount;
   s.cells = m_cells.cellCount();
   s.references = m_cells.references();
-  s.memoryBytes = m_cells.memoryBytes() + m_home.capacity() * sizeof(std::int8_t) +
+  s.memoryBytes = m_cells.memoryBytes() + m_occupied.memoryBytes() + m_home.capacity() * sizeof(std::int8_t) +
                   m_homeRange.capacity() * sizeof(CellRange) + m_outside.capacity() * sizeof(std::uint8_t) +
                   m_levels.capacity() * sizeof(GridLattice) + m_levelStart.capacity() * sizeof(std::uint32_t);
   s.rebuilds = m_rebuilds;

@@ -17,12 +17,16 @@
 //    as an insert or update makes logical diagonal / physical diagonal exceed
 //    the threshold; it is checked on insert and update, not in commit();
 //  * per-cell lists with back-references (cell_lists.h), so removal costs the
-//    object's cells.
+//    object's cells; an update that lands on the same cells as before keeps
+//    its entries and at most retags them.
 // The hierarchical part: each object lives at one level, chosen from the grid
 // diagonal / object diagonal ratio and raised until no axis extent exceeds
 // the cell, so it touches at most 2 cells per axis; traversal visits, for each
 // leaf cell of the DDA, the ancestors that changed with the last step (the
 // bitmask walk of Fig. 2), up to the highest level holding any object.
+// Beyond the paper, the walk jumps over any cell with nothing below it
+// (skipEmptySpace), so empty space costs one step per empty ancestor rather
+// than one per leaf.
 #pragma once
 
 #include <cstdint>
@@ -30,6 +34,7 @@
 
 #include "accel/accelerator.h"
 #include "accel/cell_lists.h"
+#include "accel/cell_occupancy.h"
 #include "accel/grid_lattice.h"
 
 namespace hgrid {
@@ -40,6 +45,10 @@ struct WrappedGridConfig {
   int maxLevels = 0;          // hierarchical: 0 = until the root has one cell per axis
   int resolution = 0;         // leaf cells along the longest axis; 0 = automatic
   float rebuildThreshold = 2.0f;
+  // Hierarchical: step over a cell with nothing occupied below it at once
+  // (cell_occupancy.h). Not in the paper, whose walk visits every leaf; off,
+  // the traversal is exactly Fig. 2's.
+  bool skipEmptySpace = true;
 };
 
 class WrappedGrid {
@@ -65,15 +74,31 @@ class WrappedGrid {
   double logicalOverPhysicalDiagonal() const;
   int homeLevel(ObjectId id) const { return id < m_home.size() ? m_home[id] : -1; }  // -1: not held
   bool isOutside(ObjectId id) const;
+  const CellLists& cellLists() const { return m_cells; }
 
  private:
+  // Where an object goes: its leaf cells, its level, its logical cells there.
+  struct Placement {
+    CellRange leafRange;
+    CellRange range;
+    int level = 0;
+    bool outside = false;
+  };
+
   void setUpLevels(const Aabb& bounds, std::size_t objectCount);
-  void place(ObjectId id);
+  Placement locate(ObjectId id) const;
+  bool place(ObjectId id, const Placement& at);  // true when the logical box grew
   void unplace(ObjectId id);
+  bool extendLogical(const CellRange& leafRange);  // true when the logical box grew
   int chooseLevel(const Aabb& box, const CellRange& leafRange) const;
-  void rebuildIfStretched();
+  void rebuildIfStretched(bool logicalGrew);
   void rebuild();
   void countHome(int level, int delta);
+  // f(cell) for each distinct physical cell (index into m_cells) of a
+  // logical range at a level: wrapped cells that land on the same physical
+  // cell come once.
+  template <class F>
+  void forEachPhysicalCell(int level, const CellRange& range, F&& f) const;
 
   template <class TestObject, class Done>
   void walk(const Ray& ray, TestObject&& test, Done&& done, TraversalCounters* counters) const;
@@ -89,6 +114,7 @@ class WrappedGrid {
   bool m_hasLattice = false;                // false until the first object arrives
   CellRange m_logical;                      // leaf cells; contains the physical range
   CellLists m_cells;
+  CellOccupancy m_occupied;                 // per cell of m_cells: non-empty
 
   std::vector<std::int8_t> m_home;        // per object id: its level, -1 when not held
   std::vector<CellRange> m_homeRange;     // per object id: logical cells at its level

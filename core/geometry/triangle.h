@@ -8,6 +8,7 @@
 #include <glm/vec3.hpp>
 
 #include "math/aabb.h"
+#include "math/float_util.h"
 #include "math/ray.h"
 
 namespace hgrid {
@@ -15,11 +16,19 @@ namespace hgrid {
 struct Triangle {
   glm::vec3 v0{0.0f}, v1{0.0f}, v2{0.0f};
 
+  // Two ulps wider than the vertices on every side: the watertight test
+  // decides in sheared, rounded coordinates and can report a hit a fraction
+  // of an ulp outside the exact triangle (a ray starting on its edge and
+  // leaving), and every box test over these bounds must still let it through.
   Aabb bounds() const {
     Aabb b;
     b.extend(v0);
     b.extend(v1);
     b.extend(v2);
+    for (int a = 0; a < 3; ++a) {
+      b.lo[a] = nextFloatDown(nextFloatDown(b.lo[a]));
+      b.hi[a] = nextFloatUp(nextFloatUp(b.hi[a]));
+    }
     return b;
   }
   glm::vec3 geometricNormal() const;  // unnormalised (v1-v0) x (v2-v0)

@@ -152,3 +152,20 @@ TEST_CASE("Hard cases: from inside a closed tessellated sphere every ray hits", 
     }
   }
 }
+
+TEST_CASE("Hard cases: a ray leaving a triangle through its edge from one ulp below its plane",
+          "[accel][numerics]") {
+  // The sphereflake floor's edge at y = 12, found by the convergence
+  // benchmark: our watertight kernel hits at t ~ 8e-7, a point a fraction of
+  // an ulp outside the triangle, and a box test over the bare vertex bounds
+  // (exit distance exactly 0 on the y slab) rejected the BVH node.
+  SceneGeometry g;
+  g.add(makeTriangle({-12.0f, -12.0f, -0.5f}, {12.0f, -12.0f, -0.5f}, {12.0f, 12.0f, -0.5f}));
+  g.add(makeTriangle({-12.0f, -12.0f, -0.5f}, {12.0f, 12.0f, -0.5f}, {-12.0f, 12.0f, -0.5f}));
+  g.add(makeSphere({0.0f, 0.0f, 0.0f}, 0.5f));
+  const Ray leaving{{3.0f, 12.0f, nextFloatDown(-0.5f)}, {0.756298721f, 0.507009447f, 0.4134655f}};
+  std::vector<Ray> rays{leaving};
+  for (float x : {-11.0f, -3.0f, 0.0f, 5.0f, 11.5f})
+    for (float dz : {0.1f, 0.4134655f, 0.9f}) rays.push_back({{x, 12.0f, nextFloatDown(-0.5f)}, {0.3f, 0.5f, dz}});
+  requireAgreement(g, rays);
+}

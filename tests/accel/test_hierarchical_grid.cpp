@@ -130,6 +130,7 @@ TEST_CASE("hgrid: the ancestor walk visits each changed ancestor once, up to the
       g.add(makeSphere({16.0f, 16.0f, 16.0f}, 0.01f));
       AccelSettings settings = withBranching(branching);
       settings.resolution = 16;
+      settings.skipEmptySpace = false;  // the paper's walk, every leaf
       HierarchicalGrid grid(settings);
       grid.build(g);
       const WrappedGrid& w = grid.grid();
@@ -171,7 +172,9 @@ TEST_CASE("hgrid: the ancestor walk visits each changed ancestor once, up to the
 TEST_CASE("hgrid: only leaf objects means only leaf cells are visited", "[accel][hgrid]") {
   SceneGeometry g;
   addRandomObjects(g, 500, {glm::vec3(0.0f), glm::vec3(10.0f)}, 1e-4f, 1e-3f, 78);
-  HierarchicalGrid grid(withBranching(2));
+  AccelSettings settings = withBranching(2);
+  settings.skipEmptySpace = false;  // the paper's walk, every leaf
+  HierarchicalGrid grid(settings);
   grid.build(g);
   const WrappedGrid& w = grid.grid();
   REQUIRE(grid.stats().levels[0].objects == 500);
@@ -210,4 +213,40 @@ TEST_CASE("hgrid: outside tags keep wrapped objects out of cells they are not in
 
 TEST_CASE("hgrid: branching other than 2 or 4 is refused", "[accel][hgrid]") {
   CHECK_THROWS_AS(HierarchicalGrid(withBranching(3)), std::invalid_argument);
+}
+
+TEST_CASE("hgrid: skipping empty space finds the same hits as the paper's walk, in fewer cells",
+          "[accel][hgrid]") {
+  // The teapot-in-a-stadium case empty-space skipping is for: a cluster of
+  // small objects over a ground plane two orders of magnitude wider.
+  SceneGeometry g;
+  addRandomObjects(g, 400, {glm::vec3(-1.0f), glm::vec3(1.0f)}, 1e-3f, 0.05f, 91);
+  g.add(makeTriangle({-100.0f, -100.0f, -1.5f}, {100.0f, -100.0f, -1.5f}, {0.0f, 100.0f, -1.5f}));
+  for (int branching : {2, 4}) {
+    AccelSettings plainSettings = withBranching(branching);
+    plainSettings.skipEmptySpace = false;
+    HierarchicalGrid plain(plainSettings), skipping(withBranching(branching));
+    plain.build(g);
+    skipping.build(g);
+    std::vector<Ray> rays = randomRays(g.sceneBounds(), 3000, 92);
+    const std::vector<Ray> hard = hardCaseRays(g, 93);
+    rays.insert(rays.end(), hard.begin(), hard.end());
+    const CheckReport report =
+        checkAgainstAnswers(g, closestHits(plain, rays), skipping, rays, kBruteTolerance);
+    UNSCOPED_INFO("branching " << branching << ": " << (report.examples.empty() ? "" : report.examples[0]));
+    CHECK(report.mismatches == 0);
+    CHECK(report.occlusionMismatches == 0);
+    std::uint64_t plainCells = 0, skippingCells = 0;
+    for (const Ray& ray : rays) {
+      Hit hit;
+      TraversalCounters a, b;
+      plain.intersect(ray, hit, &a);
+      skipping.intersect(ray, hit, &b);
+      plainCells += a.cellsVisited;
+      skippingCells += b.cellsVisited;
+    }
+    // Per ray a jump may cost a revisit of an ancestor, so only the totals
+    // are compared.
+    CHECK(skippingCells < plainCells);
+  }
 }

@@ -1,0 +1,59 @@
+// Which grid cells hold anything, for the traversal of the interactive and
+// hierarchical grids. Two things per cell of a stack of levels:
+//  * one bit: the cell holds an object. Traversal reads this compact array
+//    (a few hundred KB for millions of cells, so it stays in cache) and
+//    touches a cell's list only when the bit is set; without it every
+//    visited cell cost a likely cache miss on the list header, which
+//    dominated the hierarchical grid's profile;
+//  * for cells above the leaves, how many occupied cells lie below them at
+//    lower levels. A cell with none below is empty space for every level
+//    under it, so the traversal can step over the whole cell at once instead
+//    of leaf by leaf (grid_dda.h, skip).
+// Levels are power-of-two lattices whose cell at level l+1 covers 2^shift
+// cells per axis of level l (wrapped_grid.h); the physical parent of a
+// physical cell is its coordinates shifted right. The counts change only
+// when a bit flips, at most (levels - 1) increments per written cell: a
+// constant per insert, whatever the object's size.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+namespace hgrid {
+
+class CellOccupancy {
+ public:
+  struct Level {
+    std::uint32_t start = 0;  // first cell of the level in the shared numbering
+    glm::ivec3 resolution{1};  // powers of two when there is more than one level
+  };
+
+  // All cells empty. With a single level there are no counts.
+  void reset(std::vector<Level> levels, int shiftPerLevel);
+
+  bool test(std::uint32_t cell) const { return (m_words[cell >> 6] >> (cell & 63)) & 1u; }
+  void set(std::uint32_t cell);
+  void clear(std::uint32_t cell);
+
+  // Occupied cells below a cell of level >= 1 (cell in the shared numbering).
+  std::uint32_t occupiedBelow(std::uint32_t cell) const { return m_below[cell - m_levels[1].start]; }
+  bool hasCountsAbove() const { return m_levels.size() > 1; }
+
+  std::uint64_t memoryBytes() const {
+    return m_words.capacity() * sizeof(std::uint64_t) + m_below.capacity() * sizeof(std::uint32_t);
+  }
+
+ private:
+  // Add delta to the counts of every ancestor of `cell`.
+  void countAncestors(std::uint32_t cell, std::int32_t delta);
+
+  std::vector<Level> m_levels;
+  std::vector<glm::ivec3> m_log2Resolution;  // per level, when counting
+  int m_shift = 1;
+  std::vector<std::uint64_t> m_words;
+  std::vector<std::uint32_t> m_below;  // cells of levels >= 1
+};
+
+}  // namespace hgrid
