@@ -30,7 +30,7 @@ template <class T>
 void PooledArrays<T>::relocate(std::uint32_t a) {
   Span& s = m_spans[a];
   const int from = m_classes[a];
-  if (from + 1 >= kClasses) throw std::length_error("grid cell list longer than 2^31 entries");
+  if (from + 1 >= kClasses) throw std::length_error("grid cell list longer than 2^30 entries");
   const std::uint32_t offset = takeBlock(from + 1);
   std::copy_n(m_pool.data() + s.offset, s.count, m_pool.data() + offset);
   if (from > 0) releaseBlock(from, s.offset);

@@ -91,9 +91,9 @@ class PooledArrays {
     std::uint32_t count = 0;
   };
   static constexpr std::uint32_t kNoBlock = ~std::uint32_t(0);
-  static constexpr int kClasses = 33;  // class 32: 2^31 slots
+  static constexpr int kClasses = 32;  // class 31: 2^30 slots
 
-  static std::uint32_t capacity(std::uint8_t sizeClass) { return std::uint32_t((std::uint64_t(1) << sizeClass) >> 1); }
+  static std::uint32_t capacity(std::uint8_t sizeClass) { return (std::uint32_t(1) << sizeClass) >> 1; }
   void grow(std::size_t arrays);
   void relocate(std::uint32_t a);  // move a full array to a block twice the size
   std::uint32_t takeBlock(int sizeClass);

@@ -21,22 +21,8 @@ void CellOccupancy::reset(std::vector<Level> levels, int shiftPerLevel) {
   m_below.assign(m_levels.size() > 1 ? total - m_levels[1].start : 0, 0);
 }
 
-void CellOccupancy::set(std::uint32_t cell) {
-  const std::uint64_t bit = std::uint64_t(1) << (cell & 63);
-  if (m_words[cell >> 6] & bit) return;
-  m_words[cell >> 6] |= bit;
-  countAncestors(cell, +1);
-}
-
-void CellOccupancy::clear(std::uint32_t cell) {
-  const std::uint64_t bit = std::uint64_t(1) << (cell & 63);
-  if (!(m_words[cell >> 6] & bit)) return;
-  m_words[cell >> 6] &= ~bit;
-  countAncestors(cell, -1);
-}
-
 void CellOccupancy::countAncestors(std::uint32_t cell, std::int32_t delta) {
-  if (m_levels.size() < 2) return;
+  if (m_levels.size() < 2 || cell >= m_levels.back().start) return;  // the root level has no ancestors
   std::size_t l = 0;
   while (l + 1 < m_levels.size() && cell >= m_levels[l + 1].start) ++l;
   // The cell's physical coordinates at its level (power-of-two resolutions,

@@ -34,8 +34,22 @@ class CellOccupancy {
   void reset(std::vector<Level> levels, int shiftPerLevel);
 
   bool test(std::uint32_t cell) const { return (m_words[cell >> 6] >> (cell & 63)) & 1u; }
-  void set(std::uint32_t cell);
-  void clear(std::uint32_t cell);
+  // Inline, as the edit path calls them once per written cell: the counts
+  // change only when a bit flips, and there are none with a single level.
+  void set(std::uint32_t cell) {
+    std::uint64_t& word = m_words[cell >> 6];
+    const std::uint64_t bit = std::uint64_t(1) << (cell & 63);
+    if (word & bit) return;
+    word |= bit;
+    if (hasCountsAbove()) countAncestors(cell, +1);
+  }
+  void clear(std::uint32_t cell) {
+    std::uint64_t& word = m_words[cell >> 6];
+    const std::uint64_t bit = std::uint64_t(1) << (cell & 63);
+    if (!(word & bit)) return;
+    word &= ~bit;
+    if (hasCountsAbove()) countAncestors(cell, -1);
+  }
 
   // Occupied cells below a cell of level >= 1 (cell in the shared numbering).
   std::uint32_t occupiedBelow(std::uint32_t cell) const { return m_below[cell - m_levels[1].start]; }
