@@ -1,7 +1,9 @@
 #include "bench/bench_context.h"
 
+#include <algorithm>
 #include <cstdlib>
 
+#include "accel/embree_accel.h"
 #include "scene_loader.h"
 
 namespace hgrid::bench {
@@ -41,6 +43,26 @@ std::unique_ptr<Accelerator> buildAccel(AccelKind kind, const SceneGeometry& geo
   accel->build(geometry);
   accel->commit();
   return accel;
+}
+
+std::vector<AccelVariant> withEmbreeModes(std::initializer_list<AccelKind> kinds) {
+  std::vector<AccelVariant> variants;
+  for (AccelKind kind : kinds) variants.push_back({std::string(accelName(kind)), kind, {}});
+  for (EmbreeMode mode : allEmbreeModes())
+    variants.push_back({"embree-" + std::string(embreeModeName(mode)), AccelKind::Embree, {.embreeMode = mode}});
+  return variants;
+}
+
+std::string headlineName(std::string label) {
+  std::replace(label.begin(), label.end(), '-', '_');
+  return label;
+}
+
+ObjectId largestObject(const SceneGeometry& geometry) {
+  const std::vector<ObjectId> ids = geometry.liveIds();
+  return *std::max_element(ids.begin(), ids.end(), [&](ObjectId a, ObjectId b) {
+    return geometry.bounds(a).diagonal() < geometry.bounds(b).diagonal();
+  });
 }
 
 RenderOptions frameOptions(int width, int height, int spp) {

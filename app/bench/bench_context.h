@@ -1,15 +1,18 @@
 // What every benchmark suite gets and the helpers they share: the run's
 // options, the scenes (built-ins and the meshes of HGRID_DATA_DIR), a
-// structure built over a scene with given settings, and a rendered frame's
-// time. Suites are functions from a context to a report (bench_suites.h).
+// structure built over a scene with given settings, the named structures the
+// edit benchmarks compare, and a rendered frame's time. Suites are functions
+// from a context to a report (bench_suites.h).
 #pragma once
 
 #include <filesystem>
+#include <initializer_list>
 #include <memory>
 #include <optional>
 #include <ostream>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "accel/accelerator.h"
 #include "bench/bench_report.h"
@@ -57,7 +60,26 @@ std::unique_ptr<Accelerator> buildAccel(AccelKind kind, const SceneGeometry& geo
 RenderOptions frameOptions(int width, int height, int spp = 1);
 void renderFrame(const LoadedScene& scene, const Accelerator& accel, const RenderOptions& options);
 
-// Bytes as a JSON number of the nearest integer, for rows.
+// A structure under the name its rows and headline keys use: "hgrid", or
+// "embree-refit" for Embree in one of its edit modes.
+struct AccelVariant {
+  std::string label;
+  AccelKind kind;
+  AccelSettings settings;
+};
+
+// `kinds` with their default settings, in that order, then Embree in each of
+// its edit modes (embree_accel.h): the structures of the edit benchmarks.
+std::vector<AccelVariant> withEmbreeModes(std::initializer_list<AccelKind> kinds);
+
+// A label as a headline key: "embree-refit" -> "embree_refit".
+std::string headlineName(std::string label);
+
+// The object with the largest bounding box (by diagonal): the ground plane
+// of builtin:triangles.
+ObjectId largestObject(const SceneGeometry& geometry);
+
+// total / count, or 0 when there are no items, for rows.
 inline double perItem(double total, double count) { return count > 0 ? total / count : 0.0; }
 
 }  // namespace hgrid::bench

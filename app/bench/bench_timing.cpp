@@ -35,6 +35,25 @@ std::vector<Timing> timeInterleaved(const std::vector<std::function<void()>>& jo
   return timings;
 }
 
+int calibrateCount(const std::function<void(int)>& job, double target, int step) {
+  if (step < 1) throw std::invalid_argument("a calibrated count needs a step of at least one");
+  // The caps only stop a job that does no measurable work.
+  constexpr int kMaxDoubled = 1 << 24, kMaxCount = 1 << 26;
+  const auto timeOnce = [&](int count) {
+    const auto start = std::chrono::steady_clock::now();
+    job(count);
+    return secondsSince(start);
+  };
+  if (timeOnce(step) >= 10.0 * target) return step;
+  int count = step;
+  double seconds = timeOnce(count);
+  if (seconds >= target) return step;
+  while (seconds < 0.1 * target && count < kMaxDoubled) seconds = timeOnce(count *= 2);
+  seconds = std::min({seconds, timeOnce(count), timeOnce(count)});
+  const double scaled = double(count) * target / std::max(seconds, 1e-9);
+  return step * int(std::clamp(scaled, double(step), double(kMaxCount)) / step);
+}
+
 Timing timeRuns(const std::function<void()>& job, RepeatPolicy policy) { return timeInterleaved({job}, policy)[0]; }
 
 }  // namespace hgrid::bench

@@ -30,6 +30,19 @@ Timing timeRuns(const std::function<void()>& job, RepeatPolicy policy = {});
 // job 1, ... Result i is job i's timing.
 std::vector<Timing> timeInterleaved(const std::vector<std::function<void()>>& jobs, RepeatPolicy policy = {});
 
+// How many repetitions go into one timed run of a job too short to time
+// once (an update takes microseconds): the count for which `job(count)` takes
+// about `target` seconds, always a multiple of `step` (2 for a job that moves
+// objects out and back on alternate repetitions, so a run ends where it
+// began). The first run, of `step`, only warms the structure up (its
+// per-object tables grow to the new ids, its lists to their working size);
+// when it took ten targets (a BVH or Embree rebuild of 10^6 objects), or the
+// next run a whole target, `step` is the answer. Otherwise the count doubles
+// until one run takes a tenth of the target, and is scaled by the fastest of
+// three runs at that count: a neighbour's burst during one of them would
+// otherwise shrink every timed run after it.
+int calibrateCount(const std::function<void(int)>& job, double target, int step = 1);
+
 // Seconds since `start`, on the steady clock.
 inline double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

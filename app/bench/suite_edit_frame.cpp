@@ -21,7 +21,6 @@
 #include <random>
 #include <thread>
 
-#include "accel/embree_accel.h"
 #include "accel/random_edits.h"
 #include "accel/ray_families.h"
 #include "bench/bench_suites.h"
@@ -113,14 +112,9 @@ BenchReport runEditFrameSuite(const BenchContext& context) {
                                            kSide, kSide);
 
   std::vector<Structure> structures;
-  for (AccelKind kind : {AccelKind::HierarchicalGrid, AccelKind::InteractiveGrid, AccelKind::Bvh})
-    structures.push_back({std::string(accelName(kind)), buildAccel(kind, geometry), false});
-  for (EmbreeMode mode : allEmbreeModes()) {
-    AccelSettings settings;
-    settings.embreeMode = mode;
-    structures.push_back(
-        {"embree-" + std::string(embreeModeName(mode)), buildAccel(AccelKind::Embree, geometry, settings), true});
-  }
+  for (const AccelVariant& v :
+       withEmbreeModes({AccelKind::HierarchicalGrid, AccelKind::InteractiveGrid, AccelKind::Bvh}))
+    structures.push_back({v.label, buildAccel(v.kind, geometry, v.settings), v.kind == AccelKind::Embree});
   context.log << "  " << geometry.liveCount() << " objects, " << rays.size() << " primary rays, " << threads
               << " threads\n";
 

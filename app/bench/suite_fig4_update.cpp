@@ -30,23 +30,6 @@ namespace hgrid::bench {
 
 namespace {
 
-// An even number of repetitions of `job(count)` that takes about `target`
-// seconds: doubled from 2 until one run is measurable, then scaled by the
-// fastest of three runs at that count (a neighbour's burst during one run
-// would otherwise shrink every timed run after it).
-int calibrateCount(const std::function<void(int)>& job, double target) {
-  const auto timeOnce = [&](int count) {
-    const auto start = std::chrono::steady_clock::now();
-    job(count);
-    return secondsSince(start);
-  };
-  int count = 2;
-  while (timeOnce(count) < 0.1 * target && count < (1 << 24)) count *= 2;
-  const double seconds = std::min({timeOnce(count), timeOnce(count), timeOnce(count)});
-  const double scaled = double(count) * target / std::max(seconds, 1e-9);
-  return 2 * int(std::clamp(scaled, 2.0, double(1 << 26)) / 2);
-}
-
 struct MovedObject {
   std::string name;  // "plane" or "triangle"
   ObjectId id = kInvalidObject;
@@ -56,8 +39,7 @@ struct MovedObject {
 // The ground plane (the largest object) and one of the small triangles.
 std::vector<MovedObject> movedObjects(const SceneGeometry& geometry) {
   const std::vector<ObjectId> ids = geometry.liveIds();
-  const auto bySize = [&](ObjectId a, ObjectId b) { return geometry.bounds(a).diagonal() < geometry.bounds(b).diagonal(); };
-  const ObjectId plane = *std::max_element(ids.begin(), ids.end(), bySize);
+  const ObjectId plane = largestObject(geometry);
   const ObjectId triangle = plane == ids.front() ? ids[1] : ids.front();
   // A hundredth of a scene unit up: both stay inside the physical box.
   const glm::vec3 offset(0.0f, 0.0f, 0.01f);
@@ -109,7 +91,7 @@ BenchReport runFig4UpdateSuite(const BenchContext& context) {
     std::vector<int> counts;
     for (const MovedObject& object : objects) {
       const auto job = [&, o = &object](int count) { moveBackAndForth(geometry, nullptr, Edit::Drag, *o, count); };
-      counts.push_back(calibrateCount(job, target));
+      counts.push_back(calibrateCount(job, target, 2));
       jobs.push_back([job, count = counts.back()] { job(count); });
     }
     const std::vector<Timing> timings = timeInterleaved(jobs, context.repeats());
@@ -136,7 +118,7 @@ BenchReport runFig4UpdateSuite(const BenchContext& context) {
       for (Edit edit : {Edit::Reinsert, Edit::Drag})
         for (const MovedObject& object : objects) {
           const int count = calibrateCount(
-              [&, accel, edit, o = &object](int n) { moveBackAndForth(geometry, accel, edit, *o, n); }, target);
+              [&, accel, edit, o = &object](int n) { moveBackAndForth(geometry, accel, edit, *o, n); }, target, 2);
           plan.push_back({k, edit, &object, accel, count});
         }
     }

@@ -26,60 +26,28 @@
 #include <random>
 #include <string>
 
-#include "accel/embree_accel.h"
 #include "bench/bench_suites.h"
 
 namespace hgrid::bench {
 
 namespace {
 
-// How many repetitions of `job(count)` take about `target` seconds. The
-// first run only warms the structure up (its per-object tables grow to the
-// new ids, its lists to their working size), unless it took ten targets (a
-// BVH or Embree round at 10^6 objects): then one round is the answer, as it
-// is when the second run takes a target. Otherwise
-// doubled from 1 until one run is measurable, and scaled by the fastest of
-// three runs at that count.
-int calibrateCount(const std::function<void(int)>& job, double target) {
-  const auto timeOnce = [&](int count) {
-    const auto start = std::chrono::steady_clock::now();
-    job(count);
-    return secondsSince(start);
-  };
-  if (timeOnce(1) >= 10.0 * target) return 1;
-  int count = 1;
-  double seconds = timeOnce(count);
-  if (seconds >= target) return 1;
-  while (seconds < 0.1 * target && count < (1 << 16)) seconds = timeOnce(count *= 2);
-  seconds = std::min({seconds, timeOnce(count), timeOnce(count)});
-  return int(std::clamp(double(count) * target / std::max(seconds, 1e-9), 1.0, double(1 << 18)));
-}
-
-struct Variant {
-  std::string label;
-  AccelKind kind;
-  AccelSettings settings;
+struct Variant : AccelVariant {
   std::size_t maxObjects = 0;  // largest N of the N sweep; 0 = all
 };
 
 // The grids first (the slopes are theirs), the BVH, and Embree in each of its
-// edit modes (embree_accel.h).
+// edit modes.
 std::vector<Variant> variants() {
-  std::vector<Variant> vs{{"igrid", AccelKind::InteractiveGrid, {}},
-                          {"hgrid", AccelKind::HierarchicalGrid, {}},
-                          {"bvh", AccelKind::Bvh, {}}};
+  std::vector<Variant> vs;
   // An instanced Embree object is a scene of its own, some 1.4 kB: at 10^6
   // objects that is beyond what a benchmark should take of a shared machine.
-  for (EmbreeMode mode : allEmbreeModes())
-    vs.push_back({"embree-" + std::string(embreeModeName(mode)), AccelKind::Embree, {.embreeMode = mode},
-                  mode == EmbreeMode::Instanced ? std::size_t(100'000) : 0});
+  for (const AccelVariant& v :
+       withEmbreeModes({AccelKind::InteractiveGrid, AccelKind::HierarchicalGrid, AccelKind::Bvh})) {
+    const bool instanced = v.kind == AccelKind::Embree && v.settings.embreeMode == EmbreeMode::Instanced;
+    vs.push_back({v, instanced ? std::size_t(100'000) : 0});
+  }
   return vs;
-}
-
-// "embree-refit" -> "embree_refit", for headline keys.
-std::string keyName(std::string label) {
-  std::replace(label.begin(), label.end(), '-', '_');
-  return label;
 }
 
 // A sphere (40%) or a triangle of edge `size` wholly inside the unit box.
@@ -104,7 +72,7 @@ std::size_t lastN(const Variant& v, std::size_t largest) {
 }
 std::string headlineKey(const Variant& v, std::size_t largest, const std::string& what) {
   const std::size_t n = lastN(v, largest);
-  return keyName(v.label) + what + (n == largest ? "" : "_n" + std::to_string(n));
+  return headlineName(v.label) + what + (n == largest ? "" : "_n" + std::to_string(n));
 }
 
 std::vector<ObjectId> addObjects(SceneGeometry& geometry, std::mt19937_64& rng, std::size_t count, float sizeLo,

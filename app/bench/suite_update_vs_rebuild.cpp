@@ -21,55 +21,15 @@
 // (commit rebuilds the changed geometry's BVH), refit (commit refits the
 // triangles; Embree has no refit for points, so spheres are rebuilt) and
 // instanced (each object its own scene, commit rebuilds the top level).
-#include <algorithm>
 #include <cmath>
 #include <string>
 
-#include "accel/embree_accel.h"
 #include "accel/random_edits.h"
 #include "bench/bench_suites.h"
 
 namespace hgrid::bench {
 
 namespace {
-
-// An even number of repetitions of `job(count)` that takes about `target`
-// seconds: doubled from 2 until one run is measurable, then scaled by the
-// fastest of three runs at that count.
-int calibrateCount(const std::function<void(int)>& job, double target) {
-  const auto timeOnce = [&](int count) {
-    const auto start = std::chrono::steady_clock::now();
-    job(count);
-    return secondsSince(start);
-  };
-  int count = 2;
-  while (timeOnce(count) < 0.1 * target && count < (1 << 20)) count *= 2;
-  const double seconds = std::min({timeOnce(count), timeOnce(count), timeOnce(count)});
-  const double scaled = double(count) * target / std::max(seconds, 1e-9);
-  return 2 * int(std::clamp(scaled, 2.0, double(1 << 22)) / 2);
-}
-
-struct Variant {
-  std::string label;  // row and headline name
-  AccelKind kind;
-  AccelSettings settings;
-};
-
-// The grids, the BVH, and Embree in each of its edit modes (embree_accel.h).
-std::vector<Variant> variants() {
-  std::vector<Variant> vs{{"igrid", AccelKind::InteractiveGrid, {}},
-                          {"hgrid", AccelKind::HierarchicalGrid, {}},
-                          {"bvh", AccelKind::Bvh, {}}};
-  for (EmbreeMode mode : allEmbreeModes())
-    vs.push_back({"embree-" + std::string(embreeModeName(mode)), AccelKind::Embree, {.embreeMode = mode}});
-  return vs;
-}
-
-// "embree-refit" -> "embree_refit", for headline keys.
-std::string keyName(std::string label) {
-  std::replace(label.begin(), label.end(), '-', '_');
-  return label;
-}
 
 struct MovingSet {
   std::vector<ObjectId> ids;
@@ -89,10 +49,7 @@ MovingSet movingSet(const SceneGeometry& geometry, const std::vector<ObjectId>& 
 // The triangles of builtin:triangles but the ground plane (the largest).
 std::vector<ObjectId> smallTriangles(const SceneGeometry& geometry) {
   std::vector<ObjectId> ids = geometry.liveIds();
-  const auto plane = std::max_element(ids.begin(), ids.end(), [&](ObjectId a, ObjectId b) {
-    return geometry.bounds(a).diagonal() < geometry.bounds(b).diagonal();
-  });
-  ids.erase(plane);
+  std::erase(ids, largestObject(geometry));
   return ids;
 }
 
@@ -138,18 +95,20 @@ BenchReport runUpdateVsRebuildSuite(const BenchContext& context) {
     LoadedScene scene = loadBenchScene(c.scene);
     SceneGeometry& geometry = scene.geometry();
     const MovingSet set = movingSet(geometry, c.pick(geometry));
-    const std::vector<Variant> vs = variants();
+    const std::vector<AccelVariant> vs =
+        withEmbreeModes({AccelKind::InteractiveGrid, AccelKind::HierarchicalGrid, AccelKind::Bvh});
 
     // Jobs 2v (update) and 2v+1 (rebuild) of variant v, all interleaved.
     std::vector<std::unique_ptr<Accelerator>> accels;
     std::vector<int> frames;
     std::vector<std::function<void()>> jobs;
-    for (const Variant& v : vs) {
+    for (const AccelVariant& v : vs) {
       accels.push_back(buildAccel(v.kind, geometry, v.settings));
       Accelerator* accel = accels.back().get();
       for (bool rebuild : {false, true}) {
+        // An even number of frames: the moved objects end where they began.
         frames.push_back(
-            calibrateCount([&, accel, rebuild](int n) { animate(geometry, *accel, set, rebuild, n); }, target));
+            calibrateCount([&, accel, rebuild](int n) { animate(geometry, *accel, set, rebuild, n); }, target, 2));
         jobs.push_back([&, accel, rebuild, n = frames.back()] { animate(geometry, *accel, set, rebuild, n); });
       }
     }
@@ -175,7 +134,7 @@ BenchReport runUpdateVsRebuildSuite(const BenchContext& context) {
                        {"rebuild_over_update", rebuildMs / updateMs},
                        {"update_path_rebuilds", stats.rebuilds},
                        {"memory_bytes", stats.memoryBytes}});
-      report.setHeadline(keyName(vs[v].label) + "_rebuild_over_update_" + c.name, rebuildMs / updateMs);
+      report.setHeadline(headlineName(vs[v].label) + "_rebuild_over_update_" + c.name, rebuildMs / updateMs);
       context.log << "  " << c.name << " " << vs[v].label << ": update " << updateMs << " ms, rebuild " << rebuildMs
                   << " ms\n";
     }
