@@ -63,9 +63,9 @@ double bestSeconds(const std::vector<Setting>& all, const std::vector<Timing>& t
 
 BenchReport runFig3Suite(const BenchContext& context) {
   BenchReport report("fig3");
-  // 512 x 512 as in the paper would not fit the five minutes of a full run on
-  // two shared cores (about 40 structures, 9 frames each).
-  const int side = context.quick ? 96 : 160;
+  // The full run renders 512 x 512, as the paper does (about 40 structures,
+  // 9 frames each: tens of minutes on two cores); --quick a 96 x 96 frame.
+  const int side = context.quick ? 96 : 512;
   const RenderOptions options = frameOptions(side, side, 1);
 
   for (const char* sceneName : {"sphereflake", "triangles"}) {
