@@ -1,6 +1,23 @@
 # hgrid: the command-line front end (check, info, render, bench).
 # One file pair per job: argument parsing, scene loading, the rays file, and
 # one per subcommand.
+
+# The benchmarks' report (JSON/CSV writer) and timing statistics depend on
+# neither core nor the rest of the front end: they are a small library of
+# their own so that tests/app can unit-test them without linking hgrid.
+add_library(hgrid_bench STATIC
+  bench/bench_report.cpp
+  bench/bench_timing.cpp
+)
+target_link_libraries(hgrid_bench PUBLIC nlohmann_json::nlohmann_json PRIVATE hgrid_warnings)
+target_include_directories(hgrid_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The report records how hgrid was built and finds the plot script through these.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" HGRID_BUILD_TYPE_UPPER)
+target_compile_definitions(hgrid_bench PRIVATE
+  HGRID_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/bench/plot_bench.py"
+  HGRID_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+  HGRID_BUILD_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${HGRID_BUILD_TYPE_UPPER}}")
+
 add_executable(hgrid
   hgrid_main.cpp
   cli_args.cpp
@@ -11,21 +28,13 @@ add_executable(hgrid
   render_command.cpp
   bench/bench_command.cpp
   bench/bench_context.cpp
-  bench/bench_report.cpp
-  bench/bench_timing.cpp
   bench/bench_suites.cpp
   bench/ray_batches.cpp
 )
 # Every benchmark suite is one file that registers itself (bench/bench_suites.h).
 file(GLOB HGRID_BENCH_SUITES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/suite_*.cpp)
 target_sources(hgrid PRIVATE ${HGRID_BENCH_SUITES})
-target_link_libraries(hgrid PRIVATE hgrid_core nlohmann_json::nlohmann_json hgrid_warnings)
+target_link_libraries(hgrid PRIVATE hgrid_core hgrid_bench nlohmann_json::nlohmann_json hgrid_warnings)
 target_include_directories(hgrid PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-# The benchmarks find the data folder and the plot script, and record how
-# they were built, through these.
-string(TOUPPER "${CMAKE_BUILD_TYPE}" HGRID_BUILD_TYPE_UPPER)
-target_compile_definitions(hgrid PRIVATE
-  HGRID_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
-  HGRID_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/bench/plot_bench.py"
-  HGRID_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
-  HGRID_BUILD_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${HGRID_BUILD_TYPE_UPPER}}")
+# The benchmarks find the data folder through this.
+target_compile_definitions(hgrid PRIVATE HGRID_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")

@@ -5,13 +5,16 @@ set(cli_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(checked_line "^checked [0-9]+ rays on [a-z,]+: 0 mismatches$")
 
 function(hgrid_cli_test name exit_code)
-  cmake_parse_arguments(ARG "" "LAST_LINE;STDERR" "COMMAND;EXTRA" ${ARGN})
+  cmake_parse_arguments(ARG "" "LAST_LINE;STDERR;STDOUT" "COMMAND;EXTRA" ${ARGN})
   set(defines -DEXPECT_EXIT=${exit_code})
   if(ARG_LAST_LINE)
     list(APPEND defines "-DEXPECT_LAST_LINE=${ARG_LAST_LINE}")
   endif()
   if(ARG_STDERR)
     list(APPEND defines "-DEXPECT_STDERR=${ARG_STDERR}")
+  endif()
+  if(ARG_STDOUT)
+    list(APPEND defines "-DEXPECT_STDOUT=${ARG_STDOUT}")
   endif()
   add_test(NAME cli.${name}
            COMMAND ${CMAKE_COMMAND} ${defines} ${ARG_EXTRA} -P ${run_cli} -- $<TARGET_FILE:hgrid> ${ARG_COMMAND})
@@ -52,6 +55,29 @@ hgrid_cli_test(render_unknown_scene 2 STDERR "builtin scene 'nosuch': unknown sc
   COMMAND render builtin:nosuch -o ${CMAKE_CURRENT_BINARY_DIR}/x.png)
 hgrid_cli_test(unknown_command 2 STDERR "unknown command 'frobnicate'" COMMAND frobnicate)
 hgrid_cli_test(help 0 COMMAND --help)
+
+# `hgrid bench`: its argument errors and usage only; running a suite takes
+# too long for CI. The suites in the order the usage and the error list them
+# (their SuiteInfo::order): a suite added or dropped shows here.
+set(bench_suites fig3 fig4-update fig4-expand update-vs-rebuild branching scaling edit-frame embree convergence)
+string(REPLACE ";" ", " bench_known "${bench_suites}")
+string(REPLACE ";" " [^\n]*\n  " bench_usage "${bench_suites}")
+hgrid_cli_test(bench_no_suite 2 STDERR "hgrid bench: expected one SUITE \\(or all\\), got 0 arguments"
+  COMMAND bench)
+hgrid_cli_test(bench_unknown_suite 2 STDERR "unknown suite 'frobnicate' \\(known: ${bench_known}, all\\)"
+  COMMAND bench frobnicate --quick)
+hgrid_cli_test(bench_help 0 STDOUT "^usage: hgrid bench SUITE\\|all .*\nsuites:\n  ${bench_usage} [^\n]*\n  all "
+  COMMAND bench --help)
+
+# Unit tests of the benchmarks' report and timing (app/bench, the hgrid_bench
+# library): pure code, no suite is run.
+add_executable(hgrid_bench_tests
+  ${PROJECT_SOURCE_DIR}/tests/test_main.cpp
+  test_bench_report.cpp
+  test_bench_timing.cpp
+)
+target_link_libraries(hgrid_bench_tests PRIVATE hgrid_bench Catch2::Catch2 hgrid_warnings)
+catch_discover_tests(hgrid_bench_tests TEST_PREFIX "bench.")
 
 # Real meshes, when the data folder is there (HGRID_DATA_DIR at configure
 # time, else the default beside the checkout, as for the Catch2 tests).

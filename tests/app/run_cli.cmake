@@ -1,7 +1,7 @@
 # Runs one command line and checks what a script relying on it would check:
 # the exit code, the last line of stdout, and (optionally) a message on
-# stderr. Used as
-#   cmake -DEXPECT_EXIT=N [-DEXPECT_LAST_LINE=regex] [-DEXPECT_STDERR=regex]
+# stderr or a match anywhere in stdout. Used as
+#   cmake -DEXPECT_EXIT=N [-DEXPECT_LAST_LINE=regex] [-DEXPECT_STDERR=regex] [-DEXPECT_STDOUT=regex]
 #         [-DEXPECT_FILE=path -DEXPECT_FILE_CONTENT=path]
 #         [-DEXPECT_JSON_COUNTS=key=value,...]   (stdout is JSON; checks its "counts")
 #         -P run_cli.cmake -- PROGRAM ARGS...
@@ -35,6 +35,9 @@ if(DEFINED EXPECT_LAST_LINE)
 endif()
 if(DEFINED EXPECT_STDERR AND NOT err MATCHES "${EXPECT_STDERR}")
   message(FATAL_ERROR "stderr does not match '${EXPECT_STDERR}'\n${report}")
+endif()
+if(DEFINED EXPECT_STDOUT AND NOT out MATCHES "${EXPECT_STDOUT}")
+  message(FATAL_ERROR "stdout does not match '${EXPECT_STDOUT}'\n${report}")
 endif()
 if(DEFINED EXPECT_FILE)
   file(READ "${EXPECT_FILE}" actual)
