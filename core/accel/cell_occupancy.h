@@ -13,7 +13,11 @@
 // cells per axis of level l (wrapped_grid.h); the physical parent of a
 // physical cell is its coordinates shifted right. The counts change only
 // when a bit flips, at most (levels - 1) increments per written cell: a
-// constant per insert, whatever the object's size.
+// constant per insert, whatever the object's size. A cell a removal empties
+// is cleared only at the next flush, if it is still empty then: the paper's
+// update, a remove and an insert into the same cells, then flips no bit and
+// changes no count. In between, a set bit over an empty cell and counts
+// that are too high only cost the traversal a look, never a hit.
 #pragma once
 
 #include <cstdint>
@@ -50,13 +54,29 @@ class CellOccupancy {
     word &= ~bit;
     if (hasCountsAbove()) countAncestors(cell, -1);
   }
+  // A cell that was emptied: cleared by the next flush unless it fills
+  // again first. Without counts a clear costs no more than the deferral.
+  void clearLater(std::uint32_t cell) {
+    if (hasCountsAbove())
+      m_emptied.push_back(cell);
+    else
+      clear(cell);
+  }
+  // Clear the emptied cells that are still empty (isEmpty(cell)).
+  template <class IsEmpty>
+  void flush(IsEmpty&& isEmpty) {
+    for (std::uint32_t cell : m_emptied)
+      if (isEmpty(cell)) clear(cell);
+    m_emptied.clear();
+  }
 
   // Occupied cells below a cell of level >= 1 (cell in the shared numbering).
   std::uint32_t occupiedBelow(std::uint32_t cell) const { return m_below[cell - m_levels[1].start]; }
   bool hasCountsAbove() const { return m_levels.size() > 1; }
 
   std::uint64_t memoryBytes() const {
-    return m_words.capacity() * sizeof(std::uint64_t) + m_below.capacity() * sizeof(std::uint32_t);
+    return m_words.capacity() * sizeof(std::uint64_t) + m_below.capacity() * sizeof(std::uint32_t) +
+           m_emptied.capacity() * sizeof(std::uint32_t);
   }
 
  private:
@@ -64,10 +84,19 @@ class CellOccupancy {
   void countAncestors(std::uint32_t cell, std::int32_t delta);
 
   std::vector<Level> m_levels;
-  std::vector<glm::ivec3> m_log2Resolution;  // per level, when counting
+  // Per level, when counting: where its cells start in the shared numbering
+  // and in m_below, and the bits of x and of x and y in a linear index.
+  struct Packing {
+    std::uint32_t start = 0;
+    std::uint32_t belowStart = 0;
+    int bitsX = 0;
+    int bitsXY = 0;
+  };
+  std::vector<Packing> m_packing;
   int m_shift = 1;
   std::vector<std::uint64_t> m_words;
   std::vector<std::uint32_t> m_below;  // cells of levels >= 1
+  std::vector<std::uint32_t> m_emptied;  // cells to clear at the next flush, if still empty
 };
 
 }  // namespace hgrid

@@ -121,6 +121,9 @@ void WrappedGrid::insert(ObjectId id) {
     grew = place(id, at);
   }
   rebuildIfStretched(grew);
+  // Cells emptied since the last flush (by this move, or by a remove before
+  // this insert) and not refilled by it.
+  flushEmptied();
   m_lastInsertCells = m_cells.cellsOf(id);  // after a rebuild: its cells in the new lattice
 }
 
@@ -217,7 +220,7 @@ void WrappedGrid::forEachPhysicalCell(int level, const CellRange& range, F&& f) 
 }
 
 void WrappedGrid::unplace(ObjectId id) {
-  m_cells.removeAll(id, [&](std::uint32_t emptied) { m_occupied.clear(emptied); });
+  m_cells.removeAll(id, [&](std::uint32_t emptied) { m_occupied.clearLater(emptied); });
   countHome(m_home[id], -1);
   m_home[id] = -1;
   m_homeRange[id] = {};

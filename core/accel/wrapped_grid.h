@@ -59,6 +59,7 @@ class WrappedGrid {
   void insert(ObjectId id);
   void remove(ObjectId id);
   void update(ObjectId id);
+  void commit() { flushEmptied(); }
 
   bool intersect(const Ray& ray, Hit& hit, TraversalCounters* counters) const;
   bool occluded(const Ray& ray) const;
@@ -90,6 +91,10 @@ class WrappedGrid {
   bool place(ObjectId id, const Placement& at);  // true when the logical box grew
   void unplace(ObjectId id);
   bool extendLogical(const CellRange& leafRange);  // true when the logical box grew
+  // Clear the occupancy of cells removals emptied that are still empty.
+  void flushEmptied() {
+    m_occupied.flush([&](std::uint32_t cell) { return m_cells.cell(cell).empty(); });
+  }
   int chooseLevel(const Aabb& box, const CellRange& leafRange) const;
   void rebuildIfStretched(bool logicalGrew);
   void rebuild();
@@ -136,6 +141,7 @@ class WrappedGridAccelerator : public Accelerator {
   void insert(ObjectId id) override { m_grid.insert(id); }
   void remove(ObjectId id) override { m_grid.remove(id); }
   void update(ObjectId id) override { m_grid.update(id); }
+  void commit() override { m_grid.commit(); }
 
   bool intersect(const Ray& ray, Hit& hit, TraversalCounters* counters = nullptr) const override {
     return m_grid.intersect(ray, hit, counters);
