@@ -55,13 +55,8 @@ class CellOccupancy {
     if (hasCountsAbove()) countAncestors(cell, -1);
   }
   // A cell that was emptied: cleared by the next flush unless it fills
-  // again first. Without counts a clear costs no more than the deferral.
-  void clearLater(std::uint32_t cell) {
-    if (hasCountsAbove())
-      m_emptied.push_back(cell);
-    else
-      clear(cell);
-  }
+  // again first.
+  void clearLater(std::uint32_t cell) { m_emptied.push_back(cell); }
   // Clear the emptied cells that are still empty (isEmpty(cell)).
   template <class IsEmpty>
   void flush(IsEmpty&& isEmpty) {

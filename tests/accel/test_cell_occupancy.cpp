@@ -110,14 +110,21 @@ TEST_CASE("CellOccupancy: bits and counts match a recount, cleared at once or at
     }
 }
 
-TEST_CASE("CellOccupancy: one level has bits and no counts, cleared at once", "[accel][cell_occupancy]") {
+TEST_CASE("CellOccupancy: one level has bits and no counts", "[accel][cell_occupancy]") {
   CellOccupancy occupancy;
   occupancy.reset({{0, glm::ivec3(5, 3, 2)}}, 1);
   CHECK_FALSE(occupancy.hasCountsAbove());
   occupancy.set(7);
   occupancy.set(29);
+  occupancy.set(3);
   CHECK(occupancy.test(7));
-  occupancy.clearLater(7);  // nothing to count: cleared now
+  occupancy.clearLater(7);
+  occupancy.clearLater(3);
+  CHECK(occupancy.test(7));  // until the flush
+  occupancy.flush([](std::uint32_t cell) { return cell == 7; });  // 3 filled again
   CHECK_FALSE(occupancy.test(7));
+  CHECK(occupancy.test(3));
   CHECK(occupancy.test(29));
+  occupancy.clear(29);
+  CHECK_FALSE(occupancy.test(29));
 }
