@@ -57,11 +57,12 @@ struct Sizes {
 // What fits the budgets with the grids' time per sample on the sphereflake
 // (about 0.07 CPU-seconds per 64 x 64 sample, ten times Embree's): full,
 // 128 x 128 and 32 samples (a 256 x 256 reference alone would take some four
-// minutes of both cores); quick, 64 x 64 and 10 samples (16 on the cheaper
-// triangles, whose noise is larger), where the reference is a third of the run.
+// minutes of both cores); quick, 48 x 48, 10 samples (16 on the cheaper
+// triangles, whose noise is larger) and two timed rounds, to stay under a
+// minute on a busy machine.
 Sizes sizesFor(const BenchContext& context) {
   if (context.quick)
-    return {.side = 64, .sphereflakeSpp = 10, .trianglesSpp = 16, .rounds = 3, .mraysSide = 128,
+    return {.side = 48, .sphereflakeSpp = 10, .trianglesSpp = 16, .rounds = 2, .mraysSide = 128,
             .randomRays = 10000, .accuracySide = 64};
   return {.side = 128, .sphereflakeSpp = 32, .trianglesSpp = 32, .rounds = 3, .mraysSide = 256,
           .randomRays = 100000, .accuracySide = 128};
