@@ -4,7 +4,7 @@
 // hits to every point light), with 1 and 2 threads, on the sphereflake, the
 // triangles scene, the Stanford bunny and the Utah teapot (the meshes as one
 // triangle object per triangle, which is what the grids index).
-#include <algorithm>
+#include <utility>
 
 #include "bench/bench_suites.h"
 #include "bench/ray_batches.h"
