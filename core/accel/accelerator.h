@@ -62,6 +62,26 @@ struct AccelStats {
   std::vector<LevelStats> levels;  // grids only; one entry for a flat grid
 };
 
+// What the studio draws over the viewport for a grid: its physical and
+// logical boxes and, per level, the occupied cells as world boxes (at most a
+// cap of them, with the full count) and the cells whose lists hold the
+// selected object (for a wrapped object: the physical cells its logical
+// cells map to, inside the physical box).
+struct GridOverlayLevel {
+  int level = 0;
+  float cellSize = 0.0f;              // longest-axis cell edge
+  std::uint64_t occupiedCount = 0;    // all occupied cells of the level
+  std::vector<Aabb> occupiedCells;    // the first occupiedCount, capped
+  std::vector<Aabb> selectedCells;    // cells holding the selected object
+};
+
+struct GridOverlay {
+  Aabb physical;
+  Aabb logical;               // = physical for the static grid
+  int selectedLevel = -1;     // the selected object's level; -1: none or not held
+  std::vector<GridOverlayLevel> levels;  // [0] = leaves
+};
+
 class Accelerator {
  public:
   virtual ~Accelerator() = default;
@@ -80,6 +100,16 @@ class Accelerator {
   // Cells written by the last insert or update (removals excluded): the count
   // behind the constant-time claim. Structures without cells report 0.
   virtual std::uint64_t lastInsertCellCount() const { return 0; }
+  // Logical over physical box diagonal (igrid, hgrid; 1 for the others), cheap
+  // enough to read after every batch of edits.
+  virtual float logicalOverPhysicalDiagonal() const { return 1.0f; }
+  // The grids' overlay (nullopt for structures without cells); O(cells).
+  virtual std::optional<GridOverlay> overlay(std::size_t cellCapPerLevel,
+                                             std::optional<ObjectId> selected = std::nullopt) const {
+    (void)cellCapPerLevel;
+    (void)selected;
+    return std::nullopt;
+  }
 };
 
 std::unique_ptr<Accelerator> makeAccelerator(AccelKind kind, const AccelSettings& settings = {});

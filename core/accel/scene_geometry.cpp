@@ -35,7 +35,7 @@ MeshInstance makeMeshInstance(MeshBlasPtr blas, const glm::mat4& objectToWorld) 
                                              std::to_string(r) + "]");
   const float det = glm::determinant(glm::mat3(objectToWorld));
   if (!std::isfinite(det) || det == 0.0f) throw InvalidGeometry("mesh instance transform is singular");
-  return {std::move(blas), objectToWorld};
+  return {std::move(blas), objectToWorld, glm::transpose(glm::inverse(glm::mat3(objectToWorld)))};
 }
 
 Aabb shapeBounds(const Shape& shape) {

@@ -9,6 +9,7 @@
 #include <variant>
 #include <vector>
 
+#include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 
 #include "accel/bvh_tree.h"
@@ -23,6 +24,7 @@ namespace hgrid {
 struct MeshInstance {
   MeshBlasPtr blas;
   glm::mat4 objectToWorld{1.0f};
+  glm::mat3 normalToWorld{1.0f};  // inverse transpose of objectToWorld's linear part
 };
 
 // Throws InvalidGeometry for a null mesh or a non-finite/singular transform.

@@ -229,6 +229,7 @@ void WrappedGrid::unplace(ObjectId id) {
 }
 
 double WrappedGrid::logicalOverPhysicalDiagonal() const {
+  if (!m_hasLattice) return 1.0;
   return m_levels[0].diagonalOf(m_logical) / m_physicalDiagonal;
 }
 

@@ -149,6 +149,7 @@ class WrappedGridAccelerator : public Accelerator {
   bool occluded(const Ray& ray) const override { return m_grid.occluded(ray); }
   AccelStats stats() const override { return m_grid.stats(); }
   std::uint64_t lastInsertCellCount() const override { return m_grid.lastInsertCellCount(); }
+  float logicalOverPhysicalDiagonal() const override { return float(m_grid.logicalOverPhysicalDiagonal()); }
 
   const WrappedGrid& grid() const { return m_grid; }
 

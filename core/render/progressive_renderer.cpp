@@ -35,7 +35,7 @@ std::optional<RenderMode> parseRenderMode(std::string_view name) {
 
 ProgressiveRenderer::ProgressiveRenderer(const Scene& scene, const SceneGeometryView& view, const Accelerator& accel,
                                          RenderOptions options)
-    : m_options(options), m_tracer(scene, view, accel, options.trace),
+    : m_options(options), m_scene(scene), m_tracer(std::in_place, scene, view, accel, options.trace),
       m_camera(scene.camera, options.width, options.height) {
   if (options.width <= 0 || options.height <= 0 || options.spp <= 0 || options.tileSize <= 0 ||
       options.trace.areaLightSamplesPerAxis <= 0 || options.trace.maxDepth < 0)
@@ -58,6 +58,15 @@ void ProgressiveRenderer::restart() {
   m_fullPasses = 0;
 }
 
+void ProgressiveRenderer::setCamera(const Camera& camera) {
+  m_camera = PinholeCamera(camera, m_options.width, m_options.height);
+  restart();
+}
+
+void ProgressiveRenderer::rebind(const SceneGeometryView& view, const Accelerator& accel) {
+  m_tracer.emplace(m_scene, view, accel, m_options.trace);
+}
+
 bool ProgressiveRenderer::finished() const { return m_fullPasses >= m_options.spp; }
 
 int ProgressiveRenderer::currentBlockSize() const {
@@ -67,10 +76,10 @@ int ProgressiveRenderer::currentBlockSize() const {
 glm::vec3 ProgressiveRenderer::sample(float px, float py, Pcg32& rng) const {
   const Ray ray = m_camera.ray(px, py);
   switch (m_options.mode) {
-    case RenderMode::Shaded: return m_tracer.radiance(ray, rng);
-    case RenderMode::Normals: return m_tracer.normalColor(ray);
+    case RenderMode::Shaded: return m_tracer->radiance(ray, rng);
+    case RenderMode::Normals: return m_tracer->normalColor(ray);
     case RenderMode::Cost: {
-      const TraversalCounters c = m_tracer.cost(ray);
+      const TraversalCounters c = m_tracer->cost(ray);
       return {float(c.cellsVisited), float(c.objectsTested), float(c.cellsVisited + c.objectsTested)};
     }
   }
@@ -87,6 +96,7 @@ PassResult ProgressiveRenderer::renderPass(const std::atomic<bool>* cancel, cons
   const std::size_t tileCount = std::size_t(tilesX) * std::size_t(tilesY);
   std::atomic<std::size_t> tilesDone{0};
   std::atomic<bool> interrupted{false};
+  std::atomic<std::uint64_t> rays{0};
 
   // Each pass pixel writes only its own film pixel (or preview block), so
   // tiles never share memory and need no locks.
@@ -97,6 +107,7 @@ PassResult ProgressiveRenderer::renderPass(const std::atomic<bool>* cancel, cons
     }
     const int x0 = int(t % std::size_t(tilesX)) * tile, y0 = int(t / std::size_t(tilesX)) * tile;
     const int x1 = std::min(x0 + tile, passW), y1 = std::min(y0 + tile, passH);
+    const std::uint64_t raysBefore = raysTracedOnThisThread();
     for (int y = y0; y < y1; ++y)
       for (int x = x0; x < x1; ++x) {
         if (block == 1) {
@@ -117,18 +128,19 @@ PassResult ProgressiveRenderer::renderPass(const std::atomic<bool>* cancel, cons
             for (int px = bx0; px < bx1; ++px) m_preview.at(px, py) = value;
         }
       }
+    rays.fetch_add(raysTracedOnThisThread() - raysBefore, std::memory_order_relaxed);
     const std::size_t done = tilesDone.fetch_add(1, std::memory_order_relaxed) + 1;
     if (progress) progress(done, tileCount);
   };
   tbb::parallel_for(std::size_t(0), tileCount, traceTile);
 
-  if (interrupted.load()) return {PassResult::Kind::Cancelled, block, m_fullPasses};
+  if (interrupted.load()) return {PassResult::Kind::Cancelled, block, m_fullPasses, rays.load()};
   if (block > 1) {
     ++m_previewsDone;
-    return {PassResult::Kind::Preview, block, m_fullPasses};
+    return {PassResult::Kind::Preview, block, m_fullPasses, rays.load()};
   }
   ++m_fullPasses;
-  return {PassResult::Kind::Full, 1, m_fullPasses};
+  return {PassResult::Kind::Full, 1, m_fullPasses, rays.load()};
 }
 
 Image ProgressiveRenderer::rawImage() const { return m_fullPasses > 0 ? m_film.resolve() : m_preview; }

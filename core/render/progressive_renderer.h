@@ -52,6 +52,7 @@ struct PassResult {
   Kind kind = Kind::Finished;
   int blockSize = 1;        // pixels per preview pixel side; 1 for a full pass
   int samplesPerPixel = 0;  // full-resolution samples accumulated after the pass
+  std::uint64_t rays = 0;   // rays traced by the pass (its finished tiles)
 };
 
 // Called from worker threads after each tile (thread-safe callbacks only).
@@ -66,6 +67,11 @@ class ProgressiveRenderer {
 
   PassResult renderPass(const std::atomic<bool>* cancel = nullptr, const TileProgress& progress = {});
   void restart();  // back to the first pass, film cleared
+  // A new camera: restart() with it; the geometry and structure stay.
+  void setCamera(const Camera& camera);
+  // The same scene in another structure (a rebuilt one swapped in): the
+  // film and schedule stay, as the image does not change.
+  void rebind(const SceneGeometryView& view, const Accelerator& accel);
 
   bool finished() const;
   int samplesPerPixel() const { return m_fullPasses; }
@@ -81,7 +87,8 @@ class ProgressiveRenderer {
   glm::vec3 sample(float px, float py, Pcg32& rng) const;
 
   RenderOptions m_options;
-  Tracer m_tracer;
+  const Scene& m_scene;
+  std::optional<Tracer> m_tracer;  // re-made by rebind()
   PinholeCamera m_camera;
   Film m_film;
   Image m_preview;

@@ -10,16 +10,14 @@
 
 namespace hgrid {
 
+namespace {
+thread_local std::uint64_t t_raysTraced = 0;
+}  // namespace
+
+std::uint64_t raysTracedOnThisThread() { return t_raysTraced; }
+
 Tracer::Tracer(const Scene& scene, const SceneGeometryView& view, const Accelerator& accel, TraceOptions options)
-    : m_scene(scene), m_view(view), m_accel(accel), m_options(options) {
-  // Normals of mesh instances transform by the inverse transpose; computed
-  // once per instance here rather than once per hit.
-  const SceneGeometry& g = view.geometry;
-  m_normalMatrix.assign(g.idCapacity(), glm::mat3(1.0f));
-  for (ObjectId id : g.liveIds())
-    if (const auto* mesh = std::get_if<MeshInstance>(&g.shape(id)))
-      m_normalMatrix[id] = glm::transpose(glm::inverse(glm::mat3(mesh->objectToWorld)));
-}
+    : m_scene(scene), m_view(view), m_accel(accel), m_options(options) {}
 
 SurfacePoint Tracer::surfaceAt(const Ray& ray, const Hit& hit) const {
   SurfacePoint s;
@@ -32,7 +30,7 @@ SurfacePoint Tracer::surfaceAt(const Ray& ray, const Hit& hit) const {
     n = tri->geometricNormal();
   } else {
     const auto& mesh = std::get<MeshInstance>(shape);
-    n = m_normalMatrix[hit.object] * mesh.blas->mesh().triangle(hit.primitive).geometricNormal();
+    n = mesh.normalToWorld * mesh.blas->mesh().triangle(hit.primitive).geometricNormal();
   }
   n = glm::normalize(n);
   // Turn the normal to the side the ray came from: shadow and mirror rays
@@ -55,6 +53,7 @@ glm::vec3 Tracer::lightFrom(const SurfacePoint& s, const glm::vec3& origin, cons
   if (cosTheta <= 0.0f) return glm::vec3(0.0f);
   const glm::vec3 shadowPath = target - origin;
   const float shadowLength = glm::length(shadowPath);
+  ++t_raysTraced;
   if (m_accel.occluded(Ray{origin, shadowPath / shadowLength, 0.0f, shadowLength * (1.0f - kShadowRayShortening)}))
     return glm::vec3(0.0f);
 
@@ -102,6 +101,7 @@ glm::vec3 Tracer::radiance(const Ray& primary, Pcg32& rng) const {
   Ray ray = primary;
   for (int depth = 0;; ++depth) {
     Hit hit;
+    ++t_raysTraced;
     if (!m_accel.intersect(ray, hit)) return result + throughput * m_scene.background;
     const SurfacePoint s = surfaceAt(ray, hit);
     const Material& m = *s.material;
@@ -116,6 +116,7 @@ glm::vec3 Tracer::radiance(const Ray& primary, Pcg32& rng) const {
 
 glm::vec3 Tracer::normalColor(const Ray& ray) const {
   Hit hit;
+  ++t_raysTraced;
   if (!m_accel.intersect(ray, hit)) return glm::vec3(0.0f);
   return 0.5f * (surfaceAt(ray, hit).normal + glm::vec3(1.0f));
 }
@@ -123,6 +124,7 @@ glm::vec3 Tracer::normalColor(const Ray& ray) const {
 TraversalCounters Tracer::cost(const Ray& ray) const {
   TraversalCounters counters;
   Hit hit;
+  ++t_raysTraced;
   m_accel.intersect(ray, hit, &counters);
   return counters;
 }

@@ -52,6 +52,10 @@ struct SurfacePoint {
   const Material* material = nullptr;
 };
 
+// Rays (closest-hit and any-hit) traced by Tracers on the calling thread
+// since it started; the renderer takes the difference around each tile.
+std::uint64_t raysTracedOnThisThread();
+
 class Tracer {
  public:
   // The view must be the geometry the accelerator was built from. Keeps
@@ -80,7 +84,6 @@ class Tracer {
   const SceneGeometryView& m_view;
   const Accelerator& m_accel;
   TraceOptions m_options;
-  std::vector<glm::mat3> m_normalMatrix;  // per geometry id: inverse transpose of a mesh's object-to-world
 };
 
 }  // namespace hgrid
