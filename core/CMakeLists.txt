@@ -17,6 +17,7 @@ add_library(hgrid_core STATIC
   accel/grid_lattice.cpp
   accel/cell_lists.cpp
   accel/cell_occupancy.cpp
+  accel/grid_overlay.cpp
   accel/wrapped_grid.cpp
   accel/static_grid.cpp
   accel/interactive_grid.cpp
@@ -28,6 +29,7 @@ add_library(hgrid_core STATIC
   render/film.cpp
   render/tracer.cpp
   render/progressive_renderer.cpp
+  render/session_edit.cpp
   io/scene_import.cpp
   io/mesh_import.cpp
   io/project_file.cpp

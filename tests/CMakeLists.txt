@@ -18,6 +18,7 @@ add_executable(hgrid_core_tests
   accel/test_static_grid.cpp
   accel/test_interactive_grid.cpp
   accel/test_hierarchical_grid.cpp
+  accel/test_grid_overlay.cpp
   accel/test_grid_numerics.cpp
   accel/test_bvh.cpp
   accel/test_embree.cpp
@@ -42,6 +43,16 @@ target_compile_definitions(hgrid_core_tests PRIVATE
 # A test case without its data folder prints the skip warning of
 # tests/test_data.h; CTest then reports it as skipped, not passed.
 catch_discover_tests(hgrid_core_tests PROPERTIES SKIP_REGULAR_EXPRESSION "HGRID_DATA_DIR not found")
+
+# The render session (worker thread and edit queue) in an executable of its
+# own, so the ThreadSanitizer build of .ci/bootstrap builds just core and this.
+add_executable(hgrid_session_tests
+  test_main.cpp
+  render/test_session_edit.cpp
+)
+target_link_libraries(hgrid_session_tests PRIVATE hgrid_core Catch2::Catch2 hgrid_warnings)
+target_include_directories(hgrid_session_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+catch_discover_tests(hgrid_session_tests)
 
 # The hgrid command line, run as a script would run it.
 add_subdirectory(app)

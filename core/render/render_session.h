@@ -1,0 +1,126 @@
+// The engine of the interactive viewport (DESIGN.md, "Data flow"): one
+// long-lived worker thread that owns its copy of the scene, the acceleration
+// structure and the film, consumes a thread-safe edit queue and renders
+// progressively. No Qt; the studio wraps it.
+//
+// * post() never waits on rendering: it queues the edit and raises the
+//   cancel flag the pass checks before each tile, so a new edit cuts the pass
+//   short and is visible one preview pass later.
+// * Between passes the worker drains the queue as one batch: moves, scales
+//   and rotations of one object coalesce into one change (into its add, when
+//   it was added in the same batch), an edit aimed at an object deleted
+//   earlier in the batch is dropped, and the rest is applied in constant time
+//   per object (scene arrays by swap-remove, geometry set + update). A batch
+//   that changes the scene restarts the progressive schedule; a camera-only
+//   batch restarts it without touching the structure. Requests (pick,
+//   snapshot) are barriers: nothing coalesces across them.
+// * Frames are published latest-wins: after each finished pass the worker
+//   swaps in a new Frame; latestFrame() returns it, and the optional onFrame
+//   callback (called on the worker: it must only notify, e.g. post a queued
+//   Qt signal) says there is one. A slow reader misses frames, never slows
+//   the worker.
+// * Background rebuild, double-buffered, as the paper's conclusion suggests:
+//   the live igrid / hgrid never rebuilds itself; when its logical diagonal
+//   passes the rebuild threshold times the physical one, a copy of the
+//   geometry is built into a second structure on another thread while
+//   rendering goes on with the first. Edits that arrive meanwhile are applied
+//   to the first and logged; when the second is built the log is replayed on
+//   it, and the two swap between passes (no frame is traced against a
+//   half-built structure; the film stays, as the image does not change).
+// * Playing advances the scene's motion paths: after each full-resolution
+//   pass the worker posts the moves for the current animation time to its
+//   own queue, so they take the same path as the user's edits (previews are
+//   skipped while playing).
+// * Errors are values: an edit the scene rejects (a NaN, an unknown mesh, a
+//   bad render size) is not applied and its message rides on the next frame;
+//   an exception in a pass publishes an error frame with the last image, and
+//   the worker waits for the next edit. The destructor cancels the pass and
+//   joins both threads.
+#pragma once
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
+#include <future>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "render/image.h"
+#include "render/progressive_renderer.h"
+#include "render/session_edit.h"
+#include "scene/scene.h"
+
+namespace hgrid {
+
+using SessionClock = std::chrono::steady_clock;
+
+struct SessionStats {
+  // Post to publication of the oldest edit first shown by this frame (0 when
+  // the frame shows no new edit), and of the newest.
+  double editLatencyMs = 0.0;
+  double newestEditLatencyMs = 0.0;
+  double updateMs = 0.0;  // applying the last batch of edits to scene and structure
+  double traceMs = 0.0;   // the pass of this frame
+  double mraysPerSecond = 0.0;
+  std::uint64_t rays = 0;  // traced by the pass
+  std::uint64_t rebuilds = 0;          // background rebuilds swapped in
+  bool rebuildRunning = false;
+  float logicalOverPhysicalDiagonal = 1.0f;
+  std::uint64_t editsPosted = 0, editsApplied = 0, editsCoalesced = 0, editsDropped = 0, editsRejected = 0;
+  std::size_t objects = 0;
+};
+
+struct Frame {
+  std::uint64_t number = 0;  // publication count, from 1
+  Image image;               // displayable (see ProgressiveRenderer::image)
+  int samplesPerPixel = 0;
+  int blockSize = 1;         // 8, 4, 2 for a preview, 1 for a full pass
+  bool converged = false;    // the target spp is reached
+  std::uint64_t editSeq = 0;  // every edit posted with a sequence number <= this is shown
+  SessionStats stats;
+  std::shared_ptr<const GridOverlay> overlay;  // when enabled and the structure is a grid
+  std::string error;  // edits rejected since the last frame, or the pass's exception
+  bool failed = false;  // the pass threw: image is the last good one
+};
+
+struct SessionOptions {
+  std::function<void()> onFrame;  // on the worker after each publication; must not block
+  int threads = 0;                // tracing threads; 0 = all cores
+  // Tests: called on the rebuild thread once the second structure is built,
+  // before the worker may swap it in (edits posted meanwhile are replayed).
+  std::function<void()> beforeRebuildSwap;
+};
+
+class RenderSession {
+ public:
+  // Throws InvalidGeometry or std::invalid_argument (naming the problem) for
+  // a scene or options it cannot render; nothing is started then.
+  RenderSession(Scene scene, RenderOptions render, SessionOptions options = {});
+  ~RenderSession();
+  RenderSession(const RenderSession&) = delete;
+  RenderSession& operator=(const RenderSession&) = delete;
+
+  // Thread-safe, never waits on rendering. Returns the edit's sequence
+  // number (from 1, in posting order over all threads).
+  std::uint64_t post(Edit edit);
+  // post(Pick) and post(Snapshot) with futures.
+  std::future<std::optional<SceneObjectId>> pick(int x, int y);
+  std::future<Scene> snapshot();
+
+  std::shared_ptr<const Frame> latestFrame() const;
+  // Blocks until every edit posted so far is applied, the render has reached
+  // its spp (or failed), nothing is playing and no rebuild runs; returns the
+  // frame then, or nullptr after the timeout.
+  std::shared_ptr<const Frame> waitUntilIdle(std::chrono::milliseconds timeout);
+
+ private:
+  struct Worker;
+  std::unique_ptr<Worker> m_worker;
+};
+
+}  // namespace hgrid
