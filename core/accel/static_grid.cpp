@@ -1,8 +1,10 @@
 #include "accel/static_grid.h"
 
 #include <algorithm>
+#include <span>
 
 #include "accel/grid_dda.h"
+#include "accel/grid_overlay.h"
 #include "accel/ray_mailbox.h"
 
 namespace hgrid {
@@ -149,10 +151,28 @@ AccelStats StaticGrid::stats() const {
   for (std::size_t c = 0; c + 1 < m_cellStart.size(); ++c) level.occupiedCells += m_cellStart[c + 1] > m_cellStart[c];
   level.references = s.references;
   level.objects = s.objects;
-  const glm::dvec3& size = m_lattice.cellSize();
-  level.cellSize = float(std::max({size.x, size.y, size.z}));
+  level.cellSize = longestCellEdge(m_lattice);
   s.levels.push_back(level);
   return s;
+}
+
+std::optional<GridOverlay> StaticGrid::overlay(std::size_t cellCapPerLevel, std::optional<ObjectId> selected) const {
+  GridOverlay out;
+  if (m_objectCount == 0) return out;  // the lattice was fitted to no object
+  out.physical = m_lattice.boundsOf(m_lattice.physicalRange());
+  out.logical = out.physical;
+  out.levels.push_back(overlayLevel(m_lattice, 0, cellCapPerLevel,
+                                    [&](std::uint32_t c) { return m_cellStart[c + 1] > m_cellStart[c]; }));
+  if (!selected || *selected >= m_held.size() || !m_held[*selected]) return out;
+  // The cells whose lists hold the object (clamped to the box at the build).
+  out.selectedLevel = 0;
+  std::vector<std::uint32_t> cells;
+  for (std::uint32_t c = 0; c + 1 < m_cellStart.size(); ++c) {
+    const std::span<const ObjectId> list(m_objectIds.data() + m_cellStart[c], m_cellStart[c + 1] - m_cellStart[c]);
+    if (std::ranges::find(list, *selected) != list.end()) cells.push_back(c);
+  }
+  out.levels[0].selectedCells = cellBoundsInOrder(m_lattice, std::move(cells));
+  return out;
 }
 
 }  // namespace hgrid

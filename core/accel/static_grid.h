@@ -7,7 +7,9 @@
 // hit lies no further than the current cell's exit.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "accel/accelerator.h"
@@ -33,6 +35,10 @@ class StaticGrid final : public Accelerator {
   AccelStats stats() const override;
   // Cells the last inserted or updated object occupies after the rebuild.
   std::uint64_t lastInsertCellCount() const override { return m_lastInsertCells; }
+  // One level, logical = physical. Like the queries, it shows the grid of the
+  // last commit; a default GridOverlay while that grid holds no object.
+  std::optional<GridOverlay> overlay(std::size_t cellCapPerLevel,
+                                     std::optional<ObjectId> selected = std::nullopt) const override;
 
   const GridLattice& lattice() const { return m_lattice; }
 

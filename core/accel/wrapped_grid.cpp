@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 
 #include "accel/grid_dda.h"
+#include "accel/grid_overlay.h"
 #include "accel/ray_mailbox.h"
 
 namespace hgrid {
@@ -379,11 +380,33 @@ AccelStats WrappedGrid::stats() const {
       level.references += refs;
     }
     level.objects = m_levelObjects[l];
-    const glm::dvec3& size = m_levels[l].cellSize();
-    level.cellSize = float(std::max({size.x, size.y, size.z}));
+    level.cellSize = longestCellEdge(m_levels[l]);
     s.levels.push_back(level);
   }
   return s;
+}
+
+GridOverlay WrappedGrid::overlay(std::size_t cellCapPerLevel, std::optional<ObjectId> selected) const {
+  GridOverlay out;
+  if (!m_hasLattice) return out;  // the placeholder lattice covers no object
+  out.physical = physicalBounds();
+  out.logical = logicalBounds();
+  // Occupied means a non-empty list, as stats() counts: a set occupancy bit
+  // may still wait for the flush over an emptied cell.
+  for (int l = 0; l < levelCount(); ++l) {
+    const std::uint32_t start = m_levelStart[std::size_t(l)];
+    out.levels.push_back(overlayLevel(m_levels[std::size_t(l)], l, cellCapPerLevel,
+                                      [&](std::uint32_t c) { return !m_cells.cell(start + c).empty(); }));
+  }
+  const int home = selected ? homeLevel(*selected) : -1;
+  if (home < 0) return out;
+  // The object's entries name each physical cell it was written to once
+  // (forEachPhysicalCell), the wrapped cells of an outside object included.
+  out.selectedLevel = home;
+  std::vector<std::uint32_t> cells;
+  for (const CellRef& ref : m_cells.refsOf(*selected)) cells.push_back(ref.cell - m_levelStart[std::size_t(home)]);
+  out.levels[std::size_t(home)].selectedCells = cellBoundsInOrder(m_levels[std::size_t(home)], std::move(cells));
+  return out;
 }
 
 }  // namespace hgrid

@@ -29,7 +29,9 @@
 // than one per leaf.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "accel/accelerator.h"
@@ -65,6 +67,10 @@ class WrappedGrid {
   bool occluded(const Ray& ray) const;
   AccelStats stats() const;
   std::uint64_t lastInsertCellCount() const { return m_lastInsertCells; }
+  // Accelerator::overlay: the occupied cells of every level and the physical
+  // cells the selected object's entries are in (wrapped ones inside the
+  // physical box). A default GridOverlay before the first object.
+  GridOverlay overlay(std::size_t cellCapPerLevel, std::optional<ObjectId> selected) const;
 
   // For tests and overlays.
   int levelCount() const { return int(m_levels.size()); }
@@ -150,6 +156,10 @@ class WrappedGridAccelerator : public Accelerator {
   AccelStats stats() const override { return m_grid.stats(); }
   std::uint64_t lastInsertCellCount() const override { return m_grid.lastInsertCellCount(); }
   float logicalOverPhysicalDiagonal() const override { return float(m_grid.logicalOverPhysicalDiagonal()); }
+  std::optional<GridOverlay> overlay(std::size_t cellCapPerLevel,
+                                     std::optional<ObjectId> selected = std::nullopt) const override {
+    return m_grid.overlay(cellCapPerLevel, selected);
+  }
 
   const WrappedGrid& grid() const { return m_grid; }
 
