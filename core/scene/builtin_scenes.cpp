@@ -1,11 +1,13 @@
 #include "scene/builtin_scenes.h"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
 #include <numbers>
 #include <random>
 #include <stdexcept>
+#include <vector>
 
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
@@ -115,12 +117,17 @@ struct RandomTriangle {
   glm::vec3 centroid;
 };
 
+// A uniformly distributed unit vector: z uniform in [-1, 1], then an azimuth.
+glm::dvec3 randomUnitVector(UnitRandom& rnd) {
+  const double z = rnd(-1.0, 1.0), phi = rnd(0.0, 2.0 * kPi), r = std::sqrt(1.0 - z * z);
+  return {r * std::cos(phi), r * std::sin(phi), z};
+}
+
 RandomTriangle randomTriangle(UnitRandom& rnd) {
   const glm::dvec3 centroid{rnd(-4.0, 4.0), rnd(-4.0, 4.0), rnd(0.8, 3.2)};
   const double radius = rnd(0.25, 0.6);
   // A uniformly distributed normal, then an orthonormal basis of its plane.
-  const double nz = rnd(-1.0, 1.0), phi = rnd(0.0, 2.0 * kPi), nr = std::sqrt(1.0 - nz * nz);
-  const glm::dvec3 normal{nr * std::cos(phi), nr * std::sin(phi), nz};
+  const glm::dvec3 normal = randomUnitVector(rnd);
   const glm::dvec3 helper = std::fabs(normal.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
   const glm::dvec3 e1 = glm::normalize(glm::cross(normal, helper));
   const glm::dvec3 e2 = glm::cross(normal, e1);
@@ -245,6 +252,85 @@ Scene makeExpandingTrianglesScene(std::uint64_t seed) {
   return scene;
 }
 
+namespace {
+
+// An oscillation about the object's translation with phase 0: positionAt(0)
+// is the translation exactly, as sin(0) = 0 (see the header).
+MotionPath oscillation(const SceneObject& object, const glm::dvec3& amplitude, double frequency) {
+  MotionPath path;
+  path.object = object.id;
+  path.base = object.transform.translation;
+  path.amplitude = glm::vec3(amplitude);
+  path.frequency = float(frequency);
+  return path;
+}
+
+// The (parent, sphere) object indices of every sphere `depth` levels below
+// the root of a sphereflake of the given level, in sphere order: the depth
+// first order puts child k of sphere s at s + 1 + k * (its subtree's size).
+std::vector<std::array<std::size_t, 2>> sphereflakeNodesAtDepth(int level, int depth) {
+  std::vector<std::array<std::size_t, 2>> nodes{{0, 0}};
+  for (int d = 0; d < depth; ++d) {
+    const std::size_t subtree = sphereflakeSphereCount(level - d - 1);
+    std::vector<std::array<std::size_t, 2>> children;
+    children.reserve(nodes.size() * 9);
+    for (const auto& node : nodes)
+      for (std::size_t k = 0; k < 9; ++k) children.push_back({node[1], node[1] + 1 + k * subtree});
+    nodes = std::move(children);
+  }
+  return nodes;
+}
+
+}  // namespace
+
+Scene makeAnimatedSphereflakeScene(int moving) {
+  if (moving != 9 && moving != 81)
+    throw std::invalid_argument("animated sphereflake: " + std::to_string(moving) +
+                                " moving spheres, expected 9 (level 1) or 81 (level 2)");
+  const int level = 4;
+  Scene scene = makeSphereflakeScene(level);
+  scene.name = "sphereflake-animated:" + std::to_string(moving);
+  const double goldenFraction = (std::sqrt(5.0) - 1.0) / 2.0;  // frac(phi)
+  const auto nodes = sphereflakeNodesAtDepth(level, moving == 9 ? 1 : 2);
+  scene.motions.reserve(nodes.size());
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    const SceneObject& parent = scene.objects[nodes[k][0]];
+    const SceneObject& sphere = scene.objects[nodes[k][1]];
+    const glm::dvec3 outward =
+        glm::normalize(glm::dvec3(sphere.transform.translation) - glm::dvec3(parent.transform.translation));
+    const double diameter = 2.0 * double(sphere.transform.scale.x);
+    const double sign = k % 2 == 0 ? 1.0 : -1.0;
+    double frequencyFraction = double(k) * goldenFraction;
+    frequencyFraction -= std::floor(frequencyFraction);
+    scene.motions.push_back(oscillation(sphere, sign * diameter * outward, 0.35 + 0.3 * frequencyFraction));
+  }
+  return scene;
+}
+
+Scene makeAnimatedTrianglesScene(std::uint64_t seed) {
+  Scene scene = makeTrianglesScene(seed);
+  scene.name = "triangles-animated:" + std::to_string(seed);
+  // Its own stream, so the cloud stays that of makeTrianglesScene(seed).
+  UnitRandom rnd(~seed);
+  scene.motions.reserve(kTrianglesSceneCount);
+  for (std::size_t i = 1; i < scene.objects.size(); ++i) {  // object 0 is the ground plane
+    const SceneObject& triangle = scene.objects[i];
+    const double amplitude = rnd(0.75, 1.0), frequency = rnd(0.25, 0.5);
+    glm::dvec3 swing = amplitude * randomUnitVector(rnd);
+    // Keep the lowest swing kAnimatedClearance over the plane: cut the
+    // vertical part, lengthen the horizontal one to the same amplitude.
+    const double maxDown = std::max(0.0, double(shapeBounds(shapeOf(scene, triangle)).lo.z) - kAnimatedClearance);
+    if (std::fabs(swing.z) > maxDown) {
+      const glm::dvec2 across(swing.x, swing.y);
+      const glm::dvec2 way = glm::length(across) > 1e-9 ? glm::normalize(across) : glm::dvec2(1.0, 0.0);
+      const glm::dvec2 horizontal = way * std::sqrt(amplitude * amplitude - maxDown * maxDown);
+      swing = {horizontal.x, horizontal.y, std::copysign(maxDown, swing.z)};
+    }
+    scene.motions.push_back(oscillation(triangle, swing, frequency));
+  }
+  return scene;
+}
+
 Scene makeCornellScene() {
   // Published at http://www.graphics.cornell.edu/online/box/data.html, in
   // millimetres (also ../shared/data/cornell_box_embree/cornell_box.obj).
@@ -309,6 +395,15 @@ Scene makeBuiltinScene(std::string_view spec) {
   }
   if (name == "triangles") return makeTrianglesScene(seed());
   if (name == "triangles-expanding") return makeExpandingTrianglesScene(seed());
+  if (name == "sphereflake-animated") {
+    const int moving = hasArg ? parseArgument<int>(spec, arg) : 81;
+    try {
+      return makeAnimatedSphereflakeScene(moving);
+    } catch (const std::invalid_argument& e) {
+      badSpec(spec, e.what());
+    }
+  }
+  if (name == "triangles-animated") return makeAnimatedTrianglesScene(seed());
   if (name == "cornell") {
     if (hasArg) badSpec(spec, "cornell takes no argument");
     return makeCornellScene();
@@ -317,7 +412,8 @@ Scene makeBuiltinScene(std::string_view spec) {
 }
 
 std::string builtinSceneList() {
-  return "sphereflake[:LEVEL], triangles[:SEED], triangles-expanding[:SEED], cornell";
+  return "sphereflake[:LEVEL], triangles[:SEED], triangles-expanding[:SEED], sphereflake-animated[:MOVING], "
+         "triangles-animated[:SEED], cornell";
 }
 
 }  // namespace hgrid

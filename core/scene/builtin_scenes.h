@@ -30,6 +30,27 @@
 //   size (inradius 6 instead of 12, still covering the cloud's footprint) so
 //   that the logical box outgrows twice the physical one, and the rebuild
 //   happens, after fewer frames.
+// * `sphereflake-animated[:MOVING]` is the animated sphereflake of section 5
+//   (Fig. 5 and 6: "9 or 81 spheres moving"): the level-4 sphereflake with a
+//   MotionPath for each of its 9 level-1 spheres (the root's children, radius
+//   1/6) or its 81 level-2 spheres (radius 1/18). Each oscillates along its
+//   offset from its parent with an amplitude of its own diameter, so at
+//   opposite swings it is clear of where it was and changes grid cells; the
+//   frequency of moving sphere k is 0.35 + 0.3 frac(k phi) Hz (phi the golden
+//   ratio, so neighbours differ), and odd k swing inward first. Nothing else
+//   moves; the spheres below a moving one stay where they are.
+// * `triangles-animated[:SEED]` is the triangles scene with a MotionPath for
+//   each of its 200 triangles, the ground plane still ("200 out of 201
+//   objects were animated"): an oscillation along a random direction, of
+//   amplitude in [0.75, 1] (more than any triangle's circumradius, 0.72) and
+//   frequency in [0.25, 0.5] Hz, both drawn from the seed. Where a direction
+//   would swing a triangle down to within kAnimatedClearance of the plane its
+//   vertical part is cut to fit and the horizontal part grows to keep the
+//   amplitude.
+//   Every motion of both scenes has phase 0 and base = the object's
+//   translation: positionAt(0) is then base + 0 exactly (sin(0) = 0), where a
+//   base of translation - amplitude sin(phase) would round in float. So the
+//   motions start together at t = 0 and drift apart by their frequencies.
 // * `cornell` is the Cornell box from the published measurements
 //   (http://www.graphics.cornell.edu/online/box/data.html, in millimetres):
 //   white floor, ceiling and back wall, red left and green right wall, the
@@ -48,6 +69,7 @@ namespace hgrid {
 inline constexpr int kMaxSphereflakeLevel = 6;  // 597,871 spheres
 inline constexpr int kTrianglesSceneCount = 200;
 inline constexpr float kExpandingSpeed = 1.0f;  // scene units per second
+inline constexpr float kAnimatedClearance = 0.05f;  // triangles-animated: lowest swing over z = 0
 
 // Spheres first (parent before its children, depth first), then the two floor
 // triangles. Throws std::invalid_argument for a level outside
@@ -64,10 +86,21 @@ Scene makeTrianglesScene(std::uint64_t seed = 1);
 // along the unit vector from the origin to it. The plane does not move.
 Scene makeExpandingTrianglesScene(std::uint64_t seed = 1);
 
+// makeSphereflakeScene(4) with one MotionPath per moving sphere, in sphere
+// order: the 9 level-1 or the 81 level-2 spheres. Throws
+// std::invalid_argument for any other `moving`.
+Scene makeAnimatedSphereflakeScene(int moving = 81);
+
+// makeTrianglesScene(seed) with one MotionPath per triangle (objects 1..200),
+// in object order; the ground plane does not move and no triangle reaches
+// below z = kAnimatedClearance.
+Scene makeAnimatedTrianglesScene(std::uint64_t seed = 1);
+
 Scene makeCornellScene();
 
 // By name with an optional ":ARG": "sphereflake[:LEVEL]", "triangles[:SEED]",
-// "triangles-expanding[:SEED]", "cornell". Throws std::invalid_argument naming
+// "triangles-expanding[:SEED]", "sphereflake-animated[:MOVING]" (9 or 81,
+// default 81), "triangles-animated[:SEED]", "cornell". Throws std::invalid_argument naming
 // the problem and the known scenes.
 Scene makeBuiltinScene(std::string_view spec);
 

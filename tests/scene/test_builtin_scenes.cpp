@@ -1,8 +1,11 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <set>
+#include <string>
+#include <utility>
 #include <variant>
 
 #include <glm/geometric.hpp>
@@ -185,6 +188,122 @@ TEST_CASE("Expanding triangles move every triangle strictly away from the centre
   CHECK(moved.size() == 200);
 }
 
+namespace {
+// The farthest apart two of `samples` positions over one period of the path.
+float swingWithinPeriod(const MotionPath& path, int samples = 64) {
+  std::vector<glm::vec3> at;
+  for (int i = 0; i < samples; ++i) at.push_back(path.positionAt(float(i) / float(samples) / path.frequency));
+  float farthest = 0.0f;
+  for (const glm::vec3& a : at)
+    for (const glm::vec3& b : at) farthest = std::max(farthest, glm::length(a - b));
+  return farthest;
+}
+}  // namespace
+
+TEST_CASE("Animated sphereflake: 9 or 81 spheres of one level swing along their offset, clear of themselves",
+          "[scene][builtin][motion]") {
+  const int level = 4;
+  const Scene still = makeSphereflakeScene(level);
+  const std::vector<Shape> shapes = shapesOf(still);
+  // Parent and depth of every sphere, from the documented depth first order.
+  std::vector<std::size_t> parentOf(shapes.size(), 0);
+  std::vector<int> depthOf(shapes.size(), 0);
+  forEachChild(shapes, 0, level, [&](const Sphere&, const Sphere&, std::size_t parent, std::size_t child) {
+    parentOf[child] = parent;
+    depthOf[child] = depthOf[parent] + 1;
+  });
+  for (const auto& [moving, depth] : {std::pair{9, 1}, std::pair{81, 2}}) {
+    CAPTURE(moving);
+    const Scene scene = makeAnimatedSphereflakeScene(moving);
+    CHECK(scene.name == "sphereflake-animated:" + std::to_string(moving));
+    REQUIRE(scene.objects.size() == still.objects.size());
+    REQUIRE(scene.motions.size() == std::size_t(moving));
+    const float radius = float(0.5 / std::pow(3.0, depth));  // 1/6 or 1/18
+    std::set<SceneObjectId> moved;
+    std::set<float> frequencies;
+    for (const MotionPath& path : scene.motions) {
+      const SceneObject* object = scene.find(path.object);
+      REQUIRE(object != nullptr);
+      REQUIRE(object->kind == ShapeKind::Sphere);
+      const std::size_t index = std::size_t(object - scene.objects.data());
+      CHECK(depthOf[index] == depth);
+      CHECK(std::get<Sphere>(shapeOf(scene, *object)).radius == Approx(radius).epsilon(1e-6));
+      // At t = 0 exactly where the scene has it, and the still sphereflake too.
+      CHECK(path.positionAt(0.0f) == object->transform.translation);
+      CHECK(object->transform.translation == still.objects[index].transform.translation);
+      // An oscillation about 0.5 Hz along the offset from its parent, of the
+      // sphere's diameter.
+      CHECK(path.velocity == glm::vec3(0.0f));
+      CHECK(path.frequency >= 0.3f);
+      CHECK(path.frequency <= 0.7f);
+      CHECK(glm::length(path.amplitude) == Approx(2.0f * radius).epsilon(1e-5));
+      const glm::vec3 offset = object->transform.translation - scene.objects[parentOf[index]].transform.translation;
+      CHECK(glm::length(glm::cross(glm::normalize(offset), glm::normalize(path.amplitude))) < 1e-5f);
+      // Within one period it is wholly clear of an earlier self.
+      CHECK(swingWithinPeriod(path) > 2.0f * radius);
+      moved.insert(path.object);
+      frequencies.insert(path.frequency);
+    }
+    CHECK(moved.size() == std::size_t(moving));
+    CHECK(frequencies.size() == std::size_t(moving));  // not in lockstep
+  }
+  CHECK(makeBuiltinScene("sphereflake-animated").motions.size() == 81);
+  CHECK(makeBuiltinScene("sphereflake-animated:9").motions.size() == 9);
+}
+
+TEST_CASE("Animated triangles: 200 triangles swing over a still plane, never down to it", "[scene][builtin][motion]") {
+  const Scene still = makeTrianglesScene(5), scene = makeAnimatedTrianglesScene(5);
+  CHECK(scene.name == "triangles-animated:5");
+  REQUIRE(scene.objects.size() == 201);
+  REQUIRE(scene.motions.size() == 200);
+  std::set<SceneObjectId> moved;
+  for (const MotionPath& path : scene.motions) {
+    const SceneObject* object = scene.find(path.object);
+    REQUIRE(object != nullptr);
+    REQUIRE(object->kind == ShapeKind::Triangle);
+    CHECK(object->id != scene.objects[0].id);  // the ground plane stays
+    const std::size_t index = std::size_t(object - scene.objects.data());
+    CHECK(object->transform.translation == still.objects[index].transform.translation);
+    CHECK(path.positionAt(0.0f) == object->transform.translation);
+    CHECK(path.velocity == glm::vec3(0.0f));
+    CHECK(path.frequency >= 0.25f);
+    CHECK(path.frequency <= 0.5f);
+    CHECK(glm::length(path.amplitude) >= 0.75f * (1.0f - 1e-5f));
+    CHECK(glm::length(path.amplitude) <= 1.0f * (1.0f + 1e-5f));
+    // Clear of its bounding sphere about the translation within one period.
+    const Triangle triangle = std::get<Triangle>(shapeOf(scene, *object));
+    float size = 0.0f;
+    for (const glm::vec3& v : {triangle.v0, triangle.v1, triangle.v2})
+      size = std::max(size, glm::length(v - object->transform.translation));
+    CHECK(swingWithinPeriod(path) > 2.0f * size);
+    // Above the plane all the way: sampled, and at the lowest swing.
+    const float lowest = triangle.bounds().lo.z;
+    CHECK(lowest - std::fabs(path.amplitude.z) >= kAnimatedClearance * (1.0f - 1e-4f));
+    for (int i = 0; i <= 100; ++i) {
+      const float t = float(i) / 100.0f / path.frequency;
+      CHECK(lowest + (path.positionAt(t).z - object->transform.translation.z) > 0.0f);
+    }
+    moved.insert(path.object);
+  }
+  CHECK(moved.size() == 200);
+  // Deterministic in the seed.
+  const Scene again = makeAnimatedTrianglesScene(5), other = makeAnimatedTrianglesScene(6);
+  CHECK(again.motions[17].amplitude == scene.motions[17].amplitude);
+  CHECK(again.motions[17].frequency == scene.motions[17].frequency);
+  CHECK(other.motions[17].amplitude != scene.motions[17].amplitude);
+  CHECK(makeBuiltinScene("triangles-animated").name == "triangles-animated:1");
+}
+
+TEST_CASE("Animated scene specs out of range are rejected", "[scene][builtin][input]") {
+  for (int moving : {0, 1, 10, 80, 729}) CHECK_THROWS_AS(makeAnimatedSphereflakeScene(moving), std::invalid_argument);
+  CHECK_THROWS_WITH(makeAnimatedSphereflakeScene(10), Catch::Contains("10"));
+  CHECK_THROWS_WITH(makeBuiltinScene("sphereflake-animated:10"),
+                    Catch::Contains("10") && Catch::Contains("9") && Catch::Contains("81"));
+  CHECK_THROWS_AS(makeBuiltinScene("sphereflake-animated:x"), std::invalid_argument);
+  CHECK_THROWS_AS(makeBuiltinScene("sphereflake-animated:-9"), std::invalid_argument);
+  CHECK_THROWS_WITH(makeBuiltinScene("triangles-animated:seed"), Catch::Contains("'seed'"));
+}
+
 TEST_CASE("Cornell box: the published measurements, a ceiling light, the published camera", "[scene][builtin]") {
   const Scene scene = makeCornellScene();
   const std::vector<Shape> shapes = shapesOf(scene);
@@ -216,7 +335,8 @@ TEST_CASE("Cornell box: the published measurements, a ceiling light, the publish
 }
 
 TEST_CASE("Every built-in scene builds its geometry and lists itself", "[scene][builtin]") {
-  for (const char* spec : {"sphereflake:1", "triangles", "triangles-expanding", "cornell"}) {
+  for (const char* spec : {"sphereflake:1", "triangles", "triangles-expanding", "sphereflake-animated:9",
+                           "triangles-animated", "cornell"}) {
     const Scene scene = makeBuiltinScene(spec);
     CHECK(buildGeometry(scene).geometry.liveCount() == scene.objects.size());
     CHECK(scene.nextId == scene.objects.size());
