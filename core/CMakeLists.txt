@@ -30,6 +30,9 @@ add_library(hgrid_core STATIC
   render/tracer.cpp
   render/progressive_renderer.cpp
   render/session_edit.cpp
+  render/session_world.cpp
+  render/background_rebuild.cpp
+  render/render_session.cpp
   io/scene_import.cpp
   io/mesh_import.cpp
   io/project_file.cpp

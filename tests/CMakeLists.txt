@@ -48,7 +48,10 @@ catch_discover_tests(hgrid_core_tests PROPERTIES SKIP_REGULAR_EXPRESSION "HGRID_
 # own, so the ThreadSanitizer build of .ci/bootstrap builds just core and this.
 add_executable(hgrid_session_tests
   test_main.cpp
+  render/render_fixtures.cpp
   render/test_session_edit.cpp
+  render/test_session_world.cpp
+  render/test_render_session.cpp
 )
 target_link_libraries(hgrid_session_tests PRIVATE hgrid_core Catch2::Catch2 hgrid_warnings)
 target_include_directories(hgrid_session_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -33,15 +33,23 @@ std::optional<RenderMode> parseRenderMode(std::string_view name) {
   return std::nullopt;
 }
 
-ProgressiveRenderer::ProgressiveRenderer(const Scene& scene, const SceneGeometryView& view, const Accelerator& accel,
-                                         RenderOptions options)
-    : m_options(options), m_scene(scene), m_tracer(std::in_place, scene, view, accel, options.trace),
-      m_camera(scene.camera, options.width, options.height) {
+void checkRenderOptions(const RenderOptions& options) {
   if (options.width <= 0 || options.height <= 0 || options.spp <= 0 || options.tileSize <= 0 ||
       options.trace.areaLightSamplesPerAxis <= 0 || options.trace.maxDepth < 0)
     throw std::invalid_argument("render options: size, spp, tile size and light samples must be positive (got " +
                                 std::to_string(options.width) + "x" + std::to_string(options.height) + ", " +
                                 std::to_string(options.spp) + " spp)");
+  if (options.width > kMaxRenderSide || options.height > kMaxRenderSide)
+    throw std::invalid_argument("render options: " + std::to_string(options.width) + "x" +
+                                std::to_string(options.height) + " is larger than " + std::to_string(kMaxRenderSide) +
+                                " pixels a side");
+}
+
+ProgressiveRenderer::ProgressiveRenderer(const Scene& scene, const SceneGeometryView& view, const Accelerator& accel,
+                                         RenderOptions options)
+    : m_options(options), m_scene(scene), m_tracer(std::in_place, scene, view, accel, options.trace),
+      m_camera(scene.camera, options.width, options.height) {
+  checkRenderOptions(options);
   m_film.resize(options.width, options.height);
   m_preview = Image(options.width, options.height);
   restart();

@@ -47,6 +47,13 @@ struct RenderOptions {
   int tileSize = 16;       // pixels of the pass per tile side
 };
 
+inline constexpr int kMaxRenderSide = 16384;
+
+// Throws std::invalid_argument naming the problem for options no image can
+// be rendered with (sizes, spp, tile size or light samples not positive, a
+// side over kMaxRenderSide, a negative depth).
+void checkRenderOptions(const RenderOptions& options);
+
 struct PassResult {
   enum class Kind { Preview, Full, Cancelled, Finished };
   Kind kind = Kind::Finished;

@@ -39,16 +39,12 @@
 #pragma once
 
 #include <chrono>
-#include <condition_variable>
 #include <cstdint>
 #include <functional>
 #include <future>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
-#include <thread>
-#include <vector>
 
 #include "render/image.h"
 #include "render/progressive_renderer.h"
@@ -69,6 +65,7 @@ struct SessionStats {
   double mraysPerSecond = 0.0;
   std::uint64_t rays = 0;  // traced by the pass
   std::uint64_t rebuilds = 0;          // background rebuilds swapped in
+  std::uint64_t passesCancelled = 0;   // cut short by a new edit
   bool rebuildRunning = false;
   float logicalOverPhysicalDiagonal = 1.0f;
   std::uint64_t editsPosted = 0, editsApplied = 0, editsCoalesced = 0, editsDropped = 0, editsRejected = 0;
@@ -94,6 +91,8 @@ struct SessionOptions {
   // Tests: called on the rebuild thread once the second structure is built,
   // before the worker may swap it in (edits posted meanwhile are replayed).
   std::function<void()> beforeRebuildSwap;
+  // Tests: called on the worker before each pass; what it throws fails the pass.
+  std::function<void()> beforePass;
 };
 
 class RenderSession {

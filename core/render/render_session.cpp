@@ -1,0 +1,464 @@
+#include "render/render_session.h"
+
+#include <atomic>
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <iterator>
+#include <mutex>
+#include <thread>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include <tbb/task_arena.h>
+
+#include "render/background_rebuild.h"
+#include "render/pinhole_camera.h"
+#include "render/session_world.h"
+
+namespace hgrid {
+
+namespace {
+
+template <class... F>
+struct Overloaded : F... {
+  using F::operator()...;
+};
+
+struct Posted {
+  std::uint64_t seq = 0;
+  SessionClock::time_point postedAt;
+  Edit edit;
+};
+
+double millisecondsBetween(SessionClock::time_point from, SessionClock::time_point to) {
+  return std::chrono::duration<double, std::milli>(to - from).count();
+}
+
+bool isRequest(const Edit& edit) {
+  return std::holds_alternative<edit::Pick>(edit) || std::holds_alternative<edit::Snapshot>(edit);
+}
+
+}  // namespace
+
+struct RenderSession::Worker {
+  Worker(Scene scene, RenderOptions render, SessionOptions options);
+  ~Worker();
+
+  std::uint64_t post(Edit edit);
+  std::shared_ptr<const Frame> latestFrame() const;
+  std::shared_ptr<const Frame> waitUntilIdle(std::chrono::milliseconds timeout);
+
+ private:
+  // The worker thread.
+  void run();
+  bool hasWork() const;  // something to do without a new edit
+  void applyBatch(std::vector<Posted>& batch);
+  void applyOne(Edit& edit);
+  void answerQuickPicks();
+  std::optional<SceneObjectId> pickAt(int x, int y) const;
+  void swapInRebuild();
+  void startRebuildIfDue();
+  bool animationStepDue() const;
+  void postAnimationStep();
+  void renderPass();
+  void remakeRenderer();
+  void refreshOverlay();
+  void publish(const PassResult& pass, double traceMs, std::string passError = {});
+  void publishIfConverged();
+  void wake();
+
+  // Shared with the posting threads, under m_mutex.
+  mutable std::mutex m_mutex;
+  std::condition_variable m_wake;  // the worker: edits, a finished rebuild, stop
+  std::condition_variable m_idle;  // waitUntilIdle
+  std::deque<Posted> m_queue;
+  std::vector<edit::Pick> m_quickPicks;  // posted with no edit queued before them
+  std::uint64_t m_lastSeq = 0;
+  bool m_isIdle = false;
+  bool m_stop = false;
+  std::atomic<bool> m_cancel{false};           // the pass in progress stops at its next tile
+  std::atomic<bool> m_quickPickWaiting{false};  // m_quickPicks is not empty
+
+  mutable std::mutex m_frameMutex;
+  std::shared_ptr<const Frame> m_frame;
+
+  // The worker's own.
+  SessionOptions m_options;
+  RenderOptions m_render;
+  SessionWorld m_world;
+  std::unique_ptr<ProgressiveRenderer> m_renderer;
+  bool m_failed = false;  // the last pass threw; wait for an edit
+  bool m_playing = false;
+  float m_animationTime = 0.0f;  // seconds of animation played before m_playStart
+  SessionClock::time_point m_playStart;
+  bool m_overlayEnabled = false;
+  std::size_t m_overlayCap = 4096;
+  std::optional<SceneObjectId> m_selected;
+  std::shared_ptr<const GridOverlay> m_overlay;
+
+  SessionStats m_stats;
+  std::string m_errors;           // of rejected edits, for the next frame
+  std::uint64_t m_appliedSeq = 0;  // the newest edit applied
+  bool m_unshown = false;          // edits applied since the last frame
+  SessionClock::time_point m_oldestUnshown, m_newestUnshown;
+  std::uint64_t m_frameCount = 0;
+
+  tbb::task_arena m_arena;
+  BackgroundRebuild m_rebuild;  // after what its wake-up uses, so it is joined first
+  std::thread m_thread;         // last: starts when everything else is ready
+};
+
+RenderSession::Worker::Worker(Scene scene, RenderOptions render, SessionOptions options)
+    : m_options(std::move(options)), m_render(render), m_world(std::move(scene)),
+      m_arena(m_options.threads > 0 ? m_options.threads : tbb::task_arena::automatic) {
+  checkRenderOptions(m_render);
+  remakeRenderer();
+  m_thread = std::thread([this] { run(); });
+}
+
+RenderSession::Worker::~Worker() {
+  {
+    std::lock_guard lock(m_mutex);
+    m_stop = true;
+    m_cancel = true;
+  }
+  m_wake.notify_all();
+  m_thread.join();
+  m_rebuild.abandon();
+  // Picks nobody will answer now see nothing; snapshot futures break.
+  for (edit::Pick& pick : m_quickPicks)
+    if (pick.done) pick.done(std::nullopt);
+  for (Posted& p : m_queue)
+    if (auto* pick = std::get_if<edit::Pick>(&p.edit); pick && pick->done) pick->done(std::nullopt);
+}
+
+std::uint64_t RenderSession::Worker::post(Edit edit) {
+  std::lock_guard lock(m_mutex);
+  const std::uint64_t seq = ++m_lastSeq;
+  if (std::holds_alternative<edit::Pick>(edit) && m_queue.empty()) {
+    m_quickPicks.push_back(std::get<edit::Pick>(std::move(edit)));
+    m_quickPickWaiting.store(true, std::memory_order_release);
+  } else {
+    if (!isRequest(edit)) m_cancel.store(true, std::memory_order_relaxed);
+    m_queue.push_back(Posted{seq, SessionClock::now(), std::move(edit)});
+  }
+  m_isIdle = false;
+  m_wake.notify_one();
+  return seq;
+}
+
+std::shared_ptr<const Frame> RenderSession::Worker::latestFrame() const {
+  std::lock_guard lock(m_frameMutex);
+  return m_frame;
+}
+
+std::shared_ptr<const Frame> RenderSession::Worker::waitUntilIdle(std::chrono::milliseconds timeout) {
+  std::unique_lock lock(m_mutex);
+  if (!m_idle.wait_for(lock, timeout, [&] { return m_isIdle && m_queue.empty() && m_quickPicks.empty(); }))
+    return nullptr;
+  lock.unlock();
+  return latestFrame();
+}
+
+void RenderSession::Worker::wake() {
+  { std::lock_guard lock(m_mutex); }  // a worker about to wait sees ready() first
+  m_wake.notify_one();
+}
+
+void RenderSession::Worker::run() {
+  for (;;) {
+    std::vector<Posted> batch;
+    {
+      std::unique_lock lock(m_mutex);
+      while (!m_stop && m_queue.empty() && m_quickPicks.empty() && !hasWork()) {
+        m_isIdle = !m_rebuild.running();  // a running rebuild wakes the worker when built
+        if (m_isIdle) m_idle.notify_all();
+        m_wake.wait(lock);
+      }
+      if (m_stop) return;
+      batch.assign(std::make_move_iterator(m_queue.begin()), std::make_move_iterator(m_queue.end()));
+      m_queue.clear();
+      m_cancel.store(false, std::memory_order_relaxed);
+    }
+    answerQuickPicks();
+    if (!batch.empty()) applyBatch(batch);
+    swapInRebuild();
+    startRebuildIfDue();
+    if (animationStepDue()) {
+      postAnimationStep();
+      continue;  // drained and applied like any edit
+    }
+    renderPass();
+  }
+}
+
+bool RenderSession::Worker::hasWork() const {
+  return (!m_failed && !m_renderer->finished()) || m_rebuild.ready() || animationStepDue();
+}
+
+void RenderSession::Worker::applyBatch(std::vector<Posted>& batch) {
+  const auto start = SessionClock::now();
+  const RenderOptions optionsBefore = m_render;
+  const bool playingBefore = m_playing;
+  const auto sceneBefore = m_stats.editsApplied + m_stats.editsCoalesced;
+  bool cameraChanged = false, structureReplaced = false, overlayChanged = false;
+  for (Posted& p : batch) {
+    try {
+      std::visit(Overloaded{
+                     [&](edit::Pick& e) {
+                       m_world.flush();  // a barrier: the pick sees every edit before it
+                       if (e.done) e.done(pickAt(e.x, e.y));
+                     },
+                     [&](edit::Snapshot& e) {
+                       m_world.flush();
+                       if (e.done) e.done(m_world.scene());
+                     },
+                     [&](edit::SetRenderOptions& e) {
+                       checkRenderOptions(e.options);
+                       m_render = e.options;
+                     },
+                     [&](edit::SetPlaying& e) {
+                       if (e.playing == m_playing) return;
+                       if (e.playing)
+                         m_playStart = SessionClock::now();
+                       else
+                         m_animationTime += float(millisecondsBetween(m_playStart, SessionClock::now()) / 1000.0);
+                       m_playing = e.playing;
+                     },
+                     [&](edit::Select& e) {
+                       m_selected = e.id;
+                       overlayChanged = true;
+                     },
+                     [&](edit::SetOverlay& e) {
+                       m_overlayEnabled = e.enabled;
+                       m_overlayCap = e.cellCapPerLevel;
+                       overlayChanged = true;
+                     },
+                     [&](auto& e) {
+                       const bool replaces =
+                           std::is_same_v<std::decay_t<decltype(e)>, edit::LoadScene> ||
+                           std::is_same_v<std::decay_t<decltype(e)>, edit::SwitchAccel>;
+                       if (replaces) {  // the rebuild was for the structure being replaced
+                         m_world.setChangeLog(nullptr);
+                         m_rebuild.abandon();
+                       }
+                       switch (m_world.apply(Edit(std::move(e)))) {
+                         case EditOutcome::Applied: ++m_stats.editsApplied; break;
+                         case EditOutcome::Coalesced: ++m_stats.editsCoalesced; break;
+                         case EditOutcome::Dropped: ++m_stats.editsDropped; break;
+                         case EditOutcome::Ignored: break;
+                       }
+                       if (std::is_same_v<std::decay_t<decltype(e)>, edit::SetCamera>) cameraChanged = true;
+                       if (replaces) {
+                         structureReplaced = true;
+                         if (std::is_same_v<std::decay_t<decltype(e)>, edit::LoadScene>) m_animationTime = 0.0f;
+                       }
+                     },
+                 },
+                 p.edit);
+    } catch (const std::exception& error) {
+      ++m_stats.editsRejected;
+      if (!m_errors.empty()) m_errors += "; ";
+      m_errors += std::string(editName(p.edit)) + ": " + error.what();
+    }
+  }
+  m_world.flush();
+  m_stats.updateMs = millisecondsBetween(start, SessionClock::now());
+
+  if (!m_unshown) m_oldestUnshown = batch.front().postedAt;
+  m_newestUnshown = batch.back().postedAt;
+  m_appliedSeq = batch.back().seq;
+  m_unshown = true;
+  m_failed = false;  // an edit: try again
+
+  const bool sceneChanged = m_stats.editsApplied + m_stats.editsCoalesced != sceneBefore;
+  const bool optionsChanged = !(m_render.width == optionsBefore.width && m_render.height == optionsBefore.height &&
+                                m_render.spp == optionsBefore.spp && m_render.mode == optionsBefore.mode &&
+                                m_render.seed == optionsBefore.seed && m_render.previews == optionsBefore.previews &&
+                                m_render.costScale == optionsBefore.costScale &&
+                                m_render.tileSize == optionsBefore.tileSize &&
+                                m_render.trace.maxDepth == optionsBefore.trace.maxDepth &&
+                                m_render.trace.areaLightSamplesPerAxis ==
+                                    optionsBefore.trace.areaLightSamplesPerAxis) ||
+                              m_playing != playingBefore;
+  if (structureReplaced || optionsChanged)
+    remakeRenderer();
+  else if (cameraChanged)
+    m_renderer->setCamera(m_world.scene().camera);  // restarts, the structure untouched
+  else if (sceneChanged)
+    m_renderer->restart();
+  if (overlayChanged || sceneChanged || structureReplaced) refreshOverlay();
+  publishIfConverged();  // edits that restart nothing are shown at once
+}
+
+void RenderSession::Worker::remakeRenderer() {
+  RenderOptions options = m_render;
+  options.previews = m_render.previews && !m_playing;  // animation frames come at full resolution
+  m_renderer = std::make_unique<ProgressiveRenderer>(m_world.scene(), m_world.view(), m_world.accel(), options);
+}
+
+void RenderSession::Worker::answerQuickPicks() {
+  if (!m_quickPickWaiting.exchange(false, std::memory_order_acquire)) return;
+  std::vector<edit::Pick> picks;
+  {
+    std::lock_guard lock(m_mutex);
+    picks.swap(m_quickPicks);
+  }
+  for (edit::Pick& pick : picks)
+    if (pick.done) pick.done(pickAt(pick.x, pick.y));
+}
+
+std::optional<SceneObjectId> RenderSession::Worker::pickAt(int x, int y) const {
+  if (x < 0 || y < 0 || x >= m_render.width || y >= m_render.height) return std::nullopt;
+  const PinholeCamera camera(m_world.scene().camera, m_render.width, m_render.height);
+  Hit hit;
+  if (!m_world.accel().intersect(camera.ray(float(x) + 0.5f, float(y) + 0.5f), hit)) return std::nullopt;
+  return m_world.objectIdOf(hit.object);
+}
+
+void RenderSession::Worker::startRebuildIfDue() {
+  if (m_rebuild.running() || !m_world.rebuildDue()) return;
+  m_rebuild.start(m_world.view().geometry, m_world.scene().settings, m_options.beforeRebuildSwap,
+                  [this] { wake(); });
+  m_world.setChangeLog(&m_rebuild.log());
+}
+
+void RenderSession::Worker::swapInRebuild() {
+  if (!m_rebuild.ready()) return;
+  m_world.setChangeLog(nullptr);
+  try {
+    BackgroundRebuild::Result rebuilt = m_rebuild.finish();
+    m_world.swapIn(std::move(rebuilt.view), std::move(rebuilt.accel));
+  } catch (const std::exception& error) {  // the live structure goes on
+    if (!m_errors.empty()) m_errors += "; ";
+    m_errors += std::string("background rebuild: ") + error.what();
+    return;
+  }
+  m_renderer->rebind(m_world.view(), m_world.accel());
+  ++m_stats.rebuilds;
+  refreshOverlay();
+  publishIfConverged();
+}
+
+void RenderSession::Worker::publishIfConverged() {
+  // No pass will run to carry the news: a frame with the same image now.
+  if (m_renderer->finished()) publish(PassResult{PassResult::Kind::Finished, 1, m_renderer->samplesPerPixel()}, 0.0);
+}
+
+bool RenderSession::Worker::animationStepDue() const {
+  return m_playing && !m_world.scene().motions.empty() && m_renderer->samplesPerPixel() >= 1;
+}
+
+void RenderSession::Worker::postAnimationStep() {
+  const float t = m_animationTime + float(millisecondsBetween(m_playStart, SessionClock::now()) / 1000.0);
+  for (const MotionPath& motion : m_world.scene().motions)
+    if (m_world.geometryIdOf(motion.object)) post(edit::Move{motion.object, motion.positionAt(t)});
+}
+
+void RenderSession::Worker::renderPass() {
+  if (m_failed || m_renderer->finished()) return;
+  const auto start = SessionClock::now();
+  PassResult pass;
+  try {
+    if (m_options.beforePass) m_options.beforePass();
+    m_arena.execute([&] {
+      pass = m_renderer->renderPass(&m_cancel, [this](std::size_t, std::size_t) {
+        // Between two tiles: answer the picks nothing is queued before.
+        if (m_quickPickWaiting.load(std::memory_order_relaxed)) answerQuickPicks();
+      });
+    });
+  } catch (const std::exception& error) {
+    m_failed = true;
+    publish(PassResult{PassResult::Kind::Cancelled, 1, m_renderer->samplesPerPixel()}, 0.0,
+            std::string("render pass: ") + error.what());
+    return;
+  }
+  if (pass.kind == PassResult::Kind::Cancelled) {  // a new edit is waiting
+    ++m_stats.passesCancelled;
+    return;
+  }
+  publish(pass, millisecondsBetween(start, SessionClock::now()));
+}
+
+void RenderSession::Worker::refreshOverlay() {
+  if (!m_overlayEnabled) {
+    m_overlay.reset();
+    return;
+  }
+  const std::optional<ObjectId> selected = m_selected ? m_world.geometryIdOf(*m_selected) : std::nullopt;
+  std::optional<GridOverlay> overlay = m_world.accel().overlay(m_overlayCap, selected);
+  m_overlay = overlay ? std::make_shared<const GridOverlay>(std::move(*overlay)) : nullptr;
+}
+
+void RenderSession::Worker::publish(const PassResult& pass, double traceMs, std::string passError) {
+  auto frame = std::make_shared<Frame>();
+  const auto now = SessionClock::now();
+  frame->number = ++m_frameCount;
+  frame->failed = !passError.empty();
+  if (frame->failed) {
+    const std::shared_ptr<const Frame> last = latestFrame();
+    if (last) frame->image = last->image;  // the last good image, not a half-traced one
+  } else {
+    frame->image = m_renderer->image();
+  }
+  frame->samplesPerPixel = m_renderer->samplesPerPixel();
+  frame->blockSize = pass.blockSize;
+  frame->converged = m_renderer->finished();
+  frame->editSeq = m_appliedSeq;
+  frame->overlay = m_overlay;
+  frame->error = std::move(m_errors);
+  m_errors.clear();
+  if (!passError.empty()) frame->error += (frame->error.empty() ? "" : "; ") + passError;
+
+  SessionStats& stats = frame->stats;
+  stats = m_stats;
+  stats.editLatencyMs = m_unshown ? millisecondsBetween(m_oldestUnshown, now) : 0.0;
+  stats.newestEditLatencyMs = m_unshown ? millisecondsBetween(m_newestUnshown, now) : 0.0;
+  m_unshown = false;
+  stats.traceMs = traceMs;
+  stats.rays = pass.rays;
+  stats.mraysPerSecond = traceMs > 0.0 ? double(pass.rays) / (traceMs * 1e3) : 0.0;
+  stats.rebuildRunning = m_rebuild.running();
+  stats.logicalOverPhysicalDiagonal = m_world.accel().logicalOverPhysicalDiagonal();
+  stats.objects = m_world.scene().objects.size();
+  {
+    std::lock_guard lock(m_mutex);
+    stats.editsPosted = m_lastSeq;
+  }
+  {
+    std::lock_guard lock(m_frameMutex);
+    m_frame = std::move(frame);
+  }
+  if (m_options.onFrame) m_options.onFrame();
+}
+
+RenderSession::RenderSession(Scene scene, RenderOptions render, SessionOptions options)
+    : m_worker(std::make_unique<Worker>(std::move(scene), render, std::move(options))) {}
+
+RenderSession::~RenderSession() = default;
+
+std::uint64_t RenderSession::post(Edit edit) { return m_worker->post(std::move(edit)); }
+
+std::future<std::optional<SceneObjectId>> RenderSession::pick(int x, int y) {
+  auto promise = std::make_shared<std::promise<std::optional<SceneObjectId>>>();
+  auto future = promise->get_future();
+  post(edit::Pick{x, y, [promise](std::optional<SceneObjectId> id) { promise->set_value(id); }});
+  return future;
+}
+
+std::future<Scene> RenderSession::snapshot() {
+  auto promise = std::make_shared<std::promise<Scene>>();
+  auto future = promise->get_future();
+  post(edit::Snapshot{[promise](Scene scene) { promise->set_value(std::move(scene)); }});
+  return future;
+}
+
+std::shared_ptr<const Frame> RenderSession::latestFrame() const { return m_worker->latestFrame(); }
+
+std::shared_ptr<const Frame> RenderSession::waitUntilIdle(std::chrono::milliseconds timeout) {
+  return m_worker->waitUntilIdle(timeout);
+}
+
+}  // namespace hgrid

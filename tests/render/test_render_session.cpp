@@ -1,0 +1,456 @@
+// RenderSession: the worker thread, its edit queue and its frames. The
+// oracle is a from-scratch render of the scene the edits describe
+// (applyToScene replays them), which the converged frame must equal pixel
+// for pixel, whatever the interleaving of posts, passes and rebuilds.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <future>
+#include <random>
+#include <stdexcept>
+#include <thread>
+
+#include "render/render_fixtures.h"
+#include "render/render_session.h"
+
+namespace hgrid {
+namespace {
+
+using namespace std::chrono_literals;
+constexpr auto kWait = 120s;  // generous: the ThreadSanitizer build is slow
+
+RenderOptions smallOptions() {
+  RenderOptions o;
+  o.width = 40;
+  o.height = 32;
+  o.spp = 2;
+  o.tileSize = 8;
+  o.trace.maxDepth = 2;
+  o.trace.areaLightSamplesPerAxis = 1;
+  return o;
+}
+
+Scene sceneWith(AccelKind kind) {
+  Scene s = test::mixedScene();
+  s.settings.accel = kind;
+  return s;
+}
+
+Image reference(const Scene& scene, const RenderOptions& options) {
+  return test::PreparedScene(scene, scene.settings.accel).render(options);
+}
+
+// Largest channel difference over the image; the images must be the same size.
+float largestDifference(const Image& a, const Image& b) {
+  REQUIRE(a.width == b.width);
+  REQUIRE(a.height == b.height);
+  float worst = 0.0f;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+    const glm::vec3 d = glm::abs(a.pixels[i] - b.pixels[i]);
+    worst = std::max({worst, d.x, d.y, d.z});
+  }
+  return worst;
+}
+
+std::shared_ptr<const Frame> idle(RenderSession& session) {
+  auto frame = session.waitUntilIdle(kWait);
+  REQUIRE(frame);
+  return frame;
+}
+
+SceneObject sphereObject(SceneObjectId id, glm::vec3 at, float radius, std::uint32_t material = 0) {
+  SceneObject o;
+  o.id = id;
+  o.name = "ball";
+  o.kind = ShapeKind::Sphere;
+  o.transform.translation = at;
+  o.transform.scale = glm::vec3(radius);
+  o.material = material;
+  return o;
+}
+
+// Random edits of a scene, each applied to `model` (the reference) as it is
+// made, so they are always valid for it. Mostly moves; far moves stretch the
+// grids' logical box (and start background rebuilds).
+class EditMaker {
+ public:
+  EditMaker(Scene& model, std::uint32_t seed, SceneObjectId firstNewId)
+      : m_model(model), m_rng(seed), m_nextId(firstNewId) {}
+
+  Edit next(bool far = true) {
+    std::uniform_real_distribution<float> u(-2.5f, 2.5f);
+    const auto& objects = m_model.objects;
+    const SceneObjectId any = objects[m_rng() % objects.size()].id;
+    Edit e;
+    switch (m_rng() % 10) {
+      case 0:
+      case 1:
+      case 2: e = edit::Move{any, {u(m_rng), u(m_rng), 1.0f + 0.3f * u(m_rng)}}; break;
+      case 3: e = edit::Scale{any, glm::vec3(0.3f + 0.1f * u(m_rng))}; break;
+      case 4: e = edit::Rotate{any, glm::angleAxis(u(m_rng), glm::normalize(glm::vec3(1, 1, 2)))}; break;
+      case 5:
+        if (objects.size() > 4) {
+          e = edit::Delete{any};
+          m_deleted.push_back(any);
+          break;
+        }
+        [[fallthrough]];
+      case 6:
+        if (!m_deleted.empty()) {  // undo of a delete: the same id back
+          e = edit::Add{sphereObject(m_deleted.back(), {u(m_rng), u(m_rng), 0.8f}, 0.4f, 2)};
+          m_deleted.pop_back();
+        } else {
+          e = edit::Add{sphereObject(m_nextId++, {u(m_rng), u(m_rng), 0.6f}, 0.3f, 1)};
+        }
+        break;
+      case 7: e = edit::AssignMaterial{any, std::uint32_t(m_rng() % m_model.materials.size())}; break;
+      case 8: {
+        Camera c = m_model.camera;
+        c.from.x += 0.2f * u(m_rng);
+        e = edit::SetCamera{c};
+        break;
+      }
+      case 9:
+        e = edit::Move{any, {far ? 15.0f * u(m_rng) : u(m_rng), u(m_rng), 1.0f}};
+        break;
+    }
+    REQUIRE(applyToScene(m_model, e));
+    return e;
+  }
+
+ private:
+  Scene& m_model;
+  std::mt19937 m_rng;
+  SceneObjectId m_nextId;
+  std::vector<SceneObjectId> m_deleted;
+};
+
+std::vector<SceneObject> objectsById(Scene scene) {
+  std::sort(scene.objects.begin(), scene.objects.end(), [](auto& a, auto& b) { return a.id < b.id; });
+  return scene.objects;
+}
+
+void requireSameObjects(const Scene& got, const Scene& want) {
+  const auto a = objectsById(got), b = objectsById(want);
+  REQUIRE(a.size() == b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    INFO("object " << b[i].id);
+    REQUIRE(a[i].id == b[i].id);
+    CHECK(a[i].kind == b[i].kind);
+    CHECK(a[i].material == b[i].material);
+    CHECK(a[i].transform.translation == b[i].transform.translation);
+    CHECK(a[i].transform.scale == b[i].transform.scale);
+    CHECK(a[i].transform.rotation == b[i].transform.rotation);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("RenderSession converges to the one-shot render of its scene", "[session]") {
+  for (AccelKind kind : allAccelKinds()) {
+    INFO(accelName(kind));
+    const Scene scene = sceneWith(kind);
+    RenderSession session(scene, smallOptions());
+    const auto frame = idle(session);
+    CHECK(frame->converged);
+    CHECK(frame->samplesPerPixel == smallOptions().spp);
+    CHECK(frame->error.empty());
+    CHECK(largestDifference(frame->image, reference(scene, smallOptions())) == 0.0f);
+  }
+}
+
+TEST_CASE("RenderSession: after random edits, some mid-pass, the image equals a from-scratch render",
+          "[session][equivalence]") {
+  for (AccelKind kind : allAccelKinds()) {
+    INFO(accelName(kind));
+    Scene model = sceneWith(kind);
+    EditMaker maker(model, 11u + std::uint32_t(kind), 100);
+    // The first edits are posted by the worker itself as a pass starts, so
+    // that pass is cut short: edits that surely arrive mid-pass.
+    std::deque<Edit> early;
+    for (int i = 0; i < 30; ++i) early.push_back(maker.next());
+    std::atomic<RenderSession*> live{nullptr};
+    SessionOptions options;
+    options.beforePass = [&] {
+      RenderSession* session = live.load();
+      for (int i = 0; i < 2 && session && !early.empty(); ++i) {
+        session->post(std::move(early.front()));
+        early.pop_front();
+      }
+    };
+    RenderSession session(sceneWith(kind), smallOptions(), options);
+    live = &session;
+    while (session.latestFrame() == nullptr || session.latestFrame()->editSeq < 30) std::this_thread::sleep_for(1ms);
+    std::mt19937 timing(5);
+    for (int burst = 0; burst < 12; ++burst) {
+      const int edits = 1 + int(timing() % 8);
+      for (int i = 0; i < edits; ++i) session.post(maker.next());
+      // Sometimes wait a little: the next burst then lands mid-pass.
+      if (timing() % 2) std::this_thread::sleep_for(std::chrono::milliseconds(timing() % 4));
+    }
+    const auto frame = idle(session);
+    CHECK(frame->error.empty());
+    CHECK(frame->converged);
+    CHECK(frame->stats.passesCancelled >= 15);
+    requireSameObjects(session.snapshot().get(), model);
+    // Embree's BVH differs between a refitted and a fresh build, and with
+    // it the order of its ray/triangle tests; our structures agree exactly.
+    const float tolerance = kind == AccelKind::Embree ? 1e-4f : 0.0f;
+    CHECK(largestDifference(frame->image, reference(model, smallOptions())) <= tolerance);
+  }
+}
+
+TEST_CASE("RenderSession rebuilds in the background and replays the edits that arrive meanwhile",
+          "[session][rebuild]") {
+  for (AccelKind kind : {AccelKind::HierarchicalGrid, AccelKind::InteractiveGrid}) {
+    INFO(accelName(kind));
+    Scene model = sceneWith(kind);
+    std::promise<void> built, release;
+    auto releaseFuture = release.get_future().share();
+    std::atomic<int> rebuildsStarted{0};
+    SessionOptions options;
+    options.beforeRebuildSwap = [&] {
+      if (rebuildsStarted++ == 0) {
+        built.set_value();
+        releaseFuture.wait();
+      }
+    };
+    RenderSession session(model, smallOptions(), options);
+    idle(session);
+    // Far beyond the scene: the logical box passes twice the physical one.
+    const SceneObjectId moved = model.objects[3].id;
+    const edit::Move far{moved, {60.0f, 0.0f, 1.0f}};
+    applyToScene(model, far);
+    session.post(far);
+    REQUIRE(built.get_future().wait_for(kWait) == std::future_status::ready);
+    // The second structure is built and waits; rendering and edits go on
+    // with the first.
+    EditMaker maker(model, 3, 200);
+    for (int i = 0; i < 40; ++i) session.post(maker.next(false));
+    const edit::Move back{moved, {0.0f, 1.5f, 2.0f}};
+    applyToScene(model, back);
+    session.post(back);
+    auto during = session.latestFrame();
+    for (int i = 0; i < 1000 && !(during && during->stats.rebuildRunning && during->editSeq > 1); ++i) {
+      std::this_thread::sleep_for(5ms);
+      during = session.latestFrame();
+    }
+    REQUIRE(during);
+    CHECK(during->stats.rebuildRunning);  // frames were published while it waited
+    CHECK(during->stats.rebuilds == 0);
+    release.set_value();
+    const auto frame = idle(session);
+    CHECK(frame->stats.rebuilds >= 1);
+    CHECK_FALSE(frame->stats.rebuildRunning);
+    CHECK(frame->error.empty());
+    requireSameObjects(session.snapshot().get(), model);
+    CHECK(largestDifference(frame->image, reference(model, smallOptions())) == 0.0f);
+  }
+}
+
+TEST_CASE("RenderSession under two posting threads: 100,000 edits, none lost", "[session][stress]") {
+  const Scene start = sceneWith(AccelKind::HierarchicalGrid);
+  RenderOptions options = smallOptions();
+  options.width = options.height = 16;
+  options.spp = 1000000;  // never idle while the edits pour in
+  RenderSession session(start, options);
+  constexpr int kEditsPerThread = 50000;
+  // Each thread edits objects of its own id range, over its own model.
+  auto poster = [&](SceneObjectId firstId, std::uint32_t seed) {
+    Scene model;
+    model.materials = start.materials;
+    std::mt19937 rng(seed);
+    std::vector<SceneObjectId> live;
+    SceneObjectId nextId = firstId;
+    for (int i = 0; i < kEditsPerThread; ++i) {
+      std::uniform_real_distribution<float> u(-3.0f, 3.0f);
+      Edit e;
+      const unsigned roll = rng() % 10;
+      if (live.size() < 5 || (roll == 0 && live.size() < 150)) {
+        e = edit::Add{sphereObject(nextId, {u(rng), u(rng), 1.0f}, 0.1f)};
+        live.push_back(nextId++);
+      } else if (roll == 1) {
+        const std::size_t k = rng() % live.size();
+        e = edit::Delete{live[k]};
+        live[k] = live.back();
+        live.pop_back();
+      } else if (roll == 2) {
+        e = edit::Scale{live[rng() % live.size()], glm::vec3(0.05f + 0.02f * std::abs(u(rng)))};
+      } else {
+        e = edit::Move{live[rng() % live.size()], {u(rng), u(rng), 1.0f + 0.2f * u(rng)}};
+      }
+      if (!applyToScene(model, e)) throw std::logic_error("the stress test made an invalid edit");
+      session.post(std::move(e));
+    }
+    return model;
+  };
+  auto a = std::async(std::launch::async, poster, 1000, 1);
+  auto b = std::async(std::launch::async, poster, 1000000, 2);
+  const Scene modelA = a.get(), modelB = b.get();
+  Scene expected = start;
+  for (const Scene* m : {&modelA, &modelB})
+    expected.objects.insert(expected.objects.end(), m->objects.begin(), m->objects.end());
+  requireSameObjects(session.snapshot().get(), expected);
+  session.post(edit::SetRenderOptions{smallOptions()});
+  const auto frame = idle(session);
+  CHECK(frame->error.empty());
+  const SessionStats& s = frame->stats;
+  // Every edit is accounted for: applied, merged into an earlier one, or
+  // dropped; the scene edits of both threads plus the options and snapshot.
+  CHECK(s.editsPosted == 2 * kEditsPerThread + 2);
+  CHECK(s.editsApplied + s.editsCoalesced + s.editsDropped == 2 * kEditsPerThread);
+  CHECK(s.editsDropped == 0);  // each thread edits only its own live objects
+  CHECK(s.editsRejected == 0);
+  CHECK(largestDifference(frame->image, reference(expected, smallOptions())) == 0.0f);
+}
+
+TEST_CASE("RenderSession picks the object at a pixel, in queue order", "[session][pick]") {
+  Scene scene = sceneWith(AccelKind::HierarchicalGrid);
+  scene.camera = {{0.0f, -8.0f, 1.0f}, {0.0f, 0.0f, 1.0f}, {0.0f, 0.0f, 1.0f}, 40.0f};
+  const SceneObjectId mirror = scene.objects[2].id;  // the unit sphere at (0, 0, 1): the image centre
+  RenderOptions options = smallOptions();
+  RenderSession session(scene, options);
+  CHECK(session.pick(options.width / 2, options.height / 2).get() == std::optional<SceneObjectId>(mirror));
+  CHECK(session.pick(0, 0).get() == std::nullopt);  // the sky
+  CHECK(session.pick(-1, 5).get() == std::nullopt);
+  // A pick behind a move sees the moved scene.
+  session.post(edit::Move{mirror, {30.0f, 0.0f, 30.0f}});
+  const auto afterMove = session.pick(options.width / 2, options.height / 2).get();
+  CHECK(afterMove != std::optional<SceneObjectId>(mirror));
+  session.post(edit::Move{mirror, {0.0f, 0.0f, 1.0f}});
+  CHECK(session.pick(options.width / 2, options.height / 2).get() == std::optional<SceneObjectId>(mirror));
+}
+
+TEST_CASE("RenderSession: errors are values, the worker lives on", "[session][errors]") {
+  Scene model = sceneWith(AccelKind::HierarchicalGrid);
+  std::atomic<bool> failNext{false};
+  SessionOptions options;
+  options.beforePass = [&] {
+    if (failNext.exchange(false)) throw std::runtime_error("injected failure");
+  };
+  RenderSession session(model, smallOptions(), options);
+  idle(session);
+  const SceneObjectId id = model.objects[2].id;
+  session.post(edit::Move{id, {NAN, 0.0f, 0.0f}});
+  auto frame = idle(session);
+  CHECK_THAT(frame->error, Catch::Contains("move of object " + std::to_string(id)));
+  RenderOptions absurd = smallOptions();
+  absurd.width = 1000000;
+  session.post(edit::SetRenderOptions{absurd});
+  frame = idle(session);
+  CHECK_THAT(frame->error, Catch::Contains("larger than"));
+  CHECK(frame->stats.editsRejected == 2);
+  CHECK(frame->image.width == smallOptions().width);
+  requireSameObjects(session.snapshot().get(), model);  // nothing changed
+
+  failNext = true;
+  session.post(edit::SetMaterial{0, model.materials[0]});
+  frame = idle(session);
+  CHECK(frame->failed);
+  CHECK_THAT(frame->error, Catch::Contains("injected failure"));
+  // The next edit renders again, and the image is right.
+  const edit::Move move{id, {0.2f, 0.0f, 1.0f}};
+  applyToScene(model, move);
+  session.post(move);
+  frame = idle(session);
+  CHECK_FALSE(frame->failed);
+  CHECK(frame->converged);
+  CHECK(largestDifference(frame->image, reference(model, smallOptions())) == 0.0f);
+}
+
+TEST_CASE("RenderSession: a camera change, new render options and a switched structure", "[session]") {
+  Scene model = sceneWith(AccelKind::HierarchicalGrid);
+  RenderSession session(model, smallOptions());
+  idle(session);
+  Camera camera = model.camera;
+  camera.from = {3.0f, -5.0f, 3.0f};
+  applyToScene(model, edit::SetCamera{camera});
+  session.post(edit::SetCamera{camera});
+  auto frame = idle(session);
+  CHECK(largestDifference(frame->image, reference(model, smallOptions())) == 0.0f);
+
+  RenderOptions bigger = smallOptions();
+  bigger.width = 24;
+  bigger.height = 20;
+  bigger.spp = 3;
+  session.post(edit::SetRenderOptions{bigger});
+  for (AccelKind kind : {AccelKind::Bvh, AccelKind::Grid, AccelKind::HierarchicalGrid}) {
+    const edit::SwitchAccel to{kind, AccelSettings{}};
+    applyToScene(model, to);
+    session.post(to);
+    frame = idle(session);
+    CHECK(frame->samplesPerPixel == 3);
+    CHECK(largestDifference(frame->image, reference(model, bigger)) == 0.0f);
+  }
+  // A scene loaded whole replaces everything.
+  auto other = std::make_shared<const Scene>(sceneWith(AccelKind::InteractiveGrid));
+  session.post(edit::LoadScene{other});
+  frame = idle(session);
+  CHECK(largestDifference(frame->image, reference(*other, bigger)) == 0.0f);
+}
+
+TEST_CASE("RenderSession plays motion paths through its queue and pauses", "[session][animation]") {
+  Scene scene = sceneWith(AccelKind::HierarchicalGrid);
+  const SceneObjectId bouncing = scene.objects[3].id;
+  const glm::vec3 base = scene.objects[3].transform.translation;
+  scene.motions.push_back(MotionPath{bouncing, base, {0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 0.5f}, 2.0f, 0.0f});
+  RenderSession session(scene, smallOptions());
+  idle(session);
+  session.post(edit::SetPlaying{true});
+  std::vector<float> heights;
+  std::uint64_t seq = 0;
+  for (int i = 0; i < 400 && heights.size() < 5; ++i) {
+    std::this_thread::sleep_for(10ms);
+    const auto frame = session.latestFrame();
+    if (frame->editSeq > seq) {
+      seq = frame->editSeq;
+      const Scene now = session.snapshot().get();
+      heights.push_back(now.objects[3].transform.translation.z);
+    }
+  }
+  REQUIRE(heights.size() >= 3);
+  CHECK(std::adjacent_find(heights.begin(), heights.end(), std::not_equal_to<>()) != heights.end());  // it moves
+  for (float z : heights) CHECK(std::abs(z - base.z) <= 0.5f + 1e-5f);  // along its path
+  session.post(edit::SetPlaying{false});
+  const auto frame = idle(session);
+  CHECK(frame->converged);
+  const Scene paused = session.snapshot().get();
+  std::this_thread::sleep_for(30ms);
+  CHECK(session.snapshot().get().objects[3].transform.translation == paused.objects[3].transform.translation);
+  CHECK(largestDifference(frame->image, reference(paused, smallOptions())) == 0.0f);
+}
+
+TEST_CASE("RenderSession publishes latest-wins: a reader holding a frame does not hold the worker",
+          "[session]") {
+  RenderOptions options = smallOptions();
+  options.spp = 64;
+  RenderSession session(sceneWith(AccelKind::HierarchicalGrid), options);
+  std::shared_ptr<const Frame> held;
+  for (int i = 0; i < 1000 && !held; ++i) {
+    held = session.latestFrame();
+    std::this_thread::sleep_for(1ms);
+  }
+  REQUIRE(held);
+  const auto frame = idle(session);
+  CHECK(frame->number > held->number);
+  CHECK(frame->samplesPerPixel == 64);
+  CHECK(held->image.width == options.width);  // still intact
+}
+
+TEST_CASE("RenderSession shuts down cleanly mid-pass, answering pending picks", "[session]") {
+  RenderOptions options = smallOptions();
+  options.width = options.height = 128;
+  options.spp = 1000;
+  std::future<std::optional<SceneObjectId>> pending;
+  {
+    RenderSession session(sceneWith(AccelKind::Bvh), options);
+    session.post(edit::Move{2, {0.0f, 0.0f, 1.5f}});
+    pending = session.pick(64, 64);
+  }
+  REQUIRE(pending.wait_for(kWait) == std::future_status::ready);
+}
+
+}  // namespace hgrid
