@@ -45,6 +45,8 @@ struct RenderOptions {
   bool previews = true;    // run the 1/8, 1/4, 1/2 passes first
   float costScale = 0.0f;  // cost mode: the cost at the top of the ramp; 0 = the image's largest
   int tileSize = 16;       // pixels of the pass per tile side
+
+  bool operator==(const RenderOptions&) const = default;
 };
 
 inline constexpr int kMaxRenderSide = 16384;

@@ -54,8 +54,18 @@ struct RenderSession::Worker {
   // The worker thread.
   void run();
   bool hasWork() const;  // something to do without a new edit
+  // What a batch did that the renderer and the overlay must follow.
+  struct BatchEffects {
+    bool cameraChanged = false;
+    bool structureReplaced = false;  // a load or a switch
+    bool overlayChanged = false;     // selection or overlay settings
+  };
   void applyBatch(std::vector<Posted>& batch);
-  void applyOne(Edit& edit);
+  void applyOne(Edit& edit, BatchEffects& effects);
+  template <class SceneEdit>
+  void applySceneEdit(SceneEdit&& edit, BatchEffects& effects);
+  void setPlaying(bool playing);
+  float animationTime() const;  // seconds played, while playing
   void answerQuickPicks();
   std::optional<SceneObjectId> pickAt(int x, int y) const;
   void swapInRebuild();
@@ -203,61 +213,10 @@ void RenderSession::Worker::applyBatch(std::vector<Posted>& batch) {
   const RenderOptions optionsBefore = m_render;
   const bool playingBefore = m_playing;
   const auto sceneBefore = m_stats.editsApplied + m_stats.editsCoalesced;
-  bool cameraChanged = false, structureReplaced = false, overlayChanged = false;
+  BatchEffects effects;
   for (Posted& p : batch) {
     try {
-      std::visit(Overloaded{
-                     [&](edit::Pick& e) {
-                       m_world.flush();  // a barrier: the pick sees every edit before it
-                       if (e.done) e.done(pickAt(e.x, e.y));
-                     },
-                     [&](edit::Snapshot& e) {
-                       m_world.flush();
-                       if (e.done) e.done(m_world.scene());
-                     },
-                     [&](edit::SetRenderOptions& e) {
-                       checkRenderOptions(e.options);
-                       m_render = e.options;
-                     },
-                     [&](edit::SetPlaying& e) {
-                       if (e.playing == m_playing) return;
-                       if (e.playing)
-                         m_playStart = SessionClock::now();
-                       else
-                         m_animationTime += float(millisecondsBetween(m_playStart, SessionClock::now()) / 1000.0);
-                       m_playing = e.playing;
-                     },
-                     [&](edit::Select& e) {
-                       m_selected = e.id;
-                       overlayChanged = true;
-                     },
-                     [&](edit::SetOverlay& e) {
-                       m_overlayEnabled = e.enabled;
-                       m_overlayCap = e.cellCapPerLevel;
-                       overlayChanged = true;
-                     },
-                     [&](auto& e) {
-                       const bool replaces =
-                           std::is_same_v<std::decay_t<decltype(e)>, edit::LoadScene> ||
-                           std::is_same_v<std::decay_t<decltype(e)>, edit::SwitchAccel>;
-                       if (replaces) {  // the rebuild was for the structure being replaced
-                         m_world.setChangeLog(nullptr);
-                         m_rebuild.abandon();
-                       }
-                       switch (m_world.apply(Edit(std::move(e)))) {
-                         case EditOutcome::Applied: ++m_stats.editsApplied; break;
-                         case EditOutcome::Coalesced: ++m_stats.editsCoalesced; break;
-                         case EditOutcome::Dropped: ++m_stats.editsDropped; break;
-                         case EditOutcome::Ignored: break;
-                       }
-                       if (std::is_same_v<std::decay_t<decltype(e)>, edit::SetCamera>) cameraChanged = true;
-                       if (replaces) {
-                         structureReplaced = true;
-                         if (std::is_same_v<std::decay_t<decltype(e)>, edit::LoadScene>) m_animationTime = 0.0f;
-                       }
-                     },
-                 },
-                 p.edit);
+      applyOne(p.edit, effects);
     } catch (const std::exception& error) {
       ++m_stats.editsRejected;
       if (!m_errors.empty()) m_errors += "; ";
@@ -274,23 +233,75 @@ void RenderSession::Worker::applyBatch(std::vector<Posted>& batch) {
   m_failed = false;  // an edit: try again
 
   const bool sceneChanged = m_stats.editsApplied + m_stats.editsCoalesced != sceneBefore;
-  const bool optionsChanged = !(m_render.width == optionsBefore.width && m_render.height == optionsBefore.height &&
-                                m_render.spp == optionsBefore.spp && m_render.mode == optionsBefore.mode &&
-                                m_render.seed == optionsBefore.seed && m_render.previews == optionsBefore.previews &&
-                                m_render.costScale == optionsBefore.costScale &&
-                                m_render.tileSize == optionsBefore.tileSize &&
-                                m_render.trace.maxDepth == optionsBefore.trace.maxDepth &&
-                                m_render.trace.areaLightSamplesPerAxis ==
-                                    optionsBefore.trace.areaLightSamplesPerAxis) ||
-                              m_playing != playingBefore;
-  if (structureReplaced || optionsChanged)
+  if (effects.structureReplaced || m_render != optionsBefore || m_playing != playingBefore)
     remakeRenderer();
-  else if (cameraChanged)
+  else if (effects.cameraChanged)
     m_renderer->setCamera(m_world.scene().camera);  // restarts, the structure untouched
   else if (sceneChanged)
     m_renderer->restart();
-  if (overlayChanged || sceneChanged || structureReplaced) refreshOverlay();
+  if (effects.overlayChanged || sceneChanged || effects.structureReplaced) refreshOverlay();
   publishIfConverged();  // edits that restart nothing are shown at once
+}
+
+void RenderSession::Worker::applyOne(Edit& edit, BatchEffects& effects) {
+  std::visit(Overloaded{
+                 [&](edit::Pick& e) {
+                   m_world.flush();  // a barrier: the pick sees every edit before it
+                   if (e.done) e.done(pickAt(e.x, e.y));
+                 },
+                 [&](edit::Snapshot& e) {
+                   m_world.flush();
+                   if (e.done) e.done(m_world.scene());
+                 },
+                 [&](edit::SetRenderOptions& e) {
+                   checkRenderOptions(e.options);
+                   m_render = e.options;
+                 },
+                 [&](edit::SetPlaying& e) { setPlaying(e.playing); },
+                 [&](edit::Select& e) {
+                   m_selected = e.id;
+                   effects.overlayChanged = true;
+                 },
+                 [&](edit::SetOverlay& e) {
+                   m_overlayEnabled = e.enabled;
+                   m_overlayCap = e.cellCapPerLevel;
+                   effects.overlayChanged = true;
+                 },
+                 [&](auto& e) { applySceneEdit(std::move(e), effects); },
+             },
+             edit);
+}
+
+template <class SceneEdit>
+void RenderSession::Worker::applySceneEdit(SceneEdit&& e, BatchEffects& effects) {
+  using Kind = std::decay_t<SceneEdit>;
+  constexpr bool replaces = std::is_same_v<Kind, edit::LoadScene> || std::is_same_v<Kind, edit::SwitchAccel>;
+  if constexpr (replaces) {  // a rebuild of the structure being replaced is of no use
+    m_world.setChangeLog(nullptr);
+    m_rebuild.abandon();
+  }
+  switch (m_world.apply(Edit(std::forward<SceneEdit>(e)))) {
+    case EditOutcome::Applied: ++m_stats.editsApplied; break;
+    case EditOutcome::Coalesced: ++m_stats.editsCoalesced; break;
+    case EditOutcome::Dropped: ++m_stats.editsDropped; break;
+    case EditOutcome::Ignored: break;
+  }
+  if constexpr (std::is_same_v<Kind, edit::SetCamera>) effects.cameraChanged = true;
+  if constexpr (replaces) effects.structureReplaced = true;
+  if constexpr (std::is_same_v<Kind, edit::LoadScene>) m_animationTime = 0.0f;
+}
+
+void RenderSession::Worker::setPlaying(bool playing) {
+  if (playing == m_playing) return;
+  if (playing)
+    m_playStart = SessionClock::now();
+  else
+    m_animationTime = animationTime();
+  m_playing = playing;
+}
+
+float RenderSession::Worker::animationTime() const {
+  return m_animationTime + float(millisecondsBetween(m_playStart, SessionClock::now()) / 1000.0);
 }
 
 void RenderSession::Worker::remakeRenderer() {
@@ -352,7 +363,7 @@ bool RenderSession::Worker::animationStepDue() const {
 }
 
 void RenderSession::Worker::postAnimationStep() {
-  const float t = m_animationTime + float(millisecondsBetween(m_playStart, SessionClock::now()) / 1000.0);
+  const float t = animationTime();
   for (const MotionPath& motion : m_world.scene().motions)
     if (m_world.geometryIdOf(motion.object)) post(edit::Move{motion.object, motion.positionAt(t)});
 }

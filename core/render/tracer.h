@@ -42,6 +42,8 @@ inline constexpr float kShadowRayShortening = 1e-4f;
 struct TraceOptions {
   int maxDepth = 5;                 // mirror bounces after the primary hit
   int areaLightSamplesPerAxis = 2;  // stratified n x n shadow rays per area light per sample
+
+  bool operator==(const TraceOptions&) const = default;
 };
 
 // A hit made ready for shading: position, unit geometric normal facing the

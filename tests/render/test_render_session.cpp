@@ -15,6 +15,7 @@
 
 #include "render/render_fixtures.h"
 #include "render/render_session.h"
+#include "scene/builtin_scenes.h"
 
 namespace hgrid {
 namespace {
@@ -451,6 +452,67 @@ TEST_CASE("RenderSession shuts down cleanly mid-pass, answering pending picks", 
     pending = session.pick(64, 64);
   }
   REQUIRE(pending.wait_for(kWait) == std::future_status::ready);
+}
+
+}  // namespace hgrid
+
+namespace hgrid {
+
+TEST_CASE("RenderSession publishes the grid overlay with the selected object's cells", "[session][overlay]") {
+  Scene scene = sceneWith(AccelKind::HierarchicalGrid);
+  const SceneObjectId selected = scene.objects[3].id;
+  RenderSession session(scene, smallOptions());
+  CHECK(idle(session)->overlay == nullptr);  // off until asked for
+  session.post(edit::SetOverlay{true, 16});
+  session.post(edit::Select{selected});
+  auto frame = idle(session);
+  REQUIRE(frame->overlay);
+  const GridOverlay& overlay = *frame->overlay;
+  REQUIRE(overlay.selectedLevel >= 0);
+  REQUIRE_FALSE(overlay.levels.empty());
+  const auto& home = overlay.levels[std::size_t(overlay.selectedLevel)];
+  REQUIRE_FALSE(home.selectedCells.empty());
+  // The selected sphere (radius 0.5 at (-1.8, -0.8, 0.5)) overlaps each of its cells.
+  const Aabb sphere{scene.objects[3].transform.translation - glm::vec3(0.5f),
+                    scene.objects[3].transform.translation + glm::vec3(0.5f)};
+  for (const Aabb& cell : home.selectedCells)
+    CHECK(glm::all(glm::lessThanEqual(cell.lo, sphere.hi)) & glm::all(glm::lessThanEqual(sphere.lo, cell.hi)));
+  for (const auto& level : overlay.levels) CHECK(level.occupiedCells.size() <= 16);
+  // A move far away: the logical box grows past the physical one.
+  session.post(edit::Move{selected, {20.0f, 0.0f, 0.5f}});
+  frame = idle(session);
+  REQUIRE(frame->overlay);
+  CHECK(frame->stats.rebuilds + (frame->overlay->logical.extent().x > frame->overlay->physical.extent().x) >= 1);
+  // Structures without cells have no overlay.
+  session.post(edit::SwitchAccel{AccelKind::Bvh, AccelSettings{}});
+  CHECK(idle(session)->overlay == nullptr);
+}
+
+TEST_CASE("RenderSession plays the paper's animated scenes", "[session][animation]") {
+  for (const char* spec : {"sphereflake-animated:9", "triangles-animated"}) {
+    INFO(spec);
+    const Scene scene = makeBuiltinScene(spec);
+    RenderOptions options = smallOptions();
+    options.width = options.height = 24;
+    options.spp = 1;
+    RenderSession session(scene, options);
+    idle(session);
+    session.post(edit::SetPlaying{true});
+    std::this_thread::sleep_for(300ms);
+    session.post(edit::SetPlaying{false});
+    const auto frame = idle(session);
+    CHECK(frame->error.empty());
+    const Scene played = session.snapshot().get();
+    std::size_t moved = 0;
+    for (const MotionPath& motion : scene.motions) {
+      const auto* before = scene.find(motion.object);
+      const auto* after = played.find(motion.object);
+      REQUIRE(after);
+      moved += after->transform.translation != before->transform.translation;
+    }
+    CHECK(moved == scene.motions.size());  // every animated object moved
+    CHECK(frame->stats.editsApplied + frame->stats.editsCoalesced >= scene.motions.size());
+  }
 }
 
 }  // namespace hgrid
