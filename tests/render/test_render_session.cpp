@@ -184,7 +184,11 @@ TEST_CASE("RenderSession: after random edits, some mid-pass, the image equals a 
     };
     RenderSession session(sceneWith(kind), smallOptions(), options);
     live = &session;
-    while (session.latestFrame() == nullptr || session.latestFrame()->editSeq < 30) std::this_thread::sleep_for(1ms);
+    session.post(edit::SetMaterial{0, model.materials[0]});  // the same material: passes run from here on
+    const auto deadline = SessionClock::now() + kWait;
+    while (SessionClock::now() < deadline && (!session.latestFrame() || session.latestFrame()->editSeq < 31))
+      std::this_thread::sleep_for(1ms);
+    REQUIRE(session.latestFrame()->editSeq >= 31);  // the material and the 30 early edits
     std::mt19937 timing(5);
     for (int burst = 0; burst < 12; ++burst) {
       const int edits = 1 + int(timing() % 8);
