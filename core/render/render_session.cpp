@@ -21,11 +21,6 @@ namespace hgrid {
 
 namespace {
 
-template <class... F>
-struct Overloaded : F... {
-  using F::operator()...;
-};
-
 struct Posted {
   std::uint64_t seq = 0;
   SessionClock::time_point postedAt;

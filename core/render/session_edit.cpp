@@ -7,11 +7,6 @@ namespace hgrid {
 
 namespace {
 
-template <class... F>
-struct Overloaded : F... {
-  using F::operator()...;
-};
-
 SceneObject* findObject(Scene& scene, SceneObjectId id) {
   const auto it = std::find_if(scene.objects.begin(), scene.objects.end(),
                                [&](const SceneObject& o) { return o.id == id; });

@@ -89,6 +89,12 @@ using Edit = std::variant<edit::Add, edit::Move, edit::Scale, edit::Rotate, edit
                           edit::LoadScene, edit::SetPlaying, edit::Select, edit::SetOverlay, edit::Pick,
                           edit::Snapshot>;
 
+// A visitor made of lambdas, for std::visit over an Edit.
+template <class... F>
+struct Overloaded : F... {
+  using F::operator()...;
+};
+
 std::string_view editName(const Edit& edit);  // "add", "move", ...
 
 // Whether an edit aims at one object, and which (add, move, scale, rotate,

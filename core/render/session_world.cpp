@@ -15,11 +15,6 @@ namespace hgrid {
 
 namespace {
 
-template <class... F>
-struct Overloaded : F... {
-  using F::operator()...;
-};
-
 std::string objectLabel(SceneObjectId id) { return "object " + std::to_string(id); }
 
 bool isWrappedGrid(AccelKind kind) {

@@ -67,6 +67,13 @@ Scene mixedScene() {
   return scene;
 }
 
+SceneObject sphereObject(SceneObjectId id, glm::vec3 centre, float radius, std::uint32_t material) {
+  SceneObject o = sphere(centre, radius, material);
+  o.id = id;
+  o.name = "ball";
+  return o;
+}
+
 PreparedScene::PreparedScene(Scene s, AccelKind kind)
     : scene(std::move(s)), view(buildGeometry(scene)), accel(makeAccelerator(kind)) {
   accel->build(view.geometry);

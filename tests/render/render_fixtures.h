@@ -15,6 +15,9 @@ namespace hgrid::test {
 // mesh instance (rotated and scaled), one point light and one area light.
 Scene mixedScene();
 
+// A sphere object with a given id (the session tests post them as adds).
+SceneObject sphereObject(SceneObjectId id, glm::vec3 centre, float radius, std::uint32_t material = 0);
+
 // A scene, its geometry and a built structure over it, kept together
 // because the tracer holds references to all three.
 struct PreparedScene {

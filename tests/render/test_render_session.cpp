@@ -62,17 +62,6 @@ std::shared_ptr<const Frame> idle(RenderSession& session) {
   return frame;
 }
 
-SceneObject sphereObject(SceneObjectId id, glm::vec3 at, float radius, std::uint32_t material = 0) {
-  SceneObject o;
-  o.id = id;
-  o.name = "ball";
-  o.kind = ShapeKind::Sphere;
-  o.transform.translation = at;
-  o.transform.scale = glm::vec3(radius);
-  o.material = material;
-  return o;
-}
-
 // Random edits of a scene, each applied to `model` (the reference) as it is
 // made, so they are always valid for it. Mostly moves; far moves stretch the
 // grids' logical box (and start background rebuilds).
@@ -101,10 +90,10 @@ class EditMaker {
         [[fallthrough]];
       case 6:
         if (!m_deleted.empty()) {  // undo of a delete: the same id back
-          e = edit::Add{sphereObject(m_deleted.back(), {u(m_rng), u(m_rng), 0.8f}, 0.4f, 2)};
+          e = edit::Add{test::sphereObject(m_deleted.back(), {u(m_rng), u(m_rng), 0.8f}, 0.4f, 2)};
           m_deleted.pop_back();
         } else {
-          e = edit::Add{sphereObject(m_nextId++, {u(m_rng), u(m_rng), 0.6f}, 0.3f, 1)};
+          e = edit::Add{test::sphereObject(m_nextId++, {u(m_rng), u(m_rng), 0.6f}, 0.3f, 1)};
         }
         break;
       case 7: e = edit::AssignMaterial{any, std::uint32_t(m_rng() % m_model.materials.size())}; break;
@@ -275,7 +264,7 @@ TEST_CASE("RenderSession under two posting threads: 100,000 edits, none lost", "
       Edit e;
       const unsigned roll = rng() % 10;
       if (live.size() < 5 || (roll == 0 && live.size() < 150)) {
-        e = edit::Add{sphereObject(nextId, {u(rng), u(rng), 1.0f}, 0.1f)};
+        e = edit::Add{test::sphereObject(nextId, {u(rng), u(rng), 1.0f}, 0.1f)};
         live.push_back(nextId++);
       } else if (roll == 1) {
         const std::size_t k = rng() % live.size();

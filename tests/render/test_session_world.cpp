@@ -14,16 +14,6 @@
 namespace hgrid {
 namespace {
 
-SceneObject sphereObject(SceneObjectId id, glm::vec3 at, float radius) {
-  SceneObject o;
-  o.id = id;
-  o.name = "ball";
-  o.kind = ShapeKind::Sphere;
-  o.transform.translation = at;
-  o.transform.scale = glm::vec3(radius);
-  return o;
-}
-
 // The world's structure hits what brute force over its geometry hits, and
 // every geometry object maps back to a scene object whose shape it is.
 void requireConsistent(const SessionWorld& world) {
@@ -80,7 +70,7 @@ TEST_CASE("SessionWorld drops edits of a deleted object and re-adds an id (undo)
   world.flush();
   CHECK_FALSE(world.geometryIdOf(id));
   requireConsistent(world);
-  CHECK(world.apply(edit::Add{sphereObject(id, {-1, 0, 2}, 0.4f)}) == EditOutcome::Applied);
+  CHECK(world.apply(edit::Add{test::sphereObject(id, {-1, 0, 2}, 0.4f)}) == EditOutcome::Applied);
   CHECK(world.apply(edit::Move{id, {-1, 0, 2.5f}}) == EditOutcome::Coalesced);  // into the add
   world.flush();
   REQUIRE(world.geometryIdOf(id));
@@ -94,7 +84,7 @@ TEST_CASE("SessionWorld rejects bad edits and changes nothing", "[session][world
   const SceneObjectId id = before.objects[2].id;
   CHECK_THROWS_WITH(world.apply(edit::Move{id, {NAN, 0, 0}}), Catch::Contains("move of object"));
   CHECK_THROWS_WITH(world.apply(edit::Scale{id, glm::vec3(INFINITY)}), Catch::Contains("scale of object"));
-  CHECK_THROWS_WITH(world.apply(edit::Add{sphereObject(id, {0, 0, 0}, 1.0f)}), Catch::Contains("already there"));
+  CHECK_THROWS_WITH(world.apply(edit::Add{test::sphereObject(id, {0, 0, 0}, 1.0f)}), Catch::Contains("already there"));
   CHECK_THROWS_WITH(world.apply(edit::AssignMaterial{id, 99}), Catch::Contains("material 99"));
   Camera broken = before.camera;
   broken.at = broken.from;
@@ -135,10 +125,10 @@ TEST_CASE("SessionWorld stays consistent over random edits, and equals the refer
           break;
         case 4:
           if (!deleted.empty()) {
-            e = edit::Add{sphereObject(deleted.back(), {u(rng), u(rng), 1.0f}, 0.3f)};
+            e = edit::Add{test::sphereObject(deleted.back(), {u(rng), u(rng), 1.0f}, 0.3f)};
             deleted.pop_back();
           } else {
-            e = edit::Add{sphereObject(world.scene().nextId, {u(rng), u(rng), 1.0f}, 0.2f)};
+            e = edit::Add{test::sphereObject(world.scene().nextId, {u(rng), u(rng), 1.0f}, 0.2f)};
           }
           break;
         case 5: e = edit::Move{any, {40.0f * u(rng), u(rng), 1.0f}}; break;  // far: the grid wraps
