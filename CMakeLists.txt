@@ -13,6 +13,16 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(HGRID_BUILD_TESTS "Build the Catch2 tests" ON)
 option(HGRID_WERROR "Treat warnings as errors" OFF)
+# A sanitizer for every target: empty, or "thread" (ThreadSanitizer, run by
+# .ci/bootstrap test on the session tests; suppressions in .ci/tsan.supp).
+set(HGRID_SANITIZE "" CACHE STRING "Sanitizer for every target: empty or thread")
+set_property(CACHE HGRID_SANITIZE PROPERTY STRINGS "" thread)
+if(HGRID_SANITIZE STREQUAL "thread")
+  add_compile_options(-fsanitize=thread -g -O2)
+  add_link_options(-fsanitize=thread)
+elseif(NOT HGRID_SANITIZE STREQUAL "")
+  message(FATAL_ERROR "HGRID_SANITIZE: expected empty or thread, got '${HGRID_SANITIZE}'")
+endif()
 
 # Warnings live in one INTERFACE target that every target links privately.
 add_library(hgrid_warnings INTERFACE)
