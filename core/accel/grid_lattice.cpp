@@ -21,7 +21,7 @@ constexpr double kMinThickness = 1e-3;
 // Physical box padding per side, as a fraction of its extent (>> kCellMargin).
 constexpr double kBoxPadding = 1e-3;
 // Automatic resolution: cells along the longest axis per cube root of objects.
-constexpr double kCellsPerCbrtObject = 3.0;
+constexpr double kCellsPerObject = 27.0;  // automatic: 3 * cbrt(N) a side for a cube
 constexpr int kMaxAutoCells = 256;
 
 int roundToPower(double target, int base) {
@@ -90,6 +90,28 @@ double GridLattice::diagonalOf(const CellRange& range) const {
   return glm::length(glm::dvec3(range.size()) * m_cellSize);
 }
 
+namespace {
+
+// Cubic cells, kCellsPerObject per object over the box's volume, where an
+// axis thinner than a cell counts as one cell thick (a flat scene is not a
+// zero volume). The cell edge h solves h^3 * k N = prod max(extent, h);
+// starting from the cube's h, the largest, the iteration only shrinks h and
+// settles in a few rounds.
+double automaticLongestAxisCells(const glm::dvec3& extent, std::size_t objectCount) {
+  const double longest = std::max({extent.x, extent.y, extent.z});
+  const double cells = kCellsPerObject * double(std::max<std::size_t>(objectCount, 1));
+  double h = longest / std::cbrt(cells);
+  for (int round = 0; round < 32; ++round) {
+    const double volume = std::max(extent.x, h) * std::max(extent.y, h) * std::max(extent.z, h);
+    const double next = std::cbrt(volume / cells);
+    if (next >= h * (1.0 - 1e-6)) break;
+    h = next;
+  }
+  return longest / h;
+}
+
+}  // namespace
+
 GridLattice fitLattice(const Aabb& objectBounds, const ResolutionRequest& request) {
   // The physical box: the objects' bounds, or a unit box when there are none.
   glm::dvec3 lo(-0.5), hi(0.5);
@@ -124,7 +146,7 @@ GridLattice fitLattice(const Aabb& objectBounds, const ResolutionRequest& reques
   // Cells along the longest axis, then the others in proportion.
   double target = request.longestAxisCells > 0
                       ? double(request.longestAxisCells)
-                      : std::clamp(std::round(kCellsPerCbrtObject * std::cbrt(double(request.objectCount))), 1.0,
+                      : std::clamp(std::round(automaticLongestAxisCells(extent, request.objectCount)), 1.0,
                                    double(kMaxAutoCells));
   glm::ivec3 resolution(1);
   for (;;) {

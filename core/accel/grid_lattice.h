@@ -96,7 +96,7 @@ class GridLattice {
 
 // How to pick the cells of a lattice fitted over a set of objects.
 struct ResolutionRequest {
-  int longestAxisCells = 0;       // 0: automatic, about 3 * cbrt(objects)
+  int longestAxisCells = 0;       // 0: automatic, about 27 cubic cells per object over the box
   std::size_t objectCount = 0;
   std::size_t maxCells = 1u << 22;  // memory cap
   int powerOf = 0;                // if > 1, every axis count is a power of it (hgrid)

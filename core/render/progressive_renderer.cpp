@@ -12,7 +12,9 @@ namespace hgrid {
 
 namespace {
 
-constexpr int kPreviewBlocks[] = {8, 4, 2};
+constexpr int kPreviewBlocks[] = {16, 8, 4, 2};
+// The 1/16 preview only for images this large: it then has 16 blocks a side.
+constexpr int kSixteenthPreviewMinSide = 256;
 
 int ceilDiv(int a, int b) { return (a + b - 1) / b; }
 
@@ -58,10 +60,12 @@ ProgressiveRenderer::ProgressiveRenderer(const Scene& scene, const SceneGeometry
 void ProgressiveRenderer::restart() {
   m_film.clear();
   m_previewBlocks.clear();
-  // A preview is useful only while its blocks are smaller than the image.
+  // A preview is useful only while its blocks are smaller than the image;
+  // the coarsest, for the time to the first frame of a large image.
+  const int side = std::max(m_options.width, m_options.height);
   if (m_options.previews)
     for (int b : kPreviewBlocks)
-      if (b < std::max(m_options.width, m_options.height)) m_previewBlocks.push_back(b);
+      if (b < side && (b < 16 || side >= kSixteenthPreviewMinSide)) m_previewBlocks.push_back(b);
   m_previewsDone = 0;
   m_fullPasses = 0;
 }

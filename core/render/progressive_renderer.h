@@ -1,7 +1,8 @@
 // The progressive schedule of the viewport and the one-shot render of the
 // command line (DESIGN.md, "render/"). A ProgressiveRenderer runs one pass
-// per renderPass() call: previews at 1/8, 1/4 and 1/2 resolution (one ray
-// per block of 8x8, 4x4, 2x2 pixels, the block filled with its value), then
+// per renderPass() call: previews at 1/16 (images of 256 pixels a side or
+// more), 1/8, 1/4 and 1/2 resolution (one ray per block of 16x16 ... 2x2
+// pixels, the block filled with its value), then
 // full resolution passes of one jittered sample per pixel, accumulated in a
 // Film until the target samples per pixel. A pass is tile-parallel on oneTBB
 // and checks a cancel flag before each tile; a cancelled pass is not counted
@@ -42,7 +43,7 @@ struct RenderOptions {
   RenderMode mode = RenderMode::Shaded;
   std::uint64_t seed = 1;
   TraceOptions trace;
-  bool previews = true;    // run the 1/8, 1/4, 1/2 passes first
+  bool previews = true;    // run the 1/16, 1/8, 1/4, 1/2 passes first
   float costScale = 0.0f;  // cost mode: the cost at the top of the ramp; 0 = the image's largest
   int tileSize = 16;       // pixels of the pass per tile side
 
@@ -83,6 +84,8 @@ class ProgressiveRenderer {
   void rebind(const SceneGeometryView& view, const Accelerator& accel);
 
   bool finished() const;
+  // The next pass is the first since the last restart (the coarsest preview).
+  bool atFirstPass() const { return m_previewsDone == 0 && m_fullPasses == 0; }
   int samplesPerPixel() const { return m_fullPasses; }
   const RenderOptions& options() const { return m_options; }
   // The displayable image so far: the latest preview until the first full

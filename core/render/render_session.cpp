@@ -370,7 +370,10 @@ void RenderSession::Worker::renderPass() {
   try {
     if (m_options.beforePass) m_options.beforePass();
     m_arena.execute([&] {
-      pass = m_renderer->renderPass(&m_cancel, [this](std::size_t, std::size_t) {
+      // The first pass after a restart always finishes: cancelled by every
+      // edit of a drag, no frame would ever show one.
+      const std::atomic<bool>* cancel = m_renderer->atFirstPass() ? nullptr : &m_cancel;
+      pass = m_renderer->renderPass(cancel, [this](std::size_t, std::size_t) {
         // Between two tiles: answer the picks nothing is queued before.
         if (m_quickPickWaiting.load(std::memory_order_relaxed)) answerQuickPicks();
       });

@@ -5,7 +5,9 @@
 //
 // * post() never waits on rendering: it queues the edit and raises the
 //   cancel flag the pass checks before each tile, so a new edit cuts the pass
-//   short and is visible one preview pass later.
+//   short and is visible one preview pass later. The first pass after a
+//   restart (the coarsest preview) is never cut short: under a stream of
+//   edits (a drag) every frame would be cancelled otherwise.
 // * Between passes the worker drains the queue as one batch: moves, scales
 //   and rotations of one object coalesce into one change (into its add, when
 //   it was added in the same batch), an edit aimed at an object deleted

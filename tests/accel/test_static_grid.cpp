@@ -43,15 +43,24 @@ TEST_CASE("Static grid: one offsets array and one flat id array", "[accel][grid]
   CHECK(s.memoryBytes < 2 * ((s.cells + 1) * sizeof(std::uint32_t) + s.references * sizeof(ObjectId)) + 4096);
 }
 
-TEST_CASE("Static grid: automatic resolution follows the cube root and the aspect", "[accel][grid]") {
+TEST_CASE("Static grid: automatic resolution gives about 27 cubic cells per object", "[accel][grid]") {
   SceneGeometry g;
   addRandomObjects(g, 1000, {glm::vec3(0.0f), glm::vec3(40.0f, 20.0f, 10.0f)}, 1e-2f, 0.5f, 3);
   StaticGrid grid({});
   grid.build(g);
   const glm::ivec3 n = grid.lattice().resolution();
-  CHECK(n.x == 30);  // 3 * cbrt(1000) along the longest axis
-  CHECK(std::abs(n.y - 15) <= 1);
-  CHECK(std::abs(n.z - 8) <= 1);
+  const double cells = double(n.x) * n.y * n.z;
+  CHECK(cells > 0.8 * 27 * 1000);
+  CHECK(cells < 1.25 * 27 * 1000);
+  const glm::dvec3 h = grid.lattice().cellSize();  // about cubic, along the box's aspect
+  CHECK(h.x / h.y == Approx(1.0).epsilon(0.1));
+  CHECK(h.x / h.z == Approx(1.0).epsilon(0.15));
+  // A cube of objects: 3 * cbrt(N) cells a side.
+  SceneGeometry cube;
+  addRandomObjects(cube, 1000, {glm::vec3(0.0f), glm::vec3(10.0f)}, 1e-2f, 0.5f, 4);
+  StaticGrid cubeGrid({});
+  cubeGrid.build(cube);
+  for (int a = 0; a < 3; ++a) CHECK(std::abs(cubeGrid.lattice().resolution()[a] - 30) <= 2);
   // A flat scene keeps one cell across its thin axis, never zero-sized.
   SceneGeometry flat;
   for (int i = 0; i < 50; ++i)

@@ -59,7 +59,7 @@ hgrid_cli_test(help 0 COMMAND --help)
 # `hgrid bench`: its argument errors and usage only; running a suite takes
 # too long for CI. The suites in the order the usage and the error list them
 # (their SuiteInfo::order): a suite added or dropped shows here.
-set(bench_suites fig3 fig4-update fig4-expand update-vs-rebuild branching scaling edit-frame embree convergence)
+set(bench_suites fig3 fig4-update fig4-expand update-vs-rebuild branching scaling edit-frame embree convergence session)
 string(REPLACE ";" ", " bench_known "${bench_suites}")
 string(REPLACE ";" " [^\n]*\n  " bench_usage "${bench_suites}")
 hgrid_cli_test(bench_no_suite 2 STDERR "hgrid bench: expected one SUITE \\(or all\\), got 0 arguments"

@@ -159,14 +159,18 @@ TEST_CASE("RenderSession: after random edits, some mid-pass, the image equals a 
     Scene model = sceneWith(kind);
     EditMaker maker(model, 11u + std::uint32_t(kind), 100);
     // The first edits are posted by the worker itself as a pass starts, so
-    // that pass is cut short: edits that surely arrive mid-pass.
+    // that pass is cut short: edits that surely arrive mid-pass. On every
+    // other pass, as the first pass after a restart is never cut short (it
+    // alternates into step after at most one miss).
     std::deque<Edit> early;
     for (int i = 0; i < 30; ++i) early.push_back(maker.next());
     std::atomic<RenderSession*> live{nullptr};
+    bool postNow = false;
     SessionOptions options;
     options.beforePass = [&] {
       RenderSession* session = live.load();
-      for (int i = 0; i < 2 && session && !early.empty(); ++i) {
+      postNow = !postNow;
+      for (int i = 0; i < 2 && postNow && session && !early.empty(); ++i) {
         session->post(std::move(early.front()));
         early.pop_front();
       }
@@ -188,7 +192,7 @@ TEST_CASE("RenderSession: after random edits, some mid-pass, the image equals a 
     const auto frame = idle(session);
     CHECK(frame->error.empty());
     CHECK(frame->converged);
-    CHECK(frame->stats.passesCancelled >= 15);
+    CHECK(frame->stats.passesCancelled >= 10);
     requireSameObjects(session.snapshot().get(), model);
     // Embree's BVH differs between a refitted and a fresh build, and with
     // it the order of its ray/triangle tests; our structures agree exactly.
@@ -491,7 +495,13 @@ TEST_CASE("RenderSession plays the paper's animated scenes", "[session][animatio
     RenderSession session(scene, options);
     idle(session);
     session.post(edit::SetPlaying{true});
-    std::this_thread::sleep_for(300ms);
+    // Two animation steps: every moving object is posted twice.
+    const auto deadline = SessionClock::now() + kWait;
+    const auto edits = [&] {
+      const auto f = session.latestFrame();
+      return f->stats.editsApplied + f->stats.editsCoalesced;
+    };
+    while (SessionClock::now() < deadline && edits() < 2 * scene.motions.size()) std::this_thread::sleep_for(5ms);
     session.post(edit::SetPlaying{false});
     const auto frame = idle(session);
     CHECK(frame->error.empty());
