@@ -37,7 +37,7 @@ std::optional<RenderMode> parseRenderMode(std::string_view name) {
 
 void checkRenderOptions(const RenderOptions& options) {
   if (options.width <= 0 || options.height <= 0 || options.spp <= 0 || options.tileSize <= 0 ||
-      options.trace.areaLightSamplesPerAxis <= 0 || options.trace.maxDepth < 0)
+      options.trace.areaLightSamplesPerAxis <= 0 || options.trace.maxDepth < 0 || options.previewMaxDepth < 0)
     throw std::invalid_argument("render options: size, spp, tile size and light samples must be positive (got " +
                                 std::to_string(options.width) + "x" + std::to_string(options.height) + ", " +
                                 std::to_string(options.spp) + " spp)");
@@ -49,16 +49,17 @@ void checkRenderOptions(const RenderOptions& options) {
 
 ProgressiveRenderer::ProgressiveRenderer(const Scene& scene, const SceneGeometryView& view, const Accelerator& accel,
                                          RenderOptions options)
-    : m_options(options), m_scene(scene), m_tracer(std::in_place, scene, view, accel, options.trace),
+    : m_options(options), m_scene(scene),
       m_camera(scene.camera, options.width, options.height) {
   checkRenderOptions(options);
   m_film.resize(options.width, options.height);
   m_preview = Image(options.width, options.height);
+  rebind(view, accel);
   restart();
 }
 
 void ProgressiveRenderer::restart() {
-  m_film.clear();
+  m_filmStale = true;  // cleared by the first full pass: a restart in a drag costs nothing
   m_previewBlocks.clear();
   // A preview is useful only while its blocks are smaller than the image;
   // the coarsest, for the time to the first frame of a large image.
@@ -77,6 +78,9 @@ void ProgressiveRenderer::setCamera(const Camera& camera) {
 
 void ProgressiveRenderer::rebind(const SceneGeometryView& view, const Accelerator& accel) {
   m_tracer.emplace(m_scene, view, accel, m_options.trace);
+  TraceOptions preview = m_options.trace;
+  preview.maxDepth = std::min(preview.maxDepth, m_options.previewMaxDepth);
+  m_previewTracer.emplace(m_scene, view, accel, preview);
 }
 
 bool ProgressiveRenderer::finished() const { return m_fullPasses >= m_options.spp; }
@@ -85,13 +89,13 @@ int ProgressiveRenderer::currentBlockSize() const {
   return m_previewsDone < m_previewBlocks.size() ? m_previewBlocks[m_previewsDone] : 1;
 }
 
-glm::vec3 ProgressiveRenderer::sample(float px, float py, Pcg32& rng) const {
+glm::vec3 ProgressiveRenderer::sample(const Tracer& tracer, float px, float py, Pcg32& rng) const {
   const Ray ray = m_camera.ray(px, py);
   switch (m_options.mode) {
-    case RenderMode::Shaded: return m_tracer->radiance(ray, rng);
-    case RenderMode::Normals: return m_tracer->normalColor(ray);
+    case RenderMode::Shaded: return tracer.radiance(ray, rng);
+    case RenderMode::Normals: return tracer.normalColor(ray);
     case RenderMode::Cost: {
-      const TraversalCounters c = m_tracer->cost(ray);
+      const TraversalCounters c = tracer.cost(ray);
       return {float(c.cellsVisited), float(c.objectsTested), float(c.cellsVisited + c.objectsTested)};
     }
   }
@@ -103,7 +107,13 @@ PassResult ProgressiveRenderer::renderPass(const std::atomic<bool>* cancel, cons
   const int block = currentBlockSize();
   const int W = m_options.width, H = m_options.height;
   const int passW = ceilDiv(W, block), passH = ceilDiv(H, block);
-  const int tile = m_options.tileSize;
+  // Previews in tiles of half the side: the 1/16 pass of a 512 image is
+  // 32 x 32 and would otherwise be 4 tiles for all the threads.
+  const int tile = block > 1 ? std::max(1, m_options.tileSize / 2) : m_options.tileSize;
+  if (block == 1 && m_filmStale) {
+    m_film.clear();
+    m_filmStale = false;
+  }
   const int tilesX = ceilDiv(passW, tile), tilesY = ceilDiv(passH, tile);
   const std::size_t tileCount = std::size_t(tilesX) * std::size_t(tilesY);
   std::atomic<std::size_t> tilesDone{0};
@@ -128,14 +138,14 @@ PassResult ProgressiveRenderer::renderPass(const std::atomic<bool>* cancel, cons
           const std::size_t pixel = m_film.index(x, y);
           Pcg32 rng = sampleRng(m_options.seed, pixel, m_film.samples(pixel));
           const float jx = rng.uniform(), jy = rng.uniform();
-          m_film.add(pixel, sample(float(x) + jx, float(y) + jy, rng));
+          m_film.add(pixel, sample(*m_tracer, float(x) + jx, float(y) + jy, rng));
         } else {
           // Preview: one ray through the centre of the block, clipped to the image.
           const int bx0 = x * block, by0 = y * block;
           const int bx1 = std::min(bx0 + block, W), by1 = std::min(by0 + block, H);
           Pcg32 rng = sampleRng(m_options.seed, std::size_t(y) * std::size_t(passW) + std::size_t(x), 0,
                                 std::uint64_t(block));
-          const glm::vec3 value = sample(0.5f * float(bx0 + bx1), 0.5f * float(by0 + by1), rng);
+          const glm::vec3 value = sample(*m_previewTracer, 0.5f * float(bx0 + bx1), 0.5f * float(by0 + by1), rng);
           for (int py = by0; py < by1; ++py)
             for (int px = bx0; px < bx1; ++px) m_preview.at(px, py) = value;
         }

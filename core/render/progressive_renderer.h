@@ -44,6 +44,7 @@ struct RenderOptions {
   std::uint64_t seed = 1;
   TraceOptions trace;
   bool previews = true;    // run the 1/16, 1/8, 1/4, 1/2 passes first
+  int previewMaxDepth = 1;  // mirror bounces in previews (at most trace.maxDepth): a drag's frames come sooner
   float costScale = 0.0f;  // cost mode: the cost at the top of the ramp; 0 = the image's largest
   int tileSize = 16;       // pixels of the pass per tile side
 
@@ -96,13 +97,15 @@ class ProgressiveRenderer {
 
  private:
   int currentBlockSize() const;  // of the next pass: 8, 4, 2 or 1
-  glm::vec3 sample(float px, float py, Pcg32& rng) const;
+  glm::vec3 sample(const Tracer& tracer, float px, float py, Pcg32& rng) const;
 
   RenderOptions m_options;
   const Scene& m_scene;
-  std::optional<Tracer> m_tracer;  // re-made by rebind()
+  std::optional<Tracer> m_tracer;         // re-made by rebind()
+  std::optional<Tracer> m_previewTracer;  // the same, with previewMaxDepth
   PinholeCamera m_camera;
   Film m_film;
+  bool m_filmStale = true;  // holds samples of before the last restart
   Image m_preview;
   std::vector<int> m_previewBlocks;  // still to run, in order
   std::size_t m_previewsDone = 0;
