@@ -231,10 +231,14 @@ BenchReport runSessionSuite(const BenchContext& context) {
 
   // The first render, undisturbed: what one pass of each kind costs.
   double firstPreviewMs = 0.0;
+  int firstPreviewBlock = 0;
   std::vector<double> fullMs, fullMrays;
   for (const FrameRecord& r : frames) {
     if (r.at >= dragStart) break;
-    if (r.blockSize == 8 && firstPreviewMs == 0.0) firstPreviewMs = r.traceMs;
+    if (r.blockSize > 1 && firstPreviewBlock == 0) {  // the coarsest preview
+      firstPreviewMs = r.traceMs;
+      firstPreviewBlock = r.blockSize;
+    }
     if (r.blockSize == 1 && r.traceMs > 0.0) {
       fullMs.push_back(r.traceMs);
       fullMrays.push_back(r.mraysPerSecond);
@@ -253,13 +257,14 @@ BenchReport runSessionSuite(const BenchContext& context) {
   report.setHeadline("full_frames", double(fullFrames));
   report.setHeadline("passes_cancelled", double(passesCancelled));
   report.setHeadline("session_oldest_edit_latency_p99_ms", q(sessionLatency, 0.99));
-  report.setHeadline("first_preview8_ms", firstPreviewMs);
+  report.setHeadline("first_preview_ms", firstPreviewMs);
+  report.setHeadline("first_preview_block", firstPreviewBlock);
   report.setHeadline("first_full_pass_ms", q(fullMs, 0.5));
   report.setHeadline("first_full_pass_mrays_per_s", q(fullMrays, 0.5));
   context.log << "  " << posts.size() << " moves, " << dragFrames << " frames (" << fullFrames
               << " full resolution), " << passesCancelled << " passes cancelled; edit latency p50 " << p50
               << " ms, p99 " << p99 << " ms; frame every " << q(intervals, 0.5)
-              << " ms (median); undisturbed 1/8 preview " << firstPreviewMs << " ms\n";
+              << " ms (median); undisturbed first preview (1/" << firstPreviewBlock << ") " << firstPreviewMs << " ms\n";
 
   report.addPlot({.file = "session-latency-cdf.png",
                   .title = "Edit to visible: a sphere dragged, a move every 5 ms",
@@ -281,7 +286,8 @@ BenchReport runSessionSuite(const BenchContext& context) {
   report.addNote("goal: edit_latency_p99_ms < 16.7 (one 60 Hz frame) on this machine (" +
                  std::to_string(std::thread::hardware_concurrency()) + " hardware threads)");
   report.addNote("builtin:sphereflake (" + std::to_string(objects) + " objects), hgrid, " + std::to_string(side) + "x" +
-                 std::to_string(side) + ", previews 1/8, 1/4, 1/2 then 4 spp; the level-1 sphere " +
+                 std::to_string(side) + ", previews 1/16 (from 256 a side), 1/8, 1/4, 1/2 with one mirror bounce, then 4 spp; "
+                 "the first pass after a restart always finishes; the level-1 sphere " +
                  std::to_string(id) + " moved along a circle of radius 0.25 at 0.5 turns/s, a move every 5 ms for " +
                  std::to_string(int(dragSeconds)) + " s after the first render converged");
   report.addNote("latency = first published frame with editSeq >= the edit's seq - the time just before post(); "
@@ -289,10 +295,10 @@ BenchReport runSessionSuite(const BenchContext& context) {
                  "median pass time of those frames (previews included); mrays_per_s_p50 over those frames");
   report.addNote("session_oldest_edit_latency_p99_ms: the session's own SessionStats::editLatencyMs (post to "
                  "publication of the oldest edit a frame first shows), a cross-check");
-  report.addNote("first_preview8_ms, first_full_pass_ms, first_full_pass_mrays_per_s: the passes of the first "
+  report.addNote("first_preview_ms (of block first_preview_block), first_full_pass_ms, first_full_pass_mrays_per_s: the passes of the first "
                  "render, before the drag (rays = every ray the tracer casts: primary, shadow, mirror)");
   if (dragFrames == 0)
-    report.addNote("no pass finished during the drag: each move cancels the running pass, and the 1/8 preview "
+    report.addNote("no pass finished during the drag: each move cancels the running pass, and the coarsest preview "
                    "alone takes longer than the 5 ms between moves, so every edit waited for the drag to end");
   if (unshown > 0 || overflow > 0 || failed > 0 || rebuilds > 0)
     report.addNote(std::to_string(unshown) + " edits never shown, " + std::to_string(overflow) +
