@@ -286,7 +286,7 @@ BenchReport runSessionSuite(const BenchContext& context) {
   report.addNote("goal: edit_latency_p99_ms < 16.7 (one 60 Hz frame) on this machine (" +
                  std::to_string(std::thread::hardware_concurrency()) + " hardware threads)");
   report.addNote("builtin:sphereflake (" + std::to_string(objects) + " objects), hgrid, " + std::to_string(side) + "x" +
-                 std::to_string(side) + ", previews 1/16 (from 256 a side), 1/8, 1/4, 1/2 with one mirror bounce, then 4 spp; "
+                 std::to_string(side) + ", previews 1/32 (from 512 a side), 1/16 (from 256), 1/8, 1/4, 1/2 with one mirror bounce, then 4 spp; "
                  "the first pass after a restart always finishes; the level-1 sphere " +
                  std::to_string(id) + " moved along a circle of radius 0.25 at 0.5 turns/s, a move every 5 ms for " +
                  std::to_string(int(dragSeconds)) + " s after the first render converged");

@@ -96,10 +96,10 @@ namespace {
 // axis thinner than a cell counts as one cell thick (a flat scene is not a
 // zero volume). The cell edge h solves h^3 * k N = prod max(extent, h);
 // starting from the cube's h, the largest, the iteration only shrinks h and
-// settles in a few rounds. Given a typical object diagonal, h then moves
-// towards twice that, within [h / 2, h]: objects that cluster (the
-// sphereflake over its wide floor) get cells that fit them.
-double automaticLongestAxisCells(const glm::dvec3& extent, std::size_t objectCount, double typicalDiagonal) {
+// settles in a few rounds. (Leaves sized for the median object instead, up
+// to 8 times the cells, made the sphereflake 12% faster and 10^4 scattered
+// objects of mixed sizes 15-30% slower: not taken.)
+double automaticLongestAxisCells(const glm::dvec3& extent, std::size_t objectCount) {
   const double longest = std::max({extent.x, extent.y, extent.z});
   const double cells = kCellsPerObject * double(std::max<std::size_t>(objectCount, 1));
   double h = longest / std::cbrt(cells);
@@ -109,7 +109,6 @@ double automaticLongestAxisCells(const glm::dvec3& extent, std::size_t objectCou
     if (next >= h * (1.0 - 1e-6)) break;
     h = next;
   }
-  if (typicalDiagonal > 0.0) h = std::clamp(2.0 * typicalDiagonal, 0.5 * h, h);
   return longest / h;
 }
 
@@ -149,7 +148,7 @@ GridLattice fitLattice(const Aabb& objectBounds, const ResolutionRequest& reques
   // Cells along the longest axis, then the others in proportion.
   double target = request.longestAxisCells > 0
                       ? double(request.longestAxisCells)
-                      : std::clamp(std::round(automaticLongestAxisCells(extent, request.objectCount, request.typicalObjectDiagonal)), 1.0,
+                      : std::clamp(std::round(automaticLongestAxisCells(extent, request.objectCount)), 1.0,
                                    double(kMaxAutoCells));
   glm::ivec3 resolution(1);
   for (;;) {

@@ -100,9 +100,6 @@ struct ResolutionRequest {
   std::size_t objectCount = 0;
   std::size_t maxCells = 1u << 22;  // memory cap
   int powerOf = 0;                // if > 1, every axis count is a power of it (hgrid)
-  // Automatic only: with a typical (median) object diagonal, cells down to
-  // half the edge (8 times as many) while that object spans less than two.
-  double typicalObjectDiagonal = 0.0;
 };
 
 // The lattice over the objects' bounds: every axis given a minimum thickness

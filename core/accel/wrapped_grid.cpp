@@ -45,17 +45,6 @@ WrappedRun wrappedRun(int lo, int hi, int start, int n) {
   const int length = hi - lo + 1;
   return length >= n ? WrappedRun{0, n, n} : WrappedRun{start, length, n};
 }
-// The median of the objects' box diagonals (0 for none).
-double medianDiagonal(const SceneGeometry& geometry, const std::vector<ObjectId>& ids) {
-  if (ids.empty()) return 0.0;
-  std::vector<float> diagonals;
-  diagonals.reserve(ids.size());
-  for (ObjectId id : ids) diagonals.push_back(geometry.bounds(id).diagonal());
-  const auto middle = diagonals.begin() + std::ptrdiff_t(diagonals.size() / 2);
-  std::nth_element(diagonals.begin(), middle, diagonals.end());
-  return double(*middle);
-}
-
 }  // namespace
 
 WrappedGrid::WrappedGrid(const WrappedGridConfig& config) : m_config(config) {
@@ -65,20 +54,15 @@ WrappedGrid::WrappedGrid(const WrappedGridConfig& config) : m_config(config) {
                                   std::to_string(config.branching));
     m_shiftPerLevel = config.branching == 2 ? 1 : 2;
   }
-  setUpLevels(Aabb{}, {});
+  setUpLevels(Aabb{}, 0);
   m_hasLattice = false;
 }
 
-void WrappedGrid::setUpLevels(const Aabb& bounds, const std::vector<ObjectId>& ids) {
-  // The hierarchical grid sizes its leaves for the typical object: the big
-  // ones live at the levels above.
+void WrappedGrid::setUpLevels(const Aabb& bounds, std::size_t objectCount) {
   const GridLattice leaf = fitLattice(bounds, {.longestAxisCells = m_config.resolution,
-                                               .objectCount = ids.size(),
+                                               .objectCount = objectCount,
                                                .maxCells = kMaxLeafCells,
-                                               .powerOf = m_config.hierarchical ? m_config.branching : 0,
-                                               .typicalObjectDiagonal = m_config.hierarchical && m_geometry
-                                                                            ? medianDiagonal(*m_geometry, ids)
-                                                                            : 0.0});
+                                               .powerOf = m_config.hierarchical ? m_config.branching : 0});
   m_levels.assign(1, leaf);
   m_fullDepth = 0;
   if (m_config.hierarchical) {
@@ -116,13 +100,13 @@ void WrappedGrid::build(const SceneGeometry& geometry) {
   m_objectCount = 0;
   m_rebuilds = 0;
   const std::vector<ObjectId> ids = geometry.liveIds();
-  setUpLevels(geometry.sceneBounds(), ids);
+  setUpLevels(geometry.sceneBounds(), ids.size());
   m_hasLattice = !ids.empty();
   for (ObjectId id : ids) place(id, locate(id));
 }
 
 void WrappedGrid::insert(ObjectId id) {
-  if (!m_hasLattice) setUpLevels(m_geometry->bounds(id), {id});
+  if (!m_hasLattice) setUpLevels(m_geometry->bounds(id), 1);
   const Placement at = locate(id);
   bool grew;
   if (homeLevel(id) == at.level && sameRange(m_homeRange[id], at.range)) {
@@ -274,7 +258,7 @@ void WrappedGrid::rebuild() {
     m_home[id] = -1;
   }
   m_objectCount = 0;
-  setUpLevels(bounds, ids);
+  setUpLevels(bounds, ids.size());
   for (ObjectId id : ids) place(id, locate(id));
 }
 

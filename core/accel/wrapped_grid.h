@@ -92,7 +92,7 @@ class WrappedGrid {
     bool outside = false;
   };
 
-  void setUpLevels(const Aabb& bounds, const std::vector<ObjectId>& ids);
+  void setUpLevels(const Aabb& bounds, std::size_t objectCount);
   Placement locate(ObjectId id) const;
   bool place(ObjectId id, const Placement& at);  // true when the logical box grew
   void unplace(ObjectId id);

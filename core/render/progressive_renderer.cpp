@@ -12,9 +12,10 @@ namespace hgrid {
 
 namespace {
 
-constexpr int kPreviewBlocks[] = {16, 8, 4, 2};
-// The 1/16 preview only for images this large: it then has 16 blocks a side.
-constexpr int kSixteenthPreviewMinSide = 256;
+constexpr int kPreviewBlocks[] = {32, 16, 8, 4, 2};
+// The 1/32 and 1/16 previews only while they have this many blocks along the
+// longer side (images of 512 and 256 pixels or more).
+constexpr int kCoarsePreviewMinBlocks = 16;
 
 int ceilDiv(int a, int b) { return (a + b - 1) / b; }
 
@@ -66,7 +67,7 @@ void ProgressiveRenderer::restart() {
   const int side = std::max(m_options.width, m_options.height);
   if (m_options.previews)
     for (int b : kPreviewBlocks)
-      if (b < side && (b < 16 || side >= kSixteenthPreviewMinSide)) m_previewBlocks.push_back(b);
+      if (b < side && (b <= 8 || side / b >= kCoarsePreviewMinBlocks)) m_previewBlocks.push_back(b);
   m_previewsDone = 0;
   m_fullPasses = 0;
 }

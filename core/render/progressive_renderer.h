@@ -1,8 +1,9 @@
 // The progressive schedule of the viewport and the one-shot render of the
 // command line (DESIGN.md, "render/"). A ProgressiveRenderer runs one pass
-// per renderPass() call: previews at 1/16 (images of 256 pixels a side or
-// more), 1/8, 1/4 and 1/2 resolution (one ray per block of 16x16 ... 2x2
-// pixels, the block filled with its value), then
+// per renderPass() call: previews at 1/32 and 1/16 (for images of 512 and
+// 256 pixels a side or more: 16 blocks a side at least), 1/8, 1/4 and 1/2
+// resolution (one ray per block of 32x32 ... 2x2 pixels, the block filled
+// with its value, with at most previewMaxDepth mirror bounces), then
 // full resolution passes of one jittered sample per pixel, accumulated in a
 // Film until the target samples per pixel. A pass is tile-parallel on oneTBB
 // and checks a cancel flag before each tile; a cancelled pass is not counted
@@ -43,7 +44,7 @@ struct RenderOptions {
   RenderMode mode = RenderMode::Shaded;
   std::uint64_t seed = 1;
   TraceOptions trace;
-  bool previews = true;    // run the 1/16, 1/8, 1/4, 1/2 passes first
+  bool previews = true;    // run the 1/32, 1/16, 1/8, 1/4, 1/2 passes first
   int previewMaxDepth = 1;  // mirror bounces in previews (at most trace.maxDepth): a drag's frames come sooner
   float costScale = 0.0f;  // cost mode: the cost at the top of the ramp; 0 = the image's largest
   int tileSize = 16;       // pixels of the pass per tile side
