@@ -1,5 +1,6 @@
 #include "render/render_session.h"
 
+#include <algorithm>
 #include <atomic>
 #include <condition_variable>
 #include <deque>
@@ -65,8 +66,12 @@ struct RenderSession::Worker {
   std::optional<SceneObjectId> pickAt(int x, int y) const;
   void swapInRebuild();
   void startRebuildIfDue();
-  bool animationStepDue() const;
-  void postAnimationStep();
+  bool animationStepDue() const;  // playing, a frame shown, and a moving object there
+  bool postAnimationStep();       // false when no moving object is there
+  void recoverFrom(const std::exception& error);
+  bool sceneChangedSince(std::uint64_t editsBefore) const {
+    return m_stats.editsApplied + m_stats.editsCoalesced != editsBefore;
+  }
   void renderPass();
   void remakeRenderer();
   void refreshOverlay();
@@ -83,7 +88,9 @@ struct RenderSession::Worker {
   std::uint64_t m_lastSeq = 0;
   bool m_isIdle = false;
   bool m_stop = false;
+  bool m_batchTaken = false;  // the worker holds a batch it has not applied yet
   std::atomic<bool> m_cancel{false};           // the pass in progress stops at its next tile
+  std::atomic<bool> m_stopping{false};         // the same for the first pass: only at shutdown
   std::atomic<bool> m_quickPickWaiting{false};  // m_quickPicks is not empty
 
   mutable std::mutex m_frameMutex;
@@ -95,6 +102,7 @@ struct RenderSession::Worker {
   SessionWorld m_world;
   std::unique_ptr<ProgressiveRenderer> m_renderer;
   bool m_failed = false;  // the last pass threw; wait for an edit
+  bool m_rebuildFailed = false;  // no background rebuild until the scene changes
   bool m_playing = false;
   float m_animationTime = 0.0f;  // seconds of animation played before m_playStart
   SessionClock::time_point m_playStart;
@@ -128,6 +136,7 @@ RenderSession::Worker::~Worker() {
     std::lock_guard lock(m_mutex);
     m_stop = true;
     m_cancel = true;
+    m_stopping = true;
   }
   m_wake.notify_all();
   m_thread.join();
@@ -142,7 +151,9 @@ RenderSession::Worker::~Worker() {
 std::uint64_t RenderSession::Worker::post(Edit edit) {
   std::lock_guard lock(m_mutex);
   const std::uint64_t seq = ++m_lastSeq;
-  if (std::holds_alternative<edit::Pick>(edit) && m_queue.empty()) {
+  // A pick with nothing before it, not even a batch the worker has taken
+  // and not yet applied, is answered between two tiles.
+  if (std::holds_alternative<edit::Pick>(edit) && m_queue.empty() && !m_batchTaken) {
     m_quickPicks.push_back(std::get<edit::Pick>(std::move(edit)));
     m_quickPickWaiting.store(true, std::memory_order_release);
   } else {
@@ -185,18 +196,45 @@ void RenderSession::Worker::run() {
       if (m_stop) return;
       batch.assign(std::make_move_iterator(m_queue.begin()), std::make_move_iterator(m_queue.end()));
       m_queue.clear();
+      m_batchTaken = !batch.empty();
       m_cancel.store(false, std::memory_order_relaxed);
     }
-    answerQuickPicks();
-    if (!batch.empty()) applyBatch(batch);
-    swapInRebuild();
-    startRebuildIfDue();
-    if (animationStepDue()) {
-      postAnimationStep();
-      continue;  // drained and applied like any edit
+    try {
+      answerQuickPicks();  // posted before anything in the batch
+      if (!batch.empty()) applyBatch(batch);
+      {
+        std::lock_guard lock(m_mutex);
+        m_batchTaken = false;
+      }
+      swapInRebuild();
+      startRebuildIfDue();
+      if (animationStepDue() && postAnimationStep()) continue;  // drained and applied like any edit
+      renderPass();
+    } catch (const std::exception& error) {
+      recoverFrom(error);
     }
-    renderPass();
   }
+}
+
+void RenderSession::Worker::recoverFrom(const std::exception& error) {
+  // Out of memory, a thread that would not start: the world may be half
+  // way through a flush, so it is made again from the scene, and the
+  // failure is published as a value.
+  {
+    std::lock_guard lock(m_mutex);
+    m_batchTaken = false;
+  }
+  std::string message = std::string("session: ") + error.what();
+  try {
+    m_world.setChangeLog(nullptr);
+    m_rebuild.abandon();
+    m_world.rebuild();
+    remakeRenderer();
+  } catch (const std::exception& again) {
+    message += std::string("; making the structure again: ") + again.what();
+  }
+  m_failed = true;
+  if (m_renderer) publish(PassResult{PassResult::Kind::Cancelled, 1, m_renderer->samplesPerPixel()}, 0.0, message);
 }
 
 bool RenderSession::Worker::hasWork() const {
@@ -225,11 +263,21 @@ void RenderSession::Worker::applyBatch(std::vector<Posted>& batch) {
   m_newestUnshown = batch.back().postedAt;
   m_appliedSeq = batch.back().seq;
   m_unshown = true;
-  m_failed = false;  // an edit: try again
+  if (!std::all_of(batch.begin(), batch.end(), [](const Posted& p) { return isRequest(p.edit); }))
+    m_failed = false;  // an edit: try again
+  if (sceneChangedSince(sceneBefore)) m_rebuildFailed = false;
 
-  const bool sceneChanged = m_stats.editsApplied + m_stats.editsCoalesced != sceneBefore;
-  if (effects.structureReplaced || m_render != optionsBefore || m_playing != playingBefore)
-    remakeRenderer();
+  const bool sceneChanged = sceneChangedSince(sceneBefore);
+  if (effects.structureReplaced || m_render != optionsBefore || m_playing != playingBefore) {
+    try {
+      remakeRenderer();
+    } catch (const std::exception& error) {  // no memory for the new film: the old options stay
+      if (!m_errors.empty()) m_errors += "; ";
+      m_errors += std::string("render options: ") + error.what();
+      m_render = optionsBefore;
+      remakeRenderer();
+    }
+  }
   else if (effects.cameraChanged)
     m_renderer->setCamera(m_world.scene().camera);  // restarts, the structure untouched
   else if (sceneChanged)
@@ -283,7 +331,10 @@ void RenderSession::Worker::applySceneEdit(SceneEdit&& e, BatchEffects& effects)
   }
   if constexpr (std::is_same_v<Kind, edit::SetCamera>) effects.cameraChanged = true;
   if constexpr (replaces) effects.structureReplaced = true;
-  if constexpr (std::is_same_v<Kind, edit::LoadScene>) m_animationTime = 0.0f;
+  if constexpr (std::is_same_v<Kind, edit::LoadScene>) {
+    m_animationTime = 0.0f;
+    m_playStart = SessionClock::now();
+  }
 }
 
 void RenderSession::Worker::setPlaying(bool playing) {
@@ -325,7 +376,7 @@ std::optional<SceneObjectId> RenderSession::Worker::pickAt(int x, int y) const {
 }
 
 void RenderSession::Worker::startRebuildIfDue() {
-  if (m_rebuild.running() || !m_world.rebuildDue()) return;
+  if (m_rebuildFailed || m_rebuild.running() || !m_world.rebuildDue()) return;
   m_rebuild.start(m_world.view().geometry, m_world.scene().settings, m_options.beforeRebuildSwap,
                   [this] { wake(); });
   m_world.setChangeLog(&m_rebuild.log());
@@ -337,9 +388,11 @@ void RenderSession::Worker::swapInRebuild() {
   try {
     BackgroundRebuild::Result rebuilt = m_rebuild.finish();
     m_world.swapIn(std::move(rebuilt.view), std::move(rebuilt.accel));
-  } catch (const std::exception& error) {  // the live structure goes on
+  } catch (const std::exception& error) {  // the live structure goes on; no retry until the next edit
     if (!m_errors.empty()) m_errors += "; ";
     m_errors += std::string("background rebuild: ") + error.what();
+    m_rebuildFailed = true;
+    publishIfConverged();
     return;
   }
   m_renderer->rebind(m_world.view(), m_world.accel());
@@ -354,13 +407,21 @@ void RenderSession::Worker::publishIfConverged() {
 }
 
 bool RenderSession::Worker::animationStepDue() const {
-  return m_playing && !m_world.scene().motions.empty() && m_renderer->samplesPerPixel() >= 1;
+  if (!m_playing || m_renderer->samplesPerPixel() < 1) return false;
+  const auto& motions = m_world.scene().motions;
+  return std::any_of(motions.begin(), motions.end(),
+                     [&](const MotionPath& m) { return m_world.geometryIdOf(m.object).has_value(); });
 }
 
-void RenderSession::Worker::postAnimationStep() {
+bool RenderSession::Worker::postAnimationStep() {
   const float t = animationTime();
+  bool posted = false;
   for (const MotionPath& motion : m_world.scene().motions)
-    if (m_world.geometryIdOf(motion.object)) post(edit::Move{motion.object, motion.positionAt(t)});
+    if (m_world.geometryIdOf(motion.object)) {
+      post(edit::Move{motion.object, motion.positionAt(t)});
+      posted = true;
+    }
+  return posted;
 }
 
 void RenderSession::Worker::renderPass() {
@@ -372,7 +433,7 @@ void RenderSession::Worker::renderPass() {
     m_arena.execute([&] {
       // The first pass after a restart always finishes: cancelled by every
       // edit of a drag, no frame would ever show one.
-      const std::atomic<bool>* cancel = m_renderer->atFirstPass() ? nullptr : &m_cancel;
+      const std::atomic<bool>* cancel = m_renderer->atFirstPass() ? &m_stopping : &m_cancel;
       pass = m_renderer->renderPass(cancel, [this](std::size_t, std::size_t) {
         // Between two tiles: answer the picks nothing is queued before.
         if (m_quickPickWaiting.load(std::memory_order_relaxed)) answerQuickPicks();
@@ -440,7 +501,12 @@ void RenderSession::Worker::publish(const PassResult& pass, double traceMs, std:
     std::lock_guard lock(m_frameMutex);
     m_frame = std::move(frame);
   }
-  if (m_options.onFrame) m_options.onFrame();
+  if (!m_options.onFrame) return;
+  try {
+    m_options.onFrame();
+  } catch (const std::exception& error) {  // the consumer's fault: told in the next frame
+    m_errors += std::string("onFrame: ") + error.what();
+  }
 }
 
 RenderSession::RenderSession(Scene scene, RenderOptions render, SessionOptions options)

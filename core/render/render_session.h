@@ -36,8 +36,10 @@
 // * Errors are values: an edit the scene rejects (a NaN, an unknown mesh, a
 //   bad render size) is not applied and its message rides on the next frame;
 //   an exception in a pass publishes an error frame with the last image, and
-//   the worker waits for the next edit. The destructor cancels the pass and
-//   joins both threads.
+//   the worker waits for the next edit; any other failure (out of memory)
+//   makes the structure again from the scene and is published the same way.
+//   The destructor cancels the pass (the first one too) and joins both
+//   threads.
 #pragma once
 
 #include <chrono>
@@ -115,8 +117,9 @@ class RenderSession {
 
   std::shared_ptr<const Frame> latestFrame() const;
   // Blocks until every edit posted so far is applied, the render has reached
-  // its spp (or failed), nothing is playing and no rebuild runs; returns the
-  // frame then, or nullptr after the timeout.
+  // its spp (or failed), nothing moves (paused, or no motion path has its
+  // object) and no rebuild runs; returns the frame then, or nullptr after
+  // the timeout.
   std::shared_ptr<const Frame> waitUntilIdle(std::chrono::milliseconds timeout);
 
  private:

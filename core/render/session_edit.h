@@ -1,6 +1,6 @@
 // The edits a RenderSession consumes (DESIGN.md, "Data flow"): what the
 // studio's document posts when the user changes the scene, and the requests
-// it answers between tiles (pick, snapshot). Every edit aimed at an object
+// it answers in queue order (pick, snapshot). Every edit aimed at an object
 // carries the object's stable id; the poster assigns the id of an added
 // object (the document is the editor-side truth), and an id deleted and
 // added again (undo) is the same object back.

@@ -59,11 +59,16 @@ class SessionWorld {
   // Applies a scene edit (session_edit.h). Throws InvalidGeometry or
   // std::invalid_argument, changing nothing, for an edit the scene rejects
   // (a non-finite value, an add of an id in use, a material past the end);
-  // a load that throws keeps the old scene. Load and switch flush first.
+  // a load that throws keeps the old scene. A switch flushes first; a load
+  // drops what is pending.
   EditOutcome apply(const Edit& edit);
   // Brings the marked objects to the geometry and structure, then commits.
   // Shapes were checked when the edits were applied, so nothing is refused.
   void flush();
+
+  // Geometry and structure made again from the scene (after a failure
+  // half way through a flush).
+  void rebuild() { rebuildAll(Scene(m_scene)); }
 
   const Scene& scene() const { return m_scene; }
   const SceneGeometryView& view() const { return *m_view; }

@@ -232,7 +232,8 @@ TEST_CASE("RenderSession rebuilds in the background and replays the edits that a
     applyToScene(model, back);
     session.post(back);
     auto during = session.latestFrame();
-    for (int i = 0; i < 1000 && !(during && during->stats.rebuildRunning && during->editSeq > 1); ++i) {
+    const auto deadline = SessionClock::now() + kWait;
+    while (SessionClock::now() < deadline && !(during && during->stats.rebuildRunning && during->editSeq > 1)) {
       std::this_thread::sleep_for(5ms);
       during = session.latestFrame();
     }
@@ -400,7 +401,8 @@ TEST_CASE("RenderSession plays motion paths through its queue and pauses", "[ses
   session.post(edit::SetPlaying{true});
   std::vector<float> heights;
   std::uint64_t seq = 0;
-  for (int i = 0; i < 400 && heights.size() < 5; ++i) {
+  const auto deadline = SessionClock::now() + kWait;
+  while (SessionClock::now() < deadline && heights.size() < 5) {
     std::this_thread::sleep_for(10ms);
     const auto frame = session.latestFrame();
     if (frame->editSeq > seq) {
@@ -421,21 +423,34 @@ TEST_CASE("RenderSession plays motion paths through its queue and pauses", "[ses
   CHECK(largestDifference(frame->image, reference(paused, smallOptions())) == 0.0f);
 }
 
+TEST_CASE("RenderSession goes idle while playing once no animated object is left", "[session][animation]") {
+  Scene scene = sceneWith(AccelKind::HierarchicalGrid);
+  const SceneObjectId bouncing = scene.objects[3].id;
+  scene.motions.push_back(MotionPath{bouncing, scene.objects[3].transform.translation, {}, {0.0f, 0.0f, 0.5f}, 2.0f, 0.0f});
+  RenderSession session(scene, smallOptions());
+  session.post(edit::SetPlaying{true});
+  session.post(edit::Delete{bouncing});
+  const auto frame = idle(session);  // no busy animation loop without a moving object
+  CHECK(frame->converged);
+}
+
 TEST_CASE("RenderSession publishes latest-wins: a reader holding a frame does not hold the worker",
           "[session]") {
   RenderOptions options = smallOptions();
   options.spp = 64;
-  RenderSession session(sceneWith(AccelKind::HierarchicalGrid), options);
-  std::shared_ptr<const Frame> held;
-  for (int i = 0; i < 1000 && !held; ++i) {
-    held = session.latestFrame();
-    std::this_thread::sleep_for(1ms);
-  }
-  REQUIRE(held);
+  const Scene scene = sceneWith(AccelKind::HierarchicalGrid);
+  RenderSession session(scene, options);
+  const std::shared_ptr<const Frame> held = idle(session);
+  const Image copy = held->image;
+  // An edit restarts the render: new frames while this one is held.
+  Material red = scene.materials[1];
+  red.baseColor = {1.0f, 0.0f, 0.0f};
+  session.post(edit::SetMaterial{1, red});
   const auto frame = idle(session);
   CHECK(frame->number > held->number);
   CHECK(frame->samplesPerPixel == 64);
-  CHECK(held->image.width == options.width);  // still intact
+  CHECK(largestDifference(held->image, copy) == 0.0f);  // still intact
+  CHECK(largestDifference(frame->image, copy) > 0.0f);
 }
 
 TEST_CASE("RenderSession shuts down cleanly mid-pass, answering pending picks", "[session]") {
@@ -449,6 +464,7 @@ TEST_CASE("RenderSession shuts down cleanly mid-pass, answering pending picks", 
     pending = session.pick(64, 64);
   }
   REQUIRE(pending.wait_for(kWait) == std::future_status::ready);
+  CHECK_NOTHROW(pending.get());  // answered (nothing, or what it saw), not a broken promise
 }
 
 }  // namespace hgrid
@@ -486,7 +502,7 @@ TEST_CASE("RenderSession publishes the grid overlay with the selected object's c
 }
 
 TEST_CASE("RenderSession plays the paper's animated scenes", "[session][animation]") {
-  for (const char* spec : {"sphereflake-animated:9", "triangles-animated"}) {
+  for (const char* spec : {"sphereflake-animated:9", "sphereflake-animated:81", "triangles-animated"}) {
     INFO(spec);
     const Scene scene = makeBuiltinScene(spec);
     RenderOptions options = smallOptions();
