@@ -228,13 +228,14 @@ void RenderSession::Worker::recoverFrom(const std::exception& error) {
   try {
     m_world.setChangeLog(nullptr);
     m_rebuild.abandon();
-    m_world.rebuild();
-    remakeRenderer();
+    m_world.rebuild();  // all or nothing: the old structure stays if it throws
+    m_renderer->rebind(m_world.view(), m_world.accel());  // allocates nothing
+    m_renderer->restart();
   } catch (const std::exception& again) {
     message += std::string("; making the structure again: ") + again.what();
   }
   m_failed = true;
-  if (m_renderer) publish(PassResult{PassResult::Kind::Cancelled, 1, m_renderer->samplesPerPixel()}, 0.0, message);
+  publish(PassResult{PassResult::Kind::Cancelled, 1, m_renderer->samplesPerPixel()}, 0.0, message);
 }
 
 bool RenderSession::Worker::hasWork() const {
