@@ -97,7 +97,7 @@ BenchReport runFig4ExpandSuite(const BenchContext& context) {
     const double gridSeconds = updateSeconds[0] + renderTimings[0].median();
     for (std::size_t k = 0; k < kinds.size(); ++k) {
       const AccelStats stats = accels[k]->stats();
-      const bool wrapped = kinds[k] == AccelKind::InteractiveGrid || kinds[k] == AccelKind::HierarchicalGrid;
+      const bool wrapped = isWrappedGrid(kinds[k]);
       if (wrapped && stats.rebuilds > rebuildsSoFar[k]) {
         if (firstRebuild[k] < 0) firstRebuild[k] = frame;
         if (std::find(rebuildFrames.begin(), rebuildFrames.end(), double(frame)) == rebuildFrames.end())

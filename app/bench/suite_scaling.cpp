@@ -148,7 +148,7 @@ std::vector<OpResult> timeInsertRemove(const std::vector<std::unique_ptr<Acceler
     results[a].insertUs = median(timed(times[a].insert)) * perOp;
     results[a].removeUs = median(timed(times[a].remove)) * perOp;
     const AccelKind kind = accels[a]->kind();
-    if (kind == AccelKind::InteractiveGrid || kind == AccelKind::HierarchicalGrid)
+    if (isWrappedGrid(kind))
       results[a].cellsPerInsert = meanCellsWritten(*accels[a], probes);
     results[a].rebuilds = accels[a]->stats().rebuilds;
   }

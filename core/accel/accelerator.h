@@ -117,5 +117,10 @@ std::unique_ptr<Accelerator> makeAccelerator(AccelKind kind, const AccelSettings
 std::string_view accelName(AccelKind kind);
 std::optional<AccelKind> parseAccelKind(std::string_view name);
 const std::vector<AccelKind>& allAccelKinds();
+// The interactive and hierarchical grids: a logical box over a wrapped
+// physical one, and the rebuild threshold.
+inline bool isWrappedGrid(AccelKind kind) {
+  return kind == AccelKind::InteractiveGrid || kind == AccelKind::HierarchicalGrid;
+}
 
 }  // namespace hgrid

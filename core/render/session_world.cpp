@@ -17,10 +17,6 @@ namespace {
 
 std::string objectLabel(SceneObjectId id) { return "object " + std::to_string(id); }
 
-bool isWrappedGrid(AccelKind kind) {
-  return kind == AccelKind::InteractiveGrid || kind == AccelKind::HierarchicalGrid;
-}
-
 }  // namespace
 
 std::unique_ptr<Accelerator> makeLiveAccelerator(const SceneSettings& settings) {

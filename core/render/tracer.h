@@ -23,9 +23,7 @@
 #pragma once
 
 #include <cstdint>
-#include <vector>
 
-#include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 
 #include "accel/accelerator.h"
