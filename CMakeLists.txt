@@ -38,6 +38,7 @@ find_package(TBB REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(assimp REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(Qt6 REQUIRED COMPONENTS Widgets Test)
 
 add_subdirectory(core)
 add_subdirectory(widgets)

@@ -18,10 +18,17 @@ target_compile_definitions(hgrid_bench PRIVATE
   HGRID_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   HGRID_BUILD_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${HGRID_BUILD_TYPE_UPPER}}")
 
-add_executable(hgrid
-  hgrid_main.cpp
+# How a SCENE argument becomes a scene (builtin:NAME, a project, a mesh
+# file), shared by hgrid and hgrid-studio.
+add_library(hgrid_scene_loader STATIC
   cli_args.cpp
   scene_loader.cpp
+)
+target_include_directories(hgrid_scene_loader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hgrid_scene_loader PUBLIC hgrid_core PRIVATE hgrid_warnings)
+
+add_executable(hgrid
+  hgrid_main.cpp
   rays_file.cpp
   check_command.cpp
   info_command.cpp
@@ -34,7 +41,22 @@ add_executable(hgrid
 # Every benchmark suite is one file that registers itself (bench/bench_suites.h).
 file(GLOB HGRID_BENCH_SUITES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/suite_*.cpp)
 target_sources(hgrid PRIVATE ${HGRID_BENCH_SUITES})
-target_link_libraries(hgrid PRIVATE hgrid_core hgrid_bench nlohmann_json::nlohmann_json hgrid_warnings)
+target_link_libraries(hgrid PRIVATE hgrid_core hgrid_scene_loader hgrid_bench nlohmann_json::nlohmann_json hgrid_warnings)
 target_include_directories(hgrid PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The benchmarks find the data folder through this.
 target_compile_definitions(hgrid PRIVATE HGRID_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+
+# hgrid-studio: the editor window. Its document, undo commands, session host
+# and main window are a library, so that the studio's tests drive the same code.
+add_library(hgrid_studio STATIC
+  studio/scene_document.cpp
+  studio/document_commands.cpp
+  studio/session_host.cpp
+  studio/main_window.cpp
+)
+set_target_properties(hgrid_studio PROPERTIES AUTOMOC ON)
+target_include_directories(hgrid_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/studio)
+target_link_libraries(hgrid_studio PUBLIC hgrid_widgets hgrid_scene_loader hgrid_core Qt6::Widgets PRIVATE hgrid_warnings)
+
+add_executable(hgrid-studio studio/studio_main.cpp)
+target_link_libraries(hgrid-studio PRIVATE hgrid_studio hgrid_warnings)

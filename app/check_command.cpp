@@ -19,6 +19,8 @@
 #include "geometry/input_check.h"
 #include "rays_file.h"
 #include "scene/builtin_scenes.h"
+#include "scene/scene_checks.h"
+#include "scene/scene_shapes.h"
 #include "scene_loader.h"
 
 namespace hgrid::cli {
@@ -98,9 +100,9 @@ CheckOptions parseCheckOptions(const ParsedArgs& args) {
   o.edits = args.unsignedOr("--edits", 0, 0, 100'000'000);
   o.raysFile = args.value("--rays-file");
   o.dumpHits = args.value("--dump-hits");
-  o.settings.resolution = int(args.unsignedOr("--resolution", 0, 1, 65536));
+  o.settings.resolution = int(args.unsignedOr("--resolution", 0, 1, kMaxAccelResolution));
   o.settings.branching = int(args.unsignedOr("--branching", 2, 2, 4));
-  if (o.settings.branching == 3) throw InputError("--branching: must be 2 or 4, got 3");
+  if (!isValidBranching(o.settings.branching)) throw InputError("--branching: must be 2 or 4, got 3");
   if (args.has("--threads")) o.threads = args.unsignedOr("--threads", 0, 1, 4096);
   o.asInstance = args.has("--as-instance");
   return o;

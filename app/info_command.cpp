@@ -10,6 +10,7 @@
 #include "accel/accelerator.h"
 #include "cli_args.h"
 #include "io/mesh_checks.h"
+#include "scene/scene_shapes.h"
 #include "scene_loader.h"
 
 namespace hgrid::cli {

@@ -17,6 +17,7 @@
 #include "geometry/input_check.h"
 #include "io/image_io.h"
 #include "render/progressive_renderer.h"
+#include "scene/scene_shapes.h"
 #include "scene_loader.h"
 
 namespace hgrid::cli {

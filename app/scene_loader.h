@@ -7,7 +7,8 @@
 // instances, each holding its own BVH, with the file's materials: the way
 // the studio places imported meshes. Either way it gets a camera that frames
 // it and a light beside the camera, so it renders as is.
-// Commands build the engine's geometry from the result with buildGeometry().
+// Commands build the engine's geometry from the result with buildGeometry()
+// (scene/scene_shapes.h).
 #pragma once
 
 #include <string>

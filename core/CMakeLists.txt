@@ -26,6 +26,9 @@ add_library(hgrid_core STATIC
   accel/embree_accel.cpp
   scene/builtin_scenes.cpp
   scene/scene.cpp
+  scene/scene_shapes.cpp
+  scene/scene_checks.cpp
+  scene/scene_edit.cpp
   render/film.cpp
   render/tracer.cpp
   render/progressive_renderer.cpp

@@ -25,6 +25,7 @@ add_executable(hgrid_core_tests
   accel/test_real_meshes.cpp
   accel/test_scene_geometry.cpp
   scene/test_builtin_scenes.cpp
+  scene/test_scene_edit.cpp
   io/test_mesh_import.cpp
   io/test_project_file.cpp
   io/test_scene_import.cpp
@@ -42,20 +43,36 @@ target_compile_definitions(hgrid_core_tests PRIVATE
   HGRID_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
 # A test case without its data folder prints the skip warning of
 # tests/test_data.h; CTest then reports it as skipped, not passed.
-catch_discover_tests(hgrid_core_tests PROPERTIES SKIP_REGULAR_EXPRESSION "HGRID_DATA_DIR not found")
+# -w NoTests: a name CTest mangled (a ";" in it) matches nothing and fails, never passes.
+catch_discover_tests(hgrid_core_tests EXTRA_ARGS -w NoTests PROPERTIES SKIP_REGULAR_EXPRESSION "HGRID_DATA_DIR not found")
 
 # The render session (worker thread and edit queue) in an executable of its
 # own, so the ThreadSanitizer build of .ci/bootstrap builds just core and this.
 add_executable(hgrid_session_tests
   test_main.cpp
   render/render_fixtures.cpp
-  render/test_session_edit.cpp
   render/test_session_world.cpp
   render/test_render_session.cpp
 )
 target_link_libraries(hgrid_session_tests PRIVATE hgrid_core Catch2::Catch2 hgrid_warnings)
 target_include_directories(hgrid_session_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-catch_discover_tests(hgrid_session_tests)
+catch_discover_tests(hgrid_session_tests EXTRA_ARGS -w NoTests)
 
 # The hgrid command line, run as a script would run it.
 add_subdirectory(app)
+
+# The studio: document, undo commands and the window driven by QTest on the
+# offscreen platform, with the real render session.
+add_executable(hgrid_studio_tests
+  studio/studio_test_main.cpp
+  studio/studio_test_support.cpp
+  studio/test_scene_document.cpp
+  studio/test_main_window.cpp
+  studio/test_screenshot.cpp
+)
+set_target_properties(hgrid_studio_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(hgrid_studio_tests PRIVATE hgrid_studio Qt6::Test Catch2::Catch2 hgrid_warnings)
+target_include_directories(hgrid_studio_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(hgrid_studio_tests PRIVATE HGRID_STUDIO_EXECUTABLE="$<TARGET_FILE:hgrid-studio>")
+add_dependencies(hgrid_studio_tests hgrid-studio)
+catch_discover_tests(hgrid_studio_tests EXTRA_ARGS -w NoTests PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen)

@@ -1,2 +1,20 @@
-# hgrid_widgets (viewport, outliner, property panel, overlays) arrives with the
-# studio issue; it will link hgrid_core and Qt6::Widgets. Nothing builds here yet.
+# hgrid_widgets: the studio's Qt widgets (viewport, overlays, outliner,
+# property panel). They read the document's scene and emit intent signals;
+# the document and its undo commands live in app/studio.
+add_library(hgrid_widgets STATIC
+  camera_navigation.cpp
+  frame_image.cpp
+  number_field.cpp
+  outliner_dock.cpp
+  outliner_model.cpp
+  overlay_painter.cpp
+  property_panel.cpp
+  translate_gizmo.cpp
+  viewport_widget.cpp
+  studio_types.h
+)
+set_target_properties(hgrid_widgets PROPERTIES AUTOMOC ON)
+target_include_directories(hgrid_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# TBB's headers use `emit` as a name: Qt's keywords stay off (Q_EMIT, Q_SLOTS).
+target_compile_definitions(hgrid_widgets PUBLIC QT_NO_KEYWORDS)
+target_link_libraries(hgrid_widgets PUBLIC hgrid_core Qt6::Widgets PRIVATE hgrid_warnings)

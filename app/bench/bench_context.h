@@ -19,6 +19,7 @@
 #include "bench/bench_timing.h"
 #include "render/progressive_renderer.h"
 #include "scene/scene.h"
+#include "scene/scene_shapes.h"
 
 namespace hgrid::bench {
 

@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 
 #include "bench/bench_suites.h"
+#include "scene/scene_shapes.h"
 
 namespace hgrid::bench {
 

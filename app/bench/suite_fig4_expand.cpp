@@ -9,6 +9,7 @@
 #include <algorithm>
 
 #include "bench/bench_suites.h"
+#include "scene/scene_shapes.h"
 
 namespace hgrid::bench {
 

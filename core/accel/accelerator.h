@@ -20,28 +20,13 @@
 #include <string_view>
 #include <vector>
 
+#include "accel/accel_settings.h"
 #include "accel/bvh_tree.h"
 #include "accel/scene_geometry.h"
 #include "geometry/hit.h"
 #include "math/ray.h"
 
 namespace hgrid {
-
-enum class AccelKind { Brute, Grid, InteractiveGrid, HierarchicalGrid, Bvh, Embree };
-
-// How the Embree adapter hands edits to Embree (embree_accel.h says what
-// Embree does in each): rebuild the flat geometries, refit them, or give
-// every object its own scene under a two-level instance scene.
-enum class EmbreeMode { Rebuild, Refit, Instanced };
-
-struct AccelSettings {
-  int resolution = 0;             // cells along the longest axis (leaf level); 0 = automatic
-  int levels = 0;                 // hgrid: number of levels; 0 = from the resolution
-  int branching = 2;              // hgrid: children per axis, 2 or 4
-  float rebuildThreshold = 2.0f;  // igrid/hgrid: rebuild when logical/physical diagonal exceeds this
-  bool skipEmptySpace = true;     // hgrid: jump over cells with nothing below them (ours, not the paper's)
-  EmbreeMode embreeMode = EmbreeMode::Rebuild;  // embree: how edits reach Embree
-};
 
 struct LevelStats {
   int level = 0;
@@ -113,14 +98,5 @@ class Accelerator {
 };
 
 std::unique_ptr<Accelerator> makeAccelerator(AccelKind kind, const AccelSettings& settings = {});
-
-std::string_view accelName(AccelKind kind);
-std::optional<AccelKind> parseAccelKind(std::string_view name);
-const std::vector<AccelKind>& allAccelKinds();
-// The interactive and hierarchical grids: a logical box over a wrapped
-// physical one, and the rebuild threshold.
-inline bool isWrappedGrid(AccelKind kind) {
-  return kind == AccelKind::InteractiveGrid || kind == AccelKind::HierarchicalGrid;
-}
 
 }  // namespace hgrid

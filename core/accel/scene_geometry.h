@@ -5,7 +5,9 @@
 // then tell the structures which id changed.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -15,6 +17,7 @@
 #include "accel/bvh_tree.h"
 #include "accel/mesh_blas.h"
 #include "geometry/hit.h"
+#include "geometry/shape_kind.h"
 #include "geometry/sphere.h"
 #include "geometry/triangle.h"
 
@@ -30,8 +33,8 @@ struct MeshInstance {
 // Throws InvalidGeometry for a null mesh or a non-finite/singular transform.
 MeshInstance makeMeshInstance(MeshBlasPtr blas, const glm::mat4& objectToWorld);
 
-using Shape = std::variant<Sphere, Triangle, MeshInstance>;
-enum class ShapeKind : std::uint8_t { Sphere = 0, Triangle = 1, Mesh = 2 };
+using Shape = std::variant<Sphere, Triangle, MeshInstance>;  // in ShapeKind order
+static_assert(std::is_same_v<std::variant_alternative_t<std::size_t(ShapeKind::Mesh), Shape>, MeshInstance>);
 
 class SceneGeometry {
  public:

@@ -18,6 +18,8 @@
 
 #include "geometry/input_check.h"
 #include "io/scene_import.h"
+#include "scene/scene_checks.h"
+#include "scene/scene_shapes.h"
 
 namespace hgrid {
 
@@ -121,6 +123,16 @@ class Node {
   const std::string& m_file;
 };
 
+// Runs one of scene_checks.h's checks, its complaint at the node's path.
+template <typename Check>
+void checked(const Node& node, Check&& check) {
+  try {
+    check();
+  } catch (const std::invalid_argument& e) {
+    node.fail(e.what());
+  }
+}
+
 constexpr std::array<std::pair<ShapeKind, std::string_view>, 3> kKindNames{{
     {ShapeKind::Sphere, "sphere"},
     {ShapeKind::Triangle, "triangle"},
@@ -154,7 +166,7 @@ Transform readTransform(const Node& node) {
   node.optional("rotation", [&](const Node& n) {
     const std::vector<Node> e = n.elements(4, 4);
     t.rotation = glm::quat(e[0].number(), e[1].number(), e[2].number(), e[3].number());
-    if (std::fabs(glm::length(t.rotation) - 1.0f) > 1e-3f) n.fail("rotation is not a unit quaternion [w, x, y, z]");
+    checked(n, [&] { checkRotation(t.rotation, "rotation"); });
   });
   node.optional("scale", [&](const Node& n) { t.scale = n.vec3(); });
   return t;
@@ -167,9 +179,10 @@ Material readMaterial(const Node& node) {
   node.optional("ambient", [&](const Node& n) { m.ambient = n.number(); });
   node.optional("diffuse", [&](const Node& n) { m.diffuse = n.number(); });
   node.optional("specular", [&](const Node& n) { m.specular = n.number(); });
-  node.optional("phongExponent", [&](const Node& n) { m.phongExponent = n.number(0.0f, 1e6f); });
+  node.optional("phongExponent", [&](const Node& n) { m.phongExponent = n.number(0.0f, kMaxPhongExponent); });
   node.optional("mirror", [&](const Node& n) { m.mirror = n.number(); });
   node.optional("emission", [&](const Node& n) { m.emission = n.vec3(); });
+  checked(node, [&] { checkMaterial(m); });
   return m;
 }
 
@@ -253,23 +266,24 @@ void readCamera(const Node& node, Camera& camera) {
   node.optional("from", [&](const Node& n) { camera.from = n.vec3(); });
   node.optional("at", [&](const Node& n) { camera.at = n.vec3(); });
   node.optional("up", [&](const Node& n) { camera.up = n.vec3(); });
-  node.optional("fov", [&](const Node& n) { camera.fovDegrees = n.number(0.01f, 179.0f); });
-  if (camera.from == camera.at) node.fail("camera 'from' and 'at' are the same point");
-  const glm::vec3 forward = camera.at - camera.from;
-  if (!(glm::length(glm::cross(camera.up, forward)) > 1e-6f * glm::length(camera.up) * glm::length(forward)))
-    node.fail("camera 'up' is zero or parallel to the view direction");
+  node.optional("fov", [&](const Node& n) { camera.fovDegrees = n.number(); });
+  checked(node, [&] { checkCamera(camera); });
 }
 
 void readSettings(const Node& node, SceneSettings& settings) {
   AccelSettings& a = settings.accelSettings;
   node.optional("accel", [&](const Node& n) { settings.accel = readAccel(n); });
-  node.optional("resolution", [&](const Node& n) { a.resolution = int(n.integer(0, 65536)); });
-  node.optional("levels", [&](const Node& n) { a.levels = int(n.integer(0, 32)); });
+  // Field by field, for the JSON path, by scene_checks.h's limits.
+  node.optional("resolution", [&](const Node& n) { a.resolution = int(n.integer(0, kMaxAccelResolution)); });
+  node.optional("levels", [&](const Node& n) { a.levels = int(n.integer(0, kMaxAccelLevels)); });
   node.optional("branching", [&](const Node& n) {
     a.branching = int(n.integer(2, 4));
-    if (a.branching == 3) n.fail("branching must be 2 or 4");
+    if (!isValidBranching(a.branching)) n.fail("branching must be 2 or 4");
   });
-  node.optional("rebuildThreshold", [&](const Node& n) { a.rebuildThreshold = n.number(1.0f, 1e6f); });
+  node.optional("rebuildThreshold", [&](const Node& n) {
+    a.rebuildThreshold = n.number(kMinRebuildThreshold, kMaxRebuildThreshold);
+  });
+  checked(node, [&] { checkSceneSettings(settings); });  // the same rules whole
 }
 
 // Brings an older document up to kProjectVersion, one step per version: a

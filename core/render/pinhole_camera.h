@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include <glm/geometric.hpp>
 
@@ -32,6 +33,30 @@ class PinholeCamera {
     const float v = (1.0f - 2.0f * py / m_height) * m_halfHeight;
     return {m_from, glm::normalize(m_forward + u * m_right + v * m_up)};
   }
+
+  // The inverse of ray(): where a world point lands in the image (pixels from
+  // the top-left corner) and its depth along the view axis; none for a point
+  // on or behind the eye's plane.
+  struct Projected {
+    float x = 0.0f, y = 0.0f, depth = 0.0f;
+  };
+  std::optional<Projected> project(const glm::vec3& world) const {
+    const glm::vec3 d = world - m_from;
+    const float depth = glm::dot(d, m_forward);
+    if (!(depth > 0.0f)) return std::nullopt;
+    const float u = glm::dot(d, m_right) / (depth * m_halfWidth);
+    const float v = glm::dot(d, m_up) / (depth * m_halfHeight);
+    return Projected{0.5f * (u + 1.0f) * m_width, 0.5f * (1.0f - v) * m_height, depth};
+  }
+
+  // The world distance one pixel spans in the plane parallel to the image at
+  // `depth`: what a drag in that plane moves an object by per pixel.
+  float worldPerPixel(float depth) const { return 2.0f * m_halfHeight * depth / m_height; }
+
+  const glm::vec3& eye() const { return m_from; }
+  const glm::vec3& forward() const { return m_forward; }
+  const glm::vec3& right() const { return m_right; }
+  const glm::vec3& up() const { return m_up; }
 
  private:
   glm::vec3 m_from, m_forward{}, m_right{}, m_up{};

@@ -8,7 +8,6 @@
 #include <iterator>
 #include <mutex>
 #include <thread>
-#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -58,8 +57,7 @@ struct RenderSession::Worker {
   };
   void applyBatch(std::vector<Posted>& batch);
   void applyOne(Edit& edit, BatchEffects& effects);
-  template <class SceneEdit>
-  void applySceneEdit(SceneEdit&& edit, BatchEffects& effects);
+  void applyWorldEdit(const Edit& edit, BatchEffects& effects);  // a scene edit or a load
   void setPlaying(bool playing);
   float animationTime() const;  // seconds played, while playing
   void answerQuickPicks();
@@ -311,28 +309,27 @@ void RenderSession::Worker::applyOne(Edit& edit, BatchEffects& effects) {
                    m_overlayCap = e.cellCapPerLevel;
                    effects.overlayChanged = true;
                  },
-                 [&](auto& e) { applySceneEdit(std::move(e), effects); },
+                 [&](auto&) { applyWorldEdit(edit, effects); },  // a scene edit or a load
              },
              edit);
 }
 
-template <class SceneEdit>
-void RenderSession::Worker::applySceneEdit(SceneEdit&& e, BatchEffects& effects) {
-  using Kind = std::decay_t<SceneEdit>;
-  constexpr bool replaces = std::is_same_v<Kind, edit::LoadScene> || std::is_same_v<Kind, edit::SwitchAccel>;
-  if constexpr (replaces) {  // a rebuild of the structure being replaced is of no use
+void RenderSession::Worker::applyWorldEdit(const Edit& edit, BatchEffects& effects) {
+  const bool loads = std::holds_alternative<edit::LoadScene>(edit);
+  const bool replaces = loads || std::holds_alternative<edit::SwitchAccel>(edit);
+  if (replaces) {  // a rebuild of the structure being replaced is of no use
     m_world.setChangeLog(nullptr);
     m_rebuild.abandon();
   }
-  switch (m_world.apply(Edit(std::forward<SceneEdit>(e)))) {
+  switch (m_world.apply(edit)) {
     case EditOutcome::Applied: ++m_stats.editsApplied; break;
     case EditOutcome::Coalesced: ++m_stats.editsCoalesced; break;
     case EditOutcome::Dropped: ++m_stats.editsDropped; break;
     case EditOutcome::Ignored: break;
   }
-  if constexpr (std::is_same_v<Kind, edit::SetCamera>) effects.cameraChanged = true;
-  if constexpr (replaces) effects.structureReplaced = true;
-  if constexpr (std::is_same_v<Kind, edit::LoadScene>) {
+  if (std::holds_alternative<edit::SetCamera>(edit)) effects.cameraChanged = true;
+  if (replaces) effects.structureReplaced = true;
+  if (loads) {
     m_animationTime = 0.0f;
     m_playStart = SessionClock::now();
   }
@@ -470,9 +467,13 @@ void RenderSession::Worker::publish(const PassResult& pass, double traceMs, std:
   frame->failed = !passError.empty();
   if (frame->failed) {
     const std::shared_ptr<const Frame> last = latestFrame();
-    if (last) frame->image = last->image;  // the last good image, not a half-traced one
+    if (last) {  // the last good image, not a half-traced one
+      frame->image = last->image;
+      frame->camera = last->camera;
+    }
   } else {
     frame->image = m_renderer->image();
+    frame->camera = m_world.scene().camera;
   }
   frame->samplesPerPixel = m_renderer->samplesPerPixel();
   frame->blockSize = pass.blockSize;

@@ -11,11 +11,14 @@
 // * Between passes the worker drains the queue as one batch: moves, scales
 //   and rotations of one object coalesce into one change (into its add, when
 //   it was added in the same batch), an edit aimed at an object deleted
-//   earlier in the batch is dropped, and the rest is applied in constant time
-//   per object (scene arrays by swap-remove, geometry set + update). A batch
-//   that changes the scene restarts the progressive schedule; a camera-only
-//   batch restarts it without touching the structure. Requests (pick,
-//   snapshot) are barriers: nothing coalesces across them.
+//   earlier in the batch is dropped, and the rest is applied by the
+//   document's own applyEdit (scene/scene_edit.h) in constant time per
+//   object (found by id in a hash table, geometry set + update); the scene
+//   keeps the document's object order, so a delete or an add before the end
+//   also renumbers the objects behind it. A batch that changes the scene
+//   restarts the progressive schedule; a camera-only batch restarts it
+//   without touching the structure. Requests (pick, snapshot) are barriers:
+//   nothing coalesces across them.
 // * Frames are published latest-wins: after each finished pass the worker
 //   swaps in a new Frame; latestFrame() returns it, and the optional onFrame
 //   callback (called on the worker: it must only notify, e.g. post a queued
@@ -33,8 +36,9 @@
 //   pass the worker posts the moves for the current animation time to its
 //   own queue, so they take the same path as the user's edits (previews are
 //   skipped while playing).
-// * Errors are values: an edit the scene rejects (a NaN, an unknown mesh, a
-//   bad render size) is not applied and its message rides on the next frame;
+// * Errors are values: an edit applyEdit refuses (a NaN, an unknown mesh, a
+//   material past the end) and a bad render size are not applied, are
+//   counted in editsRejected, and their reasons ride on the next frame;
 //   an exception in a pass publishes an error frame with the last image, and
 //   the worker waits for the next edit; any other failure (out of memory)
 //   makes the structure again from the scene and is published the same way.
@@ -79,6 +83,7 @@ struct SessionStats {
 struct Frame {
   std::uint64_t number = 0;  // publication count, from 1
   Image image;               // displayable (see ProgressiveRenderer::image)
+  Camera camera;             // the image's: overlays are projected with it
   int samplesPerPixel = 0;
   int blockSize = 1;         // 8, 4, 2 for a preview, 1 for a full pass
   bool converged = false;    // the target spp is reached

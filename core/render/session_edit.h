@@ -1,61 +1,29 @@
-// The edits a RenderSession consumes (DESIGN.md, "Data flow"): what the
-// studio's document posts when the user changes the scene, and the requests
-// it answers in queue order (pick, snapshot). Every edit aimed at an object
-// carries the object's stable id; the poster assigns the id of an added
-// object (the document is the editor-side truth), and an id deleted and
-// added again (undo) is the same object back.
+// The edits a RenderSession consumes (DESIGN.md, "Data flow"): the scene
+// edits of scene/scene_edit.h, which the session's world applies by the same
+// applyEdit as the studio's document, and the session's own commands and
+// requests (render options, load, play, selection, overlay; pick and
+// snapshot, answered in queue order). Every edit aimed at an object carries
+// the object's stable id; the poster assigns the id of an added object (the
+// document is the editor-side truth), and an id deleted and added again
+// (undo) is the same object back.
 #pragma once
 
-#include <cstdint>
+#include <cstddef>
 #include <functional>
 #include <memory>
 #include <optional>
 #include <string_view>
+#include <type_traits>
 #include <variant>
-
-#include <glm/gtc/quaternion.hpp>
-#include <glm/vec3.hpp>
 
 #include "render/progressive_renderer.h"
 #include "scene/scene.h"
+#include "scene/scene_edit.h"
 
 namespace hgrid::edit {
 
-struct Add {
-  SceneObject object;  // object.id: the id it gets, unused in the scene
-};
-struct Move {
-  SceneObjectId id = 0;
-  glm::vec3 translation{0.0f};
-};
-struct Scale {
-  SceneObjectId id = 0;
-  glm::vec3 scale{1.0f};
-};
-struct Rotate {
-  SceneObjectId id = 0;
-  glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
-};
-struct Delete {
-  SceneObjectId id = 0;
-};
-struct AssignMaterial {  // the object's material index
-  SceneObjectId id = 0;
-  std::uint32_t material = 0;
-};
-struct SetMaterial {  // a material's parameters; index == count appends one
-  std::uint32_t index = 0;
-  Material material;
-};
-struct SetCamera {
-  Camera camera;
-};
 struct SetRenderOptions {  // size, spp, mode, seed, trace depth, previews
   RenderOptions options;
-};
-struct SwitchAccel {  // another structure or other settings: a rebuild
-  AccelKind kind = AccelKind::HierarchicalGrid;
-  AccelSettings settings;
 };
 struct LoadScene {  // replaces everything but the render options
   std::shared_ptr<const Scene> scene;
@@ -84,29 +52,34 @@ struct Snapshot {  // a copy of the worker's scene
 
 namespace hgrid {
 
-using Edit = std::variant<edit::Add, edit::Move, edit::Scale, edit::Rotate, edit::Delete, edit::AssignMaterial,
-                          edit::SetMaterial, edit::SetCamera, edit::SetRenderOptions, edit::SwitchAccel,
-                          edit::LoadScene, edit::SetPlaying, edit::Select, edit::SetOverlay, edit::Pick,
-                          edit::Snapshot>;
-
-// A visitor made of lambdas, for std::visit over an Edit.
-template <class... F>
-struct Overloaded : F... {
-  using F::operator()...;
+namespace detail {
+template <class Variant, class... More>
+struct VariantWith;
+template <class... Alternatives, class... More>
+struct VariantWith<std::variant<Alternatives...>, More...> {
+  using type = std::variant<Alternatives..., More...>;
 };
+template <class T, class Variant>
+struct IsAlternative;
+template <class T, class... Alternatives>
+struct IsAlternative<T, std::variant<Alternatives...>> : std::disjunction<std::is_same<T, Alternatives>...> {};
+}  // namespace detail
 
-std::string_view editName(const Edit& edit);  // "add", "move", ...
+// One flat variant: the scene edits, then the session's commands.
+using Edit = detail::VariantWith<SceneEdit, edit::SetRenderOptions, edit::LoadScene, edit::SetPlaying, edit::Select,
+                                 edit::SetOverlay, edit::Pick, edit::Snapshot>::type;
 
-// Whether an edit aims at one object, and which (add, move, scale, rotate,
-// delete, assign material).
+// Whether an alternative of Edit is a scene edit (for visitors over an Edit).
+template <class T>
+inline constexpr bool kIsSceneEdit = detail::IsAlternative<std::remove_cvref_t<T>, SceneEdit>::value;
+
+// The scene edit an Edit holds, if it holds one; and a scene edit as an
+// Edit (what the document posts after applying it to its own scene).
+std::optional<SceneEdit> sceneEditOf(const Edit& edit);
+Edit toEdit(SceneEdit edit);
+
+std::string_view editName(const Edit& edit);  // "add", "move", "load scene", ...
+// The object an edit aims at, if one (the scene edits' editTarget).
 std::optional<SceneObjectId> editTarget(const Edit& edit);
-
-// The reference semantics of the scene edits, by plain linear search: what
-// the session must end up with (the tests' oracle, and the document's own
-// model). Render-side edits and requests change nothing here. Returns false,
-// changing nothing, for an edit aimed at an object that is not there (or an
-// add of an id that is), or a material index past the end. A delete keeps
-// the object's motion path, so an undone delete plays again.
-bool applyToScene(Scene& scene, const Edit& edit);
 
 }  // namespace hgrid

@@ -1,23 +1,12 @@
 #include "render/session_world.h"
 
-#include <algorithm>
-#include <cmath>
 #include <limits>
 #include <stdexcept>
-#include <string>
 #include <utility>
 
-#include <glm/geometric.hpp>
-
-#include "geometry/input_check.h"
+#include "scene/scene_checks.h"
 
 namespace hgrid {
-
-namespace {
-
-std::string objectLabel(SceneObjectId id) { return "object " + std::to_string(id); }
-
-}  // namespace
 
 std::unique_ptr<Accelerator> makeLiveAccelerator(const SceneSettings& settings) {
   AccelSettings live = settings.accelSettings;
@@ -25,175 +14,115 @@ std::unique_ptr<Accelerator> makeLiveAccelerator(const SceneSettings& settings) 
   return makeAccelerator(settings.accel, live);
 }
 
-void checkCamera(const Camera& camera) {
-  requireFinite(camera.from, "camera position");
-  requireFinite(camera.at, "camera target");
-  requireFinite(camera.up, "camera up vector");
-  const glm::vec3 forward = camera.at - camera.from;
-  if (!(glm::length(forward) > 0.0f)) throw std::invalid_argument("camera: the eye is at its target");
-  if (!(glm::length(glm::cross(glm::normalize(forward), camera.up)) > 1e-6f))
-    throw std::invalid_argument("camera: the up vector is zero or along the view direction");
-  if (!(camera.fovDegrees > 0.0f && camera.fovDegrees < 180.0f))
-    throw std::invalid_argument("camera: field of view " + std::to_string(camera.fovDegrees) +
-                                " is outside (0, 180) degrees");
-}
-
 SessionWorld::SessionWorld(Scene scene) { rebuildAll(std::move(scene)); }
 
 void SessionWorld::rebuildAll(Scene scene) {
   checkCamera(scene.camera);
-  std::unordered_map<SceneObjectId, Slot> slots;
-  slots.reserve(scene.objects.size());
-  for (std::size_t i = 0; i < scene.objects.size(); ++i)
-    if (!slots.emplace(scene.objects[i].id, Slot{std::uint32_t(i), ObjectId(i)}).second)
-      throw std::invalid_argument("scene: " + objectLabel(scene.objects[i].id) + " appears twice");
+  checkSceneSettings(scene.settings);
+  ObjectPositions positions(scene);  // throws for an id twice
   auto view = std::make_unique<SceneGeometryView>(buildGeometry(scene));  // ids in object order
   auto accel = makeLiveAccelerator(scene.settings);
   accel->build(view->geometry);
   accel->commit();
+  std::unordered_map<SceneObjectId, ObjectId> geometryIds;
+  geometryIds.reserve(scene.objects.size());
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) geometryIds.emplace(scene.objects[i].id, ObjectId(i));
   // Nothing below throws: the world changes all at once.
   m_accel.reset();
   m_view = std::move(view);
   m_accel = std::move(accel);
   m_scene = std::move(scene);
-  m_slots = std::move(slots);
+  m_positions = std::move(positions);
+  m_geometryIds = std::move(geometryIds);
   m_marked.clear();
   m_markedAt.clear();
   m_uncommitted = false;
 }
 
 EditOutcome SessionWorld::apply(const Edit& edit) {
-  return std::visit(
-      Overloaded{
-          [&](const edit::Add& e) { return add(e.object); },
-          [&](const edit::Move& e) {
-            requireFinite(e.translation, "move of " + objectLabel(e.id));
-            return changeTransform(e.id, [&](Transform& t) { t.translation = e.translation; });
-          },
-          [&](const edit::Scale& e) {
-            requireFinite(e.scale, "scale of " + objectLabel(e.id));
-            return changeTransform(e.id, [&](Transform& t) { t.scale = e.scale; });
-          },
-          [&](const edit::Rotate& e) {
-            requireFinite(glm::vec3(e.rotation.x, e.rotation.y, e.rotation.z), "rotation of " + objectLabel(e.id));
-            requireFinite(e.rotation.w, "rotation of " + objectLabel(e.id));
-            return changeTransform(e.id, [&](Transform& t) { t.rotation = e.rotation; });
-          },
-          [&](const edit::Delete& e) { return erase(e.id); },
-          [&](const edit::AssignMaterial& e) {
-            const auto slot = m_slots.find(e.id);
-            if (slot == m_slots.end()) return EditOutcome::Dropped;
-            if (e.material >= m_scene.materials.size())
-              throw std::invalid_argument("material " + std::to_string(e.material) + " for " + objectLabel(e.id) +
-                                          ": the scene has " + std::to_string(m_scene.materials.size()));
-            m_scene.objects[slot->second.index].material = e.material;
-            return EditOutcome::Applied;
-          },
-          [&](const edit::SetMaterial& e) {
-            if (e.index > m_scene.materials.size())
-              throw std::invalid_argument("set material " + std::to_string(e.index) + ": the scene has " +
-                                          std::to_string(m_scene.materials.size()));
-            if (e.index == m_scene.materials.size())
-              m_scene.materials.push_back(e.material);
-            else
-              m_scene.materials[e.index] = e.material;
-            return EditOutcome::Applied;
-          },
-          [&](const edit::SetCamera& e) {
-            checkCamera(e.camera);
-            m_scene.camera = e.camera;
-            return EditOutcome::Applied;
-          },
-          [&](const edit::SwitchAccel& e) {
-            switchAccel(SceneSettings{e.kind, e.settings});
-            return EditOutcome::Applied;
-          },
-          [&](const edit::LoadScene& e) {
-            if (!e.scene) throw std::invalid_argument("load scene: no scene");
-            rebuildAll(*e.scene);
-            return EditOutcome::Applied;
-          },
-          [](const auto&) { return EditOutcome::Ignored; },
-      },
-      edit);
-}
-
-template <class Change>
-EditOutcome SessionWorld::changeTransform(SceneObjectId id, Change&& change) {
-  const auto slot = m_slots.find(id);
-  if (slot == m_slots.end()) return EditOutcome::Dropped;
-  SceneObject& object = m_scene.objects[slot->second.index];
-  const Transform before = object.transform;
-  change(object.transform);
-  try {
-    return mark(id, shapeOf(m_scene, object));
-  } catch (...) {
-    object.transform = before;
-    throw;
-  }
-}
-
-EditOutcome SessionWorld::mark(SceneObjectId id, Shape shape) {
-  const auto [at, first] = m_markedAt.try_emplace(id, m_marked.size());
-  if (first) {
-    m_marked.push_back(Marked{id, std::move(shape)});
+  if (const auto* load = std::get_if<edit::LoadScene>(&edit)) {
+    if (!load->scene) throw std::invalid_argument("load scene: no scene");
+    rebuildAll(*load->scene);
     return EditOutcome::Applied;
   }
-  m_marked[at->second].shape = std::move(shape);
-  return EditOutcome::Coalesced;
+  const auto scene = sceneEditOf(edit);
+  return scene ? applyScene(*scene) : EditOutcome::Ignored;
 }
 
-EditOutcome SessionWorld::add(const SceneObject& object) {
-  if (m_slots.contains(object.id)) throw std::invalid_argument("add: " + objectLabel(object.id) + " is already there");
-  Shape shape = shapeOf(m_scene, object);  // throws, naming the object, before anything changes
-  m_slots.emplace(object.id, Slot{std::uint32_t(m_scene.objects.size()), std::nullopt});
-  m_scene.objects.push_back(object);
-  m_scene.nextId = std::max(m_scene.nextId, object.id + 1);
-  mark(object.id, std::move(shape));
+EditOutcome SessionWorld::applyScene(const SceneEdit& edit) {
+  const bool switches = std::holds_alternative<edit::SwitchAccel>(edit);
+  if (switches) flush();  // the new structure is built over the flushed geometry
+  const SceneSettings settingsBefore = m_scene.settings;
+  const EditResult result = applyEdit(m_scene, m_positions, edit);
+  switch (result.status) {
+    case EditResult::Status::Applied: break;
+    case EditResult::Status::Missing: return EditOutcome::Dropped;
+    case EditResult::Status::Refused: throw std::invalid_argument(result.reason);
+  }
+  return std::visit(Overloaded{
+                        [&](const edit::Add& e) {
+                          if (result.firstMoved) reindexFrom(*result.firstMoved);
+                          return mark(e.object.id);
+                        },
+                        [&](const edit::Delete& e) {
+                          erase(e.id);
+                          reindexFrom(*result.firstMoved);
+                          return EditOutcome::Applied;
+                        },
+                        [&](const edit::Move& e) { return mark(e.id); },
+                        [&](const edit::Scale& e) { return mark(e.id); },
+                        [&](const edit::Rotate& e) { return mark(e.id); },
+                        [&](const edit::SwitchAccel&) {
+                          switchAccel(settingsBefore);
+                          return EditOutcome::Applied;
+                        },
+                        [](const auto&) { return EditOutcome::Applied; },  // the scene alone: names, materials, camera
+                    },
+                    edit);
+}
+
+EditOutcome SessionWorld::mark(SceneObjectId id) {
+  if (!m_markedAt.try_emplace(id, m_marked.size()).second) return EditOutcome::Coalesced;
+  m_marked.push_back(Marked{id});
   return EditOutcome::Applied;
 }
 
-EditOutcome SessionWorld::erase(SceneObjectId id) {
-  const auto slot = m_slots.find(id);
-  if (slot == m_slots.end()) return EditOutcome::Dropped;
-  if (const auto geometryId = slot->second.geometry) {
-    m_accel->remove(*geometryId);
-    m_view->geometry.remove(*geometryId);
-    record({GeometryChange::Kind::Remove, *geometryId, {}});
+void SessionWorld::erase(SceneObjectId id) {
+  if (const auto geometryId = m_geometryIds.find(id); geometryId != m_geometryIds.end()) {
+    m_accel->remove(geometryId->second);
+    m_view->geometry.remove(geometryId->second);
+    record({GeometryChange::Kind::Remove, geometryId->second, {}});
+    m_geometryIds.erase(geometryId);
     m_uncommitted = true;
   }
   if (const auto marked = m_markedAt.find(id); marked != m_markedAt.end()) {
     m_marked[marked->second].live = false;
     m_markedAt.erase(marked);
   }
-  // Swap-remove from the scene's objects; the last object takes the slot.
-  const std::uint32_t index = slot->second.index;
-  m_slots.erase(slot);
-  if (index + 1 != m_scene.objects.size()) {
-    m_scene.objects[index] = std::move(m_scene.objects.back());
-    Slot& moved = m_slots.at(m_scene.objects[index].id);
-    moved.index = index;
-    if (moved.geometry) m_view->objectIndex[*moved.geometry] = index;
-  }
-  m_scene.objects.pop_back();
-  return EditOutcome::Applied;
+}
+
+void SessionWorld::reindexFrom(std::size_t first) {
+  for (std::size_t i = first; i < m_scene.objects.size(); ++i)
+    if (const auto geometryId = m_geometryIds.find(m_scene.objects[i].id); geometryId != m_geometryIds.end())
+      m_view->objectIndex[geometryId->second] = std::uint32_t(i);
 }
 
 void SessionWorld::flush() {
   SceneGeometry& geometry = m_view->geometry;
-  for (Marked& m : m_marked) {
+  for (const Marked& m : m_marked) {
     if (!m.live) continue;
-    Slot& slot = m_slots.at(m.id);
-    if (slot.geometry) {
-      record({GeometryChange::Kind::Set, *slot.geometry, m.shape});
-      geometry.set(*slot.geometry, std::move(m.shape));
-      m_accel->update(*slot.geometry);
+    const std::size_t index = *m_positions.find(m.id);
+    Shape shape = shapeOf(m_scene, m_scene.objects[index]);
+    if (const auto geometryId = m_geometryIds.find(m.id); geometryId != m_geometryIds.end()) {
+      record({GeometryChange::Kind::Set, geometryId->second, shape});
+      geometry.set(geometryId->second, std::move(shape));
+      m_accel->update(geometryId->second);
     } else {
-      record({GeometryChange::Kind::Add, ObjectId(geometry.idCapacity()), m.shape});
-      const ObjectId id = geometry.add(std::move(m.shape));
+      record({GeometryChange::Kind::Add, ObjectId(geometry.idCapacity()), shape});
+      const ObjectId id = geometry.add(std::move(shape));
       m_view->objectIndex.resize(geometry.idCapacity());
-      m_view->objectIndex[id] = slot.index;
-      slot.geometry = id;
+      m_view->objectIndex[id] = std::uint32_t(index);
+      m_geometryIds.emplace(m.id, id);
       m_accel->insert(id);
     }
   }
@@ -203,18 +132,21 @@ void SessionWorld::flush() {
   m_uncommitted = false;
 }
 
-void SessionWorld::switchAccel(const SceneSettings& settings) {
-  flush();
-  auto accel = makeLiveAccelerator(settings);
-  accel->build(m_view->geometry);
-  accel->commit();
-  m_accel = std::move(accel);
-  m_scene.settings = settings;
+void SessionWorld::switchAccel(const SceneSettings& before) {
+  try {
+    auto accel = makeLiveAccelerator(m_scene.settings);
+    accel->build(m_view->geometry);
+    accel->commit();
+    m_accel = std::move(accel);
+  } catch (...) {  // no structure for the new settings (out of memory): the old ones stay
+    applyEdit(m_scene, m_positions, edit::SwitchAccel{before.accel, before.accelSettings});
+    throw;
+  }
 }
 
 std::optional<ObjectId> SessionWorld::geometryIdOf(SceneObjectId id) const {
-  const auto slot = m_slots.find(id);
-  return slot == m_slots.end() ? std::nullopt : slot->second.geometry;
+  const auto geometryId = m_geometryIds.find(id);
+  return geometryId == m_geometryIds.end() ? std::nullopt : std::optional<ObjectId>(geometryId->second);
 }
 
 std::optional<SceneObjectId> SessionWorld::objectIdOf(ObjectId geometryId) const {

@@ -2,15 +2,21 @@
 // geometry derived from it and the acceleration structure over it, kept in
 // step by scene edits in constant time per object.
 //
-// Edits change the scene's fields at once and mark the object; flush() then
-// brings each marked object's shape to the geometry and the structure once
-// (insert, or set + update) and commits. So several moves, scales and
-// rotations of one object before a flush cost one structure update: that is
-// the coalescing. A delete reaches the structure at once (an object added
-// since the last flush never reached it); an edit aimed at an object that is
-// not there is dropped. Ids map to scene slots through a hash table and the
-// scene's arrays lose an object by swap-remove, so nothing is linear in the
-// scene's size except load and switch, which rebuild.
+// Every scene edit goes through applyEdit (scene/scene_edit.h), the same
+// function the studio's document calls, so the two scenes agree edit for
+// edit, refusals included; the world writes no scene field itself. It marks
+// the object an edit changed; flush() then brings each marked object's
+// shape to the geometry and the structure once (insert, or set + update)
+// and commits. So several moves, scales and rotations of one object before
+// a flush cost one structure update: that is the coalescing. A delete
+// reaches the structure at once (an object added since the last flush never
+// reached it); an edit aimed at an object that is not there is dropped.
+// Objects are found by id through a hash table (ObjectPositions). The scene
+// keeps the document's object order, so a delete or an add before the end
+// shifts the objects behind it: their positions and the geometry's
+// objectIndex are fixed from EditResult::firstMoved on, which is the tail
+// only (the document deletes several objects from the last one down). Apart
+// from that, only load and switch, which rebuild, are linear in the scene.
 //
 // The live igrid / hgrid never rebuilds itself (its threshold is infinite):
 // rebuildDue() says when the logical box has outgrown the scene's threshold,
@@ -29,6 +35,8 @@
 #include "accel/accelerator.h"
 #include "render/session_edit.h"
 #include "scene/scene.h"
+#include "scene/scene_edit.h"
+#include "scene/scene_shapes.h"
 
 namespace hgrid {
 
@@ -42,7 +50,7 @@ struct GeometryChange {
 enum class EditOutcome {
   Applied,    // changed the scene
   Coalesced,  // changed an object already changed since the last flush
-  Dropped,    // aimed at an object that is not there
+  Dropped,    // aimed at an object that is not there (EditResult::Status::Missing)
   Ignored,    // not a scene edit (render options, requests): the caller's
 };
 
@@ -53,17 +61,19 @@ std::unique_ptr<Accelerator> makeLiveAccelerator(const SceneSettings& settings);
 class SessionWorld {
  public:
   // Builds the geometry and the structure; throws InvalidGeometry naming the
-  // object for a scene it cannot hold.
+  // object, or std::invalid_argument, for a scene it cannot hold (a bad
+  // camera or settings, an id twice).
   explicit SessionWorld(Scene scene);
 
-  // Applies a scene edit (session_edit.h). Throws InvalidGeometry or
-  // std::invalid_argument, changing nothing, for an edit the scene rejects
-  // (a non-finite value, an add of an id in use, a material past the end);
-  // a load that throws keeps the old scene. A switch flushes first; a load
-  // drops what is pending.
+  // Applies a scene edit by applyEdit, or a load. Throws
+  // std::invalid_argument with applyEdit's reason, changing nothing, for an
+  // edit it refuses (a non-finite value, an add of an id in use, a material
+  // past the end); a load that throws keeps the old scene. A switch flushes
+  // first; a load drops what is pending. The session's commands: Ignored.
   EditOutcome apply(const Edit& edit);
-  // Brings the marked objects to the geometry and structure, then commits.
-  // Shapes were checked when the edits were applied, so nothing is refused.
+  // Brings the marked objects' shapes (made from the scene now) to the
+  // geometry and structure, then commits. applyEdit checked each shape, so
+  // nothing is refused.
   void flush();
 
   // Geometry and structure made again from the scene (after a failure
@@ -86,41 +96,29 @@ class SessionWorld {
   void swapIn(std::unique_ptr<SceneGeometryView> view, std::unique_ptr<Accelerator> accel);
 
  private:
-  struct Slot {
-    std::uint32_t index = 0;            // into m_scene.objects
-    std::optional<ObjectId> geometry;   // none until its first flush
-  };
   struct Marked {
     SceneObjectId id = 0;
-    Shape shape;  // the object's shape after its latest edit
     bool live = true;  // false: deleted before the flush
   };
 
-  // Scene, geometry, structure and slots for a whole scene, all or nothing.
+  // Scene, geometry, structure and positions for a whole scene, all or nothing.
   void rebuildAll(Scene scene);
-  // The object's transform changed by `change`: its new shape checked and
-  // marked for the flush, or the transform put back and the error thrown.
-  template <class Change>
-  EditOutcome changeTransform(SceneObjectId id, Change&& change);
-  EditOutcome mark(SceneObjectId id, Shape shape);  // Applied on first mark, then Coalesced
-  EditOutcome add(const SceneObject& object);
-  EditOutcome erase(SceneObjectId id);
-  void switchAccel(const SceneSettings& settings);
+  EditOutcome applyScene(const SceneEdit& edit);
+  EditOutcome mark(SceneObjectId id);  // Applied on first mark, then Coalesced
+  void erase(SceneObjectId id);        // from the structure and the marks: gone from the scene
+  void reindexFrom(std::size_t first);  // objectIndex of the objects from scene index `first` on
+  void switchAccel(const SceneSettings& before);
   void record(GeometryChange change);
 
   Scene m_scene;
+  ObjectPositions m_positions;  // id -> index in m_scene.objects, kept by applyEdit
   std::unique_ptr<SceneGeometryView> m_view;
   std::unique_ptr<Accelerator> m_accel;
-  std::unordered_map<SceneObjectId, Slot> m_slots;
-  std::vector<Marked> m_marked;                        // in first-mark order
+  std::unordered_map<SceneObjectId, ObjectId> m_geometryIds;  // objects flushed to the geometry
+  std::vector<Marked> m_marked;                               // in first-mark order
   std::unordered_map<SceneObjectId, std::size_t> m_markedAt;  // id -> index in m_marked
   std::vector<GeometryChange>* m_log = nullptr;
   bool m_uncommitted = false;  // a delete reached the structure since the last commit
 };
-
-// Throws std::invalid_argument naming the problem for a camera no image can
-// be made with (non-finite, eye at the target, up along the view, field of
-// view outside (0, 180) degrees).
-void checkCamera(const Camera& camera);
 
 }  // namespace hgrid

@@ -29,6 +29,7 @@
 #include "accel/accelerator.h"
 #include "render/sampler.h"
 #include "scene/scene.h"
+#include "scene/scene_shapes.h"
 
 namespace hgrid {
 

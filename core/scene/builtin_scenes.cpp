@@ -13,6 +13,8 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "scene/scene_shapes.h"
+
 namespace hgrid {
 
 namespace {

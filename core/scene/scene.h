@@ -5,7 +5,8 @@
 // parallelograms (area lights, for soft shadows); one pinhole camera; the
 // acceleration settings; and motion paths for the animated and expanding
 // scenes of the paper's section 5. The engine's geometry (accel/) is derived
-// from it by buildGeometry().
+// from it by buildGeometry() (scene_shapes.h); edits go through applyEdit()
+// (scene_edit.h), which checks their values (scene_checks.h).
 #pragma once
 
 #include <cstdint>
@@ -16,8 +17,9 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
-#include "accel/accelerator.h"
-#include "accel/scene_geometry.h"
+#include "accel/accel_settings.h"
+#include "accel/mesh_blas.h"
+#include "geometry/shape_kind.h"
 
 namespace hgrid {
 
@@ -29,6 +31,8 @@ struct Transform {
   glm::vec3 scale{1.0f};                       // a sphere uses scale.x as its radius factor
 
   glm::mat4 matrix() const;  // translate * rotate * scale
+
+  bool operator==(const Transform&) const = default;
 };
 
 // Whitted-style material: the SPD parameters (colour, ka, kd, ks, Phong).
@@ -41,6 +45,8 @@ struct Material {
   float phongExponent = 32.0f;  // Phong highlight exponent
   float mirror = 0.0f;          // reflectance of the mirror ray (SPD ks)
   glm::vec3 emission{0.0f};     // radiance emitted (area light surfaces)
+
+  bool operator==(const Material&) const = default;
 };
 
 // A mesh asset shared by any number of instances. `path` is where it came
@@ -49,6 +55,8 @@ struct MeshResource {
   std::string name;
   std::string path;
   MeshBlasPtr blas;
+
+  bool operator==(const MeshResource&) const = default;  // the blas by pointer: the same asset
 };
 
 struct SceneObject {
@@ -61,6 +69,8 @@ struct SceneObject {
   // Mesh: the mesh index into Scene::meshes.
   glm::vec3 vertices[3]{};
   std::uint32_t mesh = 0;
+
+  bool operator==(const SceneObject&) const = default;
 };
 
 struct PointLight {
@@ -69,6 +79,8 @@ struct PointLight {
   // false: irradiance = intensity * cos, no distance falloff. The SPD scenes
   // (sphereflake) define their lights that way, as NFF renderers shade them.
   bool falloff = true;
+
+  bool operator==(const PointLight&) const = default;
 };
 
 // A parallelogram light: corner + s*edgeU + t*edgeV for s, t in [0, 1],
@@ -78,6 +90,8 @@ struct AreaLight {
   glm::vec3 edgeU{1.0f, 0.0f, 0.0f};
   glm::vec3 edgeV{0.0f, 1.0f, 0.0f};
   glm::vec3 radiance{1.0f};
+
+  bool operator==(const AreaLight&) const = default;
 };
 
 struct Camera {
@@ -85,11 +99,15 @@ struct Camera {
   glm::vec3 at{0.0f};
   glm::vec3 up{0.0f, 0.0f, 1.0f};
   float fovDegrees = 45.0f;  // vertical
+
+  bool operator==(const Camera&) const = default;
 };
 
 struct SceneSettings {
   AccelKind accel = AccelKind::HierarchicalGrid;
   AccelSettings accelSettings;  // resolution, levels, branching, rebuild threshold
+
+  bool operator==(const SceneSettings&) const = default;
 };
 
 // Where an animated object is at time t (seconds):
@@ -103,6 +121,8 @@ struct MotionPath {
   float phase = 0.0f;
 
   glm::vec3 positionAt(float t) const;
+
+  bool operator==(const MotionPath&) const = default;
 };
 
 struct Scene {
@@ -121,19 +141,8 @@ struct Scene {
   // Appends with a fresh id; returns the id.
   SceneObjectId add(SceneObject object);
   const SceneObject* find(SceneObjectId id) const;
+
+  bool operator==(const Scene&) const = default;
 };
-
-// The world-space shape of an object (throws InvalidGeometry for a bad
-// transform or a mesh index out of range).
-Shape shapeOf(const Scene& scene, const SceneObject& object);
-
-// The engine's view of a scene: geometry ids are assigned in object order,
-// so objectIndex[geometry id] is the index into scene.objects.
-struct SceneGeometryView {
-  SceneGeometry geometry;
-  std::vector<std::uint32_t> objectIndex;
-};
-
-SceneGeometryView buildGeometry(const Scene& scene);
 
 }  // namespace hgrid

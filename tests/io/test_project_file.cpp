@@ -9,6 +9,7 @@
 #include "io/scene_import.h"
 #include "render/progressive_renderer.h"
 #include "scene/builtin_scenes.h"
+#include "scene/scene_shapes.h"
 #include "test_data.h"
 
 using namespace hgrid;
@@ -215,6 +216,11 @@ TEST_CASE("A bad project is an error naming the file and the JSON path", "[io][p
       {R"("accel": "hgrid")", R"("accel": "octree")", "/settings/accel: unknown structure 'octree'"},
       {R"("accel": "hgrid")", R"("accel": 7)", "/settings/accel: expected a string"},
       {R"("fov": 40)", R"("fov": 1e999)", "number overflow"},
+      {R"("fov": 40)", R"("fov": 180)", "/camera: camera field of view (degrees) 180 is outside (0, 180)"},
+      {R"("scale": [1, 1, 1] })", R"("scale": [1, 1, 1], "rotation": [2, 0, 0, 0] })",
+       "/objects/0/transform/rotation: rotation is not a unit quaternion"},
+      {R"("accel": "hgrid" })", R"("accel": "hgrid", "branching": 3 })", "/settings/branching: branching must be 2 or 4"},
+      {R"("phongExponent": 40)", R"("phongExponent": 2e6)", "/materials/1/phongExponent: value"},
       {R"("translation": [-1, 0, 1])", R"("translation": [-1, 0, 1e39])",
        "/objects/0/transform/translation/2: number is not finite or out of float range"},
       {R"("material": 2,)", R"("material": 4000000000,)", "/objects/2/material: value 4000000000 is outside"},

@@ -6,6 +6,7 @@
 
 #include "io/mesh_import.h"
 #include "io/scene_import.h"
+#include "scene/scene_shapes.h"
 #include "temp_file.h"
 #include "test_data.h"
 

@@ -1,7 +1,8 @@
 // RenderSession: the worker thread, its edit queue and its frames. The
-// oracle is a from-scratch render of the scene the edits describe
-// (applyToScene replays them), which the converged frame must equal pixel
-// for pixel, whatever the interleaving of posts, passes and rebuilds.
+// oracles are the scene the edits describe (applyEdit on a plain scene, the
+// studio document's path), which the session's own scene must equal, and a
+// from-scratch render of it, which the converged frame must equal pixel for
+// pixel, whatever the interleaving of posts, passes and rebuilds.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -74,7 +75,7 @@ class EditMaker {
     std::uniform_real_distribution<float> u(-2.5f, 2.5f);
     const auto& objects = m_model.objects;
     const SceneObjectId any = objects[m_rng() % objects.size()].id;
-    Edit e;
+    SceneEdit e;
     switch (m_rng() % 10) {
       case 0:
       case 1:
@@ -107,8 +108,8 @@ class EditMaker {
         e = edit::Move{any, {far ? 15.0f * u(m_rng) : u(m_rng), u(m_rng), 1.0f}};
         break;
     }
-    REQUIRE(applyToScene(m_model, e));
-    return e;
+    REQUIRE(applyEdit(m_model, e).applied());
+    return toEdit(std::move(e));
   }
 
  private:
@@ -123,19 +124,14 @@ std::vector<SceneObject> objectsById(Scene scene) {
   return scene.objects;
 }
 
-void requireSameObjects(const Scene& got, const Scene& want) {
-  const auto a = objectsById(got), b = objectsById(want);
-  REQUIRE(a.size() == b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    INFO("object " << b[i].id);
-    REQUIRE(a[i].id == b[i].id);
-    CHECK(a[i].kind == b[i].kind);
-    CHECK(a[i].material == b[i].material);
-    CHECK(a[i].transform.translation == b[i].transform.translation);
-    CHECK(a[i].transform.scale == b[i].transform.scale);
-    CHECK(a[i].transform.rotation == b[i].transform.rotation);
-  }
+// The whole scene, object order included.
+void requireSameScene(const Scene& got, const Scene& want) {
+  INFO("first difference: " << test::firstDifference(got, want));
+  REQUIRE(got == want);
 }
+
+// The same objects, whatever their order (two posting threads interleave).
+void requireSameObjects(const Scene& got, const Scene& want) { CHECK(objectsById(got) == objectsById(want)); }
 
 }  // namespace
 
@@ -156,7 +152,8 @@ TEST_CASE("RenderSession: after random edits, some mid-pass, the image equals a 
           "[session][equivalence]") {
   for (AccelKind kind : allAccelKinds()) {
     INFO(accelName(kind));
-    Scene model = sceneWith(kind);
+    const Scene start = sceneWith(kind);  // one mesh asset for both: scenes compare it by pointer
+    Scene model = start;
     EditMaker maker(model, 11u + std::uint32_t(kind), 100);
     // The first edits are posted by the worker itself as a pass starts, so
     // that pass is cut short: edits that surely arrive mid-pass. On every
@@ -175,7 +172,7 @@ TEST_CASE("RenderSession: after random edits, some mid-pass, the image equals a 
         early.pop_front();
       }
     };
-    RenderSession session(sceneWith(kind), smallOptions(), options);
+    RenderSession session(start, smallOptions(), options);
     live = &session;
     session.post(edit::SetMaterial{0, model.materials[0]});  // the same material: passes run from here on
     const auto deadline = SessionClock::now() + kWait;
@@ -193,7 +190,7 @@ TEST_CASE("RenderSession: after random edits, some mid-pass, the image equals a 
     CHECK(frame->error.empty());
     CHECK(frame->converged);
     CHECK(frame->stats.passesCancelled >= 10);
-    requireSameObjects(session.snapshot().get(), model);
+    requireSameScene(session.snapshot().get(), model);
     // Embree's BVH differs between a refitted and a fresh build, and with
     // it the order of its ray/triangle tests; our structures agree exactly.
     const float tolerance = kind == AccelKind::Embree ? 1e-4f : 0.0f;
@@ -221,7 +218,7 @@ TEST_CASE("RenderSession rebuilds in the background and replays the edits that a
     // Far beyond the scene: the logical box passes twice the physical one.
     const SceneObjectId moved = model.objects[3].id;
     const edit::Move far{moved, {60.0f, 0.0f, 1.0f}};
-    applyToScene(model, far);
+    REQUIRE(applyEdit(model, far).applied());
     session.post(far);
     REQUIRE(built.get_future().wait_for(kWait) == std::future_status::ready);
     // The second structure is built and waits; rendering and edits go on
@@ -229,7 +226,7 @@ TEST_CASE("RenderSession rebuilds in the background and replays the edits that a
     EditMaker maker(model, 3, 200);
     for (int i = 0; i < 40; ++i) session.post(maker.next(false));
     const edit::Move back{moved, {0.0f, 1.5f, 2.0f}};
-    applyToScene(model, back);
+    applyEdit(model, back);  // Missing when the maker deleted the object: the session drops it too
     session.post(back);
     auto during = session.latestFrame();
     const auto deadline = SessionClock::now() + kWait;
@@ -245,7 +242,7 @@ TEST_CASE("RenderSession rebuilds in the background and replays the edits that a
     CHECK(frame->stats.rebuilds >= 1);
     CHECK_FALSE(frame->stats.rebuildRunning);
     CHECK(frame->error.empty());
-    requireSameObjects(session.snapshot().get(), model);
+    requireSameScene(session.snapshot().get(), model);
     CHECK(largestDifference(frame->image, reference(model, smallOptions())) == 0.0f);
   }
 }
@@ -266,7 +263,7 @@ TEST_CASE("RenderSession under two posting threads: 100,000 edits, none lost", "
     SceneObjectId nextId = firstId;
     for (int i = 0; i < kEditsPerThread; ++i) {
       std::uniform_real_distribution<float> u(-3.0f, 3.0f);
-      Edit e;
+      SceneEdit e;
       const unsigned roll = rng() % 10;
       if (live.size() < 5 || (roll == 0 && live.size() < 150)) {
         e = edit::Add{test::sphereObject(nextId, {u(rng), u(rng), 1.0f}, 0.1f)};
@@ -281,8 +278,8 @@ TEST_CASE("RenderSession under two posting threads: 100,000 edits, none lost", "
       } else {
         e = edit::Move{live[rng() % live.size()], {u(rng), u(rng), 1.0f + 0.2f * u(rng)}};
       }
-      if (!applyToScene(model, e)) throw std::logic_error("the stress test made an invalid edit");
-      session.post(std::move(e));
+      if (!applyEdit(model, e).applied()) throw std::logic_error("the stress test made an invalid edit");
+      session.post(toEdit(std::move(e)));
     }
     return model;
   };
@@ -343,7 +340,7 @@ TEST_CASE("RenderSession: errors are values, the worker lives on", "[session][er
   CHECK_THAT(frame->error, Catch::Contains("larger than"));
   CHECK(frame->stats.editsRejected == 2);
   CHECK(frame->image.width == smallOptions().width);
-  requireSameObjects(session.snapshot().get(), model);  // nothing changed
+  requireSameScene(session.snapshot().get(), model);  // nothing changed
 
   failNext = true;
   session.post(edit::SetMaterial{0, model.materials[0]});
@@ -352,7 +349,7 @@ TEST_CASE("RenderSession: errors are values, the worker lives on", "[session][er
   CHECK_THAT(frame->error, Catch::Contains("injected failure"));
   // The next edit renders again, and the image is right.
   const edit::Move move{id, {0.2f, 0.0f, 1.0f}};
-  applyToScene(model, move);
+  REQUIRE(applyEdit(model, move).applied());
   session.post(move);
   frame = idle(session);
   CHECK_FALSE(frame->failed);
@@ -366,7 +363,7 @@ TEST_CASE("RenderSession: a camera change, new render options and a switched str
   idle(session);
   Camera camera = model.camera;
   camera.from = {3.0f, -5.0f, 3.0f};
-  applyToScene(model, edit::SetCamera{camera});
+  REQUIRE(applyEdit(model, edit::SetCamera{camera}).applied());
   session.post(edit::SetCamera{camera});
   auto frame = idle(session);
   CHECK(largestDifference(frame->image, reference(model, smallOptions())) == 0.0f);
@@ -378,7 +375,7 @@ TEST_CASE("RenderSession: a camera change, new render options and a switched str
   session.post(edit::SetRenderOptions{bigger});
   for (AccelKind kind : {AccelKind::Bvh, AccelKind::Grid, AccelKind::HierarchicalGrid}) {
     const edit::SwitchAccel to{kind, AccelSettings{}};
-    applyToScene(model, to);
+    REQUIRE(applyEdit(model, to).applied());
     session.post(to);
     frame = idle(session);
     CHECK(frame->samplesPerPixel == 3);
@@ -531,6 +528,60 @@ TEST_CASE("RenderSession plays the paper's animated scenes", "[session][animatio
     }
     CHECK(moved == scene.motions.size());  // every animated object moved
     CHECK(frame->stats.editsApplied + frame->stats.editsCoalesced >= scene.motions.size());
+  }
+}
+
+}  // namespace hgrid
+
+namespace hgrid {
+
+TEST_CASE("RenderSession ends with the document's scene: random edits, refused ones included",
+          "[session][equivalence][document]") {
+  const AccelKind kinds[] = {AccelKind::HierarchicalGrid, AccelKind::InteractiveGrid, AccelKind::Grid, AccelKind::Bvh,
+                             AccelKind::Embree};
+  for (std::uint32_t seed = 1; seed <= 5; ++seed) {
+    const AccelKind kind = kinds[seed - 1];
+    INFO("seed " << seed << ", " << accelName(kind));
+    RenderOptions options = smallOptions();
+    options.width = options.height = 16;
+    options.spp = 1;
+    Scene document = sceneWith(kind);
+    RenderSession session(document, options);
+    test::RandomSceneEdits edits(seed, true);
+    std::mt19937 timing(seed);
+    std::uint64_t applied = 0, missing = 0, refused = 0;
+    for (int step = 0; step < 1000; ++step) {
+      // The document's path: applyEdit on its own scene; then the same edit
+      // posted, whatever the document made of it.
+      for (const SceneEdit& e : edits.next(document)) {
+        const EditResult result = applyEdit(document, e);
+        applied += result.status == EditResult::Status::Applied;
+        missing += result.status == EditResult::Status::Missing;
+        refused += result.status == EditResult::Status::Refused;
+        session.post(toEdit(e));
+      }
+      if (timing() % 50 == 0) requireSameScene(session.snapshot().get(), document);  // mid-stream
+      if (timing() % 20 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(timing() % 3));
+    }
+    CHECK(refused > 10);
+    CHECK(missing > 0);
+    requireSameScene(session.snapshot().get(), document);
+
+    // A last refusal, once the render has converged: its reason, the
+    // document's own words, rides on the next frame.
+    idle(session);
+    const SceneEdit last = edit::Move{document.objects[0].id, {0.0f, NAN, 0.0f}};
+    const EditResult lastResult = applyEdit(document, last);
+    REQUIRE(lastResult.status == EditResult::Status::Refused);
+    ++refused;
+    session.post(toEdit(last));
+    const auto frame = idle(session);
+    CHECK_THAT(frame->error, Catch::Contains(lastResult.reason));
+    const SessionStats& s = frame->stats;
+    CHECK(s.editsRejected == refused);
+    CHECK(s.editsDropped == missing);
+    CHECK(s.editsApplied + s.editsCoalesced == applied);
+    requireSameScene(session.snapshot().get(), document);
   }
 }
 

@@ -1,9 +1,8 @@
 // SessionWorld: the worker's scene, geometry and structure kept in step by
-// edits. Checked against the reference semantics (applyToScene) and against
-// brute-force hits on the world's own geometry.
+// edits. Checked against the document's path (applyEdit on a plain scene)
+// and against brute-force hits on the world's own geometry.
 #include <catch2/catch.hpp>
 
-#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -39,7 +38,9 @@ void requireConsistent(const SessionWorld& world) {
     Hit expected, got;
     const bool want = oracle.intersect(ray, expected);
     REQUIRE(world.accel().intersect(ray, got) == want);
-    if (want) CHECK(got.t == expected.t);
+    // Embree (the random edits switch to it too) finds the same hits, its own way.
+    if (want && world.accel().kind() == AccelKind::Embree) CHECK(got.t == Approx(expected.t).epsilon(1e-5));
+    if (want && world.accel().kind() != AccelKind::Embree) CHECK(got.t == expected.t);
   }
 }
 
@@ -84,7 +85,9 @@ TEST_CASE("SessionWorld rejects bad edits and changes nothing", "[session][world
   const SceneObjectId id = before.objects[2].id;
   CHECK_THROWS_WITH(world.apply(edit::Move{id, {NAN, 0, 0}}), Catch::Contains("move of object"));
   CHECK_THROWS_WITH(world.apply(edit::Scale{id, glm::vec3(INFINITY)}), Catch::Contains("scale of object"));
-  CHECK_THROWS_WITH(world.apply(edit::Add{test::sphereObject(id, {0, 0, 0}, 1.0f)}), Catch::Contains("already there"));
+  CHECK_THROWS_WITH(world.apply(edit::Add{test::sphereObject(id, {0, 0, 0}, 1.0f)}), Catch::Contains("in use"));
+  CHECK_THROWS_WITH(world.apply(edit::Add{test::sphereObject(99, {0, 0, 0}, 1.0f), 99}), Catch::Contains("position 99"));
+  CHECK_THROWS_WITH(world.apply(edit::Scale{id, glm::vec3(0)}), Catch::Contains("sphere radius"));
   CHECK_THROWS_WITH(world.apply(edit::AssignMaterial{id, 99}), Catch::Contains("material 99"));
   Camera broken = before.camera;
   broken.at = broken.from;
@@ -93,66 +96,59 @@ TEST_CASE("SessionWorld rejects bad edits and changes nothing", "[session][world
   bad.objects[1].transform.translation.x = INFINITY;
   CHECK_THROWS(world.apply(edit::LoadScene{std::make_shared<const Scene>(bad)}));
   world.flush();
-  REQUIRE(world.scene().objects.size() == before.objects.size());
-  CHECK(world.scene().objects[2].transform.translation == before.objects[2].transform.translation);
-  CHECK(world.scene().objects[2].transform.scale == before.objects[2].transform.scale);
-  CHECK(world.scene().camera.at == before.camera.at);
+  CHECK(world.scene() == before);
   requireConsistent(world);
 }
 
-TEST_CASE("SessionWorld stays consistent over random edits, and equals the reference replay", "[session][world]") {
+TEST_CASE("SessionWorld keeps the document's order: positioned adds and deletes renumber the tail",
+          "[session][world]") {
+  const Scene start = test::mixedScene();
+  SessionWorld world(start);
+  const SceneObjectId first = start.objects[0].id, third = start.objects[2].id;
+  CHECK(world.apply(edit::Delete{third}) == EditOutcome::Applied);  // from the last position down
+  CHECK(world.apply(edit::Delete{first}) == EditOutcome::Applied);
+  world.flush();
+  requireConsistent(world);
+  CHECK(world.apply(edit::Add{test::sphereObject(50, {0, 1, 1}, 0.3f), 1}) == EditOutcome::Applied);
+  CHECK(world.apply(edit::Add{start.objects[0], 0}) == EditOutcome::Applied);  // undo, newest first
+  CHECK(world.apply(edit::Add{start.objects[2], 2}) == EditOutcome::Applied);
+  CHECK(world.apply(edit::Delete{50}) == EditOutcome::Applied);  // added and gone before a flush
+  world.flush();
+  CHECK(world.scene().objects == start.objects);
+  requireConsistent(world);
+  // The tracer's table: each geometry id to the index of its object.
+  for (std::size_t i = 0; i < start.objects.size(); ++i)
+    CHECK(world.view().objectIndex[*world.geometryIdOf(start.objects[i].id)] == i);
+}
+
+TEST_CASE("SessionWorld stays consistent over random edits, and equals the document's scene", "[session][world]") {
   for (AccelKind kind : {AccelKind::HierarchicalGrid, AccelKind::InteractiveGrid, AccelKind::Grid, AccelKind::Bvh}) {
+    INFO(accelName(kind));
     Scene start = test::mixedScene();
     start.settings.accel = kind;
     SessionWorld world(start);
-    Scene reference = start;
-    std::mt19937 rng(7);
-    std::vector<SceneObjectId> deleted;
+    Scene document = start;
+    test::RandomSceneEdits edits(7 + std::uint32_t(kind), true);
+    std::mt19937 flushes(3);
     for (int step = 0; step < 400; ++step) {
-      std::uniform_real_distribution<float> u(-3.0f, 3.0f);
-      const auto& objects = world.scene().objects;
-      const SceneObjectId any = objects[rng() % objects.size()].id;
-      std::optional<Edit> e;
-      switch (rng() % 6) {
-        case 0: e = edit::Move{any, {u(rng), u(rng), 1.0f + 0.3f * u(rng)}}; break;
-        case 1: e = edit::Scale{any, glm::vec3(0.2f + 0.1f * std::abs(u(rng)))}; break;
-        case 2: e = edit::Rotate{any, glm::angleAxis(u(rng), glm::vec3(0, 0, 1))}; break;
-        case 3:
-          if (objects.size() > 3) {
-            e = edit::Delete{any};
-            deleted.push_back(any);
-          }
-          break;
-        case 4:
-          if (!deleted.empty()) {
-            e = edit::Add{test::sphereObject(deleted.back(), {u(rng), u(rng), 1.0f}, 0.3f)};
-            deleted.pop_back();
-          } else {
-            e = edit::Add{test::sphereObject(world.scene().nextId, {u(rng), u(rng), 1.0f}, 0.2f)};
-          }
-          break;
-        case 5: e = edit::Move{any, {40.0f * u(rng), u(rng), 1.0f}}; break;  // far: the grid wraps
+      for (const SceneEdit& e : edits.next(document)) {
+        INFO("step " << step << ": " << editName(e));
+        const EditResult want = applyEdit(document, e);
+        switch (want.status) {
+          case EditResult::Status::Applied: CHECK(world.apply(toEdit(e)) != EditOutcome::Dropped); break;
+          case EditResult::Status::Missing: CHECK(world.apply(toEdit(e)) == EditOutcome::Dropped); break;
+          case EditResult::Status::Refused: CHECK_THROWS_WITH(world.apply(toEdit(e)), want.reason); break;
+        }
+        REQUIRE(world.scene() == document);
       }
-      if (e) {
-        world.apply(*e);
-        REQUIRE(applyToScene(reference, *e));
+      if (flushes() % 7 == 0) {
+        world.flush();
+        requireConsistent(world);
       }
-      if (rng() % 7 == 0) world.flush();
     }
     world.flush();
     requireConsistent(world);
-    auto byId = [](Scene s) {
-      std::sort(s.objects.begin(), s.objects.end(), [](auto& a, auto& b) { return a.id < b.id; });
-      return s.objects;
-    };
-    const auto got = byId(world.scene()), want = byId(reference);
-    REQUIRE(got.size() == want.size());
-    for (std::size_t i = 0; i < got.size(); ++i) {
-      CHECK(got[i].id == want[i].id);
-      CHECK(got[i].transform.translation == want[i].transform.translation);
-      CHECK(got[i].transform.scale == want[i].transform.scale);
-      CHECK(got[i].transform.rotation == want[i].transform.rotation);
-    }
+    CHECK(world.scene() == document);
   }
 }
 

@@ -11,6 +11,7 @@
 #include <glm/geometric.hpp>
 
 #include "scene/builtin_scenes.h"
+#include "scene/scene_shapes.h"
 
 using namespace hgrid;
 

@@ -1,0 +1,119 @@
+#include "document_commands.h"
+
+#include <QCoreApplication>
+
+namespace hgrid::studio {
+
+namespace {
+
+QString tr(const char* text) { return QCoreApplication::translate("DocumentCommands", text); }
+
+std::uint64_t hashIds(const ObjectTransforms& transforms) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const ObjectTransform& t : transforms) h = (h ^ t.id) * 1099511628211ull;
+  return h;
+}
+
+}  // namespace
+
+ObjectsCommand::ObjectsCommand(SceneDocument& document, Kind kind, std::vector<PlacedObject> objects,
+                               const QString& text)
+    : QUndoCommand(text), m_document(document), m_kind(kind), m_objects(std::move(objects)),
+      m_nextIdBefore(document.scene().nextId) {}
+
+void ObjectsCommand::insert() {
+  if (!m_document.insertObjects(m_objects)) setObsolete(true);
+}
+
+void ObjectsCommand::remove() {
+  const auto nextId = m_kind == Kind::Add ? std::optional<SceneObjectId>(m_nextIdBefore) : std::nullopt;
+  if (!m_document.removeObjects(m_objects, nextId)) setObsolete(true);
+}
+
+void ObjectsCommand::redo() { m_kind == Kind::Add ? insert() : remove(); }
+void ObjectsCommand::undo() { m_kind == Kind::Add ? remove() : insert(); }
+
+void pushTransforms(SceneDocument& document, const ObjectTransforms& after, std::uint64_t interaction) {
+  ObjectTransforms before;
+  for (const ObjectTransform& t : after)
+    if (const SceneObject* o = document.scene().find(t.id)) before.push_back({t.id, o->transform});
+  if (before.size() != after.size() || before == after) return;
+  const QString text = after.size() == 1 ? tr("Transform %1").arg(QString::fromStdString(document.scene().find(after[0].id)->name))
+                                         : tr("Transform %1 objects").arg(after.size());
+  document.undoStack()->push(new ChangeValueCommand<ObjectTransforms>(
+      text, kTransformCommand, interaction, hashIds(after), before, after,
+      [&document](const ObjectTransforms& t) { return document.setTransforms(t); }));
+}
+
+void pushRename(SceneDocument& document, SceneObjectId id, const QString& name) {
+  const SceneObject* o = document.scene().find(id);
+  if (!o || o->name == name.toStdString()) return;
+  document.undoStack()->push(new ChangeValueCommand<std::string>(
+      tr("Rename %1 to %2").arg(QString::fromStdString(o->name), name), -1, 0, id, o->name, name.toStdString(),
+      [&document, id](const std::string& n) { return document.rename(id, n); }));
+}
+
+void pushMaterial(SceneDocument& document, std::uint32_t index, const Material& material, std::uint64_t interaction) {
+  if (index >= document.scene().materials.size() || document.scene().materials[index] == material) return;
+  document.undoStack()->push(new ChangeValueCommand<Material>(
+      tr("Edit material %1").arg(QString::fromStdString(material.name)), kMaterialCommand, interaction, index,
+      document.scene().materials[index], material,
+      [&document, index](const Material& m) { return document.setMaterial(index, m); }));
+}
+
+void pushSettings(SceneDocument& document, const SceneSettings& settings) {
+  if (document.scene().settings == settings) return;
+  document.undoStack()->push(new ChangeValueCommand<SceneSettings>(
+      tr("Change structure settings"), -1, 0, 0, document.scene().settings, settings,
+      [&document](const SceneSettings& s) { return document.setSettings(s); }));
+}
+
+void pushRenderOptions(SceneDocument& document, const RenderOptions& options, std::uint64_t interaction) {
+  if (document.renderOptions() == options) return;
+  document.undoStack()->push(new ChangeValueCommand<RenderOptions>(
+      tr("Change render settings"), kRenderOptionsCommand, interaction, 0, document.renderOptions(), options,
+      [&document](const RenderOptions& o) { return document.setRenderOptions(o); }));
+}
+
+void pushCamera(SceneDocument& document, const Camera& camera, std::uint64_t interaction) {
+  if (document.scene().camera == camera) return;
+  document.undoStack()->push(new ChangeValueCommand<Camera>(
+      tr("Change the field of view"), kCameraCommand, interaction, 0, document.scene().camera, camera,
+      [&document](const Camera& c) { return document.setCamera(c); }));
+}
+
+void pushAdd(SceneDocument& document, std::vector<SceneObject> objects, const QString& text) {
+  if (objects.empty()) return;
+  std::vector<PlacedObject> placed;
+  ObjectIds ids;
+  SceneObjectId next = document.scene().nextId;
+  std::size_t position = document.scene().objects.size();
+  for (SceneObject& o : objects) {
+    o.id = next++;
+    ids.push_back(o.id);
+    placed.push_back({position++, std::move(o)});
+  }
+  document.undoStack()->push(new ObjectsCommand(document, ObjectsCommand::Kind::Add, std::move(placed), text));
+  document.setSelection(ids);
+}
+
+void pushDelete(SceneDocument& document, const ObjectIds& ids) {
+  std::vector<PlacedObject> placed = document.placed(ids);
+  if (placed.empty()) return;
+  const QString text = placed.size() == 1 ? tr("Delete %1").arg(QString::fromStdString(placed[0].object.name))
+                                          : tr("Delete %1 objects").arg(placed.size());
+  document.undoStack()->push(new ObjectsCommand(document, ObjectsCommand::Kind::Delete, std::move(placed), text));
+}
+
+void pushDuplicate(SceneDocument& document, const ObjectIds& ids) {
+  std::vector<SceneObject> copies;
+  for (const PlacedObject& p : document.placed(ids)) {
+    SceneObject copy = p.object;
+    copy.name += ".copy";
+    copies.push_back(std::move(copy));
+  }
+  const QString text = copies.size() == 1 ? tr("Duplicate") : tr("Duplicate %1 objects").arg(copies.size());
+  pushAdd(document, std::move(copies), text);
+}
+
+}  // namespace hgrid::studio

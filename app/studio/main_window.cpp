@@ -1,0 +1,444 @@
+#include "main_window.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStatusBar>
+#include <QToolBar>
+
+#include <glm/geometric.hpp>
+
+#include "document_commands.h"
+#include "io/image_io.h"
+#include "io/project_file.h"
+#include "render/pinhole_camera.h"
+#include "outliner_dock.h"
+#include "property_panel.h"
+#include "scene/builtin_scenes.h"
+#include "scene_loader.h"
+#include "session_host.h"
+#include "viewport_widget.h"
+
+namespace hgrid::studio {
+
+namespace {
+
+constexpr std::size_t kOverlayCellCap = 1u << 16;  // cells per level the session sends for the voxel overlay
+
+RenderOptions studioRenderOptions() {
+  RenderOptions options;
+  options.spp = 16;
+  return options;
+}
+
+const char* const kControls = R"(<h3>Mouse</h3>
+<table>
+<tr><td><b>Left click</b></td><td>select the object under the mouse</td></tr>
+<tr><td><b>Ctrl / Shift + left click</b></td><td>add to or remove from the selection</td></tr>
+<tr><td><b>Left drag on an object</b></td><td>move the selection in the plane through the picked point, parallel to the image</td></tr>
+<tr><td><b>Left drag on a gizmo handle</b></td><td>move the selection along that axis (red x, green y, blue z)</td></tr>
+<tr><td><b>Shift + left drag on the gizmo centre</b></td><td>scale the selection</td></tr>
+<tr><td><b>Middle drag</b> or <b>Alt + left drag</b></td><td>orbit about the target</td></tr>
+<tr><td><b>Shift + middle drag</b> or <b>Alt + middle drag</b></td><td>pan</td></tr>
+<tr><td><b>Wheel</b>, <b>Ctrl + middle drag</b> or <b>Alt + right drag</b></td><td>dolly</td></tr>
+</table>
+<h3>Keys (in the viewport)</h3>
+<table>
+<tr><td><b>F</b></td><td>frame the selection</td></tr>
+<tr><td><b>Home</b></td><td>frame the whole scene</td></tr>
+<tr><td><b>S</b></td><td>scale the selection with the mouse; click to keep, Esc or right click to cancel</td></tr>
+<tr><td><b>Delete</b></td><td>delete the selection</td></tr>
+<tr><td><b>Esc</b></td><td>cancel a drag</td></tr>
+</table>
+<p>Moving the camera is not an undo step; every change of the scene is.</p>)";
+
+}  // namespace
+
+MainWindow::MainWindow(Scene scene, QString filePath, QWidget* parent) : QMainWindow(parent) {
+  setObjectName("mainWindow");
+  m_document = std::make_unique<SceneDocument>(std::move(scene), std::move(filePath));
+  m_document->setRenderOptions(studioRenderOptions());
+  m_host = std::make_unique<SessionHost>(m_document->scene(), m_document->sessionRenderOptions());
+  m_document->setPoster([this](Edit edit) { m_host->post(std::move(edit)); });
+  m_host->post(edit::SetOverlay{true, kOverlayCellCap});
+
+  m_viewport = new ViewportWidget(this);
+  setCentralWidget(m_viewport);
+  m_viewport->setScene(&m_document->scene());
+  m_viewport->setPickFunction([this](int x, int y, std::function<void(std::optional<SceneObjectId>)> done) {
+    m_host->pick(x, y, std::move(done));
+  });
+  m_outliner = new OutlinerDock(this);
+  addDockWidget(Qt::LeftDockWidgetArea, m_outliner);
+  m_outliner->model()->setScene(&m_document->scene());
+  m_panel = new PropertyPanel(this);
+  addDockWidget(Qt::RightDockWidgetArea, m_panel);
+  m_panel->setScene(&m_document->scene(), &m_document->renderOptions());
+
+  m_status = new QLabel(this);
+  m_status->setObjectName("statusText");
+  m_error = new QLabel(this);
+  m_error->setObjectName("statusError");
+  m_error->setStyleSheet("color: #d04040;");
+  statusBar()->addWidget(m_status, 1);
+  statusBar()->addPermanentWidget(m_error);
+
+  createActions();
+  createMenus();
+  connectDocument();
+  resize(1280, 800);
+  updateTitle();
+  updateOverlays();
+}
+
+MainWindow::~MainWindow() {
+  m_document->setPoster({});
+  m_host.reset();  // the worker stops before the widgets it feeds go
+}
+
+QAction* MainWindow::action(const QString& name) const {
+  const auto it = m_actions.find(name);
+  return it == m_actions.end() ? nullptr : it->second;
+}
+
+void MainWindow::createActions() {
+  const auto make = [this](const QString& name, const QString& text, auto slot, QKeySequence shortcut = {}) {
+    auto* a = new QAction(text, this);
+    a->setObjectName(name);
+    if (!shortcut.isEmpty()) a->setShortcut(shortcut);
+    connect(a, &QAction::triggered, this, slot);
+    m_actions[name] = a;
+    return a;
+  };
+  make("new", tr("&New"), [this] {
+    if (maybeSave()) m_document->replace(Scene{.name = "untitled"}, {});
+  }, QKeySequence::New);
+  make("open", tr("&Open…"), [this] {
+    const QString file = QFileDialog::getOpenFileName(
+        this, tr("Open"), {},
+        tr("Projects and meshes (*.hgrid *.obj *.ply *.stl *.off *.gltf *.glb *.fbx);;All files (*)"));
+    if (!file.isEmpty()) openScene(file);
+  }, QKeySequence::Open);
+  make("save", tr("&Save"), [this] { save(); }, QKeySequence::Save);
+  make("saveAs", tr("Save &As…"), [this] { saveAs(); }, QKeySequence::SaveAs);
+  make("exportImage", tr("&Export Image…"), [this] { exportImage(); });
+  make("quit", tr("&Quit"), [this] { close(); }, QKeySequence::Quit);
+
+  QAction* undo = m_document->undoStack()->createUndoAction(this, tr("&Undo"));
+  undo->setObjectName("undo");
+  undo->setShortcut(QKeySequence::Undo);
+  m_actions["undo"] = undo;
+  QAction* redo = m_document->undoStack()->createRedoAction(this, tr("&Redo"));
+  redo->setObjectName("redo");
+  redo->setShortcut(QKeySequence::Redo);
+  m_actions["redo"] = redo;
+  make("delete", tr("&Delete"), [this] { pushDelete(*m_document, m_document->selection()); }, QKeySequence::Delete)
+      ->setShortcutContext(Qt::WidgetWithChildrenShortcut);  // the viewport and outliner take Delete themselves
+  make("selectAll", tr("Select &All"), [this] {
+    ObjectIds all;
+    for (const SceneObject& o : m_document->scene().objects) all.push_back(o.id);
+    m_document->setSelection(all);
+  }, QKeySequence::SelectAll);
+  make("duplicate", tr("D&uplicate"), [this] { pushDuplicate(*m_document, m_document->selection()); },
+       QKeySequence(Qt::SHIFT | Qt::Key_D));
+
+  make("addSphere", tr("&Sphere"), [this] { addPrimitive(ShapeKind::Sphere); });
+  make("addTriangle", tr("&Triangle"), [this] { addPrimitive(ShapeKind::Triangle); });
+
+  const auto toggle = [this](const QString& name, const QString& text, bool on) {
+    auto* a = new QAction(text, this);
+    a->setObjectName(name);
+    a->setCheckable(true);
+    a->setChecked(QSettings().value("overlays/" + name, on).toBool());
+    connect(a, &QAction::toggled, this, [this, name](bool checked) {
+      QSettings().setValue("overlays/" + name, checked);
+      updateOverlays();
+    });
+    m_actions[name] = a;
+  };
+  toggle("overlayPhysical", tr("&Physical Box"), true);
+  toggle("overlayLogical", tr("&Logical Box"), true);
+  toggle("overlayVoxels", tr("&Voxels"), false);
+  toggle("overlaySelectedCells", tr("&Cells of the Selection"), true);
+  toggle("overlayCost", tr("Traversal &Cost Heat Map"), false);
+
+  make("controls", tr("&Controls"), [this] { showControls(); }, QKeySequence::HelpContents);
+  make("about", tr("&About HGrid Studio"), [this] {
+    QMessageBox::about(this, tr("About HGrid Studio"),
+                       tr("<b>HGrid Studio</b><p>A scene editor whose viewport is a progressive CPU ray tracer on "
+                          "the dynamic acceleration structures of Reinhard, Smits and Hansen, <i>Dynamic "
+                          "Acceleration Structures for Interactive Ray Tracing</i> (EGWR 2000).</p>"));
+  });
+}
+
+void MainWindow::createMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  for (const char* name : {"new", "open", "save", "saveAs"}) file->addAction(action(name));
+  file->addSeparator();
+  file->addAction(action("exportImage"));
+  file->addSeparator();
+  file->addAction(action("quit"));
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  for (const char* name : {"undo", "redo"}) edit->addAction(action(name));
+  edit->addSeparator();
+  for (const char* name : {"delete", "selectAll", "duplicate"}) edit->addAction(action(name));
+
+  QMenu* add = menuBar()->addMenu(tr("&Add"));
+  add->addAction(action("addSphere"));
+  add->addAction(action("addTriangle"));
+  QMenu* builtins = add->addMenu(tr("&Built-in Scene"));
+  for (const char* name : {"sphereflake", "sphereflake:3", "sphereflake-animated", "triangles", "triangles-animated",
+                           "triangles-expanding", "cornell"}) {
+    const QString spec = QString("builtin:") + name;
+    builtins->addAction(QString(name), this, [this, spec] { openScene(spec); });
+  }
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  QToolBar* overlays = addToolBar(tr("Overlays"));
+  overlays->setObjectName("overlayToolbar");
+  for (const char* name : {"overlayPhysical", "overlayLogical", "overlayVoxels", "overlaySelectedCells", "overlayCost"}) {
+    view->addAction(action(name));
+    overlays->addAction(action(name));
+  }
+  m_levelMenu = view->addMenu(tr("Voxel &Level"));
+  m_levelGroup = new QActionGroup(this);
+  rebuildLevelMenu(0);
+  view->addSeparator();
+  view->addAction(m_outliner->toggleViewAction());
+  view->addAction(m_panel->toggleViewAction());
+  view->addAction(overlays->toggleViewAction());
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(action("controls"));
+  help->addAction(action("about"));
+}
+
+void MainWindow::rebuildLevelMenu(int levels) {
+  if (levels == m_levelCount) return;
+  m_levelCount = levels;
+  const int chosen = QSettings().value("overlays/voxelLevel", -1).toInt();
+  m_levelMenu->clear();
+  for (QAction* a : m_levelGroup->actions()) m_levelGroup->removeAction(a);
+  const auto addLevel = [&](int level, const QString& text) {
+    QAction* a = m_levelMenu->addAction(text);
+    a->setCheckable(true);
+    a->setData(level);
+    a->setChecked(level == chosen || (level == -1 && chosen >= levels));
+    m_levelGroup->addAction(a);
+    connect(a, &QAction::triggered, this, [this, level] {
+      QSettings().setValue("overlays/voxelLevel", level);
+      updateOverlays();
+    });
+  };
+  addLevel(-1, tr("All Levels"));
+  for (int level = 0; level < levels; ++level)
+    addLevel(level, level == 0 ? tr("Level 0 (leaves)") : tr("Level %1").arg(level));
+}
+
+void MainWindow::updateOverlays() {
+  OverlayOptions o;
+  o.physicalBox = action("overlayPhysical")->isChecked();
+  o.logicalBox = action("overlayLogical")->isChecked();
+  o.voxels = action("overlayVoxels")->isChecked();
+  o.selectedCells = action("overlaySelectedCells")->isChecked();
+  o.costHeatMap = action("overlayCost")->isChecked();
+  const int level = QSettings().value("overlays/voxelLevel", -1).toInt();
+  o.voxelLevel = level < m_levelCount ? level : -1;
+  m_viewport->setOverlayOptions(o);
+  m_document->setCostView(o.costHeatMap);
+}
+
+void MainWindow::connectDocument() {
+  SceneDocument* doc = m_document.get();
+  connect(doc, &SceneDocument::changed, this, &MainWindow::onDocumentChanged);
+  connect(doc, &SceneDocument::selectionChanged, this, &MainWindow::onSelectionChanged);
+  connect(doc, &SceneDocument::modifiedChanged, this, &MainWindow::updateTitle);
+  connect(doc, &SceneDocument::filePathChanged, this, &MainWindow::updateTitle);
+  connect(doc, &SceneDocument::editRefused, this, [this](const QString& why) { m_error->setText(why); });
+  connect(m_host.get(), &SessionHost::frameReady, this, &MainWindow::onFrame);
+
+  connect(m_viewport, &ViewportWidget::renderSizeWanted, this,
+          [doc](QSize size) { doc->setRenderSize(size.width(), size.height()); });
+  connect(m_viewport, &ViewportWidget::cameraChanged, doc, &SceneDocument::setCamera);
+  connect(m_viewport, &ViewportWidget::selectionRequested, doc, &SceneDocument::setSelection);
+  connect(m_viewport, &ViewportWidget::transformsRequested, this,
+          [doc](const ObjectTransforms& t, quint64 interaction) { pushTransforms(*doc, t, interaction); });
+  connect(m_viewport, &ViewportWidget::deleteRequested, this, [doc] { pushDelete(*doc, doc->selection()); });
+
+  connect(m_outliner, &OutlinerDock::selectionRequested, doc, &SceneDocument::setSelection);
+  connect(m_outliner, &OutlinerDock::deleteRequested, this, [doc] { pushDelete(*doc, doc->selection()); });
+  connect(m_outliner->model(), &OutlinerModel::renameRequested, this,
+          [doc](SceneObjectId id, const QString& name) { pushRename(*doc, id, name); });
+
+  connect(m_panel, &PropertyPanel::transformsRequested, this,
+          [doc](const ObjectTransforms& t, quint64 interaction) { pushTransforms(*doc, t, interaction); });
+  connect(m_panel, &PropertyPanel::renameRequested, this,
+          [doc](SceneObjectId id, const QString& name) { pushRename(*doc, id, name); });
+  connect(m_panel, &PropertyPanel::materialRequested, this,
+          [doc](std::uint32_t index, const Material& m, quint64 interaction) { pushMaterial(*doc, index, m, interaction); });
+  connect(m_panel, &PropertyPanel::settingsRequested, this, [doc](const SceneSettings& s) { pushSettings(*doc, s); });
+  connect(m_panel, &PropertyPanel::renderOptionsRequested, this,
+          [doc](const RenderOptions& o, quint64 interaction) { pushRenderOptions(*doc, o, interaction); });
+  connect(m_panel, &PropertyPanel::cameraRequested, this,
+          [doc](const Camera& c, quint64 interaction) { pushCamera(*doc, c, interaction); });
+  connect(m_panel, &PropertyPanel::refused, this, [this](const QString& why) { m_error->setText(why); });
+}
+
+void MainWindow::onDocumentChanged(const DocumentChange& change) {
+  using Kind = DocumentChange::Kind;
+  switch (change.kind) {
+    case Kind::Reset:
+    case Kind::Objects:
+      m_outliner->model()->setScene(&m_document->scene());
+      m_outliner->setSelection(m_document->selection());
+      break;
+    case Kind::ObjectData: m_outliner->model()->objectsChanged(change.ids); break;
+    default: break;
+  }
+  m_panel->refresh();
+  m_viewport->update();
+  m_error->clear();
+}
+
+void MainWindow::onSelectionChanged(const ObjectIds& ids) {
+  m_viewport->setSelection(ids);
+  m_outliner->setSelection(ids);
+  m_panel->setSelection(ids);
+}
+
+void MainWindow::onFrame(const std::shared_ptr<const Frame>& frame) {
+  m_viewport->showFrame(frame);
+  const SessionStats& s = frame->stats;
+  // A frame without a pass or without a new edit keeps the last figures.
+  if (s.rays > 0) m_lastMrays = s.mraysPerSecond;
+  if (s.editLatencyMs > 0.0) m_lastLatencyMs = s.editLatencyMs;
+  const QString structure = QString::fromUtf8(accelName(m_document->scene().settings.accel).data());
+  QString text = tr("%1 spp%2 · %3 Mrays/s · edit latency %4 ms · %5 · %6 objects · rebuilds %7")
+                     .arg(frame->samplesPerPixel)
+                     .arg(frame->blockSize > 1 ? tr(" (preview 1/%1)").arg(frame->blockSize) : QString())
+                     .arg(m_lastMrays, 0, 'f', 1)
+                     .arg(m_lastLatencyMs, 0, 'f', 1)
+                     .arg(structure)
+                     .arg(s.objects)
+                     .arg(s.rebuilds);
+  if (s.rebuildRunning) text += tr(" (rebuilding)");
+  m_status->setText(text);
+  if (!frame->error.empty()) m_error->setText(QString::fromStdString(frame->error));
+  if (frame->overlay) rebuildLevelMenu(int(frame->overlay->levels.size()));
+}
+
+void MainWindow::updateTitle() {
+  setWindowTitle(tr("%1[*] — HGrid Studio").arg(m_document->displayName()));
+  setWindowModified(m_document->isModified());
+}
+
+bool MainWindow::maybeSave() {
+  if (!m_document->isModified()) return true;
+  const auto answer = QMessageBox::warning(
+      this, tr("Unsaved changes"), tr("'%1' has unsaved changes. Save them?").arg(m_document->displayName()),
+      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+  if (answer == QMessageBox::Save) return save();
+  return answer == QMessageBox::Discard;
+}
+
+bool MainWindow::openScene(const QString& spec, QString* error) {
+  Scene scene;
+  try {
+    scene = cli::loadSceneSpec(spec.toStdString(), {.meshAsInstance = cli::isMeshFileSpec(spec.toStdString())});
+    ObjectPositions check(scene);  // an id twice: refused before the document is touched
+  } catch (const std::exception& e) {
+    const QString why = QString::fromUtf8(e.what());
+    if (error)
+      *error = why;
+    else
+      QMessageBox::critical(this, tr("Cannot open"), tr("Cannot open %1:\n%2").arg(spec, why));
+    return false;
+  }
+  if (!maybeSave()) return false;
+  const bool project = spec.endsWith(".hgrid", Qt::CaseInsensitive);
+  m_document->replace(std::move(scene), project ? QFileInfo(spec).absoluteFilePath() : QString());
+  return true;
+}
+
+bool MainWindow::save() {
+  if (m_document->filePath().isEmpty()) return saveAs();
+  try {
+    m_document->saveAs(m_document->filePath());
+    return true;
+  } catch (const std::exception& e) {
+    QMessageBox::critical(this, tr("Cannot save"), QString::fromUtf8(e.what()));
+    return false;
+  }
+}
+
+bool MainWindow::saveAs() {
+  QString file = QFileDialog::getSaveFileName(this, tr("Save As"), m_document->displayName() + ".hgrid",
+                                              tr("HGrid projects (*.hgrid)"));
+  if (file.isEmpty()) return false;
+  if (!file.endsWith(".hgrid", Qt::CaseInsensitive)) file += ".hgrid";
+  try {
+    m_document->saveAs(file);
+    return true;
+  } catch (const std::exception& e) {
+    QMessageBox::critical(this, tr("Cannot save"), QString::fromUtf8(e.what()));
+    return false;
+  }
+}
+
+void MainWindow::exportImage() {
+  const auto frame = m_host->latestFrame();
+  if (!frame) return;
+  const QString file = QFileDialog::getSaveFileName(this, tr("Export Image"), m_document->displayName() + ".png",
+                                                    tr("PNG image (*.png);;Float image (*.pfm)"));
+  if (file.isEmpty()) return;
+  try {
+    writeImage(file.toStdString(), frame->image);
+  } catch (const std::exception& e) {
+    QMessageBox::critical(this, tr("Cannot export"), QString::fromUtf8(e.what()));
+  }
+}
+
+void MainWindow::addPrimitive(ShapeKind kind) {
+  // At the camera's target, sized to a tenth of the view's distance.
+  const Camera& camera = m_document->scene().camera;
+  const float size = 0.1f * glm::length(camera.at - camera.from);
+  SceneObject o;
+  o.kind = kind;
+  o.transform.translation = camera.at;
+  if (kind == ShapeKind::Sphere) {
+    o.name = "sphere";
+    o.transform.scale = glm::vec3(size);
+  } else {
+    o.name = "triangle";  // facing the camera
+    const PinholeCamera view(camera, 1, 1);
+    o.vertices[0] = size * (-view.right() - 0.5f * view.up());
+    o.vertices[1] = size * (view.right() - 0.5f * view.up());
+    o.vertices[2] = size * view.up();
+  }
+  pushAdd(*m_document, {o}, kind == ShapeKind::Sphere ? tr("Add sphere") : tr("Add triangle"));
+}
+
+void MainWindow::showControls() {
+  QMessageBox box(this);
+  box.setWindowTitle(tr("Controls"));
+  box.setTextFormat(Qt::RichText);
+  box.setText(kControls);
+  box.exec();
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (maybeSave())
+    event->accept();
+  else
+    event->ignore();
+}
+
+}  // namespace hgrid::studio

@@ -1,0 +1,81 @@
+// The studio's main window: the viewport in the middle, the outliner and the
+// property panel docked, the status bar, the menus and the overlay toolbar.
+// It owns the document and the session host and routes the widgets' intent
+// signals to the document's undo commands; it holds no scene state of its own.
+#pragma once
+
+#include <QMainWindow>
+
+#include <memory>
+
+#include "overlay_painter.h"
+#include "scene_document.h"
+
+class QAction;
+class QActionGroup;
+class QLabel;
+class QMenu;
+
+namespace hgrid::studio {
+
+class OutlinerDock;
+class PropertyPanel;
+class SessionHost;
+class ViewportWidget;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  // The scene must be renderable (throws what RenderSession throws).
+  MainWindow(Scene scene, QString filePath, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  SceneDocument& document() { return *m_document; }
+  SessionHost& session() { return *m_host; }
+  ViewportWidget* viewport() const { return m_viewport; }
+  OutlinerDock* outliner() const { return m_outliner; }
+  PropertyPanel* propertyPanel() const { return m_panel; }
+  QAction* action(const QString& name) const;  // by objectName, for tests
+
+  // Opens SCENE (a project, a mesh file, builtin:NAME) in place of the
+  // document, asking about unsaved changes first. On failure the document is
+  // untouched and `error` (when given) gets why; otherwise a dialog says it.
+  bool openScene(const QString& spec, QString* error = nullptr);
+  // Save, discard or cancel when modified; true when it is fine to go on.
+  bool maybeSave();
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  void createActions();
+  void createMenus();
+  void connectDocument();
+  void onDocumentChanged(const DocumentChange& change);
+  void onSelectionChanged(const ObjectIds& ids);
+  void onFrame(const std::shared_ptr<const Frame>& frame);
+  void updateTitle();
+  void updateOverlays();
+  void rebuildLevelMenu(int levels);
+  bool save();
+  bool saveAs();
+  void exportImage();
+  void addPrimitive(ShapeKind kind);
+  void showControls();
+
+  std::unique_ptr<SceneDocument> m_document;
+  std::unique_ptr<SessionHost> m_host;
+  ViewportWidget* m_viewport = nullptr;
+  OutlinerDock* m_outliner = nullptr;
+  PropertyPanel* m_panel = nullptr;
+  QLabel* m_status = nullptr;
+  QLabel* m_error = nullptr;
+  QMenu* m_levelMenu = nullptr;
+  QActionGroup* m_levelGroup = nullptr;
+  int m_levelCount = -1;
+  double m_lastMrays = 0.0, m_lastLatencyMs = 0.0;
+  std::map<QString, QAction*> m_actions;
+};
+
+}  // namespace hgrid::studio

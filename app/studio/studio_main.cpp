@@ -1,0 +1,111 @@
+// hgrid-studio [SCENE] [--screenshot FILE [--spp N]]
+//
+// Opens SCENE (a .hgrid project, a mesh file, builtin:NAME; the sphereflake
+// when none is given) in the studio's window. With --screenshot it waits
+// until the frame has N samples per pixel (8 by default) at the viewport's
+// size, grabs the whole window into FILE and exits 0; it exits 1 with a
+// message when the scene cannot be loaded or no such frame comes within a
+// minute.
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QElapsedTimer>
+#include <QMessageBox>
+#include <QTimer>
+
+#include <cstdio>
+#include <iostream>
+
+#include "main_window.h"
+#include "scene_loader.h"
+#include "session_host.h"
+#include "viewport_widget.h"
+
+namespace {
+
+constexpr int kScreenshotTimeoutMs = 60'000;
+constexpr const char* kDefaultScene = "builtin:sphereflake";
+
+// Polls the viewport's frame until it is what the screenshot needs.
+void scheduleScreenshot(hgrid::studio::MainWindow& window, const QString& file, int spp) {
+  auto* timer = new QTimer(&window);
+  auto* clock = new QElapsedTimer;
+  clock->start();
+  QObject::connect(timer, &QTimer::timeout, &window, [&window, file, spp, timer, clock] {
+    const auto& frame = window.viewport()->frame();
+    const QSize wanted = window.viewport()->wantedRenderSize();
+    const bool ready = frame && frame->samplesPerPixel >= spp && frame->image.width == wanted.width() &&
+                       frame->image.height == wanted.height();
+    if (ready) {
+      timer->stop();
+      std::cout << "hgrid-studio: first frame to " << spp << " spp in " << clock->elapsed() << " ms\n";
+      if (!window.grab().save(file)) {
+        std::cerr << "hgrid-studio: cannot write " << file.toStdString() << "\n";
+        QApplication::exit(1);
+        return;
+      }
+      std::cout << "hgrid-studio: wrote " << file.toStdString() << "\n";
+      QApplication::exit(0);
+    } else if (clock->elapsed() > kScreenshotTimeoutMs) {
+      timer->stop();
+      std::cerr << "hgrid-studio: no frame with " << spp << " samples per pixel within a minute\n";
+      QApplication::exit(1);
+    }
+  });
+  timer->start(50);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("HGrid");
+  QApplication::setApplicationName("HGrid Studio");
+  qRegisterMetaType<std::shared_ptr<const hgrid::Frame>>();
+
+  QCommandLineParser parser;
+  parser.setApplicationDescription("HGrid Studio: a scene editor on a progressive ray tracer");
+  parser.addHelpOption();
+  parser.addPositionalArgument("scene", "A .hgrid project, a mesh file or builtin:NAME (default builtin:sphereflake)");
+  const QCommandLineOption screenshot("screenshot", "Write a picture of the window to FILE and exit.", "FILE");
+  const QCommandLineOption sppOption("spp", "Samples per pixel the screenshot waits for (default 8).", "N", "8");
+  parser.addOption(screenshot);
+  parser.addOption(sppOption);
+  parser.process(app);
+
+  const QString spec = parser.positionalArguments().value(0, kDefaultScene);
+  bool sppOk = false;
+  const int spp = parser.value(sppOption).toInt(&sppOk);
+  if (!sppOk || spp < 1 || spp > 65536) {
+    std::cerr << "hgrid-studio: --spp must be an integer in [1, 65536]\n";
+    return 1;
+  }
+  const bool grabbing = parser.isSet(screenshot);
+
+  hgrid::Scene scene;
+  QString path;
+  try {
+    scene = hgrid::cli::loadSceneSpec(spec.toStdString(),
+                                      {.meshAsInstance = hgrid::cli::isMeshFileSpec(spec.toStdString())});
+    if (spec.endsWith(".hgrid", Qt::CaseInsensitive)) path = spec;
+  } catch (const std::exception& e) {
+    std::cerr << "hgrid-studio: " << e.what() << "\n";
+    if (grabbing) return 1;
+    QMessageBox::critical(nullptr, "HGrid Studio", QString("Cannot open %1:\n%2").arg(spec, e.what()));
+    scene = hgrid::cli::loadSceneSpec(kDefaultScene);
+  }
+
+  try {
+    hgrid::studio::MainWindow window(std::move(scene), path);
+    if (grabbing) {
+      hgrid::RenderOptions options = window.document().renderOptions();
+      options.spp = std::max(options.spp, spp);
+      window.document().setRenderOptions(options);
+      scheduleScreenshot(window, parser.value(screenshot), spp);
+    }
+    window.show();
+    return app.exec();
+  } catch (const std::exception& e) {
+    std::cerr << "hgrid-studio: " << e.what() << "\n";
+    return 1;
+  }
+}

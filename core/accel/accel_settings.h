@@ -1,0 +1,43 @@
+// Which acceleration structure a scene uses and how it is set up, as plain
+// data: the scene model (scene/scene.h) and the project files hold these
+// without the structures' own headers. The limits the settings must keep are
+// checked in scene/scene_checks.h; accelerator.h makes the structures.
+#pragma once
+
+#include <optional>
+#include <string_view>
+#include <vector>
+
+namespace hgrid {
+
+enum class AccelKind { Brute, Grid, InteractiveGrid, HierarchicalGrid, Bvh, Embree };
+
+// The kinds' names ("hgrid", "bvh", ...), as the command line and the
+// project files spell them (defined with makeAccelerator, accelerator.cpp).
+std::string_view accelName(AccelKind kind);
+std::optional<AccelKind> parseAccelKind(std::string_view name);
+const std::vector<AccelKind>& allAccelKinds();
+
+// How the Embree adapter hands edits to Embree (embree_accel.h says what
+// Embree does in each): rebuild the flat geometries, refit them, or give
+// every object its own scene under a two-level instance scene.
+enum class EmbreeMode { Rebuild, Refit, Instanced };
+
+struct AccelSettings {
+  int resolution = 0;             // cells along the longest axis (leaf level); 0 = automatic
+  int levels = 0;                 // hgrid: number of levels; 0 = from the resolution
+  int branching = 2;              // hgrid: children per axis, 2 or 4
+  float rebuildThreshold = 2.0f;  // igrid/hgrid: rebuild when logical/physical diagonal exceeds this
+  bool skipEmptySpace = true;     // hgrid: jump over cells with nothing below them (ours, not the paper's)
+  EmbreeMode embreeMode = EmbreeMode::Rebuild;  // embree: how edits reach Embree
+
+  bool operator==(const AccelSettings&) const = default;
+};
+
+// The interactive and hierarchical grids: a logical box over a wrapped
+// physical one, and the rebuild threshold.
+inline bool isWrappedGrid(AccelKind kind) {
+  return kind == AccelKind::InteractiveGrid || kind == AccelKind::HierarchicalGrid;
+}
+
+}  // namespace hgrid

@@ -1,0 +1,35 @@
+// The plain values the studio's widgets hand to the main window with their
+// intent signals: an object's transform by id, and interaction ids. One
+// interaction is one drag, one spin of a field or one slider stroke: the
+// undo commands of one interaction merge into one step.
+#pragma once
+
+#include <QMetaType>
+
+#include <atomic>
+#include <cstdint>
+#include <vector>
+
+#include "scene/scene.h"
+
+namespace hgrid::studio {
+
+struct ObjectTransform {
+  SceneObjectId id = 0;
+  Transform transform;
+
+  bool operator==(const ObjectTransform&) const = default;
+};
+using ObjectTransforms = std::vector<ObjectTransform>;
+using ObjectIds = std::vector<SceneObjectId>;
+
+// A fresh interaction id (never 0, which means "merges with nothing").
+inline std::uint64_t newInteraction() {
+  static std::atomic<std::uint64_t> next{1};
+  return next.fetch_add(1, std::memory_order_relaxed);
+}
+
+}  // namespace hgrid::studio
+
+Q_DECLARE_METATYPE(hgrid::studio::ObjectTransforms)
+Q_DECLARE_METATYPE(hgrid::studio::ObjectIds)
