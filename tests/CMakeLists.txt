@@ -73,6 +73,8 @@ add_executable(hgrid_studio_tests
 set_target_properties(hgrid_studio_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(hgrid_studio_tests PRIVATE hgrid_studio Qt6::Test Catch2::Catch2 hgrid_warnings)
 target_include_directories(hgrid_studio_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(hgrid_studio_tests PRIVATE HGRID_STUDIO_EXECUTABLE="$<TARGET_FILE:hgrid-studio>")
+target_compile_definitions(hgrid_studio_tests PRIVATE HGRID_STUDIO_EXECUTABLE="$<TARGET_FILE:hgrid-studio>"
+  HGRID_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 add_dependencies(hgrid_studio_tests hgrid-studio)
-catch_discover_tests(hgrid_studio_tests EXTRA_ARGS -w NoTests PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+catch_discover_tests(hgrid_studio_tests EXTRA_ARGS -w NoTests PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen
+  SKIP_REGULAR_EXPRESSION "HGRID_DATA_DIR not found")

@@ -33,6 +33,27 @@ void ObjectsCommand::remove() {
 void ObjectsCommand::redo() { m_kind == Kind::Add ? insert() : remove(); }
 void ObjectsCommand::undo() { m_kind == Kind::Add ? remove() : insert(); }
 
+MeshInstanceCommand::MeshInstanceCommand(SceneDocument& document, MeshResource mesh, PlacedObject instance,
+                                         const QString& text)
+    : QUndoCommand(text), m_document(document), m_mesh(std::move(mesh)), m_instance(std::move(instance)),
+      m_nextIdBefore(document.scene().nextId) {}
+
+void MeshInstanceCommand::redo() {
+  if (!m_document.addMesh(m_mesh)) {
+    setObsolete(true);
+    return;
+  }
+  if (!m_document.insertObjects({m_instance})) {
+    m_document.removeLastMesh();
+    setObsolete(true);
+  }
+}
+
+void MeshInstanceCommand::undo() {
+  m_document.removeObjects({m_instance}, m_nextIdBefore);
+  m_document.removeLastMesh();
+}
+
 void pushTransforms(SceneDocument& document, const ObjectTransforms& after, std::uint64_t interaction) {
   ObjectTransforms before;
   for (const ObjectTransform& t : after)
@@ -114,6 +135,24 @@ void pushDuplicate(SceneDocument& document, const ObjectIds& ids) {
   }
   const QString text = copies.size() == 1 ? tr("Duplicate") : tr("Duplicate %1 objects").arg(copies.size());
   pushAdd(document, std::move(copies), text);
+}
+
+}  // namespace hgrid::studio
+
+namespace hgrid::studio {
+
+void pushMeshInstance(SceneDocument& document, MeshResource mesh, const Transform& transform) {
+  SceneObject instance;
+  instance.id = document.scene().nextId;
+  instance.name = mesh.name;
+  instance.kind = ShapeKind::Mesh;
+  instance.mesh = std::uint32_t(document.scene().meshes.size());
+  instance.transform = transform;
+  const QString text = tr("Import %1").arg(QString::fromStdString(mesh.name));
+  const SceneObjectId id = instance.id;
+  document.undoStack()->push(new MeshInstanceCommand(
+      document, std::move(mesh), PlacedObject{document.scene().objects.size(), std::move(instance)}, text));
+  document.setSelection({id});
 }
 
 }  // namespace hgrid::studio

@@ -68,6 +68,20 @@ class ObjectsCommand : public QUndoCommand {
   SceneObjectId m_nextIdBefore;         // the undo of an add puts the id counter back
 };
 
+// A mesh file's geometry and one instance of it: the undo takes both back.
+class MeshInstanceCommand : public QUndoCommand {
+ public:
+  MeshInstanceCommand(SceneDocument& document, MeshResource mesh, PlacedObject instance, const QString& text);
+  void redo() override;
+  void undo() override;
+
+ private:
+  SceneDocument& m_document;
+  MeshResource m_mesh;
+  PlacedObject m_instance;  // its mesh index is the one the mesh gets
+  SceneObjectId m_nextIdBefore;
+};
+
 void pushTransforms(SceneDocument& document, const ObjectTransforms& after, std::uint64_t interaction);
 void pushRename(SceneDocument& document, SceneObjectId id, const QString& name);
 void pushMaterial(SceneDocument& document, std::uint32_t index, const Material& material, std::uint64_t interaction);
@@ -77,6 +91,8 @@ void pushCamera(SceneDocument& document, const Camera& camera, std::uint64_t int
 // New objects at the end with fresh ids (their given ids are replaced); selects them.
 void pushAdd(SceneDocument& document, std::vector<SceneObject> objects, const QString& text);
 void pushDelete(SceneDocument& document, const ObjectIds& ids);
+// `mesh` as a new mesh of the scene with one instance placed by `transform`; selects it.
+void pushMeshInstance(SceneDocument& document, MeshResource mesh, const Transform& transform);
 void pushDuplicate(SceneDocument& document, const ObjectIds& ids);
 
 }  // namespace hgrid::studio

@@ -13,11 +13,15 @@
 #include <QStatusBar>
 #include <QToolBar>
 
+#include <algorithm>
+#include <filesystem>
+
 #include <glm/geometric.hpp>
 
 #include "document_commands.h"
 #include "io/image_io.h"
 #include "io/project_file.h"
+#include "io/scene_import.h"
 #include "render/pinhole_camera.h"
 #include "outliner_dock.h"
 #include "property_panel.h"
@@ -128,6 +132,13 @@ void MainWindow::createActions() {
   }, QKeySequence::Open);
   make("save", tr("&Save"), [this] { save(); }, QKeySequence::Save);
   make("saveAs", tr("Save &As…"), [this] { saveAs(); }, QKeySequence::SaveAs);
+  const auto chooseMesh = [this] {
+    const QString file = QFileDialog::getOpenFileName(
+        this, tr("Import Mesh"), {}, tr("Meshes (*.obj *.ply *.stl *.off *.gltf *.glb *.fbx);;All files (*)"));
+    if (!file.isEmpty()) importMesh(file);
+  };
+  make("importMesh", tr("&Import Mesh…"), chooseMesh);
+  make("addMesh", tr("&Mesh File as One Instance…"), chooseMesh);
   make("exportImage", tr("&Export Image…"), [this] { exportImage(); });
   make("quit", tr("&Quit"), [this] { close(); }, QKeySequence::Quit);
 
@@ -182,6 +193,7 @@ void MainWindow::createMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   for (const char* name : {"new", "open", "save", "saveAs"}) file->addAction(action(name));
   file->addSeparator();
+  file->addAction(action("importMesh"));
   file->addAction(action("exportImage"));
   file->addSeparator();
   file->addAction(action("quit"));
@@ -194,6 +206,7 @@ void MainWindow::createMenus() {
   QMenu* add = menuBar()->addMenu(tr("&Add"));
   add->addAction(action("addSphere"));
   add->addAction(action("addTriangle"));
+  add->addAction(action("addMesh"));
   QMenu* builtins = add->addMenu(tr("&Built-in Scene"));
   for (const char* name : {"sphereflake", "sphereflake:3", "sphereflake-animated", "triangles", "triangles-animated",
                            "triangles-expanding", "cornell"}) {
@@ -365,6 +378,30 @@ bool MainWindow::openScene(const QString& spec, QString* error) {
   if (!maybeSave()) return false;
   const bool project = spec.endsWith(".hgrid", Qt::CaseInsensitive);
   m_document->replace(std::move(scene), project ? QFileInfo(spec).absoluteFilePath() : QString());
+  return true;
+}
+
+bool MainWindow::importMesh(const QString& file, QString* error) {
+  MeshResource mesh;
+  try {
+    const std::filesystem::path path = std::filesystem::absolute(file.toStdString());
+    mesh = {path.filename().string(), path.string(), std::make_shared<const MeshBlas>(flattenImport(importScene(path)))};
+  } catch (const std::exception& e) {
+    const QString why = QString::fromUtf8(e.what());
+    if (error)
+      *error = why;
+    else
+      QMessageBox::critical(this, tr("Cannot import"), why);
+    return false;
+  }
+  // Centred on the camera's target, its diagonal half the distance to it.
+  const Camera& camera = m_document->scene().camera;
+  const Aabb bounds = mesh.blas->bounds();
+  const float scale = 0.5f * glm::length(camera.at - camera.from) / std::max(bounds.diagonal(), 1e-6f);
+  Transform transform;
+  transform.scale = glm::vec3(scale);
+  transform.translation = camera.at - scale * bounds.center();
+  pushMeshInstance(*m_document, std::move(mesh), transform);
   return true;
 }
 

@@ -42,6 +42,9 @@ class MainWindow : public QMainWindow {
   // document, asking about unsaved changes first. On failure the document is
   // untouched and `error` (when given) gets why; otherwise a dialog says it.
   bool openScene(const QString& spec, QString* error = nullptr);
+  // Imports a mesh file as one instance at the camera's target, an undo
+  // step; on failure nothing changes and `error` (or a dialog) says why.
+  bool importMesh(const QString& file, QString* error = nullptr);
   // Save, discard or cancel when modified; true when it is fine to go on.
   bool maybeSave();
 

@@ -94,6 +94,18 @@ bool SceneDocument::removeObjects(const std::vector<PlacedObject>& objects, std:
   return true;
 }
 
+bool SceneDocument::addMesh(const MeshResource& mesh) {
+  if (!applyAll({edit::AddMesh{mesh}}, {})) return false;
+  Q_EMIT changed({DocumentChange::Kind::Objects, {}});
+  return true;
+}
+
+bool SceneDocument::removeLastMesh() {
+  if (!applyAll({edit::RemoveLastMesh{}}, {})) return false;
+  Q_EMIT changed({DocumentChange::Kind::Objects, {}});
+  return true;
+}
+
 bool SceneDocument::rename(SceneObjectId id, const std::string& name) {
   const SceneObject* o = m_scene.find(id);
   if (!o) return false;

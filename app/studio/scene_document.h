@@ -69,6 +69,8 @@ class SceneDocument : public QObject {
   bool insertObjects(const std::vector<PlacedObject>& objects);  // in ascending position
   // The same list; `nextId` (the undo of an add) gives the id counter back.
   bool removeObjects(const std::vector<PlacedObject>& objects, std::optional<SceneObjectId> nextId = std::nullopt);
+  bool addMesh(const MeshResource& mesh);  // appended to the scene's meshes
+  bool removeLastMesh();
   bool rename(SceneObjectId id, const std::string& name);
   bool setMaterial(std::uint32_t index, const Material& material);
   bool setSettings(const SceneSettings& settings);

@@ -158,6 +158,25 @@ class EditApplier {
     return applied();
   }
 
+  EditResult operator()(const edit::AddMesh& e) {
+    if (!e.mesh.blas) throw std::invalid_argument("add mesh '" + e.mesh.name + "': it has no geometry");
+    m_scene.meshes.push_back(e.mesh);
+    return applied();
+  }
+
+  EditResult operator()(const edit::RemoveLastMesh&) {
+    if (m_scene.meshes.empty()) throw std::invalid_argument("remove last mesh: the scene has none");
+    const auto last = std::uint32_t(m_scene.meshes.size() - 1);
+    const auto user = std::find_if(m_scene.objects.begin(), m_scene.objects.end(), [&](const SceneObject& o) {
+      return o.kind == ShapeKind::Mesh && o.mesh == last;
+    });
+    if (user != m_scene.objects.end())
+      throw std::invalid_argument("remove last mesh '" + m_scene.meshes.back().name + "': " + objectLabel(user->id) +
+                                  " uses it");
+    m_scene.meshes.pop_back();
+    return applied();
+  }
+
   EditResult operator()(const edit::SetCamera& e) {
     checkCamera(e.camera);
     m_scene.camera = e.camera;
@@ -230,6 +249,8 @@ std::string_view editName(const SceneEdit& edit) {
                         [](const edit::Rename&) { return "rename"; },
                         [](const edit::AssignMaterial&) { return "assign material"; },
                         [](const edit::SetMaterial&) { return "set material"; },
+                        [](const edit::AddMesh&) { return "add mesh"; },
+                        [](const edit::RemoveLastMesh&) { return "remove last mesh"; },
                         [](const edit::SetCamera&) { return "set camera"; },
                         [](const edit::SwitchAccel&) { return "switch accel"; },
                     },
@@ -240,6 +261,8 @@ std::optional<SceneObjectId> editTarget(const SceneEdit& edit) {
   return std::visit(Overloaded{
                         [](const edit::Add& e) -> std::optional<SceneObjectId> { return e.object.id; },
                         [](const edit::SetMaterial&) -> std::optional<SceneObjectId> { return std::nullopt; },
+                        [](const edit::AddMesh&) -> std::optional<SceneObjectId> { return std::nullopt; },
+                        [](const edit::RemoveLastMesh&) -> std::optional<SceneObjectId> { return std::nullopt; },
                         [](const edit::SetCamera&) -> std::optional<SceneObjectId> { return std::nullopt; },
                         [](const edit::SwitchAccel&) -> std::optional<SceneObjectId> { return std::nullopt; },
                         [](const auto& e) -> std::optional<SceneObjectId> { return e.id; },  // the rest aim at one

@@ -63,6 +63,11 @@ struct SetMaterial {  // a material's parameters; index == count appends one
 struct SetCamera {
   Camera camera;
 };
+struct AddMesh {  // a mesh asset appended to scene.meshes, for instances to use
+  MeshResource mesh;
+};
+struct RemoveLastMesh {  // the undo of AddMesh; refused while an object uses it
+};
 struct SwitchAccel {  // another structure or other settings: the worker rebuilds
   AccelKind kind = AccelKind::HierarchicalGrid;
   AccelSettings settings;
@@ -73,7 +78,8 @@ struct SwitchAccel {  // another structure or other settings: the worker rebuild
 namespace hgrid {
 
 using SceneEdit = std::variant<edit::Add, edit::Delete, edit::Move, edit::Scale, edit::Rotate, edit::Rename,
-                               edit::AssignMaterial, edit::SetMaterial, edit::SetCamera, edit::SwitchAccel>;
+                               edit::AssignMaterial, edit::SetMaterial, edit::AddMesh, edit::RemoveLastMesh,
+                               edit::SetCamera, edit::SwitchAccel>;
 
 // A visitor made of lambdas, for std::visit over an edit.
 template <class... F>

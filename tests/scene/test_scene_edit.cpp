@@ -337,3 +337,30 @@ TEST_CASE("applyEdit: the undo of an add gives the id counter back, never below 
 }
 
 }  // namespace hgrid
+
+namespace hgrid {
+
+TEST_CASE("applyEdit adds a mesh for instances and takes the last back while unused", "[scene][edit]") {
+  Scene scene;
+  const Scene empty = scene;
+  CHECK(applyEdit(scene, edit::AddMesh{MeshResource{"none", "", nullptr}}).status == EditResult::Status::Refused);
+  CHECK(applyEdit(scene, edit::RemoveLastMesh{}).status == EditResult::Status::Refused);
+  CHECK(scene == empty);
+  const MeshResource ball{"ball", "ball.obj", std::make_shared<const MeshBlas>(makeUvSphereMesh({0, 0, 0}, 1.0f, 6, 8))};
+  REQUIRE(applyEdit(scene, edit::AddMesh{ball}).applied());
+  REQUIRE(scene.meshes.size() == 1);
+  CHECK(scene.meshes[0] == ball);
+  SceneObject instance{.id = 0, .name = "ball", .kind = ShapeKind::Mesh};
+  instance.mesh = 0;
+  REQUIRE(applyEdit(scene, edit::Add{instance, {}}).applied());
+  const Scene used = scene;
+  const EditResult r = applyEdit(scene, edit::RemoveLastMesh{});
+  CHECK(r.status == EditResult::Status::Refused);
+  CHECK_THAT(r.reason, Catch::Contains("object 0 uses it"));
+  CHECK(scene == used);
+  REQUIRE(applyEdit(scene, edit::Delete{0, SceneObjectId(0)}).applied());
+  REQUIRE(applyEdit(scene, edit::RemoveLastMesh{}).applied());
+  CHECK(scene == empty);
+}
+
+}  // namespace hgrid

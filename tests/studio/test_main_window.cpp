@@ -28,6 +28,7 @@
 #include "session_host.h"
 #include "studio_test_support.h"
 #include "temp_file.h"
+#include "test_data.h"
 #include "viewport_widget.h"
 
 namespace hgrid::studio {
@@ -350,6 +351,39 @@ TEST_CASE("studio: opening a broken project changes nothing and names the JSON p
   CHECK(s.doc().scene() == before);
   CHECK(s.doc().undoStack()->count() == steps);
   CHECK(s.doc().isModified());
+}
+
+TEST_CASE("studio: a mesh file imports as one instance, a broken one changes nothing", "[studio][files]") {
+  HGRID_REQUIRE_DATA_DIR(data);
+  Studio s;
+  const Scene before = s.doc().scene();
+  QString error;
+  REQUIRE(s.window.importMesh(QString::fromStdString((data / "teapot.obj").string()), &error));
+  REQUIRE(s.doc().scene().objects.size() == before.objects.size() + 1);
+  const SceneObject& instance = s.doc().scene().objects.back();
+  CHECK(instance.kind == ShapeKind::Mesh);
+  CHECK(s.doc().scene().meshes.at(instance.mesh).name == "teapot.obj");
+  CHECK(s.doc().selection() == ObjectIds{instance.id});
+  CHECK(s.window.outliner()->model()->data(s.window.outliner()->model()->indexOf(instance.id, OutlinerModel::KindColumn))
+            .toString() == "mesh: teapot.obj");
+  // The session renders it: its picture equals a from-scratch render.
+  const auto frame = test::waitForConvergedFrame(s.window);
+  REQUIRE(frame);
+  CHECK(test::compareImages(frame->image, test::renderFromScratch(s.doc().scene(), s.doc().sessionRenderOptions()), 1e-3f)
+            .fractionOver < 1e-3);
+  s.doc().undoStack()->undo();
+  CHECK(s.doc().scene() == before);
+
+  test::TempFile broken("hgrid_studio_broken.obj");
+  {
+    std::ofstream out(broken.path);
+    out << "v 0 0 0\nv 1 0 0\nf 1 2 7\n";
+  }
+  const int steps = s.doc().undoStack()->count();
+  CHECK_FALSE(s.window.importMesh(QString::fromStdString(broken.path.string()), &error));
+  CHECK(error.contains("hgrid_studio_broken.obj"));
+  CHECK(s.doc().scene() == before);
+  CHECK(s.doc().undoStack()->count() == steps);
 }
 
 TEST_CASE("studio: closing with unsaved changes asks, and Cancel keeps the window", "[studio][files]") {

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "document_commands.h"
+#include "geometry/mesh_asset.h"
 #include "io/project_file.h"
 #include "scene/builtin_scenes.h"
 #include "scene_document.h"
@@ -90,6 +91,14 @@ TEST_CASE("document: every undo command undone gives back the whole scene", "[st
   }
   SECTION("duplicate") {
     checkUndoRedo([](SceneDocument& doc) { pushDuplicate(doc, {doc.scene().objects[2].id}); });
+  }
+  SECTION("a mesh and its instance") {
+    checkUndoRedo([](SceneDocument& doc) {
+      MeshResource ball{"ball", "", std::make_shared<const MeshBlas>(makeUvSphereMesh({0, 0, 0}, 1.0f, 6, 8))};
+      Transform t;
+      t.translation = {0.5f, 0.5f, 2.0f};
+      pushMeshInstance(doc, ball, t);
+    });
   }
   SECTION("rename") {
     checkUndoRedo([](SceneDocument& doc) { pushRename(doc, doc.scene().objects[3].id, "renamed"); });
