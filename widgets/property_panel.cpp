@@ -22,6 +22,7 @@
 
 #include "accel/accelerator.h"
 #include "number_field.h"
+#include "scene/scene_checks.h"
 
 namespace hgrid::studio {
 
@@ -67,6 +68,16 @@ NumberField* PropertyPanel::addField(const QString& name, double lo, double hi, 
   m_fields[name] = f;
   connect(f, &NumberField::refused, this, &PropertyPanel::refused);
   return f;
+}
+
+QSpinBox* PropertyPanel::addSpin(const QString& name, int lo, int hi, const QString& special) {
+  auto* s = new QSpinBox;
+  s->setObjectName(name);
+  s->setRange(lo, hi);
+  s->setSpecialValueText(special);
+  s->setKeyboardTracking(false);  // one edit when the typing is done, not one per digit
+  m_fields[name] = s;
+  return s;
 }
 
 QSlider* PropertyPanel::addSlider(const QString& name) {
@@ -176,21 +187,11 @@ QWidget* PropertyPanel::makeScenePage() {
     editSettings([&](SceneSettings& s) { s.accel = AccelKind(m_accel->itemData(row).toInt()); });
   });
   sform->addRow(tr("Structure"), m_accel);
-  m_resolution = new QSpinBox(structure);
-  m_resolution->setObjectName("resolution");
-  m_fields["resolution"] = m_resolution;
-  m_resolution->setRange(0, 65536);
-  m_resolution->setSpecialValueText(tr("automatic"));
-  m_resolution->setKeyboardTracking(false);
+  m_resolution = addSpin("resolution", 0, kMaxAccelResolution, tr("automatic"));
   connect(m_resolution, &QSpinBox::valueChanged, this,
           [this](int v) { editSettings([&](SceneSettings& s) { s.accelSettings.resolution = v; }); });
   sform->addRow(tr("Resolution"), m_resolution);
-  m_levels = new QSpinBox(structure);
-  m_levels->setObjectName("levels");
-  m_fields["levels"] = m_levels;
-  m_levels->setRange(0, 32);
-  m_levels->setSpecialValueText(tr("automatic"));
-  m_levels->setKeyboardTracking(false);
+  m_levels = addSpin("levels", 0, kMaxAccelLevels, tr("automatic"));
   connect(m_levels, &QSpinBox::valueChanged, this,
           [this](int v) { editSettings([&](SceneSettings& s) { s.accelSettings.levels = v; }); });
   sform->addRow(tr("Levels"), m_levels);
@@ -203,7 +204,7 @@ QWidget* PropertyPanel::makeScenePage() {
     editSettings([&](SceneSettings& s) { s.accelSettings.branching = m_branching->itemData(row).toInt(); });
   });
   sform->addRow(tr("Branching"), m_branching);
-  m_rebuildThreshold = addField("rebuildThreshold", 1.0, 1e6, 0.25);
+  m_rebuildThreshold = addField("rebuildThreshold", kMinRebuildThreshold, kMaxRebuildThreshold, 0.25);
   connect(m_rebuildThreshold, &NumberField::valueEdited, this, [this](double v, quint64) {
     editSettings([&](SceneSettings& s) { s.accelSettings.rebuildThreshold = float(v); });
   });
@@ -212,19 +213,11 @@ QWidget* PropertyPanel::makeScenePage() {
 
   auto* render = new QGroupBox(tr("Render"), page);
   auto* rform = new QFormLayout(render);
-  m_spp = new QSpinBox(render);
-  m_spp->setObjectName("spp");
-  m_fields["spp"] = m_spp;
-  m_spp->setRange(1, 65536);
-  m_spp->setKeyboardTracking(false);
+  m_spp = addSpin("spp", 1, 65536);
   connect(m_spp, &QSpinBox::valueChanged, this,
           [this](int v) { editRender([&](RenderOptions& o) { o.spp = v; }, newInteraction()); });
   rform->addRow(tr("Samples per pixel"), m_spp);
-  m_depth = new QSpinBox(render);
-  m_depth->setObjectName("depth");
-  m_fields["depth"] = m_depth;
-  m_depth->setRange(0, 64);
-  m_depth->setKeyboardTracking(false);
+  m_depth = addSpin("depth", 0, 64);
   connect(m_depth, &QSpinBox::valueChanged, this,
           [this](int v) { editRender([&](RenderOptions& o) { o.trace.maxDepth = v; }, newInteraction()); });
   rform->addRow(tr("Trace depth"), m_depth);
@@ -241,7 +234,7 @@ QWidget* PropertyPanel::makeScenePage() {
 
   auto* camera = new QGroupBox(tr("Camera"), page);
   auto* cform = new QFormLayout(camera);
-  m_fov = addField("fov", 0.01, 179.0, 1.0);
+  m_fov = addField("fov", 0.01, 179.0, 1.0);  // inside checkCamera's open (0, 180)
   connect(m_fov, &NumberField::valueEdited, this, [this](double v, quint64 interaction) {
     if (!m_scene) return;
     Camera c = m_scene->camera;

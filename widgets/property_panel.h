@@ -62,6 +62,7 @@ class PropertyPanel : public QDockWidget {
   QWidget* makeObjectPage();
   QWidget* makeScenePage();
   NumberField* addField(const QString& name, double lo, double hi, double step);
+  QSpinBox* addSpin(const QString& name, int lo, int hi, const QString& special = {});
   QSlider* addSlider(const QString& name);
   void refreshObjects();
   void refreshScene();

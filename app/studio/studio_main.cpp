@@ -12,8 +12,8 @@
 #include <QMessageBox>
 #include <QTimer>
 
-#include <cstdio>
 #include <iostream>
+#include <memory>
 
 #include "main_window.h"
 #include "scene_loader.h"
@@ -25,19 +25,33 @@ namespace {
 constexpr int kScreenshotTimeoutMs = 60'000;
 constexpr const char* kDefaultScene = "builtin:sphereflake";
 
-// Polls the viewport's frame until it is what the screenshot needs.
+// Polls the viewport's frame until it is what the screenshot needs; says how
+// long the first frame of the viewport's size and the wanted samples took.
 void scheduleScreenshot(hgrid::studio::MainWindow& window, const QString& file, int spp) {
-  auto* timer = new QTimer(&window);
-  auto* clock = new QElapsedTimer;
-  clock->start();
-  QObject::connect(timer, &QTimer::timeout, &window, [&window, file, spp, timer, clock] {
-    const auto& frame = window.viewport()->frame();
+  struct State {
+    QElapsedTimer clock;
+    bool firstShown = false;
+  };
+  auto state = std::make_shared<State>();
+  state->clock.start();
+  const auto atViewportSize = [&window](const hgrid::Frame& frame) {
     const QSize wanted = window.viewport()->wantedRenderSize();
-    const bool ready = frame && frame->samplesPerPixel >= spp && frame->image.width == wanted.width() &&
-                       frame->image.height == wanted.height();
-    if (ready) {
+    return frame.image.width == wanted.width() && frame.image.height == wanted.height();
+  };
+  QObject::connect(&window.session(), &hgrid::studio::SessionHost::frameReady, &window,
+                   [state, atViewportSize](const std::shared_ptr<const hgrid::Frame>& frame) {
+                     if (state->firstShown || !atViewportSize(*frame)) return;
+                     state->firstShown = true;
+                     std::cout << "hgrid-studio: first frame at " << frame->image.width << "x" << frame->image.height
+                               << " in " << state->clock.elapsed() << " ms (1/" << frame->blockSize << " preview)\n";
+                   });
+  auto* timer = new QTimer(&window);
+  QObject::connect(timer, &QTimer::timeout, &window, [&window, file, spp, timer, state, atViewportSize] {
+    const auto& frame = window.viewport()->frame();
+    if (frame && frame->samplesPerPixel >= spp && atViewportSize(*frame)) {
       timer->stop();
-      std::cout << "hgrid-studio: first frame to " << spp << " spp in " << clock->elapsed() << " ms\n";
+      std::cout << "hgrid-studio: " << spp << " spp at " << frame->image.width << "x" << frame->image.height << " in "
+                << state->clock.elapsed() << " ms\n";
       if (!window.grab().save(file)) {
         std::cerr << "hgrid-studio: cannot write " << file.toStdString() << "\n";
         QApplication::exit(1);
@@ -45,13 +59,13 @@ void scheduleScreenshot(hgrid::studio::MainWindow& window, const QString& file, 
       }
       std::cout << "hgrid-studio: wrote " << file.toStdString() << "\n";
       QApplication::exit(0);
-    } else if (clock->elapsed() > kScreenshotTimeoutMs) {
+    } else if (state->clock.elapsed() > kScreenshotTimeoutMs) {
       timer->stop();
       std::cerr << "hgrid-studio: no frame with " << spp << " samples per pixel within a minute\n";
       QApplication::exit(1);
     }
   });
-  timer->start(50);
+  timer->start(20);
 }
 
 }  // namespace
@@ -60,7 +74,6 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   QApplication::setOrganizationName("HGrid");
   QApplication::setApplicationName("HGrid Studio");
-  qRegisterMetaType<std::shared_ptr<const hgrid::Frame>>();
 
   QCommandLineParser parser;
   parser.setApplicationDescription("HGrid Studio: a scene editor on a progressive ray tracer");

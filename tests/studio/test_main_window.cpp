@@ -24,6 +24,7 @@
 #include "outliner_dock.h"
 #include "property_panel.h"
 #include "render/pinhole_camera.h"
+#include "scene/scene_shapes.h"
 #include "scene/builtin_scenes.h"
 #include "session_host.h"
 #include "studio_test_support.h"
@@ -256,6 +257,23 @@ TEST_CASE("studio: the voxel overlay paints a busy level and marks the selection
   for (const GridOverlayLevel& level : frame->overlay->levels) busiest = std::max(busiest, level.occupiedCount);
   CHECK(busiest > 10000);
   CHECK(frame->overlay->selectedLevel >= 0);
+  // The frame's cells of the selection are the structure's: the same scene
+  // built afresh with the same settings gives the same overlay.
+  const SceneGeometryView view = buildGeometry(s.doc().scene());
+  const auto structure = makeAccelerator(s.doc().scene().settings.accel, s.doc().scene().settings.accelSettings);
+  structure->build(view.geometry);
+  structure->commit();
+  const auto expected = structure->overlay(1u << 16, ObjectId(0));  // object 0 is the first, geometry id 0
+  REQUIRE(expected);
+  REQUIRE(expected->levels.size() == frame->overlay->levels.size());
+  CHECK(expected->selectedLevel == frame->overlay->selectedLevel);
+  for (std::size_t l = 0; l < expected->levels.size(); ++l) {
+    const auto& want = expected->levels[l].selectedCells;
+    const auto& got = frame->overlay->levels[l].selectedCells;
+    REQUIRE(want.size() == got.size());
+    for (std::size_t c = 0; c < want.size(); ++c) CHECK((want[c].lo == got[c].lo && want[c].hi == got[c].hi));
+    CHECK(expected->levels[l].occupiedCount == frame->overlay->levels[l].occupiedCount);
+  }
   s.viewport()->grab();
   s.viewport()->grab();  // the second paint uses the cached segments
   WARN("voxel overlay paint: " << s.viewport()->overlayPainter().lastPaintMs() << " ms, "
