@@ -22,7 +22,13 @@ ObjectsCommand::ObjectsCommand(SceneDocument& document, Kind kind, std::vector<P
       m_nextIdBefore(document.scene().nextId) {}
 
 void ObjectsCommand::insert() {
-  if (!m_document.insertObjects(m_objects)) setObsolete(true);
+  if (!m_document.insertObjects(m_objects)) {
+    setObsolete(true);
+    return;
+  }
+  ObjectIds ids;  // what comes back is selected, as in Blender
+  for (const PlacedObject& p : m_objects) ids.push_back(p.object.id);
+  m_document.setSelection(ids);
 }
 
 void ObjectsCommand::remove() {
@@ -106,16 +112,13 @@ void pushCamera(SceneDocument& document, const Camera& camera, std::uint64_t int
 void pushAdd(SceneDocument& document, std::vector<SceneObject> objects, const QString& text) {
   if (objects.empty()) return;
   std::vector<PlacedObject> placed;
-  ObjectIds ids;
   SceneObjectId next = document.scene().nextId;
   std::size_t position = document.scene().objects.size();
   for (SceneObject& o : objects) {
     o.id = next++;
-    ids.push_back(o.id);
     placed.push_back({position++, std::move(o)});
   }
   document.undoStack()->push(new ObjectsCommand(document, ObjectsCommand::Kind::Add, std::move(placed), text));
-  document.setSelection(ids);
 }
 
 void pushDelete(SceneDocument& document, const ObjectIds& ids) {

@@ -88,7 +88,8 @@ void pushMaterial(SceneDocument& document, std::uint32_t index, const Material& 
 void pushSettings(SceneDocument& document, const SceneSettings& settings);
 void pushRenderOptions(SceneDocument& document, const RenderOptions& options, std::uint64_t interaction);
 void pushCamera(SceneDocument& document, const Camera& camera, std::uint64_t interaction);  // the panel's field of view
-// New objects at the end with fresh ids (their given ids are replaced); selects them.
+// New objects at the end with fresh ids (their given ids are replaced). An
+// ObjectsCommand selects the objects it brings back (an add, an undone delete).
 void pushAdd(SceneDocument& document, std::vector<SceneObject> objects, const QString& text);
 void pushDelete(SceneDocument& document, const ObjectIds& ids);
 // `mesh` as a new mesh of the scene with one instance placed by `transform`; selects it.

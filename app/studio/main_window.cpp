@@ -98,6 +98,7 @@ MainWindow::MainWindow(Scene scene, QString filePath, QWidget* parent) : QMainWi
   createMenus();
   connectDocument();
   resize(1280, 800);
+  resizeDocks({m_outliner, m_panel}, {300, 380}, Qt::Horizontal);
   updateTitle();
   updateOverlays();
 }

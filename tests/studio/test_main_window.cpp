@@ -9,7 +9,9 @@
 #include <QAbstractItemModelTester>
 #include <QLineEdit>
 #include <QMessageBox>
+#include <QElapsedTimer>
 #include <QPainter>
+#include <QScrollBar>
 #include <QSortFilterProxyModel>
 #include <QTest>
 #include <QTimer>
@@ -315,6 +317,29 @@ TEST_CASE("studio: the outliner model passes QAbstractItemModelTester and the vi
   int visible = 0;
   for (int g = 0; g < view->model()->rowCount(); ++g) visible += view->model()->rowCount(view->model()->index(g, 0));
   CHECK(visible == 1);
+}
+
+TEST_CASE("studio: the outliner holds the 7,381 spheres lazily and scrolls through them", "[studio][outliner]") {
+  Studio s(makeBuiltinScene("sphereflake"));
+  auto* view = s.window.outliner()->view();
+  auto* model = s.window.outliner()->model();
+  REQUIRE(model->rowCount() == 2);  // spheres, triangles
+  CHECK(model->rowCount(model->index(0, 0)) == 7381);
+  CHECK(view->findChildren<QWidget*>().size() < 50);  // no widget per row
+  // Page through the list, painting each page (the time is reported, not asserted).
+  QElapsedTimer clock;
+  clock.start();
+  int pages = 0;
+  auto* bar = view->verticalScrollBar();
+  for (int v = 0; v <= bar->maximum(); v += bar->pageStep(), ++pages) {
+    bar->setValue(v);
+    view->viewport()->repaint();
+  }
+  WARN("outliner: " << pages << " pages of the 7,381 spheres painted in " << clock.elapsed() << " ms");
+  CHECK(pages > 50);
+  // The last sphere is reachable and names itself.
+  const QModelIndex last = model->indexOf(s.doc().scene().objects[7380].id);
+  CHECK(model->data(last).toString().toStdString() == s.doc().scene().objects[7380].name);
 }
 
 TEST_CASE("studio: a property edit moves the object in the next frame, a NaN posts nothing", "[studio][panel]") {

@@ -188,6 +188,7 @@ TEST_CASE("document: undoing a delete restores id, name, material, transform and
   doc.undoStack()->undo();
   REQUIRE(doc.positionOf(id) == std::optional<std::size_t>(5));
   CHECK(doc.scene() == edited);
+  CHECK(doc.selection() == ObjectIds{id});  // what comes back is selected
   const SceneObject& back = *doc.scene().find(id);
   CHECK(back.name == "distinct");
   CHECK(back.material == 1);
