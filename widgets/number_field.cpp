@@ -40,9 +40,10 @@ std::optional<double> NumberField::parse(const QString& text, QString* why) cons
     return std::nullopt;
   }
   if (v < m_minimum || v > m_maximum) {
-    if (why) *why = tr("%1 is outside [%2, %3]").arg(QLocale::c().toString(v, 'g', 7),
-                                                     QLocale::c().toString(m_minimum, 'g', 7),
-                                                     QLocale::c().toString(m_maximum, 'g', 7));
+    if (why)
+      *why = tr("%1 is outside [%2, %3]")
+                 .arg(QLocale::c().toString(v, 'g', 7), QLocale::c().toString(m_minimum, 'g', 7),
+                      QLocale::c().toString(m_maximum, 'g', 7));
     return std::nullopt;
   }
   return v;

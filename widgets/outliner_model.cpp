@@ -8,19 +8,25 @@ namespace {
 
 QString groupName(ShapeKind kind) {
   switch (kind) {
-    case ShapeKind::Sphere: return QObject::tr("Spheres");
-    case ShapeKind::Triangle: return QObject::tr("Triangles");
-    case ShapeKind::Mesh: return QObject::tr("Meshes");
+    case ShapeKind::Sphere:
+      return QObject::tr("Spheres");
+    case ShapeKind::Triangle:
+      return QObject::tr("Triangles");
+    case ShapeKind::Mesh:
+      return QObject::tr("Meshes");
   }
   return {};
 }
 
 QString kindName(const Scene& scene, const SceneObject& o) {
   switch (o.kind) {
-    case ShapeKind::Sphere: return QObject::tr("sphere");
-    case ShapeKind::Triangle: return QObject::tr("triangle");
+    case ShapeKind::Sphere:
+      return QObject::tr("sphere");
+    case ShapeKind::Triangle:
+      return QObject::tr("triangle");
     case ShapeKind::Mesh:
-      if (o.mesh < scene.meshes.size()) return QObject::tr("mesh: %1").arg(QString::fromStdString(scene.meshes[o.mesh].name));
+      if (o.mesh < scene.meshes.size())
+        return QObject::tr("mesh: %1").arg(QString::fromStdString(scene.meshes[o.mesh].name));
       return QObject::tr("mesh");
   }
   return {};
@@ -120,9 +126,12 @@ QVariant OutlinerModel::data(const QModelIndex& index, int role) const {
   if (role == kIdRole) return QVariant::fromValue(quint32(o->id));
   if (role == Qt::DisplayRole || role == Qt::EditRole) {
     switch (index.column()) {
-      case NameColumn: return QString::fromStdString(o->name);
-      case KindColumn: return kindName(*m_scene, *o);
-      case IdColumn: return QString::number(o->id);
+      case NameColumn:
+        return QString::fromStdString(o->name);
+      case KindColumn:
+        return kindName(*m_scene, *o);
+      case IdColumn:
+        return QString::number(o->id);
     }
   }
   return {};
@@ -148,9 +157,12 @@ Qt::ItemFlags OutlinerModel::flags(const QModelIndex& index) const {
 QVariant OutlinerModel::headerData(int section, Qt::Orientation orientation, int role) const {
   if (orientation != Qt::Horizontal || role != Qt::DisplayRole) return {};
   switch (section) {
-    case NameColumn: return tr("Name");
-    case KindColumn: return tr("Kind");
-    case IdColumn: return tr("Id");
+    case NameColumn:
+      return tr("Name");
+    case KindColumn:
+      return tr("Kind");
+    case IdColumn:
+      return tr("Id");
   }
   return {};
 }

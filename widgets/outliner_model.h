@@ -28,7 +28,7 @@ class OutlinerModel : public QAbstractItemModel {
 
   // The scene must stay alive and be re-set (or objectsChanged called) after
   // every change of its objects.
-  void setScene(const Scene* scene);  // objects added, removed or reordered: a reset
+  void setScene(const Scene* scene);                           // objects added, removed or reordered: a reset
   void objectsChanged(const std::vector<SceneObjectId>& ids);  // names, meshes: dataChanged
 
   QModelIndex indexOf(SceneObjectId id, int column = NameColumn) const;
@@ -56,7 +56,7 @@ class OutlinerModel : public QAbstractItemModel {
   const SceneObject* objectAt(const QModelIndex& index) const;
 
   const Scene* m_scene = nullptr;
-  std::vector<Group> m_groups;  // the kinds present, in ShapeKind order
+  std::vector<Group> m_groups;                                     // the kinds present, in ShapeKind order
   std::unordered_map<SceneObjectId, std::pair<int, int>> m_where;  // id -> (group, row)
 };
 

@@ -18,7 +18,9 @@ namespace {
 class Projector {
  public:
   Projector(const Camera& camera, int width, int height, const QRectF& target)
-      : m_camera(camera, width, height), m_target(target), m_sx(target.width() / width),
+      : m_camera(camera, width, height),
+        m_target(target),
+        m_sx(target.width() / width),
         m_sy(target.height() / height) {}
 
   // The segment a-b in front of the eye, projected; false when it is all behind.
@@ -44,9 +46,18 @@ class Projector {
   double m_sx, m_sy;
 };
 
-constexpr std::array<std::array<int, 2>, 12> kBoxEdges{{{0, 1}, {2, 3}, {4, 5}, {6, 7},  // along x
-                                                        {0, 2}, {1, 3}, {4, 6}, {5, 7},  // along y
-                                                        {0, 4}, {1, 5}, {2, 6}, {3, 7}}};  // along z
+constexpr std::array<std::array<int, 2>, 12> kBoxEdges{{{0, 1},
+                                                        {2, 3},
+                                                        {4, 5},
+                                                        {6, 7},  // along x
+                                                        {0, 2},
+                                                        {1, 3},
+                                                        {4, 6},
+                                                        {5, 7},  // along y
+                                                        {0, 4},
+                                                        {1, 5},
+                                                        {2, 6},
+                                                        {3, 7}}};  // along z
 
 glm::vec3 corner(const Aabb& box, int i) {
   return {(i & 1) ? box.hi.x : box.lo.x, (i & 2) ? box.hi.y : box.lo.y, (i & 4) ? box.hi.z : box.lo.z};
@@ -99,8 +110,8 @@ QPen cosmetic(QColor colour, qreal width, Qt::PenStyle style = Qt::SolidLine) {
 
 QColor levelColour(int level) {
   static const std::array<QColor, 8> kColours{QColor(80, 220, 255), QColor(255, 170, 40), QColor(120, 255, 120),
-                                              QColor(255, 90, 200),  QColor(255, 255, 90), QColor(160, 120, 255),
-                                              QColor(255, 110, 90),  QColor(200, 200, 200)};
+                                              QColor(255, 90, 200), QColor(255, 255, 90), QColor(160, 120, 255),
+                                              QColor(255, 110, 90), QColor(200, 200, 200)};
   return kColours[std::size_t(level) % kColours.size()];
 }
 
@@ -132,8 +143,7 @@ void OverlayPainter::rebuild(const Frame& frame, const QRectF& target, const Ove
   m_valid = true;
 }
 
-void OverlayPainter::paint(QPainter& painter, const Frame& frame, const QRectF& target,
-                           const OverlayOptions& options) {
+void OverlayPainter::paint(QPainter& painter, const Frame& frame, const QRectF& target, const OverlayOptions& options) {
   if (!frame.overlay || frame.image.width <= 0) return;
   QElapsedTimer timer;
   timer.start();

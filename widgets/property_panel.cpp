@@ -41,7 +41,8 @@ std::optional<double> common(const std::vector<double>& values) {
 }
 
 QString colourStyle(const glm::vec3& c) {
-  const QColor q = QColor::fromRgbF(std::clamp(c.x, 0.0f, 1.0f), std::clamp(c.y, 0.0f, 1.0f), std::clamp(c.z, 0.0f, 1.0f));
+  const QColor q =
+      QColor::fromRgbF(std::clamp(c.x, 0.0f, 1.0f), std::clamp(c.y, 0.0f, 1.0f), std::clamp(c.z, 0.0f, 1.0f));
   return QString("QPushButton { background-color: %1; min-height: 20px; }").arg(q.name());
 }
 
@@ -114,9 +115,8 @@ QWidget* PropertyPanel::makeObjectPage() {
 
   const std::array<QString, 3> vectorNames{"translation", "rotation", "scale"};
   const std::array<QString, 3> vectorLabels{tr("Translation"), tr("Rotation (°)"), tr("Scale")};
-  const std::array<std::array<double, 3>, 3> ranges{{{-kMaxCoordinate, kMaxCoordinate, 0.1},
-                                                     {-360.0, 360.0, 5.0},
-                                                     {kMinScale, kMaxScale, 0.1}}};
+  const std::array<std::array<double, 3>, 3> ranges{
+      {{-kMaxCoordinate, kMaxCoordinate, 0.1}, {-360.0, 360.0, 5.0}, {kMinScale, kMaxScale, 0.1}}};
   const std::array<QString, 3> axes{"x", "y", "z"};
   for (int v = 0; v < 3; ++v) {
     auto* row = new QHBoxLayout;
@@ -148,8 +148,11 @@ QWidget* PropertyPanel::makeObjectPage() {
         QColor::fromRgbF(std::clamp(c.x, 0.0f, 1.0f), std::clamp(c.y, 0.0f, 1.0f), std::clamp(c.z, 0.0f, 1.0f)), this,
         tr("Base colour"));
     if (picked.isValid())
-      editMaterial([&](Material& m) { m.baseColor = {float(picked.redF()), float(picked.greenF()), float(picked.blueF())}; },
-                   newInteraction());
+      editMaterial(
+          [&](Material& m) {
+            m.baseColor = {float(picked.redF()), float(picked.greenF()), float(picked.blueF())};
+          },
+          newInteraction());
   });
   materialForm->addRow(tr("Colour"), m_colour);
   m_diffuse = addSlider("diffuse");
@@ -288,9 +291,11 @@ void PropertyPanel::refresh() {
 
 void PropertyPanel::refreshObjects() {
   const auto objects = selectedObjects();
-  m_objectHeader->setText(objects.size() == 1 ? tr("<b>%1</b> (id %2)").arg(QString::fromStdString(objects[0]->name)).arg(objects[0]->id)
-                                              : tr("<b>%1 objects</b>").arg(objects.size()));
-  if (!m_name->hasFocus() || !m_name->isModified()) m_name->setText(objects.size() == 1 ? QString::fromStdString(objects[0]->name) : QString());
+  m_objectHeader->setText(
+      objects.size() == 1 ? tr("<b>%1</b> (id %2)").arg(QString::fromStdString(objects[0]->name)).arg(objects[0]->id)
+                          : tr("<b>%1 objects</b>").arg(objects.size()));
+  if (!m_name->hasFocus() || !m_name->isModified())
+    m_name->setText(objects.size() == 1 ? QString::fromStdString(objects[0]->name) : QString());
   m_name->setEnabled(objects.size() == 1);
   for (int v = 0; v < 3; ++v)
     for (int a = 0; a < 3; ++a) {
@@ -345,7 +350,9 @@ void PropertyPanel::editVector(Vector vector, int axis, double value, quint64 in
   for (const SceneObject* o : selectedObjects()) {
     Transform t = o->transform;
     switch (vector) {
-      case Vector::Translation: t.translation[axis] = float(value); break;
+      case Vector::Translation:
+        t.translation[axis] = float(value);
+        break;
       case Vector::Rotation: {
         glm::vec3 degrees = eulerDegrees(t.rotation);
         degrees[axis] = float(value);

@@ -26,10 +26,14 @@ const std::array<QColor, 3> kAxisColours{QColor(235, 60, 60), QColor(80, 210, 80
 
 glm::vec3 TranslateGizmo::axisOf(GizmoPart part) {
   switch (part) {
-    case GizmoPart::AxisX: return {1, 0, 0};
-    case GizmoPart::AxisY: return {0, 1, 0};
-    case GizmoPart::AxisZ: return {0, 0, 1};
-    case GizmoPart::Centre: break;
+    case GizmoPart::AxisX:
+      return {1, 0, 0};
+    case GizmoPart::AxisY:
+      return {0, 1, 0};
+    case GizmoPart::AxisZ:
+      return {0, 0, 1};
+    case GizmoPart::Centre:
+      break;
   }
   return {0, 0, 0};
 }
@@ -92,8 +96,8 @@ void TranslateGizmo::paint(QPainter& painter, std::optional<GizmoPart> highlight
   const bool hot = highlighted == GizmoPart::Centre;
   painter.setPen(QPen(hot ? QColor(255, 255, 120) : QColor(240, 240, 240), 2.0));
   painter.setBrush(Qt::NoBrush);
-  painter.drawRect(QRectF(m_centre - QPointF(kCentrePixels, kCentrePixels),
-                          m_centre + QPointF(kCentrePixels, kCentrePixels)));
+  painter.drawRect(
+      QRectF(m_centre - QPointF(kCentrePixels, kCentrePixels), m_centre + QPointF(kCentrePixels, kCentrePixels)));
   painter.restore();
 }
 

@@ -21,10 +21,10 @@ namespace hgrid::studio {
 namespace {
 
 constexpr int kResizeDebounceMs = 150;
-constexpr double kClickSlopPixels = 4.0;   // a press that moves less is a click
-constexpr float kOrbitPerPixel = 0.008f;   // radians
-constexpr float kDollyPerPixel = 0.02f;    // wheel steps per pixel of an Alt + right drag
-constexpr double kScalePixels = 150.0;     // mouse pixels per factor e of a scale drag
+constexpr double kClickSlopPixels = 4.0;  // a press that moves less is a click
+constexpr float kOrbitPerPixel = 0.008f;  // radians
+constexpr float kDollyPerPixel = 0.02f;   // wheel steps per pixel of an Alt + right drag
+constexpr double kScalePixels = 150.0;    // mouse pixels per factor e of a scale drag
 
 // The distance along `ray` to the object's surface, tested on the object's
 // own shape (the document's scene, no structure): where a drag's plane lies.
@@ -298,11 +298,13 @@ void ViewportWidget::mouseMoveEvent(QMouseEvent* event) {
       return;
     }
     case Mode::Orbit:
-      if (m_scene) Q_EMIT cameraChanged(orbit(m_scene->camera, float(delta.x()) * kOrbitPerPixel,
-                                              float(delta.y()) * kOrbitPerPixel));
+      if (m_scene)
+        Q_EMIT cameraChanged(
+            orbit(m_scene->camera, float(delta.x()) * kOrbitPerPixel, float(delta.y()) * kOrbitPerPixel));
       return;
     case Mode::Pan:
-      if (m_scene) Q_EMIT cameraChanged(pan(m_scene->camera, float(delta.x()), float(delta.y()), std::max(1, height())));
+      if (m_scene)
+        Q_EMIT cameraChanged(pan(m_scene->camera, float(delta.x()), float(delta.y()), std::max(1, height())));
       return;
     case Mode::Dolly:
       if (m_scene) Q_EMIT cameraChanged(dolly(m_scene->camera, float(-delta.y()) * kDollyPerPixel));
@@ -350,12 +352,11 @@ void ViewportWidget::dragTo(const QPointF& pos) {
     const glm::vec3 shift = (float(total.x()) * camera.right() - float(total.y()) * camera.up()) * perPixel;
     for (ObjectTransform& t : moved) t.transform.translation += shift;
   } else if (m_mode == Mode::MoveAxis) {
-    const auto g = TranslateGizmo(viewCamera(), m_image.width(), m_image.height(), imageRect(),
-                                  [&] {
-                                    glm::vec3 c(0.0f);
-                                    for (const ObjectTransform& t : m_dragStart) c += t.transform.translation;
-                                    return c / float(m_dragStart.size());
-                                  }());
+    const auto g = TranslateGizmo(viewCamera(), m_image.width(), m_image.height(), imageRect(), [&] {
+      glm::vec3 c(0.0f);
+      for (const ObjectTransform& t : m_dragStart) c += t.transform.translation;
+      return c / float(m_dragStart.size());
+    }());
     const glm::vec3 shift = g.axisMove(*m_dragAxis, total);
     for (ObjectTransform& t : moved) t.transform.translation += shift;
   } else if (m_mode == Mode::Scale) {

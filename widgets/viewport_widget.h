@@ -105,9 +105,9 @@ class ViewportWidget : public QWidget {
   Mode m_mode = Mode::Idle;
   QPointF m_pressPos, m_lastPos;
   Qt::KeyboardModifiers m_pressModifiers;
-  std::uint64_t m_press = 0;  // counts presses, so a late pick answer is recognised
+  std::uint64_t m_press = 0;                                // counts presses, so a late pick answer is recognised
   std::optional<std::optional<SceneObjectId>> m_pressPick;  // outer: answered
-  bool m_clickWaiting = false;  // released before the pick came back
+  bool m_clickWaiting = false;                              // released before the pick came back
   ObjectTransforms m_dragStart;
   std::optional<GizmoPart> m_dragAxis;
   std::optional<GizmoPart> m_hoverPart;

@@ -18,7 +18,10 @@ std::uint64_t hashIds(const ObjectTransforms& transforms) {
 
 ObjectsCommand::ObjectsCommand(SceneDocument& document, Kind kind, std::vector<PlacedObject> objects,
                                const QString& text)
-    : QUndoCommand(text), m_document(document), m_kind(kind), m_objects(std::move(objects)),
+    : QUndoCommand(text),
+      m_document(document),
+      m_kind(kind),
+      m_objects(std::move(objects)),
       m_nextIdBefore(document.scene().nextId) {}
 
 void ObjectsCommand::insert() {
@@ -41,7 +44,10 @@ void ObjectsCommand::undo() { m_kind == Kind::Add ? remove() : insert(); }
 
 MeshInstanceCommand::MeshInstanceCommand(SceneDocument& document, MeshResource mesh, PlacedObject instance,
                                          const QString& text)
-    : QUndoCommand(text), m_document(document), m_mesh(std::move(mesh)), m_instance(std::move(instance)),
+    : QUndoCommand(text),
+      m_document(document),
+      m_mesh(std::move(mesh)),
+      m_instance(std::move(instance)),
       m_nextIdBefore(document.scene().nextId) {}
 
 void MeshInstanceCommand::redo() {
@@ -65,8 +71,9 @@ void pushTransforms(SceneDocument& document, const ObjectTransforms& after, std:
   for (const ObjectTransform& t : after)
     if (const SceneObject* o = document.scene().find(t.id)) before.push_back({t.id, o->transform});
   if (before.size() != after.size() || before == after) return;
-  const QString text = after.size() == 1 ? tr("Transform %1").arg(QString::fromStdString(document.scene().find(after[0].id)->name))
-                                         : tr("Transform %1 objects").arg(after.size());
+  const QString text = after.size() == 1
+                           ? tr("Transform %1").arg(QString::fromStdString(document.scene().find(after[0].id)->name))
+                           : tr("Transform %1 objects").arg(after.size());
   document.undoStack()->push(new ChangeValueCommand<ObjectTransforms>(
       text, kTransformCommand, interaction, hashIds(after), before, after,
       [&document](const ObjectTransforms& t) { return document.setTransforms(t); }));

@@ -28,8 +28,13 @@ class ChangeValueCommand : public QUndoCommand {
   // (a hash of the object ids, a material index).
   ChangeValueCommand(const QString& text, int mergeId, std::uint64_t interaction, std::uint64_t target, T before,
                      T after, Setter set)
-      : QUndoCommand(text), m_mergeId(mergeId), m_interaction(interaction), m_target(target),
-        m_before(std::move(before)), m_after(std::move(after)), m_set(std::move(set)) {}
+      : QUndoCommand(text),
+        m_mergeId(mergeId),
+        m_interaction(interaction),
+        m_target(target),
+        m_before(std::move(before)),
+        m_after(std::move(after)),
+        m_set(std::move(set)) {}
 
   void redo() override {
     if (!m_set(m_after)) setObsolete(true);  // refused: QUndoStack::push drops it

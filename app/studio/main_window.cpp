@@ -36,6 +36,21 @@ namespace {
 
 constexpr std::size_t kOverlayCellCap = 1u << 16;  // cells per level the session sends for the voxel overlay
 
+// The platform's keys for a standard action, or `fallback` where the
+// platform has none (a bare X11 session has no Save As or Quit keys).
+QList<QKeySequence> standardKeys(QKeySequence::StandardKey key, const QKeySequence& fallback) {
+  QList<QKeySequence> keys = QKeySequence::keyBindings(key);
+  if (keys.isEmpty()) keys.push_back(fallback);
+  return keys;
+}
+
+// The document's name as a file name: "sphereflake:4" becomes "sphereflake-4.hgrid".
+QString suggestedFileName(const SceneDocument& document, const QString& suffix) {
+  QString name = QFileInfo(document.displayName()).completeBaseName();
+  if (name.isEmpty()) name = document.displayName();
+  return name.replace(':', '-').replace('/', '-') + suffix;
+}
+
 RenderOptions studioRenderOptions() {
   RenderOptions options;
   options.spp = 16;
@@ -114,25 +129,34 @@ QAction* MainWindow::action(const QString& name) const {
 }
 
 void MainWindow::createActions() {
-  const auto make = [this](const QString& name, const QString& text, auto slot, QKeySequence shortcut = {}) {
+  const auto make = [this](const QString& name, const QString& text, auto slot, QList<QKeySequence> shortcuts = {}) {
     auto* a = new QAction(text, this);
     a->setObjectName(name);
-    if (!shortcut.isEmpty()) a->setShortcut(shortcut);
+    a->setShortcuts(shortcuts);
     connect(a, &QAction::triggered, this, slot);
     m_actions[name] = a;
     return a;
   };
-  make("new", tr("&New"), [this] {
-    if (maybeSave()) m_document->replace(Scene{.name = "untitled"}, {});
-  }, QKeySequence::New);
-  make("open", tr("&Open…"), [this] {
-    const QString file = QFileDialog::getOpenFileName(
-        this, tr("Open"), {},
-        tr("Projects and meshes (*.hgrid *.obj *.ply *.stl *.off *.gltf *.glb *.fbx);;All files (*)"));
-    if (!file.isEmpty()) openScene(file);
-  }, QKeySequence::Open);
-  make("save", tr("&Save"), [this] { save(); }, QKeySequence::Save);
-  make("saveAs", tr("Save &As…"), [this] { saveAs(); }, QKeySequence::SaveAs);
+  make(
+      "new", tr("&New"),
+      [this] {
+        if (maybeSave()) m_document->replace(Scene{.name = "untitled"}, {});
+      },
+      standardKeys(QKeySequence::New, QKeySequence(Qt::CTRL | Qt::Key_N)));
+  make(
+      "open", tr("&Open…"),
+      [this] {
+        const QString file = QFileDialog::getOpenFileName(
+            this, tr("Open"), {},
+            tr("Projects and meshes (*.hgrid *.obj *.ply *.stl *.off *.gltf *.glb *.fbx);;All files (*)"));
+        if (!file.isEmpty()) openScene(file);
+      },
+      standardKeys(QKeySequence::Open, QKeySequence(Qt::CTRL | Qt::Key_O)));
+  make(
+      "save", tr("&Save"), [this] { save(); }, standardKeys(QKeySequence::Save, QKeySequence(Qt::CTRL | Qt::Key_S)));
+  make(
+      "saveAs", tr("Save &As…"), [this] { saveAs(); },
+      standardKeys(QKeySequence::SaveAs, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)));
   const auto chooseMesh = [this] {
     const QString file = QFileDialog::getOpenFileName(
         this, tr("Import Mesh"), {}, tr("Meshes (*.obj *.ply *.stl *.off *.gltf *.glb *.fbx);;All files (*)"));
@@ -141,25 +165,31 @@ void MainWindow::createActions() {
   make("importMesh", tr("&Import Mesh…"), chooseMesh);
   make("addMesh", tr("&Mesh File as One Instance…"), chooseMesh);
   make("exportImage", tr("&Export Image…"), [this] { exportImage(); });
-  make("quit", tr("&Quit"), [this] { close(); }, QKeySequence::Quit);
+  make(
+      "quit", tr("&Quit"), [this] { close(); }, standardKeys(QKeySequence::Quit, QKeySequence(Qt::CTRL | Qt::Key_Q)));
 
   QAction* undo = m_document->undoStack()->createUndoAction(this, tr("&Undo"));
   undo->setObjectName("undo");
-  undo->setShortcut(QKeySequence::Undo);
+  undo->setShortcuts(standardKeys(QKeySequence::Undo, QKeySequence(Qt::CTRL | Qt::Key_Z)));
   m_actions["undo"] = undo;
   QAction* redo = m_document->undoStack()->createRedoAction(this, tr("&Redo"));
   redo->setObjectName("redo");
-  redo->setShortcut(QKeySequence::Redo);
+  redo->setShortcuts(standardKeys(QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)));
   m_actions["redo"] = redo;
-  make("delete", tr("&Delete"), [this] { pushDelete(*m_document, m_document->selection()); }, QKeySequence::Delete)
+  make(
+      "delete", tr("&Delete"), [this] { pushDelete(*m_document, m_document->selection()); },
+      standardKeys(QKeySequence::Delete, QKeySequence(Qt::Key_Delete)))
       ->setShortcutContext(Qt::WidgetWithChildrenShortcut);  // the viewport and outliner take Delete themselves
-  make("selectAll", tr("Select &All"), [this] {
-    ObjectIds all;
-    for (const SceneObject& o : m_document->scene().objects) all.push_back(o.id);
-    m_document->setSelection(all);
-  }, QKeySequence::SelectAll);
+  make(
+      "selectAll", tr("Select &All"),
+      [this] {
+        ObjectIds all;
+        for (const SceneObject& o : m_document->scene().objects) all.push_back(o.id);
+        m_document->setSelection(all);
+      },
+      standardKeys(QKeySequence::SelectAll, QKeySequence(Qt::CTRL | Qt::Key_A)));
   make("duplicate", tr("D&uplicate"), [this] { pushDuplicate(*m_document, m_document->selection()); },
-       QKeySequence(Qt::SHIFT | Qt::Key_D));
+       {QKeySequence(Qt::SHIFT | Qt::Key_D)});
 
   make("addSphere", tr("&Sphere"), [this] { addPrimitive(ShapeKind::Sphere); });
   make("addTriangle", tr("&Triangle"), [this] { addPrimitive(ShapeKind::Triangle); });
@@ -181,7 +211,9 @@ void MainWindow::createActions() {
   toggle("overlaySelectedCells", tr("&Cells of the Selection"), true);
   toggle("overlayCost", tr("Traversal &Cost Heat Map"), false);
 
-  make("controls", tr("&Controls"), [this] { showControls(); }, QKeySequence::HelpContents);
+  make(
+      "controls", tr("&Controls"), [this] { showControls(); },
+      standardKeys(QKeySequence::HelpContents, QKeySequence(Qt::Key_F1)));
   make("about", tr("&About HGrid Studio"), [this] {
     QMessageBox::about(this, tr("About HGrid Studio"),
                        tr("<b>HGrid Studio</b><p>A scene editor whose viewport is a progressive CPU ray tracer on "
@@ -218,7 +250,8 @@ void MainWindow::createMenus() {
   QMenu* view = menuBar()->addMenu(tr("&View"));
   QToolBar* overlays = addToolBar(tr("Overlays"));
   overlays->setObjectName("overlayToolbar");
-  for (const char* name : {"overlayPhysical", "overlayLogical", "overlayVoxels", "overlaySelectedCells", "overlayCost"}) {
+  for (const char* name :
+       {"overlayPhysical", "overlayLogical", "overlayVoxels", "overlaySelectedCells", "overlayCost"}) {
     view->addAction(action(name));
     overlays->addAction(action(name));
   }
@@ -297,7 +330,9 @@ void MainWindow::connectDocument() {
   connect(m_panel, &PropertyPanel::renameRequested, this,
           [doc](SceneObjectId id, const QString& name) { pushRename(*doc, id, name); });
   connect(m_panel, &PropertyPanel::materialRequested, this,
-          [doc](std::uint32_t index, const Material& m, quint64 interaction) { pushMaterial(*doc, index, m, interaction); });
+          [doc](std::uint32_t index, const Material& m, quint64 interaction) {
+            pushMaterial(*doc, index, m, interaction);
+          });
   connect(m_panel, &PropertyPanel::settingsRequested, this, [doc](const SceneSettings& s) { pushSettings(*doc, s); });
   connect(m_panel, &PropertyPanel::renderOptionsRequested, this,
           [doc](const RenderOptions& o, quint64 interaction) { pushRenderOptions(*doc, o, interaction); });
@@ -314,8 +349,11 @@ void MainWindow::onDocumentChanged(const DocumentChange& change) {
       m_outliner->model()->setScene(&m_document->scene());
       m_outliner->setSelection(m_document->selection());
       break;
-    case Kind::ObjectData: m_outliner->model()->objectsChanged(change.ids); break;
-    default: break;
+    case Kind::ObjectData:
+      m_outliner->model()->objectsChanged(change.ids);
+      break;
+    default:
+      break;
   }
   m_panel->refresh();
   m_viewport->update();
@@ -386,7 +424,8 @@ bool MainWindow::importMesh(const QString& file, QString* error) {
   MeshResource mesh;
   try {
     const std::filesystem::path path = std::filesystem::absolute(file.toStdString());
-    mesh = {path.filename().string(), path.string(), std::make_shared<const MeshBlas>(flattenImport(importScene(path)))};
+    mesh = {path.filename().string(), path.string(),
+            std::make_shared<const MeshBlas>(flattenImport(importScene(path)))};
   } catch (const std::exception& e) {
     const QString why = QString::fromUtf8(e.what());
     if (error)
@@ -418,7 +457,7 @@ bool MainWindow::save() {
 }
 
 bool MainWindow::saveAs() {
-  QString file = QFileDialog::getSaveFileName(this, tr("Save As"), m_document->displayName() + ".hgrid",
+  QString file = QFileDialog::getSaveFileName(this, tr("Save As"), suggestedFileName(*m_document, ".hgrid"),
                                               tr("HGrid projects (*.hgrid)"));
   if (file.isEmpty()) return false;
   if (!file.endsWith(".hgrid", Qt::CaseInsensitive)) file += ".hgrid";
@@ -434,7 +473,7 @@ bool MainWindow::saveAs() {
 void MainWindow::exportImage() {
   const auto frame = m_host->latestFrame();
   if (!frame) return;
-  const QString file = QFileDialog::getSaveFileName(this, tr("Export Image"), m_document->displayName() + ".png",
+  const QString file = QFileDialog::getSaveFileName(this, tr("Export Image"), suggestedFileName(*m_document, ".png"),
                                                     tr("PNG image (*.png);;Float image (*.pfm)"));
   if (file.isEmpty()) return;
   try {

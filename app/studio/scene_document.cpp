@@ -170,7 +170,8 @@ std::vector<PlacedObject> SceneDocument::placed(const ObjectIds& ids) const {
   std::vector<PlacedObject> out;
   for (SceneObjectId id : ids)
     if (const auto at = m_positions.find(id)) out.push_back({*at, m_scene.objects[*at]});
-  std::sort(out.begin(), out.end(), [](const PlacedObject& a, const PlacedObject& b) { return a.position < b.position; });
+  std::sort(out.begin(), out.end(),
+            [](const PlacedObject& a, const PlacedObject& b) { return a.position < b.position; });
   out.erase(std::unique(out.begin(), out.end(),
                         [](const PlacedObject& a, const PlacedObject& b) { return a.position == b.position; }),
             out.end());

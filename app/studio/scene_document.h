@@ -26,12 +26,12 @@ namespace hgrid::studio {
 
 struct DocumentChange {
   enum class Kind {
-    Reset,          // a new scene: everything
-    Objects,        // objects added, removed or reordered
-    ObjectData,     // the transforms, names or materials of `ids`
+    Reset,       // a new scene: everything
+    Objects,     // objects added, removed or reordered
+    ObjectData,  // the transforms, names or materials of `ids`
     Materials,
     Camera,
-    Settings,       // the structure and its settings
+    Settings,  // the structure and its settings
     RenderOptions,
   };
   Kind kind = Kind::Reset;

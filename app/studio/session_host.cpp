@@ -28,7 +28,8 @@ void SessionHost::pick(int x, int y, std::function<void(std::optional<SceneObjec
   // Answered on the worker, which the destructor joins before this object
   // goes; the queued call is dropped if the host is deleted first.
   m_session->post(edit::Pick{x, y, [this, done = std::move(done)](std::optional<SceneObjectId> id) {
-                               QMetaObject::invokeMethod(this, [done, id] { done(id); }, Qt::QueuedConnection);
+                               QMetaObject::invokeMethod(
+                                   this, [done, id] { done(id); }, Qt::QueuedConnection);
                              }});
 }
 

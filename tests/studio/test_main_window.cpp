@@ -163,7 +163,8 @@ TEST_CASE("studio: dragging a sphere moves it as the camera predicts, the image 
   const double toRender = s.width() / s.viewport()->imageRect().width();
   const float perPixel = camera.worldPerPixel(hit.depth) * float(toRender);
   const glm::vec3 predicted = (float(by.x()) * camera.right() - float(by.y()) * camera.up()) * perPixel;
-  const glm::vec3 moved = s.doc().scene().find(hit.id)->transform.translation - original.find(hit.id)->transform.translation;
+  const glm::vec3 moved =
+      s.doc().scene().find(hit.id)->transform.translation - original.find(hit.id)->transform.translation;
   CHECK(glm::length(moved - predicted) <= 1.5f * perPixel);
 
   // The converged frame equals a from-scratch render of the edited scene.
@@ -283,7 +284,8 @@ TEST_CASE("studio: the voxel overlay paints a busy level and marks the selection
   CHECK(s.viewport()->overlayPainter().voxelSegmentCount() > 0);
 }
 
-TEST_CASE("studio: the outliner model passes QAbstractItemModelTester and the views select each other", "[studio][outliner]") {
+TEST_CASE("studio: the outliner model passes QAbstractItemModelTester and the views select each other",
+          "[studio][outliner]") {
   Studio s;
   auto* model = s.window.outliner()->model();
   QAbstractItemModelTester tester(model, QAbstractItemModelTester::FailureReportingMode::Fatal);
@@ -297,9 +299,8 @@ TEST_CASE("studio: the outliner model passes QAbstractItemModelTester and the vi
   // Outliner -> document, viewport and panel.
   const SceneObjectId id = s.doc().scene().objects[2].id;
   auto* view = s.window.outliner()->view();
-  view->selectionModel()->select(
-      static_cast<QSortFilterProxyModel*>(view->model())->mapFromSource(model->indexOf(id)),
-      QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+  view->selectionModel()->select(static_cast<QSortFilterProxyModel*>(view->model())->mapFromSource(model->indexOf(id)),
+                                 QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
   CHECK(s.doc().selection() == ObjectIds{id});
   CHECK(qobject_cast<QLineEdit*>(s.window.propertyPanel()->field("name"))->text().toStdString() ==
         s.doc().scene().find(id)->name);
@@ -407,13 +408,16 @@ TEST_CASE("studio: a mesh file imports as one instance, a broken one changes not
   CHECK(instance.kind == ShapeKind::Mesh);
   CHECK(s.doc().scene().meshes.at(instance.mesh).name == "teapot.obj");
   CHECK(s.doc().selection() == ObjectIds{instance.id});
-  CHECK(s.window.outliner()->model()->data(s.window.outliner()->model()->indexOf(instance.id, OutlinerModel::KindColumn))
+  CHECK(s.window.outliner()
+            ->model()
+            ->data(s.window.outliner()->model()->indexOf(instance.id, OutlinerModel::KindColumn))
             .toString() == "mesh: teapot.obj");
   // The session renders it: its picture equals a from-scratch render.
   const auto frame = test::waitForConvergedFrame(s.window);
   REQUIRE(frame);
-  CHECK(test::compareImages(frame->image, test::renderFromScratch(s.doc().scene(), s.doc().sessionRenderOptions()), 1e-3f)
-            .fractionOver < 1e-3);
+  CHECK(
+      test::compareImages(frame->image, test::renderFromScratch(s.doc().scene(), s.doc().sessionRenderOptions()), 1e-3f)
+          .fractionOver < 1e-3);
   s.doc().undoStack()->undo();
   CHECK(s.doc().scene() == before);
 

@@ -16,7 +16,8 @@ TEST_CASE("studio: --screenshot writes the window with a rendered viewport", "[s
   QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
   env.insert("QT_QPA_PLATFORM", "offscreen");
   studio.setProcessEnvironment(env);
-  studio.start(HGRID_STUDIO_EXECUTABLE, {"builtin:sphereflake", "--screenshot", QString::fromStdString(shot.path.string())});
+  studio.start(HGRID_STUDIO_EXECUTABLE,
+               {"builtin:sphereflake", "--screenshot", QString::fromStdString(shot.path.string())});
   REQUIRE(studio.waitForFinished(120'000));
   INFO(studio.readAllStandardError().toStdString());
   REQUIRE(studio.exitStatus() == QProcess::NormalExit);
