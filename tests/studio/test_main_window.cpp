@@ -278,10 +278,30 @@ TEST_CASE("studio: the voxel overlay paints a busy level and marks the selection
     CHECK(expected->levels[l].occupiedCount == frame->overlay->levels[l].occupiedCount);
   }
   s.viewport()->grab();
-  s.viewport()->grab();  // the second paint uses the cached segments
-  WARN("voxel overlay paint: " << s.viewport()->overlayPainter().lastPaintMs() << " ms, "
-                               << s.viewport()->overlayPainter().voxelSegmentCount() << " segments");
+  WARN("voxel overlay, every level (the busiest " << busiest << " occupied cells): "
+                                                   << s.viewport()->overlayPainter().voxelSegmentCount()
+                                                   << " segments painted in "
+                                                   << s.viewport()->overlayPainter().lastPaintMs() << " ms");
   CHECK(s.viewport()->overlayPainter().voxelSegmentCount() > 0);
+}
+
+TEST_CASE("studio: the voxel overlay of the sphereflake as it loads, its busiest level alone", "[studio][overlay]") {
+  Studio s(makeBuiltinScene("sphereflake"));
+  s.window.action("overlayVoxels")->setChecked(true);
+  const auto frame = test::waitForConvergedFrame(s.window);
+  REQUIRE(frame);
+  REQUIRE(frame->overlay);
+  int busiest = 0;
+  for (const GridOverlayLevel& level : frame->overlay->levels)
+    if (level.occupiedCount > frame->overlay->levels[std::size_t(busiest)].occupiedCount) busiest = level.level;
+  OverlayOptions options = s.viewport()->overlayOptions();
+  options.voxelLevel = busiest;
+  s.viewport()->setOverlayOptions(options);
+  s.viewport()->grab();
+  CHECK(s.viewport()->overlayPainter().voxelSegmentCount() > 0);
+  WARN("sphereflake level " << busiest << ": " << frame->overlay->levels[std::size_t(busiest)].occupiedCount
+                            << " occupied cells, " << s.viewport()->overlayPainter().voxelSegmentCount()
+                            << " segments, painted in " << s.viewport()->overlayPainter().lastPaintMs() << " ms");
 }
 
 TEST_CASE("studio: the outliner model passes QAbstractItemModelTester and the views select each other",
