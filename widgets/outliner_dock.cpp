@@ -39,7 +39,14 @@ OutlinerDock::OutlinerDock(QWidget* parent) : QDockWidget(tr("Outliner"), parent
   layout->addWidget(m_view);
   setWidget(body);
 
-  connect(m_filter, &QLineEdit::textChanged, m_proxy, &QSortFilterProxyModel::setFilterFixedString);
+  // Filtering hides rows, which drops them from the view's selection: not a
+  // choice of the user's, so the document's selection stays and is shown again.
+  connect(m_filter, &QLineEdit::textChanged, this, [this](const QString& text) {
+    m_settingSelection = true;
+    m_proxy->setFilterFixedString(text);
+    m_settingSelection = false;
+    setSelection(m_selection);
+  });
   connect(m_view->selectionModel(), &QItemSelectionModel::selectionChanged, this,
           &OutlinerDock::onViewSelectionChanged);
   // The name takes the room the kind and id leave (set again after a reset,
@@ -58,6 +65,7 @@ OutlinerDock::OutlinerDock(QWidget* parent) : QDockWidget(tr("Outliner"), parent
 }
 
 void OutlinerDock::setSelection(const ObjectIds& ids) {
+  m_selection = ids;
   m_settingSelection = true;
   QItemSelection selection;
   for (SceneObjectId id : ids) {

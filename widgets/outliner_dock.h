@@ -40,6 +40,7 @@ class OutlinerDock : public QDockWidget {
   QSortFilterProxyModel* m_proxy;
   QTreeView* m_view;
   QLineEdit* m_filter;
+  ObjectIds m_selection;  // the document's, as last set
   bool m_settingSelection = false;
 };
 

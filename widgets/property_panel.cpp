@@ -238,12 +238,8 @@ QWidget* PropertyPanel::makeScenePage() {
   auto* camera = new QGroupBox(tr("Camera"), page);
   auto* cform = new QFormLayout(camera);
   m_fov = addField("fov", 0.01, 179.0, 1.0);  // inside checkCamera's open (0, 180)
-  connect(m_fov, &NumberField::valueEdited, this, [this](double v, quint64 interaction) {
-    if (!m_scene) return;
-    Camera c = m_scene->camera;
-    c.fovDegrees = float(v);
-    Q_EMIT cameraRequested(c, interaction);
-  });
+  connect(m_fov, &NumberField::valueEdited, this,
+          [this](double v, quint64 interaction) { Q_EMIT fieldOfViewRequested(float(v), interaction); });
   cform->addRow(tr("Field of view (°)"), m_fov);
   layout->addWidget(camera);
   layout->addStretch();
@@ -262,11 +258,7 @@ void PropertyPanel::setSelection(const ObjectIds& ids) {
 }
 
 std::vector<const SceneObject*> PropertyPanel::selectedObjects() const {
-  std::vector<const SceneObject*> objects;
-  if (!m_scene) return objects;
-  for (SceneObjectId id : m_selection)
-    if (const SceneObject* o = m_scene->find(id)) objects.push_back(o);
-  return objects;
+  return m_scene ? objectsOf(*m_scene, m_selection) : std::vector<const SceneObject*>{};
 }
 
 std::optional<std::uint32_t> PropertyPanel::sharedMaterial() const {

@@ -54,7 +54,7 @@ class PropertyPanel : public QDockWidget {
   void materialRequested(std::uint32_t index, const hgrid::Material& material, quint64 interaction);
   void settingsRequested(const hgrid::SceneSettings& settings);
   void renderOptionsRequested(const hgrid::RenderOptions& options, quint64 interaction);
-  void cameraRequested(const hgrid::Camera& camera, quint64 interaction);
+  void fieldOfViewRequested(float degrees, quint64 interaction);
   void refused(const QString& message);
 
  private:

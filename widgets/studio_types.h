@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <unordered_set>
 #include <vector>
 
 #include "scene/scene.h"
@@ -22,6 +23,17 @@ struct ObjectTransform {
 };
 using ObjectTransforms = std::vector<ObjectTransform>;
 using ObjectIds = std::vector<SceneObjectId>;
+
+// The objects of `ids` that are in the scene, in the scene's order: one pass
+// over the scene, so a selection of every object costs O(n), not O(n^2).
+inline std::vector<const SceneObject*> objectsOf(const Scene& scene, const std::vector<SceneObjectId>& ids) {
+  std::vector<const SceneObject*> objects;
+  if (ids.empty()) return objects;
+  const std::unordered_set<SceneObjectId> wanted(ids.begin(), ids.end());
+  for (const SceneObject& o : scene.objects)
+    if (wanted.contains(o.id)) objects.push_back(&o);
+  return objects;
+}
 
 // A fresh interaction id (never 0, which means "merges with nothing").
 inline std::uint64_t newInteraction() {

@@ -55,8 +55,22 @@ ViewportWidget::ViewportWidget(QWidget* parent) : QWidget(parent) {
 
 void ViewportWidget::setScene(const Scene* scene) {
   m_scene = scene;
-  cancelDrag();
+  // Whatever was going on belonged to the old scene: dropped, not undone
+  // (its ids may name other objects now), and late pick answers ignored.
+  m_mode = Mode::Idle;
+  m_dragStart.clear();
+  m_dragAxis.reset();
+  m_clickWaiting = false;
+  ++m_press;
   update();
+}
+
+void ViewportWidget::focusOutEvent(QFocusEvent* event) {
+  if (isObjectDrag())
+    cancelDrag();
+  else if (m_mode != Mode::Pressed)
+    m_mode = Mode::Idle;
+  QWidget::focusOutEvent(event);
 }
 
 void ViewportWidget::setSelection(const ObjectIds& ids) {
@@ -110,11 +124,10 @@ std::optional<glm::vec3> ViewportWidget::selectionCentre() const {
   if (!m_scene || m_selection.empty()) return std::nullopt;
   glm::vec3 sum(0.0f);
   int n = 0;
-  for (SceneObjectId id : m_selection)
-    if (const SceneObject* o = m_scene->find(id)) {
-      sum += o->transform.translation;
-      ++n;
-    }
+  for (const SceneObject* o : objectsOf(*m_scene, m_selection)) {
+    sum += o->transform.translation;
+    ++n;
+  }
   if (n == 0) return std::nullopt;
   return sum / float(n);
 }
@@ -153,9 +166,7 @@ void ViewportWidget::paintEvent(QPaintEvent*) {
 void ViewportWidget::paintSelection(QPainter& painter, const QRectF& target) const {
   if (!m_scene || m_selection.empty()) return;
   QVector<QLineF> lines;
-  for (SceneObjectId id : m_selection) {
-    const SceneObject* o = m_scene->find(id);
-    if (!o) continue;
+  for (const SceneObject* o : objectsOf(*m_scene, m_selection)) {
     try {
       appendBoxEdges(lines, shapeBounds(shapeOf(*m_scene, *o)), viewCamera(), m_image.width(), m_image.height(),
                      target);
@@ -200,17 +211,21 @@ void ViewportWidget::resizeEvent(QResizeEvent* event) {
 
 void ViewportWidget::mousePressEvent(QMouseEvent* event) {
   setFocus(Qt::MouseFocusReason);
-  const QPointF pos = event->position();
-  m_pressPos = m_lastPos = pos;
-  m_pressModifiers = event->modifiers();
-  const bool alt = event->modifiers() & Qt::AltModifier;
-  if (m_mode == Mode::Scale) {  // a scale started with S: left keeps, right cancels
-    if (event->button() == Qt::LeftButton)
+  if (m_mode == Mode::Scale) {  // a scale: left keeps it, another button cancels
+    if (event->button() == Qt::LeftButton && !m_dragAxis)
       finishDrag();
     else
       cancelDrag();
     return;
   }
+  if (m_mode != Mode::Idle) {  // another button during a drag or a camera move
+    if (isObjectDrag()) cancelDrag();
+    return;
+  }
+  const QPointF pos = event->position();
+  m_pressPos = m_lastPos = pos;
+  m_pressModifiers = event->modifiers();
+  const bool alt = event->modifiers() & Qt::AltModifier;
   if (event->button() == Qt::MiddleButton || (alt && event->button() == Qt::LeftButton)) {
     const bool panning = (event->button() == Qt::MiddleButton && (event->modifiers() & Qt::ShiftModifier)) ||
                          (alt && event->button() == Qt::MiddleButton);
@@ -246,10 +261,17 @@ void ViewportWidget::mousePressEvent(QMouseEvent* event) {
     m_pressPick = std::optional<SceneObjectId>();
     return;
   }
+  // Of the frame clicked on: its camera and size, whatever renders meanwhile.
+  edit::Pick request{pixel->x(), pixel->y(), {}, viewCamera(), m_image.width(), m_image.height()};
   QPointer<ViewportWidget> self(this);
-  m_pick(pixel->x(), pixel->y(), [self, press](std::optional<SceneObjectId> id) {
+  request.done = [self, press](std::optional<SceneObjectId> id) {
     if (self) self->onPicked(press, id);
-  });
+  };
+  m_pick(std::move(request));
+}
+
+bool ViewportWidget::isObjectDrag() const {
+  return m_mode == Mode::MovePlane || m_mode == Mode::MoveAxis || m_mode == Mode::Scale;
 }
 
 void ViewportWidget::onPicked(std::uint64_t press, std::optional<SceneObjectId> id) {
@@ -257,11 +279,12 @@ void ViewportWidget::onPicked(std::uint64_t press, std::optional<SceneObjectId> 
   m_pressPick = id;
   if (m_clickWaiting) {  // released before the answer came
     m_clickWaiting = false;
-    if (QLineF(m_pressPos, m_lastPos).length() <= kClickSlopPixels) {
+    if (m_mode != Mode::Idle) return;  // something else began since
+    if (QLineF(m_pressPos, m_releasePos).length() <= kClickSlopPixels) {
       selectFromClick(id, m_pressModifiers);
     } else {  // a quick flick: the whole move at once, one step
       m_mode = Mode::Pressed;
-      dragTo(m_lastPos);
+      dragTo(m_releasePos);
       finishDrag();
     }
     return;
@@ -272,8 +295,8 @@ void ViewportWidget::onPicked(std::uint64_t press, std::optional<SceneObjectId> 
 
 void ViewportWidget::beginObjectDrag(Mode mode, std::optional<GizmoPart> axis) {
   m_dragStart.clear();
-  for (SceneObjectId id : m_selection)
-    if (const SceneObject* o = m_scene ? m_scene->find(id) : nullptr) m_dragStart.push_back({id, o->transform});
+  if (m_scene)
+    for (const SceneObject* o : objectsOf(*m_scene, m_selection)) m_dragStart.push_back({o->id, o->transform});
   if (m_dragStart.empty()) {
     m_mode = Mode::Idle;
     return;
@@ -287,6 +310,15 @@ void ViewportWidget::mouseMoveEvent(QMouseEvent* event) {
   const QPointF pos = event->position();
   const QPointF delta = pos - m_lastPos;
   m_lastPos = pos;
+  // A release that never came (a dialog took it): the drag ends here.
+  const bool held = event->buttons() != Qt::NoButton;
+  if (!held && m_mode != Mode::Idle && !(m_mode == Mode::Scale && !m_dragAxis)) {
+    if (isObjectDrag())
+      finishDrag();
+    else
+      m_mode = Mode::Idle;
+    return;
+  }
   switch (m_mode) {
     case Mode::Idle: {
       const auto g = gizmo();
@@ -372,6 +404,7 @@ void ViewportWidget::mouseReleaseEvent(QMouseEvent* event) {
   switch (m_mode) {
     case Mode::Pressed:
       if (event->button() != Qt::LeftButton) return;
+      m_releasePos = event->position();
       if (m_pressPick)
         selectFromClick(*m_pressPick, m_pressModifiers);
       else
@@ -432,11 +465,10 @@ void ViewportWidget::keyPressEvent(QKeyEvent* event) {
   switch (event->key()) {
     case Qt::Key_F: {
       Aabb box;
-      for (SceneObjectId id : m_selection)
-        if (const SceneObject* o = m_scene->find(id)) try {
-            box.extend(shapeBounds(shapeOf(*m_scene, *o)));
-          } catch (const std::exception&) {
-          }
+      for (const SceneObject* o : objectsOf(*m_scene, m_selection)) try {
+          box.extend(shapeBounds(shapeOf(*m_scene, *o)));
+        } catch (const std::exception&) {
+        }
       if (!box.isEmpty()) Q_EMIT cameraChanged(frameBox(m_scene->camera, box));
       return;
     }

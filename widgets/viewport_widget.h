@@ -35,9 +35,9 @@ class ViewportWidget : public QWidget {
   Q_OBJECT
 
  public:
-  // Asks the session which object pixel (x, y) of the render shows; `done`
-  // must be called on the GUI thread.
-  using PickFunction = std::function<void(int x, int y, std::function<void(std::optional<SceneObjectId>)> done)>;
+  // Asks the session which object a pixel of the frame shows; the request's
+  // `done` must be called on the GUI thread.
+  using PickFunction = std::function<void(edit::Pick request)>;
 
   explicit ViewportWidget(QWidget* parent = nullptr);
 
@@ -76,6 +76,7 @@ class ViewportWidget : public QWidget {
   void mouseReleaseEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
   void keyPressEvent(QKeyEvent* event) override;
+  void focusOutEvent(QFocusEvent* event) override;
 
  private:
   enum class Mode { Idle, Pressed, MovePlane, MoveAxis, Scale, Orbit, Pan, Dolly };
@@ -84,6 +85,7 @@ class ViewportWidget : public QWidget {
   void beginObjectDrag(Mode mode, std::optional<GizmoPart> axis);
   void dragTo(const QPointF& pos);
   void cancelDrag();
+  bool isObjectDrag() const;
   void finishDrag();
   void selectFromClick(std::optional<SceneObjectId> id, Qt::KeyboardModifiers modifiers);
   std::optional<glm::vec3> selectionCentre() const;
@@ -103,7 +105,7 @@ class ViewportWidget : public QWidget {
   QTimer m_resizeTimer;
 
   Mode m_mode = Mode::Idle;
-  QPointF m_pressPos, m_lastPos;
+  QPointF m_pressPos, m_lastPos, m_releasePos;
   Qt::KeyboardModifiers m_pressModifiers;
   std::uint64_t m_press = 0;                                // counts presses, so a late pick answer is recognised
   std::optional<std::optional<SceneObjectId>> m_pressPick;  // outer: answered

@@ -58,7 +58,9 @@ void MeshInstanceCommand::redo() {
   if (!m_document.insertObjects({m_instance})) {
     m_document.removeLastMesh();
     setObsolete(true);
+    return;
   }
+  m_document.setSelection({m_instance.object.id});
 }
 
 void MeshInstanceCommand::undo() {
@@ -69,10 +71,10 @@ void MeshInstanceCommand::undo() {
 void pushTransforms(SceneDocument& document, const ObjectTransforms& after, std::uint64_t interaction) {
   ObjectTransforms before;
   for (const ObjectTransform& t : after)
-    if (const SceneObject* o = document.scene().find(t.id)) before.push_back({t.id, o->transform});
+    if (const SceneObject* o = document.object(t.id)) before.push_back({t.id, o->transform});
   if (before.size() != after.size() || before == after) return;
   const QString text = after.size() == 1
-                           ? tr("Transform %1").arg(QString::fromStdString(document.scene().find(after[0].id)->name))
+                           ? tr("Transform %1").arg(QString::fromStdString(document.object(after[0].id)->name))
                            : tr("Transform %1 objects").arg(after.size());
   document.undoStack()->push(new ChangeValueCommand<ObjectTransforms>(
       text, kTransformCommand, interaction, hashIds(after), before, after,
@@ -80,7 +82,7 @@ void pushTransforms(SceneDocument& document, const ObjectTransforms& after, std:
 }
 
 void pushRename(SceneDocument& document, SceneObjectId id, const QString& name) {
-  const SceneObject* o = document.scene().find(id);
+  const SceneObject* o = document.object(id);
   if (!o || o->name == name.toStdString()) return;
   document.undoStack()->push(new ChangeValueCommand<std::string>(
       tr("Rename %1 to %2").arg(QString::fromStdString(o->name), name), -1, 0, id, o->name, name.toStdString(),
@@ -109,11 +111,15 @@ void pushRenderOptions(SceneDocument& document, const RenderOptions& options, st
       [&document](const RenderOptions& o) { return document.setRenderOptions(o); }));
 }
 
-void pushCamera(SceneDocument& document, const Camera& camera, std::uint64_t interaction) {
-  if (document.scene().camera == camera) return;
-  document.undoStack()->push(new ChangeValueCommand<Camera>(
-      tr("Change the field of view"), kCameraCommand, interaction, 0, document.scene().camera, camera,
-      [&document](const Camera& c) { return document.setCamera(c); }));
+void pushFieldOfView(SceneDocument& document, float degrees, std::uint64_t interaction) {
+  const float before = document.scene().camera.fovDegrees;
+  if (before == degrees) return;
+  document.undoStack()->push(new ChangeValueCommand<float>(
+      tr("Change the field of view"), kFieldOfViewCommand, interaction, 0, before, degrees, [&document](float fov) {
+        Camera camera = document.scene().camera;  // where the viewport has moved it since
+        camera.fovDegrees = fov;
+        return document.setCamera(camera);
+      }));
 }
 
 void pushAdd(SceneDocument& document, std::vector<SceneObject> objects, const QString& text) {
@@ -159,10 +165,8 @@ void pushMeshInstance(SceneDocument& document, MeshResource mesh, const Transfor
   instance.mesh = std::uint32_t(document.scene().meshes.size());
   instance.transform = transform;
   const QString text = tr("Import %1").arg(QString::fromStdString(mesh.name));
-  const SceneObjectId id = instance.id;
   document.undoStack()->push(new MeshInstanceCommand(
       document, std::move(mesh), PlacedObject{document.scene().objects.size(), std::move(instance)}, text));
-  document.setSelection({id});
 }
 
 }  // namespace hgrid::studio

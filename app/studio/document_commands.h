@@ -18,7 +18,7 @@
 
 namespace hgrid::studio {
 
-enum CommandId { kTransformCommand = 1, kMaterialCommand, kRenderOptionsCommand, kCameraCommand };
+enum CommandId { kTransformCommand = 1, kMaterialCommand, kRenderOptionsCommand, kFieldOfViewCommand };
 
 template <class T>
 class ChangeValueCommand : public QUndoCommand {
@@ -92,7 +92,8 @@ void pushRename(SceneDocument& document, SceneObjectId id, const QString& name);
 void pushMaterial(SceneDocument& document, std::uint32_t index, const Material& material, std::uint64_t interaction);
 void pushSettings(SceneDocument& document, const SceneSettings& settings);
 void pushRenderOptions(SceneDocument& document, const RenderOptions& options, std::uint64_t interaction);
-void pushCamera(SceneDocument& document, const Camera& camera, std::uint64_t interaction);  // the panel's field of view
+// The camera's field of view alone: an undo leaves where the camera was moved to.
+void pushFieldOfView(SceneDocument& document, float degrees, std::uint64_t interaction);
 // New objects at the end with fresh ids (their given ids are replaced). An
 // ObjectsCommand selects the objects it brings back (an add, an undone delete).
 void pushAdd(SceneDocument& document, std::vector<SceneObject> objects, const QString& text);

@@ -91,9 +91,7 @@ MainWindow::MainWindow(Scene scene, QString filePath, QWidget* parent) : QMainWi
   m_viewport = new ViewportWidget(this);
   setCentralWidget(m_viewport);
   m_viewport->setScene(&m_document->scene());
-  m_viewport->setPickFunction([this](int x, int y, std::function<void(std::optional<SceneObjectId>)> done) {
-    m_host->pick(x, y, std::move(done));
-  });
+  m_viewport->setPickFunction([this](edit::Pick pick) { m_host->pick(std::move(pick)); });
   m_outliner = new OutlinerDock(this);
   addDockWidget(Qt::LeftDockWidgetArea, m_outliner);
   m_outliner->model()->setScene(&m_document->scene());
@@ -119,8 +117,15 @@ MainWindow::MainWindow(Scene scene, QString filePath, QWidget* parent) : QMainWi
 }
 
 MainWindow::~MainWindow() {
+  // The worker stops first; then the widgets go while the document they read
+  // is still whole (a field losing focus may still commit an edit), and the
+  // document's last signals (the undo stack's, as it is cleared) find nobody.
   m_document->setPoster({});
-  m_host.reset();  // the worker stops before the widgets it feeds go
+  m_host.reset();
+  delete m_panel;
+  delete m_outliner;
+  delete m_viewport;
+  m_document->disconnect(this);
 }
 
 QAction* MainWindow::action(const QString& name) const {
@@ -336,8 +341,8 @@ void MainWindow::connectDocument() {
   connect(m_panel, &PropertyPanel::settingsRequested, this, [doc](const SceneSettings& s) { pushSettings(*doc, s); });
   connect(m_panel, &PropertyPanel::renderOptionsRequested, this,
           [doc](const RenderOptions& o, quint64 interaction) { pushRenderOptions(*doc, o, interaction); });
-  connect(m_panel, &PropertyPanel::cameraRequested, this,
-          [doc](const Camera& c, quint64 interaction) { pushCamera(*doc, c, interaction); });
+  connect(m_panel, &PropertyPanel::fieldOfViewRequested, this,
+          [doc](float fov, quint64 interaction) { pushFieldOfView(*doc, fov, interaction); });
   connect(m_panel, &PropertyPanel::refused, this, [this](const QString& why) { m_error->setText(why); });
 }
 
@@ -345,6 +350,8 @@ void MainWindow::onDocumentChanged(const DocumentChange& change) {
   using Kind = DocumentChange::Kind;
   switch (change.kind) {
     case Kind::Reset:
+      m_viewport->setScene(&m_document->scene());  // a drag or a pick of the old scene is dropped
+      [[fallthrough]];
     case Kind::Objects:
       m_outliner->model()->setScene(&m_document->scene());
       m_outliner->setSelection(m_document->selection());

@@ -44,7 +44,7 @@ bool SceneDocument::setTransforms(const ObjectTransforms& transforms) {
   std::vector<SceneEdit> edits, inverses;
   ObjectIds ids;
   for (const ObjectTransform& t : transforms) {
-    const SceneObject* o = m_scene.find(t.id);
+    const SceneObject* o = object(t.id);
     if (!o) continue;
     const Transform& now = o->transform;
     if (t.transform.translation != now.translation) {
@@ -63,7 +63,7 @@ bool SceneDocument::setTransforms(const ObjectTransforms& transforms) {
   }
   if (edits.empty()) return true;
   if (!applyAll(edits, inverses)) return false;
-  Q_EMIT changed({DocumentChange::Kind::ObjectData, ids});
+  Q_EMIT changed({DocumentChange::Kind::Transforms, ids});
   return true;
 }
 
@@ -107,7 +107,7 @@ bool SceneDocument::removeLastMesh() {
 }
 
 bool SceneDocument::rename(SceneObjectId id, const std::string& name) {
-  const SceneObject* o = m_scene.find(id);
+  const SceneObject* o = object(id);
   if (!o) return false;
   if (!applyAll({edit::Rename{id, name}}, {edit::Rename{id, o->name}})) return false;
   Q_EMIT changed({DocumentChange::Kind::ObjectData, {id}});
@@ -148,9 +148,11 @@ RenderOptions SceneDocument::sessionRenderOptions() const {
 }
 
 void SceneDocument::setRenderSize(int width, int height) {
+  width = std::clamp(width, 1, kMaxRenderSide);
+  height = std::clamp(height, 1, kMaxRenderSide);
   if (width == m_renderWidth && height == m_renderHeight) return;
-  m_renderWidth = std::clamp(width, 1, kMaxRenderSide);
-  m_renderHeight = std::clamp(height, 1, kMaxRenderSide);
+  m_renderWidth = width;
+  m_renderHeight = height;
   post(edit::SetRenderOptions{sessionRenderOptions()});
 }
 
@@ -164,6 +166,11 @@ bool SceneDocument::setCamera(const Camera& camera) {
   if (!applyAll({edit::SetCamera{camera}}, {})) return false;
   Q_EMIT changed({DocumentChange::Kind::Camera, {}});
   return true;
+}
+
+const SceneObject* SceneDocument::object(SceneObjectId id) const {
+  const auto at = m_positions.find(id);
+  return at ? &m_scene.objects[*at] : nullptr;
 }
 
 std::vector<PlacedObject> SceneDocument::placed(const ObjectIds& ids) const {

@@ -28,7 +28,8 @@ struct DocumentChange {
   enum class Kind {
     Reset,       // a new scene: everything
     Objects,     // objects added, removed or reordered
-    ObjectData,  // the transforms, names or materials of `ids`
+    Transforms,  // the transforms of `ids`
+    ObjectData,  // the names or materials of `ids`
     Materials,
     Camera,
     Settings,  // the structure and its settings
@@ -86,6 +87,7 @@ class SceneDocument : public QObject {
   // The objects of `ids` with their positions, in ascending position.
   std::vector<PlacedObject> placed(const ObjectIds& ids) const;
   std::optional<std::size_t> positionOf(SceneObjectId id) const { return m_positions.find(id); }
+  const SceneObject* object(SceneObjectId id) const;  // constant time; null when not there
 
   const ObjectIds& selection() const { return m_selection; }
   void setSelection(ObjectIds ids);  // unknown ids are left out

@@ -24,13 +24,13 @@ void SessionHost::deliver() {
 
 void SessionHost::post(Edit edit) { m_session->post(std::move(edit)); }
 
-void SessionHost::pick(int x, int y, std::function<void(std::optional<SceneObjectId>)> done) {
+void SessionHost::pick(edit::Pick pick) {
   // Answered on the worker, which the destructor joins before this object
   // goes; the queued call is dropped if the host is deleted first.
-  m_session->post(edit::Pick{x, y, [this, done = std::move(done)](std::optional<SceneObjectId> id) {
-                               QMetaObject::invokeMethod(
-                                   this, [done, id] { done(id); }, Qt::QueuedConnection);
-                             }});
+  pick.done = [this, done = std::move(pick.done)](std::optional<SceneObjectId> id) {
+    QMetaObject::invokeMethod(this, [done, id] { done(id); }, Qt::QueuedConnection);
+  };
+  m_session->post(std::move(pick));
 }
 
 std::shared_ptr<const Frame> SessionHost::latestFrame() const { return m_session->latestFrame(); }

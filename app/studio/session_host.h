@@ -25,8 +25,8 @@ class SessionHost : public QObject {
   ~SessionHost() override;
 
   void post(Edit edit);
-  // `done` runs on the GUI thread (not at all if the host is gone by then).
-  void pick(int x, int y, std::function<void(std::optional<SceneObjectId>)> done);
+  // The pick's `done` runs on the GUI thread (not at all if the host is gone by then).
+  void pick(edit::Pick pick);
   std::shared_ptr<const Frame> latestFrame() const;
   RenderSession& session() { return *m_session; }
 

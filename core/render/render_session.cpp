@@ -16,6 +16,7 @@
 #include "render/background_rebuild.h"
 #include "render/pinhole_camera.h"
 #include "render/session_world.h"
+#include "scene/scene_checks.h"
 
 namespace hgrid {
 
@@ -61,7 +62,7 @@ struct RenderSession::Worker {
   void setPlaying(bool playing);
   float animationTime() const;  // seconds played, while playing
   void answerQuickPicks();
-  std::optional<SceneObjectId> pickAt(int x, int y) const;
+  std::optional<SceneObjectId> pickAt(const edit::Pick& pick) const;
   void swapInRebuild();
   void startRebuildIfDue();
   bool animationStepDue() const;  // playing, a frame shown, and a moving object there
@@ -289,7 +290,7 @@ void RenderSession::Worker::applyOne(Edit& edit, BatchEffects& effects) {
   std::visit(Overloaded{
                  [&](edit::Pick& e) {
                    m_world.flush();  // a barrier: the pick sees every edit before it
-                   if (e.done) e.done(pickAt(e.x, e.y));
+                   if (e.done) e.done(pickAt(e));
                  },
                  [&](edit::Snapshot& e) {
                    m_world.flush();
@@ -362,14 +363,22 @@ void RenderSession::Worker::answerQuickPicks() {
     picks.swap(m_quickPicks);
   }
   for (edit::Pick& pick : picks)
-    if (pick.done) pick.done(pickAt(pick.x, pick.y));
+    if (pick.done) pick.done(pickAt(pick));
 }
 
-std::optional<SceneObjectId> RenderSession::Worker::pickAt(int x, int y) const {
-  if (x < 0 || y < 0 || x >= m_render.width || y >= m_render.height) return std::nullopt;
-  const PinholeCamera camera(m_world.scene().camera, m_render.width, m_render.height);
+std::optional<SceneObjectId> RenderSession::Worker::pickAt(const edit::Pick& pick) const {
+  const int width = pick.width > 0 ? pick.width : m_render.width;
+  const int height = pick.height > 0 ? pick.height : m_render.height;
+  if (pick.x < 0 || pick.y < 0 || pick.x >= width || pick.y >= height) return std::nullopt;
+  const Camera& view = pick.camera ? *pick.camera : m_world.scene().camera;
+  try {
+    checkCamera(view);
+  } catch (const std::invalid_argument&) {
+    return std::nullopt;  // a camera no ray can come from sees nothing
+  }
+  const PinholeCamera camera(view, width, height);
   Hit hit;
-  if (!m_world.accel().intersect(camera.ray(float(x) + 0.5f, float(y) + 0.5f), hit)) return std::nullopt;
+  if (!m_world.accel().intersect(camera.ray(float(pick.x) + 0.5f, float(pick.y) + 0.5f), hit)) return std::nullopt;
   return m_world.objectIdOf(hit.object);
 }
 

@@ -43,6 +43,10 @@ struct SetOverlay {  // publish a grid overlay with each changed structure
 struct Pick {  // the object seen through pixel (x, y) of the render size
   int x = 0, y = 0;
   std::function<void(std::optional<SceneObjectId>)> done;
+  // The view the pixel is of, when not the session's own: the camera and
+  // size of the frame the user clicked on (a newer one may be rendering).
+  std::optional<Camera> camera;
+  int width = 0, height = 0;  // 0: the render size
 };
 struct Snapshot {  // a copy of the worker's scene
   std::function<void(Scene)> done;

@@ -183,6 +183,36 @@ TEST_CASE("studio: dragging a sphere moves it as the camera predicts, the image 
   CHECK(restored.fractionOver < 1e-3);
 }
 
+TEST_CASE("studio: a second button cancels a drag, a new scene drops it", "[studio][viewport]") {
+  Studio s;
+  const Scene original = s.doc().scene();
+  const auto [pixel, hit] = pixelOnLargestSphere(s);
+  const QPoint from = test::widgetPosOfPixel(s.window, pixel.x(), pixel.y());
+  const auto startDrag = [&] {
+    QTest::mousePress(s.viewport(), Qt::LeftButton, {}, from);
+    QTest::qWait(300);  // the pick's answer
+    for (int step = 1; step <= 5; ++step) QTest::mouseMove(s.viewport(), from + QPoint(8 * step, 0));
+    REQUIRE(waitFor([&] { return s.doc().undoStack()->count() == 1; }));
+    REQUIRE_FALSE(s.doc().scene() == original);
+  };
+  startDrag();
+  QTest::mousePress(s.viewport(), Qt::RightButton, Qt::NoModifier, from + QPoint(40, 0));  // Esc's job too
+  CHECK(s.doc().scene() == original);
+  CHECK(s.doc().undoStack()->count() == 0);
+  QTest::mouseRelease(s.viewport(), Qt::RightButton, Qt::NoModifier, from + QPoint(40, 0));
+  QTest::mouseRelease(s.viewport(), Qt::LeftButton, Qt::NoModifier, from + QPoint(40, 0));
+
+  QTest::qWait(QApplication::doubleClickInterval() + 100);
+  startDrag();
+  const Scene other = makeBuiltinScene("sphereflake:1");  // the same ids, other objects
+  s.doc().replace(other, {});
+  QTest::mouseMove(s.viewport(), from + QPoint(60, 10));
+  QTest::mouseRelease(s.viewport(), Qt::LeftButton, {}, from + QPoint(60, 10));
+  QApplication::processEvents();
+  CHECK(s.doc().scene() == other);
+  CHECK(s.doc().undoStack()->count() == 0);
+}
+
 TEST_CASE("studio: the physical box's corners land where the camera puts them", "[studio][overlay]") {
   Studio s(flakeWithoutFloor());
   const auto frame = test::waitForConvergedFrame(s.window);
@@ -333,8 +363,10 @@ TEST_CASE("studio: the outliner model passes QAbstractItemModelTester and the vi
   model->setData(model->indexOf(other), "inline");
   CHECK(s.doc().scene().find(other)->name == "inline");
   CHECK(s.doc().undoStack()->count() == steps + 1);
-  // The filter keeps matching rows only.
+  // The filter keeps matching rows only, and hiding a selected row does not deselect it.
+  s.doc().setSelection({id});
   s.window.outliner()->filter()->setText("inline");
+  CHECK(s.doc().selection() == ObjectIds{id});
   int visible = 0;
   for (int g = 0; g < view->model()->rowCount(); ++g) visible += view->model()->rowCount(view->model()->index(g, 0));
   CHECK(visible == 1);

@@ -126,9 +126,7 @@ TEST_CASE("document: every undo command undone gives back the whole scene", "[st
   }
   SECTION("field of view") {
     checkUndoRedo([](SceneDocument& doc) {
-      Camera c = doc.scene().camera;
-      c.fovDegrees = 30.0f;
-      pushCamera(doc, c, newInteraction());
+      pushFieldOfView(doc, 30.0f, newInteraction());
     });
   }
 }
@@ -144,6 +142,18 @@ TEST_CASE("document: render settings are undone too", "[studio][document]") {
   CHECK(doc.renderOptions() == after);
   doc.undoStack()->undo();
   CHECK(doc.renderOptions() == before);
+}
+
+TEST_CASE("document: undoing the field of view leaves the camera where it was moved", "[studio][document]") {
+  SceneDocument doc(smallScene());
+  const float before = doc.scene().camera.fovDegrees;
+  pushFieldOfView(doc, 30.0f, newInteraction());
+  Camera moved = doc.scene().camera;
+  moved.from += glm::vec3(0.5f, -1.0f, 0.25f);  // the viewport's orbit: no undo step
+  REQUIRE(doc.setCamera(moved));
+  doc.undoStack()->undo();
+  CHECK(doc.scene().camera.fovDegrees == before);
+  CHECK(doc.scene().camera.from == moved.from);
 }
 
 TEST_CASE("document: a 100-move drag is one undo step, a drag back to the start none", "[studio][document]") {
