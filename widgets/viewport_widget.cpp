@@ -432,8 +432,8 @@ void ViewportWidget::finishDrag() {
 }
 
 void ViewportWidget::cancelDrag() {
-  const bool dragging = m_mode == Mode::MovePlane || m_mode == Mode::MoveAxis || m_mode == Mode::Scale;
-  if (dragging && !m_dragStart.empty()) Q_EMIT transformsRequested(m_dragStart, m_interaction);  // obsolete: no step
+  // Back to where the drag began: the merged step is then obsolete and goes.
+  if (isObjectDrag() && !m_dragStart.empty()) Q_EMIT transformsRequested(m_dragStart, m_interaction);
   finishDrag();
 }
 
