@@ -257,6 +257,15 @@ void PropertyPanel::setSelection(const ObjectIds& ids) {
   refresh();
 }
 
+glm::vec3 PropertyPanel::shownAngles(const SceneObject& object) const {
+  // The angles typed, while the rotation is still theirs: Euler angles are
+  // not unique (y = 95 reads back as y = 85 with x and z turned by 180), so
+  // recomputing them would make a field jump under the user's hand.
+  const auto typed = m_typedAngles.find(object.id);
+  if (typed != m_typedAngles.end() && typed->second.first == object.transform.rotation) return typed->second.second;
+  return eulerDegrees(object.transform.rotation);
+}
+
 std::vector<const SceneObject*> PropertyPanel::selectedObjects() const {
   return m_scene ? objectsOf(*m_scene, m_selection) : std::vector<const SceneObject*>{};
 }
@@ -294,7 +303,7 @@ void PropertyPanel::refreshObjects() {
       std::vector<double> values;
       for (const SceneObject* o : objects) {
         const Transform& t = o->transform;
-        const glm::vec3 vec = v == 0 ? t.translation : v == 1 ? eulerDegrees(t.rotation) : t.scale;
+        const glm::vec3 vec = v == 0 ? t.translation : v == 1 ? shownAngles(*o) : t.scale;
         values.push_back(double(vec[a]));
       }
       m_vectors[std::size_t(v)][std::size_t(a)]->setValue(common(values));
@@ -346,9 +355,10 @@ void PropertyPanel::editVector(Vector vector, int axis, double value, quint64 in
         t.translation[axis] = float(value);
         break;
       case Vector::Rotation: {
-        glm::vec3 degrees = eulerDegrees(t.rotation);
+        glm::vec3 degrees = shownAngles(*o);
         degrees[axis] = float(value);
         t.rotation = fromEulerDegrees(degrees);
+        m_typedAngles[o->id] = {t.rotation, degrees};
         break;
       }
       case Vector::Scale:

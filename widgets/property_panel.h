@@ -71,6 +71,7 @@ class PropertyPanel : public QDockWidget {
   void editSettings(const std::function<void(SceneSettings&)>& change);
   void editRender(const std::function<void(RenderOptions&)>& change, quint64 interaction);
   std::vector<const SceneObject*> selectedObjects() const;
+  glm::vec3 shownAngles(const SceneObject& object) const;  // the rotation's fields
   std::optional<std::uint32_t> sharedMaterial() const;
 
   const Scene* m_scene = nullptr;
@@ -78,6 +79,7 @@ class PropertyPanel : public QDockWidget {
   ObjectIds m_selection;
   bool m_refreshing = false;
   std::map<QString, QWidget*> m_fields;
+  std::map<SceneObjectId, std::pair<glm::quat, glm::vec3>> m_typedAngles;  // rotation -> the degrees typed for it
 
   QStackedWidget* m_pages = nullptr;
   QLabel* m_objectHeader = nullptr;

@@ -416,6 +416,22 @@ TEST_CASE("studio: a property edit moves the object in the next frame, a NaN pos
     return snapshot.wait_for(std::chrono::seconds(5)) == std::future_status::ready &&
            snapshot.get().find(id)->transform.translation.x == 1.25f;
   }));
+  // Rotation past y = 90 degrees stays as typed (Euler angles would read it back as 85).
+  auto* ry = qobject_cast<NumberField*>(s.window.propertyPanel()->field("rotation.y"));
+  ry->setFocus();
+  ry->selectAll();
+  QTest::keyClicks(ry, "95");
+  QTest::keyClick(ry, Qt::Key_Return);
+  CHECK(ry->text() == "95");
+  QTest::keyClick(ry, Qt::Key_Up);  // steps of 5
+  CHECK(ry->text() == "100");
+  const glm::quat expected = fromEulerDegrees({0.0f, 100.0f, 0.0f});
+  CHECK(glm::length(glm::vec4(s.doc().scene().find(id)->transform.rotation.x - expected.x,
+                              s.doc().scene().find(id)->transform.rotation.y - expected.y,
+                              s.doc().scene().find(id)->transform.rotation.z - expected.z,
+                              s.doc().scene().find(id)->transform.rotation.w - expected.w)) < 1e-5f);
+  x->setFocus();
+
   const Scene before = s.doc().scene();
   const int postedBefore = posted, steps = s.doc().undoStack()->count();
   for (const char* bad : {"nan", "inf", "-inf", "1e39", "2e6", "abc"}) {
