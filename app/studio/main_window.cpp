@@ -12,6 +12,8 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QToolBar>
+#include <QUndoView>
+#include <QDir>
 
 #include <algorithm>
 #include <filesystem>
@@ -28,6 +30,7 @@
 #include "scene/builtin_scenes.h"
 #include "scene_loader.h"
 #include "session_host.h"
+#include "studio_settings.h"
 #include "viewport_widget.h"
 
 namespace hgrid::studio {
@@ -99,6 +102,13 @@ MainWindow::MainWindow(Scene scene, QString filePath, QWidget* parent) : QMainWi
   addDockWidget(Qt::RightDockWidgetArea, m_panel);
   m_panel->setScene(&m_document->scene(), &m_document->renderOptions());
 
+  m_history = new QDockWidget(tr("History"), this);
+  m_history->setObjectName("historyDock");
+  auto* history = new QUndoView(m_document->undoStack(), m_history);
+  history->setEmptyLabel(tr("<opened>"));
+  m_history->setWidget(history);
+  addDockWidget(Qt::RightDockWidgetArea, m_history);
+
   m_status = new QLabel(this);
   m_status->setObjectName("statusText");
   m_error = new QLabel(this);
@@ -112,6 +122,9 @@ MainWindow::MainWindow(Scene scene, QString filePath, QWidget* parent) : QMainWi
   connectDocument();
   resize(1280, 800);
   resizeDocks({m_outliner, m_panel}, {300, 380}, Qt::Horizontal);
+  resizeDocks({m_panel, m_history}, {560, 160}, Qt::Vertical);
+  restoreGeometry(settings::windowGeometry());  // the last session's size and dock layout, if any
+  restoreState(settings::windowState());
   updateTitle();
   updateOverlays();
 }
@@ -122,6 +135,7 @@ MainWindow::~MainWindow() {
   // document's last signals (the undo stack's, as it is cleared) find nobody.
   m_document->setPoster({});
   m_host.reset();
+  delete m_history;
   delete m_panel;
   delete m_outliner;
   delete m_viewport;
@@ -152,9 +166,11 @@ void MainWindow::createActions() {
       "open", tr("&Open…"),
       [this] {
         const QString file = QFileDialog::getOpenFileName(
-            this, tr("Open"), {},
+            this, tr("Open"), settings::lastFolder("open"),
             tr("Projects and meshes (*.hgrid *.obj *.ply *.stl *.off *.gltf *.glb *.fbx);;All files (*)"));
-        if (!file.isEmpty()) openScene(file);
+        if (file.isEmpty()) return;
+        settings::setLastFolder("open", file);
+        openScene(file);
       },
       standardKeys(QKeySequence::Open, QKeySequence(Qt::CTRL | Qt::Key_O)));
   make(
@@ -163,9 +179,12 @@ void MainWindow::createActions() {
       "saveAs", tr("Save &As…"), [this] { saveAs(); },
       standardKeys(QKeySequence::SaveAs, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)));
   const auto chooseMesh = [this] {
-    const QString file = QFileDialog::getOpenFileName(
-        this, tr("Import Mesh"), {}, tr("Meshes (*.obj *.ply *.stl *.off *.gltf *.glb *.fbx);;All files (*)"));
-    if (!file.isEmpty()) importMesh(file);
+    const QString file =
+        QFileDialog::getOpenFileName(this, tr("Import Mesh"), settings::lastFolder("import"),
+                                     tr("Meshes (*.obj *.ply *.stl *.off *.gltf *.glb *.fbx);;All files (*)"));
+    if (file.isEmpty()) return;
+    settings::setLastFolder("import", file);
+    importMesh(file);
   };
   make("importMesh", tr("&Import Mesh…"), chooseMesh);
   make("addMesh", tr("&Mesh File as One Instance…"), chooseMesh);
@@ -229,7 +248,12 @@ void MainWindow::createActions() {
 
 void MainWindow::createMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
-  for (const char* name : {"new", "open", "save", "saveAs"}) file->addAction(action(name));
+  for (const char* name : {"new", "open"}) file->addAction(action(name));
+  m_recentMenu = file->addMenu(tr("Open &Recent"));
+  m_recentMenu->setObjectName("recentMenu");
+  connect(m_recentMenu, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
+  rebuildRecentMenu();
+  for (const char* name : {"save", "saveAs"}) file->addAction(action(name));
   file->addSeparator();
   file->addAction(action("importMesh"));
   file->addAction(action("exportImage"));
@@ -266,6 +290,7 @@ void MainWindow::createMenus() {
   view->addSeparator();
   view->addAction(m_outliner->toggleViewAction());
   view->addAction(m_panel->toggleViewAction());
+  view->addAction(m_history->toggleViewAction());
   view->addAction(overlays->toggleViewAction());
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
@@ -424,6 +449,7 @@ bool MainWindow::openScene(const QString& spec, QString* error) {
   if (!maybeSave()) return false;
   const bool project = spec.endsWith(".hgrid", Qt::CaseInsensitive);
   m_document->replace(std::move(scene), project ? QFileInfo(spec).absoluteFilePath() : QString());
+  if (!spec.startsWith("builtin:")) settings::addRecentFile(spec);
   return true;
 }
 
@@ -464,12 +490,16 @@ bool MainWindow::save() {
 }
 
 bool MainWindow::saveAs() {
-  QString file = QFileDialog::getSaveFileName(this, tr("Save As"), suggestedFileName(*m_document, ".hgrid"),
-                                              tr("HGrid projects (*.hgrid)"));
+  QString file =
+      QFileDialog::getSaveFileName(this, tr("Save As"),
+                                   QDir(settings::lastFolder("save")).filePath(suggestedFileName(*m_document, ".hgrid")),
+                                   tr("HGrid projects (*.hgrid)"));
   if (file.isEmpty()) return false;
   if (!file.endsWith(".hgrid", Qt::CaseInsensitive)) file += ".hgrid";
   try {
     m_document->saveAs(file);
+    settings::setLastFolder("save", file);
+    settings::addRecentFile(file);
     return true;
   } catch (const std::exception& e) {
     QMessageBox::critical(this, tr("Cannot save"), QString::fromUtf8(e.what()));
@@ -480,11 +510,14 @@ bool MainWindow::saveAs() {
 void MainWindow::exportImage() {
   const auto frame = m_host->latestFrame();
   if (!frame) return;
-  const QString file = QFileDialog::getSaveFileName(this, tr("Export Image"), suggestedFileName(*m_document, ".png"),
-                                                    tr("PNG image (*.png);;Float image (*.pfm)"));
+  const QString file =
+      QFileDialog::getSaveFileName(this, tr("Export Image"),
+                                   QDir(settings::lastFolder("export")).filePath(suggestedFileName(*m_document, ".png")),
+                                   tr("PNG image (*.png);;Float image (*.pfm)"));
   if (file.isEmpty()) return;
   try {
     writeImage(file.toStdString(), frame->image);
+    settings::setLastFolder("export", file);
   } catch (const std::exception& e) {
     QMessageBox::critical(this, tr("Cannot export"), QString::fromUtf8(e.what()));
   }
@@ -519,10 +552,24 @@ void MainWindow::showControls() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-  if (maybeSave())
-    event->accept();
-  else
+  if (!maybeSave()) {
     event->ignore();
+    return;
+  }
+  settings::setWindowLayout(saveGeometry(), saveState());
+  event->accept();
+}
+
+void MainWindow::rebuildRecentMenu() {
+  m_recentMenu->clear();
+  const QStringList files = settings::recentFiles();
+  for (const QString& file : files) {
+    QAction* a = m_recentMenu->addAction(QFileInfo(file).fileName(), this, [this, file] { openScene(file); });
+    a->setToolTip(file);
+    a->setStatusTip(file);
+    a->setEnabled(QFileInfo::exists(file));  // a missing one stays listed, greyed
+  }
+  if (files.isEmpty()) m_recentMenu->addAction(tr("No recent files"))->setEnabled(false);
 }
 
 }  // namespace hgrid::studio

@@ -12,6 +12,7 @@
 #include "scene_document.h"
 
 class QAction;
+class QDockWidget;
 class QActionGroup;
 class QLabel;
 class QMenu;
@@ -66,6 +67,7 @@ class MainWindow : public QMainWindow {
   void exportImage();
   void addPrimitive(ShapeKind kind);
   void showControls();
+  void rebuildRecentMenu();
 
   std::unique_ptr<SceneDocument> m_document;
   std::unique_ptr<SessionHost> m_host;
@@ -74,6 +76,8 @@ class MainWindow : public QMainWindow {
   PropertyPanel* m_panel = nullptr;
   QLabel* m_status = nullptr;
   QLabel* m_error = nullptr;
+  QDockWidget* m_history = nullptr;
+  QMenu* m_recentMenu = nullptr;
   QMenu* m_levelMenu = nullptr;
   QActionGroup* m_levelGroup = nullptr;
   int m_levelCount = -1;

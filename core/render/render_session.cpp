@@ -76,6 +76,7 @@ struct RenderSession::Worker {
   void refreshOverlay();
   void publish(const PassResult& pass, double traceMs, std::string passError = {});
   void publishIfConverged();
+  void publishUnchangedImage();
   void wake();
 
   // Shared with the posting threads, under m_mutex.
@@ -283,7 +284,9 @@ void RenderSession::Worker::applyBatch(std::vector<Posted>& batch) {
   else if (sceneChanged)
     m_renderer->restart();
   if (effects.overlayChanged || sceneChanged || effects.structureReplaced) refreshOverlay();
-  publishIfConverged();  // edits that restart nothing are shown at once
+  const bool restarted = effects.structureReplaced || m_render != optionsBefore || m_playing != playingBefore ||
+                         effects.cameraChanged || sceneChanged;
+  if (!restarted) publishUnchangedImage();  // a selection is shown now, not after the pass it cut short
 }
 
 void RenderSession::Worker::applyOne(Edit& edit, BatchEffects& effects) {
@@ -406,6 +409,15 @@ void RenderSession::Worker::swapInRebuild() {
   ++m_stats.rebuilds;
   refreshOverlay();
   publishIfConverged();
+}
+
+void RenderSession::Worker::publishUnchangedImage() {
+  // Nothing restarted (a selection, the overlay settings, a request): the
+  // image so far with the news, at once. Before the first frame there is no
+  // image to show yet; the coming pass brings it.
+  if (m_renderer->finished()) return publishIfConverged();
+  if (const std::shared_ptr<const Frame> last = latestFrame(); last && !last->failed)
+    publish(PassResult{PassResult::Kind::Preview, last->blockSize, m_renderer->samplesPerPixel()}, 0.0);
 }
 
 void RenderSession::Worker::publishIfConverged() {

@@ -6,6 +6,9 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <vector>
+#include <mutex>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -55,6 +58,16 @@ float largestDifference(const Image& a, const Image& b) {
     worst = std::max({worst, d.x, d.y, d.z});
   }
   return worst;
+}
+
+// Polls until `done` holds (a frame's contents, not its time); false after kWait.
+bool waitFor(const std::function<bool()>& done) {
+  const auto deadline = std::chrono::steady_clock::now() + kWait;
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(1ms);
+  }
+  return true;
 }
 
 std::shared_ptr<const Frame> idle(RenderSession& session) {
@@ -496,6 +509,47 @@ TEST_CASE("RenderSession publishes the grid overlay with the selected object's c
   // Structures without cells have no overlay.
   session.post(edit::SwitchAccel{AccelKind::Bvh, AccelSettings{}});
   CHECK(idle(session)->overlay == nullptr);
+}
+
+TEST_CASE("RenderSession shows a new selection at once, not after the pass it cut short", "[session][overlay]") {
+  Scene scene = sceneWith(AccelKind::HierarchicalGrid);
+  RenderOptions options = smallOptions();
+  options.spp = 100000;  // never converges while the test runs
+  // Every frame, as published: the worker calls onFrame right after, so
+  // latestFrame() there is that frame (latest-wins would lose it later).
+  std::atomic<RenderSession*> live{nullptr};
+  std::mutex mutex;
+  std::vector<std::shared_ptr<const Frame>> frames;
+  SessionOptions sessionOptions;
+  sessionOptions.onFrame = [&] {
+    if (RenderSession* s = live.load()) {
+      std::lock_guard lock(mutex);
+      frames.push_back(s->latestFrame());
+    }
+  };
+  RenderSession session(scene, options, sessionOptions);
+  live = &session;
+  session.post(edit::SetOverlay{true, 16});
+  // A full pass first, so that an image is there to show.
+  REQUIRE(waitFor([&] {
+    const auto frame = session.latestFrame();
+    return frame && frame->samplesPerPixel >= 1;
+  }));
+  const std::uint64_t seq = session.post(edit::Select{scene.objects[3].id});
+  std::shared_ptr<const Frame> shown;
+  REQUIRE(waitFor([&] {
+    std::lock_guard lock(mutex);
+    const auto first = std::find_if(frames.begin(), frames.end(), [&](const auto& f) { return f->editSeq >= seq; });
+    if (first != frames.end()) shown = *first;
+    return shown != nullptr;
+  }));
+  live = nullptr;
+  // The first frame to show it came without a pass: the image so far, with
+  // the selected object's cells in its overlay.
+  CHECK(shown->stats.rays == 0);
+  CHECK_FALSE(shown->converged);
+  REQUIRE(shown->overlay);
+  CHECK(shown->overlay->selectedLevel >= 0);
 }
 
 TEST_CASE("RenderSession plays the paper's animated scenes", "[session][animation]") {

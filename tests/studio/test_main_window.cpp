@@ -16,6 +16,9 @@
 #include <QTest>
 #include <QTimer>
 #include <QTreeView>
+#include <QMenu>
+#include <QSettings>
+#include <QUndoView>
 
 #include <fstream>
 #include <set>
@@ -29,6 +32,7 @@
 #include "scene/scene_shapes.h"
 #include "scene/builtin_scenes.h"
 #include "session_host.h"
+#include "studio_settings.h"
 #include "studio_test_support.h"
 #include "temp_file.h"
 #include "test_data.h"
@@ -499,6 +503,48 @@ TEST_CASE("studio: a mesh file imports as one instance, a broken one changes not
   CHECK(error.contains("hgrid_studio_broken.obj"));
   CHECK(s.doc().scene() == before);
   CHECK(s.doc().undoStack()->count() == steps);
+}
+
+TEST_CASE("studio: recent files, newest first, ten at most, a missing one greyed", "[studio][files]") {
+  QSettings().remove("files/recent");
+  test::TempFile project("hgrid_studio_recent.hgrid");
+  {
+    SceneDocument doc(makeBuiltinScene("sphereflake:1"));
+    doc.saveAs(QString::fromStdString(project.path.string()));
+  }
+  for (int i = 0; i < 12; ++i) settings::addRecentFile(QString("/nonexistent/scene%1.hgrid").arg(i));
+  Studio s;
+  REQUIRE(s.window.openScene(QString::fromStdString(project.path.string())));
+  const QStringList recent = settings::recentFiles();
+  REQUIRE(recent.size() == settings::kRecentFileCount);
+  CHECK(recent.front() == QString::fromStdString(project.path.string()));
+  CHECK(recent[1] == "/nonexistent/scene11.hgrid");
+  CHECK_FALSE(recent.contains("/nonexistent/scene2.hgrid"));  // the oldest went
+  settings::addRecentFile(recent[3]);  // again: moves to the front, once
+  CHECK(settings::recentFiles().front() == recent[3]);
+  CHECK(settings::recentFiles().count(recent[3]) == 1);
+  auto* menu = s.window.findChild<QMenu*>("recentMenu");
+  REQUIRE(menu);
+  Q_EMIT menu->aboutToShow();
+  int enabled = 0, greyed = 0;
+  for (QAction* a : menu->actions()) (a->isEnabled() ? enabled : greyed) += 1;
+  CHECK(enabled == 1);  // the project; the rest do not exist
+  CHECK(greyed == settings::kRecentFileCount - 1);
+}
+
+TEST_CASE("studio: the dock layout comes back, and the history dock shows the undo stack", "[studio][files]") {
+  {
+    Studio s;
+    auto* history = s.window.findChild<QUndoView*>();
+    REQUIRE(history);
+    CHECK(history->stack() == s.doc().undoStack());
+    s.window.addDockWidget(Qt::RightDockWidgetArea, s.window.outliner());  // moved by the user
+    REQUIRE(s.window.close());
+  }
+  Studio again;
+  CHECK(again.window.dockWidgetArea(again.window.outliner()) == Qt::RightDockWidgetArea);
+  again.window.addDockWidget(Qt::LeftDockWidgetArea, again.window.outliner());
+  REQUIRE(again.window.close());
 }
 
 TEST_CASE("studio: closing with unsaved changes asks, and Cancel keeps the window", "[studio][files]") {
