@@ -1,16 +1,22 @@
 // The studio's tests run Catch2 inside a QApplication (offscreen platform,
 // set by CTest), so widgets, timers and queued signals work as in the studio.
+// Each run keeps its QSettings in a folder of its own, empty at the start:
+// CTest runs test cases as parallel processes, and a user's settings (or
+// another case's) must not change what a case sees.
 #define CATCH_CONFIG_RUNNER
 #include <catch2/catch.hpp>
 
 #include <QApplication>
 #include <QSettings>
+#include <QTemporaryDir>
 
 int main(int argc, char** argv) {
   if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+  const QTemporaryDir settingsDir;
+  QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settingsDir.path());
+  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir.path());
   QApplication app(argc, argv);
-  QApplication::setOrganizationName("HGridTests");  // keeps the tests' QSettings apart from a user's
+  QApplication::setOrganizationName("HGridTests");
   QApplication::setApplicationName("hgrid_studio_tests");
-  QSettings().clear();  // every run starts from the defaults (overlays, layout, recent files)
   return Catch::Session().run(argc, argv);
 }
