@@ -478,10 +478,12 @@ bool MainWindow::importMesh(const QString& file, QString* error) {
   return true;
 }
 
-bool MainWindow::save() {
-  if (m_document->filePath().isEmpty()) return saveAs();
+bool MainWindow::save() { return m_document->filePath().isEmpty() ? saveAs() : saveTo(m_document->filePath()); }
+
+bool MainWindow::saveTo(const QString& file) {
   try {
-    m_document->saveAs(m_document->filePath());
+    m_document->saveAs(file);
+    settings::addRecentFile(file);
     return true;
   } catch (const std::exception& e) {
     QMessageBox::critical(this, tr("Cannot save"), QString::fromUtf8(e.what()));
@@ -496,15 +498,8 @@ bool MainWindow::saveAs() {
                                    tr("HGrid projects (*.hgrid)"));
   if (file.isEmpty()) return false;
   if (!file.endsWith(".hgrid", Qt::CaseInsensitive)) file += ".hgrid";
-  try {
-    m_document->saveAs(file);
-    settings::setLastFolder("save", file);
-    settings::addRecentFile(file);
-    return true;
-  } catch (const std::exception& e) {
-    QMessageBox::critical(this, tr("Cannot save"), QString::fromUtf8(e.what()));
-    return false;
-  }
+  settings::setLastFolder("save", file);
+  return saveTo(file);
 }
 
 void MainWindow::exportImage() {

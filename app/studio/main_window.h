@@ -64,6 +64,7 @@ class MainWindow : public QMainWindow {
   void rebuildLevelMenu(int levels);
   bool save();
   bool saveAs();
+  bool saveTo(const QString& file);  // a dialog says why it failed
   void exportImage();
   void addPrimitive(ShapeKind kind);
   void showControls();

@@ -94,36 +94,28 @@ bool SceneDocument::removeObjects(const std::vector<PlacedObject>& objects, std:
   return true;
 }
 
-bool SceneDocument::addMesh(const MeshResource& mesh) {
-  if (!applyAll({edit::AddMesh{mesh}}, {})) return false;
-  Q_EMIT changed({DocumentChange::Kind::Objects, {}});
+bool SceneDocument::applyOne(const SceneEdit& edit, const DocumentChange& change) {
+  if (!applyAll({edit}, {})) return false;
+  Q_EMIT changed(change);
   return true;
 }
 
-bool SceneDocument::removeLastMesh() {
-  if (!applyAll({edit::RemoveLastMesh{}}, {})) return false;
-  Q_EMIT changed({DocumentChange::Kind::Objects, {}});
-  return true;
+bool SceneDocument::addMesh(const MeshResource& mesh) {
+  return applyOne(edit::AddMesh{mesh}, {DocumentChange::Kind::Objects, {}});
 }
+
+bool SceneDocument::removeLastMesh() { return applyOne(edit::RemoveLastMesh{}, {DocumentChange::Kind::Objects, {}}); }
 
 bool SceneDocument::rename(SceneObjectId id, const std::string& name) {
-  const SceneObject* o = object(id);
-  if (!o) return false;
-  if (!applyAll({edit::Rename{id, name}}, {edit::Rename{id, o->name}})) return false;
-  Q_EMIT changed({DocumentChange::Kind::ObjectData, {id}});
-  return true;
+  return applyOne(edit::Rename{id, name}, {DocumentChange::Kind::ObjectData, {id}});
 }
 
 bool SceneDocument::setMaterial(std::uint32_t index, const Material& material) {
-  if (!applyAll({edit::SetMaterial{index, material}}, {})) return false;
-  Q_EMIT changed({DocumentChange::Kind::Materials, {}});
-  return true;
+  return applyOne(edit::SetMaterial{index, material}, {DocumentChange::Kind::Materials, {}});
 }
 
 bool SceneDocument::setSettings(const SceneSettings& settings) {
-  if (!applyAll({edit::SwitchAccel{settings.accel, settings.accelSettings}}, {})) return false;
-  Q_EMIT changed({DocumentChange::Kind::Settings, {}});
-  return true;
+  return applyOne(edit::SwitchAccel{settings.accel, settings.accelSettings}, {DocumentChange::Kind::Settings, {}});
 }
 
 bool SceneDocument::setRenderOptions(const RenderOptions& options) {
@@ -163,9 +155,7 @@ void SceneDocument::setCostView(bool on) {
 }
 
 bool SceneDocument::setCamera(const Camera& camera) {
-  if (!applyAll({edit::SetCamera{camera}}, {})) return false;
-  Q_EMIT changed({DocumentChange::Kind::Camera, {}});
-  return true;
+  return applyOne(edit::SetCamera{camera}, {DocumentChange::Kind::Camera, {}});
 }
 
 const SceneObject* SceneDocument::object(SceneObjectId id) const {

@@ -109,6 +109,7 @@ class SceneDocument : public QObject {
   // Applies `edits` in order; when one is refused, applies the inverses of
   // those already applied (in reverse) and reports the refusal.
   bool applyAll(const std::vector<SceneEdit>& edits, const std::vector<SceneEdit>& inverses);
+  bool applyOne(const SceneEdit& edit, const DocumentChange& change);  // then `change` is emitted
   void post(Edit edit);
 
   Scene m_scene;
