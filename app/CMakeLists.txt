@@ -54,6 +54,12 @@ add_library(hgrid_studio STATIC
   studio/session_host.cpp
   studio/main_window.cpp
   studio/studio_settings.cpp
+  studio/autosaver.cpp
+  studio/background_job.cpp
+  studio/preferences_dialog.cpp
+  studio/project_watcher.cpp
+  studio/recovery_file.cpp
+  studio/recovery_offer.cpp
 )
 set_target_properties(hgrid_studio PROPERTIES AUTOMOC ON)
 target_include_directories(hgrid_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/studio)

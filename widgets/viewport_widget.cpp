@@ -110,6 +110,19 @@ std::optional<QPoint> ViewportWidget::renderPixelAt(const QPointF& widgetPos) co
   return QPoint(std::clamp(p.x(), 0, m_image.width() - 1), std::clamp(p.y(), 0, m_image.height() - 1));
 }
 
+std::optional<glm::vec3> ViewportWidget::pointAtTargetDepth(const QPointF& widgetPos) const {
+  if (m_image.isNull()) return std::nullopt;
+  const QRectF target = imageRect();
+  if (!target.contains(widgetPos)) return std::nullopt;
+  const double scale = m_image.width() / target.width();
+  const Camera& camera = viewCamera();
+  const PinholeCamera view(camera, m_image.width(), m_image.height());
+  const Ray ray = view.ray(float((widgetPos.x() - target.left()) * scale), float((widgetPos.y() - target.top()) * scale));
+  const float along = glm::dot(ray.direction, view.forward());
+  if (!(along > 0.0f)) return std::nullopt;
+  return ray.origin + ray.direction * (glm::dot(camera.at - ray.origin, view.forward()) / along);
+}
+
 const Camera& ViewportWidget::viewCamera() const {
   static const Camera kDefault;
   if (m_frame) return m_frame->camera;

@@ -55,6 +55,10 @@ class ViewportWidget : public QWidget {
   // render pixel under a widget position.
   QRectF imageRect() const;
   std::optional<QPoint> renderPixelAt(const QPointF& widgetPos) const;
+  // Where the view ray through a widget position meets the plane through the
+  // camera's target parallel to the image (where a dropped mesh goes);
+  // nullopt off the image or before the first frame.
+  std::optional<glm::vec3> pointAtTargetDepth(const QPointF& widgetPos) const;
   // The render size the widget asks for: its size in device pixels.
   QSize wantedRenderSize() const;
 

@@ -1,6 +1,7 @@
 #include "main_window.h"
 
 #include <QAction>
+#include <QAbstractButton>
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
@@ -9,6 +10,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QSettings>
 #include <QStatusBar>
 #include <QToolBar>
@@ -20,13 +22,18 @@
 
 #include <glm/geometric.hpp>
 
+#include "autosaver.h"
+#include "background_job.h"
 #include "document_commands.h"
 #include "io/image_io.h"
 #include "io/project_file.h"
 #include "io/scene_import.h"
 #include "render/pinhole_camera.h"
 #include "outliner_dock.h"
+#include "preferences_dialog.h"
+#include "project_watcher.h"
 #include "property_panel.h"
+#include "recovery_offer.h"
 #include "scene/builtin_scenes.h"
 #include "scene_loader.h"
 #include "session_host.h"
@@ -52,6 +59,21 @@ QString suggestedFileName(const SceneDocument& document, const QString& suffix) 
   QString name = QFileInfo(document.displayName()).completeBaseName();
   if (name.isEmpty()) name = document.displayName();
   return name.replace(':', '-').replace('/', '-') + suffix;
+}
+
+bool isProjectFile(const QString& file) { return file.endsWith(".hgrid", Qt::CaseInsensitive); }
+
+// The local files a drag carries, when every one is a project or a mesh file.
+QStringList droppableFiles(const QMimeData* mime) {
+  QStringList files;
+  if (!mime || !mime->hasUrls()) return files;
+  for (const QUrl& url : mime->urls()) {
+    if (!url.isLocalFile()) return {};
+    const QString file = url.toLocalFile();
+    if (!isProjectFile(file) && !hasMeshImporter(file.toStdString())) return {};
+    files.push_back(file);
+  }
+  return files;
 }
 
 RenderOptions studioRenderOptions() {
@@ -85,11 +107,17 @@ const char* const kControls = R"(<h3>Mouse</h3>
 
 MainWindow::MainWindow(Scene scene, QString filePath, QWidget* parent) : QMainWindow(parent) {
   setObjectName("mainWindow");
+  setAcceptDrops(true);
+  m_preferences = settings::preferences();
   m_document = std::make_unique<SceneDocument>(std::move(scene), std::move(filePath));
   m_document->setRenderOptions(studioRenderOptions());
-  m_host = std::make_unique<SessionHost>(m_document->scene(), m_document->sessionRenderOptions());
+  m_document->setPreviews(m_preferences.previews);
+  startSession();
   m_document->setPoster([this](Edit edit) { m_host->post(std::move(edit)); });
-  m_host->post(edit::SetOverlay{true, kOverlayCellCap});
+  m_autosaver = std::make_unique<Autosaver>(*m_document);
+  m_autosaver->setIntervalSeconds(m_preferences.autosaveSeconds);
+  m_watcher = new ProjectWatcher(this);
+  m_watcher->watch(m_document->filePath());
 
   m_viewport = new ViewportWidget(this);
   setCentralWidget(m_viewport);
@@ -133,6 +161,9 @@ MainWindow::~MainWindow() {
   // The worker stops first; then the widgets go while the document they read
   // is still whole (a field losing focus may still commit an edit), and the
   // document's last signals (the undo stack's, as it is cleared) find nobody.
+  // The autosaver goes first of all: this is a clean exit, so its recovery
+  // file goes with it.
+  m_autosaver.reset();
   m_document->setPoster({});
   m_host.reset();
   delete m_history;
@@ -147,6 +178,30 @@ QAction* MainWindow::action(const QString& name) const {
   return it == m_actions.end() ? nullptr : it->second;
 }
 
+void MainWindow::startSession() {
+  m_host.reset();  // the old worker stops before the new one starts
+  m_host = std::make_unique<SessionHost>(m_document->scene(), m_document->sessionRenderOptions(),
+                                         m_preferences.threads);
+  m_host->post(edit::SetOverlay{true, kOverlayCellCap});
+  const ObjectIds& selection = m_document->selection();
+  if (!selection.empty()) m_host->post(edit::Select{selection.front()});
+  connect(m_host.get(), &SessionHost::frameReady, this, &MainWindow::onFrame);
+}
+
+void MainWindow::setPreferences(const settings::Preferences& preferences) {
+  const bool restart = preferences.threads != m_preferences.threads;
+  m_preferences = preferences;
+  settings::setPreferences(preferences);
+  m_autosaver->setIntervalSeconds(preferences.autosaveSeconds);
+  m_document->setPreviews(preferences.previews);
+  if (restart) startSession();
+}
+
+void MainWindow::showPreferences() {
+  PreferencesDialog dialog(m_preferences, this);
+  if (dialog.exec() == QDialog::Accepted) setPreferences(dialog.preferences());
+}
+
 void MainWindow::createActions() {
   const auto make = [this](const QString& name, const QString& text, auto slot, QList<QKeySequence> shortcuts = {}) {
     auto* a = new QAction(text, this);
@@ -159,7 +214,10 @@ void MainWindow::createActions() {
   make(
       "new", tr("&New"),
       [this] {
-        if (maybeSave()) m_document->replace(Scene{.name = "untitled"}, {});
+        if (!maybeSave()) return;
+        Scene scene{.name = "untitled"};
+        scene.settings.accel = m_preferences.defaultStructure;
+        m_document->replace(std::move(scene), {});
       },
       standardKeys(QKeySequence::New, QKeySequence(Qt::CTRL | Qt::Key_N)));
   make(
@@ -189,6 +247,9 @@ void MainWindow::createActions() {
   make("importMesh", tr("&Import Mesh…"), chooseMesh);
   make("addMesh", tr("&Mesh File as One Instance…"), chooseMesh);
   make("exportImage", tr("&Export Image…"), [this] { exportImage(); });
+  make(
+      "preferences", tr("&Preferences…"), [this] { showPreferences(); },
+      standardKeys(QKeySequence::Preferences, QKeySequence(Qt::CTRL | Qt::Key_Comma)));
   make(
       "quit", tr("&Quit"), [this] { close(); }, standardKeys(QKeySequence::Quit, QKeySequence(Qt::CTRL | Qt::Key_Q)));
 
@@ -264,6 +325,8 @@ void MainWindow::createMenus() {
   for (const char* name : {"undo", "redo"}) edit->addAction(action(name));
   edit->addSeparator();
   for (const char* name : {"delete", "selectAll", "duplicate"}) edit->addAction(action(name));
+  edit->addSeparator();
+  edit->addAction(action("preferences"));
 
   QMenu* add = menuBar()->addMenu(tr("&Add"));
   add->addAction(action("addSphere"));
@@ -340,7 +403,13 @@ void MainWindow::connectDocument() {
   connect(doc, &SceneDocument::modifiedChanged, this, &MainWindow::updateTitle);
   connect(doc, &SceneDocument::filePathChanged, this, &MainWindow::updateTitle);
   connect(doc, &SceneDocument::editRefused, this, [this](const QString& why) { m_error->setText(why); });
-  connect(m_host.get(), &SessionHost::frameReady, this, &MainWindow::onFrame);
+  connect(m_autosaver.get(), &Autosaver::failed, this, [this](const QString& why) { m_error->setText(why); });
+  connect(m_watcher, &ProjectWatcher::changedOnDisk, this, &MainWindow::onProjectChangedOnDisk);
+  connect(m_watcher, &ProjectWatcher::removedFromDisk, this, [this](const QString& file) {
+    m_error->setText(tr("%1 was removed from disk; Save writes it again").arg(QFileInfo(file).fileName()));
+    m_document->markModified();
+  });
+  connect(doc, &SceneDocument::filePathChanged, m_watcher, &ProjectWatcher::watch);
 
   connect(m_viewport, &ViewportWidget::renderSizeWanted, this,
           [doc](QSize size) { doc->setRenderSize(size.width(), size.height()); });
@@ -433,47 +502,97 @@ bool MainWindow::maybeSave() {
   return answer == QMessageBox::Discard;
 }
 
-bool MainWindow::openScene(const QString& spec, QString* error) {
+bool MainWindow::openScene(const QString& spec, QString* error) { return loadScene(spec, error, true); }
+
+bool MainWindow::loadScene(const QString& spec, QString* error, bool askAboutChanges) {
+  const std::string path = spec.toStdString();
+  const bool meshFile = cli::isMeshFileSpec(path);
   Scene scene;
-  try {
-    scene = cli::loadSceneSpec(spec.toStdString(), {.meshAsInstance = cli::isMeshFileSpec(spec.toStdString())});
-    ObjectPositions check(scene);  // an id twice: refused before the document is touched
-  } catch (const std::exception& e) {
-    const QString why = QString::fromUtf8(e.what());
+  const JobOutcome outcome =
+      runInBackground(this, tr("Opening %1…").arg(QFileInfo(spec).fileName()), [&](const JobProgress&) {
+        scene = cli::loadSceneSpec(path, {.meshAsInstance = meshFile});
+        ObjectPositions check(scene);  // an id twice: refused before the document is touched
+      });
+  if (outcome.cancelled) {
+    if (error) *error = tr("Opening %1 was cancelled").arg(spec);
+    return false;
+  }
+  if (outcome.error) {
+    const QString why = errorMessage(outcome.error);
     if (error)
       *error = why;
     else
       QMessageBox::critical(this, tr("Cannot open"), tr("Cannot open %1:\n%2").arg(spec, why));
     return false;
   }
-  if (!maybeSave()) return false;
-  const bool project = spec.endsWith(".hgrid", Qt::CaseInsensitive);
-  m_document->replace(std::move(scene), project ? QFileInfo(spec).absoluteFilePath() : QString());
+  if (askAboutChanges && !maybeSave()) return false;
+  if (meshFile) scene.settings.accel = m_preferences.defaultStructure;
+  m_document->replace(std::move(scene), isProjectFile(spec) ? QFileInfo(spec).absoluteFilePath() : QString());
   if (!spec.startsWith("builtin:")) settings::addRecentFile(spec);
   return true;
 }
 
-bool MainWindow::importMesh(const QString& file, QString* error) {
-  MeshResource mesh;
-  try {
-    const std::filesystem::path path = std::filesystem::absolute(file.toStdString());
-    mesh = {path.filename().string(), path.string(),
-            std::make_shared<const MeshBlas>(flattenImport(importScene(path)))};
-  } catch (const std::exception& e) {
-    const QString why = QString::fromUtf8(e.what());
+bool MainWindow::recover(Leftover& leftover, QString* error) {
+  Scene scene;
+  const JobOutcome outcome =
+      runInBackground(this, tr("Recovering %1…").arg(leftover.info.displayName), [&](const JobProgress&) {
+        scene = loadRecoveredScene(leftover.info);
+        ObjectPositions check(scene);
+      });
+  if (!outcome.succeeded()) {
+    const QString why = outcome.error ? errorMessage(outcome.error) : tr("cancelled");
     if (error)
       *error = why;
-    else
+    else if (outcome.error)
+      QMessageBox::critical(this, tr("Cannot recover"), why);
+    return false;
+  }
+  if (!maybeSave()) return false;
+  m_document->replace(std::move(scene), leftover.info.originalPath);
+  m_document->markModified();  // it differs from its file, if it has one
+  m_autosaver->adopt(leftover.info, std::move(leftover.lock));
+  return true;
+}
+
+void MainWindow::onProjectChangedOnDisk(const QString& file) {
+  QMessageBox box(QMessageBox::Question, tr("Changed on disk"), QString(), QMessageBox::Yes | QMessageBox::No, this);
+  box.setText(m_document->isModified()
+                  ? tr("'%1' was changed on disk. Reload it and lose your unsaved changes?").arg(QFileInfo(file).fileName())
+                  : tr("'%1' was changed on disk. Reload it?").arg(QFileInfo(file).fileName()));
+  box.setInformativeText(file);
+  box.button(QMessageBox::Yes)->setText(tr("&Reload"));
+  box.button(QMessageBox::No)->setText(tr("&Keep Mine"));
+  box.setDefaultButton(m_document->isModified() ? QMessageBox::No : QMessageBox::Yes);
+  // Kept (or a reload that fails): the document differs from the file now.
+  if (box.exec() != QMessageBox::Yes || !loadScene(file, nullptr, false)) m_document->markModified();
+}
+
+bool MainWindow::importMesh(const QString& file, QString* error, std::optional<glm::vec3> centre) {
+  const std::filesystem::path path = std::filesystem::absolute(file.toStdString());
+  MeshResource mesh;
+  const JobOutcome outcome =
+      runInBackground(this, tr("Importing %1…").arg(QFileInfo(file).fileName()), [&](const JobProgress& progress) {
+        ImportOptions options;
+        options.progress = progress;
+        mesh = {path.filename().string(), path.string(),
+                std::make_shared<const MeshBlas>(flattenImport(importScene(path, options)))};
+      });
+  if (!outcome.succeeded()) {
+    const QString why = outcome.error ? errorMessage(outcome.error) : tr("Importing %1 was cancelled").arg(file);
+    if (error)
+      *error = why;
+    else if (outcome.error)
       QMessageBox::critical(this, tr("Cannot import"), why);
     return false;
   }
-  // Centred on the camera's target, its diagonal half the distance to it.
+  // Centred where asked (else on the camera's target), its diagonal half the
+  // distance from the camera to the target.
   const Camera& camera = m_document->scene().camera;
   const Aabb bounds = mesh.blas->bounds();
   const float scale = 0.5f * glm::length(camera.at - camera.from) / std::max(bounds.diagonal(), 1e-6f);
   Transform transform;
   transform.scale = glm::vec3(scale);
-  transform.translation = camera.at - scale * bounds.center();
+  transform.translation = centre.value_or(camera.at) - scale * bounds.center();
   pushMeshInstance(*m_document, std::move(mesh), transform);
   return true;
 }
@@ -483,6 +602,7 @@ bool MainWindow::save() { return m_document->filePath().isEmpty() ? saveAs() : s
 bool MainWindow::saveTo(const QString& file) {
   try {
     m_document->saveAs(file);
+    m_watcher->acknowledge();  // our own bytes: not a change on disk
     settings::addRecentFile(file);
     return true;
   } catch (const std::exception& e) {
@@ -553,6 +673,33 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   }
   settings::setWindowLayout(saveGeometry(), saveState());
   event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (!droppableFiles(event->mimeData()).isEmpty()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  const QStringList files = droppableFiles(event->mimeData());
+  if (files.isEmpty()) return;
+  event->acceptProposedAction();
+  // Meshes land where they were dropped in the view (at the target's depth);
+  // a project opens instead of the document. The work runs after the drop
+  // has been answered: the drag's source is not kept waiting on an import.
+  const QPointF at = m_viewport->mapFrom(this, event->position());
+  const std::optional<glm::vec3> centre =
+      m_viewport->rect().contains(at.toPoint()) ? m_viewport->pointAtTargetDepth(at) : std::nullopt;
+  QMetaObject::invokeMethod(
+      this,
+      [this, files, centre] {
+        const auto project = std::find_if(files.begin(), files.end(), isProjectFile);
+        if (project != files.end()) {
+          openScene(*project);
+          return;
+        }
+        for (const QString& file : files) importMesh(file, nullptr, centre);
+      },
+      Qt::QueuedConnection);
 }
 
 void MainWindow::rebuildRecentMenu() {

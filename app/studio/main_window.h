@@ -7,9 +7,13 @@
 #include <QMainWindow>
 
 #include <memory>
+#include <optional>
+
+#include <glm/vec3.hpp>
 
 #include "overlay_painter.h"
 #include "scene_document.h"
+#include "studio_settings.h"
 
 class QAction;
 class QDockWidget;
@@ -19,7 +23,10 @@ class QMenu;
 
 namespace hgrid::studio {
 
+class Autosaver;
 class OutlinerDock;
+class ProjectWatcher;
+struct Leftover;
 class PropertyPanel;
 class SessionHost;
 class ViewportWidget;
@@ -43,19 +50,35 @@ class MainWindow : public QMainWindow {
   // document, asking about unsaved changes first. On failure the document is
   // untouched and `error` (when given) gets why; otherwise a dialog says it.
   bool openScene(const QString& spec, QString* error = nullptr);
-  // Imports a mesh file as one instance at the camera's target, an undo
-  // step; on failure nothing changes and `error` (or a dialog) says why.
-  bool importMesh(const QString& file, QString* error = nullptr);
+  // Imports a mesh file as one instance centred at `centre` (the camera's
+  // target when none), an undo step. The import runs off the GUI thread
+  // behind a progress dialog with Cancel; when it fails or is cancelled
+  // nothing changes and `error` (or a dialog, not for a cancel) says why.
+  bool importMesh(const QString& file, QString* error = nullptr, std::optional<glm::vec3> centre = std::nullopt);
+  // Opens what a crash left (recovery_offer.h): the scene as it was at the
+  // last autosave, modified, with its original path. False when it cannot
+  // be read (`error` or a dialog says why) or the user keeps the document.
+  bool recover(Leftover& leftover, QString* error = nullptr);
   // Save, discard or cancel when modified; true when it is fine to go on.
   bool maybeSave();
 
+  Autosaver& autosaver() { return *m_autosaver; }
+  const settings::Preferences& preferences() const { return m_preferences; }
+  // Stores and applies them (a new thread count restarts the render session).
+  void setPreferences(const settings::Preferences& preferences);
+
  protected:
   void closeEvent(QCloseEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
 
  private:
   void createActions();
   void createMenus();
   void connectDocument();
+  void startSession();  // a session on the document as it is now
+  bool loadScene(const QString& spec, QString* error, bool askAboutChanges);
+  void onProjectChangedOnDisk(const QString& file);
   void onDocumentChanged(const DocumentChange& change);
   void onSelectionChanged(const ObjectIds& ids);
   void onFrame(const std::shared_ptr<const Frame>& frame);
@@ -69,9 +92,13 @@ class MainWindow : public QMainWindow {
   void addPrimitive(ShapeKind kind);
   void showControls();
   void rebuildRecentMenu();
+  void showPreferences();
 
   std::unique_ptr<SceneDocument> m_document;
   std::unique_ptr<SessionHost> m_host;
+  std::unique_ptr<Autosaver> m_autosaver;
+  ProjectWatcher* m_watcher = nullptr;
+  settings::Preferences m_preferences;
   ViewportWidget* m_viewport = nullptr;
   OutlinerDock* m_outliner = nullptr;
   PropertyPanel* m_panel = nullptr;

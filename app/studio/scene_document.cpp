@@ -136,6 +136,7 @@ RenderOptions SceneDocument::sessionRenderOptions() const {
   options.width = m_renderWidth;
   options.height = m_renderHeight;
   if (m_costView) options.mode = RenderMode::Cost;
+  options.previews = options.previews && m_previews;
   return options;
 }
 
@@ -151,6 +152,12 @@ void SceneDocument::setRenderSize(int width, int height) {
 void SceneDocument::setCostView(bool on) {
   if (on == m_costView) return;
   m_costView = on;
+  post(edit::SetRenderOptions{sessionRenderOptions()});
+}
+
+void SceneDocument::setPreviews(bool on) {
+  if (on == m_previews) return;
+  m_previews = on;
   post(edit::SetRenderOptions{sessionRenderOptions()});
 }
 

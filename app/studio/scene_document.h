@@ -78,11 +78,13 @@ class SceneDocument : public QObject {
   bool setRenderOptions(const RenderOptions& options);
   bool setCamera(const Camera& camera);  // also how the viewport moves it: not an undo step
 
-  // What the session renders: the render options with the viewport's size
-  // and, while the cost overlay is on, the cost mode. Neither is an undo step.
+  // What the session renders: the render options with the viewport's size,
+  // the cost mode while the cost overlay is on, and no previews when the
+  // preference turns them off. None of these is an undo step.
   RenderOptions sessionRenderOptions() const;
   void setRenderSize(int width, int height);
   void setCostView(bool on);
+  void setPreviews(bool on);
 
   // The objects of `ids` with their positions, in ascending position.
   std::vector<PlacedObject> placed(const ObjectIds& ids) const;
@@ -94,6 +96,9 @@ class SceneDocument : public QObject {
 
   // New / Open: a new scene and path, the undo history cleared, posted as a load.
   void replace(Scene scene, QString filePath);
+  // Marks the document modified with no undo step to go back to (a
+  // recovered scene differs from its file, but has no history).
+  void markModified() { m_undoStack.resetClean(); }
   // Saves atomically (the engine's writer) and marks the stack clean; throws
   // ProjectError naming the file, leaving the document modified.
   void saveAs(const QString& filePath);
@@ -117,6 +122,7 @@ class SceneDocument : public QObject {
   RenderOptions m_renderOptions;
   int m_renderWidth = 512, m_renderHeight = 512;
   bool m_costView = false;
+  bool m_previews = true;
   QString m_filePath;
   ObjectIds m_selection;
   QUndoStack m_undoStack;

@@ -4,8 +4,10 @@
 
 namespace hgrid::studio {
 
-SessionHost::SessionHost(const Scene& scene, const RenderOptions& options, QObject* parent) : QObject(parent) {
+SessionHost::SessionHost(const Scene& scene, const RenderOptions& options, int threads, QObject* parent)
+    : QObject(parent) {
   SessionOptions sessionOptions;
+  sessionOptions.threads = threads;
   sessionOptions.onFrame = [this] {
     if (!m_frameQueued.exchange(true, std::memory_order_acq_rel))
       QMetaObject::invokeMethod(this, &SessionHost::deliver, Qt::QueuedConnection);

@@ -20,8 +20,9 @@ class SessionHost : public QObject {
   Q_OBJECT
 
  public:
-  // Throws what RenderSession throws for a scene or options it cannot render.
-  SessionHost(const Scene& scene, const RenderOptions& options, QObject* parent = nullptr);
+  // Throws what RenderSession throws for a scene or options it cannot
+  // render. `threads` traces (0: every core).
+  SessionHost(const Scene& scene, const RenderOptions& options, int threads = 0, QObject* parent = nullptr);
   ~SessionHost() override;
 
   void post(Edit edit);

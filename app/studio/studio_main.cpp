@@ -1,21 +1,29 @@
-// hgrid-studio [SCENE] [--screenshot FILE [--spp N]]
+// hgrid-studio [SCENE] [--screenshot FILE [--spp N]] [--autosave-interval S]
 //
 // Opens SCENE (a .hgrid project, a mesh file, builtin:NAME; the sphereflake
-// when none is given) in the studio's window. With --screenshot it waits
+// when none is given) in the studio's window, then offers whatever a crashed
+// studio left to recover (recovery_offer.h). With --screenshot it waits
 // until the frame has N samples per pixel (8 by default) at the viewport's
-// size, grabs the whole window into FILE and exits 0; it exits 1 with a
-// message when the scene cannot be loaded or no such frame comes within a
-// minute.
+// size, grabs the whole window into FILE and exits 0 (offering nothing); it
+// exits 1 with a message when the scene cannot be loaded or no such frame
+// comes within a minute. --autosave-interval overrides the preference for
+// this run. The hidden --test-move-objects N is the recovery test's hook: it
+// moves each of the first N objects by +1 along x, one undo step each, and
+// says so on stdout.
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QElapsedTimer>
 #include <QMessageBox>
 #include <QTimer>
 
+#include <csignal>
 #include <iostream>
 #include <memory>
 
+#include "document_commands.h"
+#include "autosaver.h"
 #include "main_window.h"
+#include "recovery_offer.h"
 #include "scene_loader.h"
 #include "session_host.h"
 #include "viewport_widget.h"
@@ -68,9 +76,25 @@ void scheduleScreenshot(hgrid::studio::MainWindow& window, const QString& file, 
   timer->start(20);
 }
 
+// The recovery test's edits, through the same undo commands as the mouse.
+void moveFirstObjects(hgrid::studio::MainWindow& window, int count) {
+  hgrid::studio::SceneDocument& document = window.document();
+  const int n = std::min<int>(count, int(document.scene().objects.size()));
+  for (int i = 0; i < n; ++i) {
+    const hgrid::SceneObject& o = document.scene().objects[std::size_t(i)];
+    hgrid::Transform moved = o.transform;
+    moved.translation.x += 1.0f;
+    hgrid::studio::pushTransforms(document, {{o.id, moved}}, hgrid::studio::newInteraction());
+  }
+  std::cout << "hgrid-studio: moved " << n << " objects" << std::endl;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A file size limit makes a save fail with "File too large" (and the
+  // document stay modified) instead of killing the studio.
+  std::signal(SIGXFSZ, SIG_IGN);
   QApplication app(argc, argv);
   QApplication::setOrganizationName("HGrid");
   QApplication::setApplicationName("HGrid Studio");
@@ -81,8 +105,15 @@ int main(int argc, char** argv) {
   parser.addPositionalArgument("scene", "A .hgrid project, a mesh file or builtin:NAME (default builtin:sphereflake)");
   const QCommandLineOption screenshot("screenshot", "Write a picture of the window to FILE and exit.", "FILE");
   const QCommandLineOption sppOption("spp", "Samples per pixel the screenshot waits for (default 8).", "N", "8");
+  const QCommandLineOption autosaveOption("autosave-interval",
+                                          "Autosave every S seconds in this run (0: never), whatever the preference.",
+                                          "S");
+  QCommandLineOption testMoves("test-move-objects", "Test hook: move the first N objects by +1 along x.", "N");
+  testMoves.setFlags(QCommandLineOption::HiddenFromHelp);
   parser.addOption(screenshot);
   parser.addOption(sppOption);
+  parser.addOption(autosaveOption);
+  parser.addOption(testMoves);
   parser.process(app);
 
   const QString spec = parser.positionalArguments().value(0, kDefaultScene);
@@ -93,6 +124,15 @@ int main(int argc, char** argv) {
     return 1;
   }
   const bool grabbing = parser.isSet(screenshot);
+  std::optional<int> autosaveSeconds;
+  if (parser.isSet(autosaveOption)) {
+    bool ok = false;
+    autosaveSeconds = parser.value(autosaveOption).toInt(&ok);
+    if (!ok || *autosaveSeconds < 0 || *autosaveSeconds > 24 * 3600) {
+      std::cerr << "hgrid-studio: --autosave-interval must be an integer number of seconds in [0, 86400]\n";
+      return 1;
+    }
+  }
 
   hgrid::Scene scene;
   QString path;
@@ -115,7 +155,16 @@ int main(int argc, char** argv) {
       window.document().setRenderOptions(options);
       scheduleScreenshot(window, parser.value(screenshot), spp);
     }
+    if (autosaveSeconds) window.autosaver().setIntervalSeconds(*autosaveSeconds);
     window.show();
+    if (!grabbing)
+      QTimer::singleShot(0, &window, [&window] {
+        hgrid::studio::offerLeftovers(window, [&window](const hgrid::studio::Leftover& leftover) {
+          return hgrid::studio::askAboutLeftover(&window, leftover);
+        });
+      });
+    if (parser.isSet(testMoves))
+      QTimer::singleShot(0, &window, [&window, n = parser.value(testMoves).toInt()] { moveFirstObjects(window, n); });
     return app.exec();
   } catch (const std::exception& e) {
     std::cerr << "hgrid-studio: " << e.what() << "\n";

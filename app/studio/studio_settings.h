@@ -1,16 +1,34 @@
 // What the studio remembers between runs, in QSettings, with its keys in one
-// place: the recent files (ten, newest first), the last folder of each file
-// dialog, the window's geometry and dock layout. The overlay toggles keep
-// theirs beside the actions (main_window.cpp, "overlays/").
+// place: the preferences, the recent files (ten, newest first), the last
+// folder of each file dialog, the window's geometry and dock layout. The
+// overlay toggles keep theirs beside the actions (main_window.cpp,
+// "overlays/").
 #pragma once
 
 #include <QByteArray>
 #include <QString>
 #include <QStringList>
 
+#include "accel/accel_settings.h"
+
 namespace hgrid::studio::settings {
 
 inline constexpr int kRecentFileCount = 10;
+
+// The Preferences dialog's settings (preferences_dialog.h).
+struct Preferences {
+  int threads = 0;              // tracing threads; 0 = every core
+  int autosaveSeconds = 60;     // 0 = no autosave
+  bool previews = true;         // coarse passes first after each change
+  AccelKind defaultStructure = AccelKind::HierarchicalGrid;  // of new scenes and opened mesh files
+
+  bool operator==(const Preferences&) const = default;
+};
+inline constexpr int kMaxThreads = 256;
+inline constexpr int kMaxAutosaveSeconds = 24 * 3600;
+
+Preferences preferences();  // out-of-range stored values fall back to the defaults
+void setPreferences(const Preferences& preferences);
 
 QStringList recentFiles();
 // Puts `file` (made absolute) first, once, keeping at most kRecentFileCount.

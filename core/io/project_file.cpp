@@ -4,7 +4,9 @@
 #include <atomic>
 #include <charconv>
 #include <cmath>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -499,11 +501,19 @@ void saveProject(const Scene& scene, const fs::path& file) {
     fs::remove(temporary, ignored);
     return ProjectError(file.string() + ": cannot save: " + why);
   };
+  // Each failure says why in the system's words ("Permission denied", "File
+  // too large", "No space left on device", "Is a directory").
   std::FILE* out = std::fopen(temporary.c_str(), "wb");
-  if (!out) throw failed("cannot create " + temporary.string());
-  const bool written = std::fwrite(text.data(), 1, text.size(), out) == text.size() && std::fflush(out) == 0 &&
-                       ::fsync(::fileno(out)) == 0;
-  if (std::fclose(out) != 0 || !written) throw failed("writing " + temporary.string() + " failed");
+  if (!out) throw failed("cannot create " + temporary.string() + " (" + std::strerror(errno) + ")");
+  int error = 0;
+  const auto step = [&error](bool done) {
+    if (!done && error == 0) error = errno;
+    return done;
+  };
+  const bool written = step(std::fwrite(text.data(), 1, text.size(), out) == text.size()) &&
+                       step(std::fflush(out) == 0) && step(::fsync(::fileno(out)) == 0);
+  const bool closed = step(std::fclose(out) == 0);
+  if (!written || !closed) throw failed("writing " + temporary.string() + " failed (" + std::strerror(error) + ")");
   std::error_code ec;
   fs::rename(temporary, file, ec);
   if (ec) throw failed(ec.message());

@@ -261,6 +261,11 @@ struct NodeWalk {
 
 }  // namespace
 
+bool hasMeshImporter(const std::filesystem::path& file) {
+  const std::string extension = file.extension().string();
+  return extension.size() > 1 && Assimp::Importer().IsExtensionSupported(extension.c_str());
+}
+
 ImportedScene importScene(const std::filesystem::path& file, const ImportOptions& options) {
   // Assimp's own message for a missing file is vague; say it plainly.
   std::error_code ec;

@@ -58,6 +58,10 @@ struct ImportedScene {
   std::vector<SceneObject> objects;
 };
 
+// Whether Assimp has an importer for the file's extension (the file is not
+// opened): what a file dialog's filter or a drop checks before importing.
+bool hasMeshImporter(const std::filesystem::path& file);
+
 // Throws ImportError (bad file) or ImportCancelled (the callback said stop).
 ImportedScene importScene(const std::filesystem::path& file, const ImportOptions& options = {});
 

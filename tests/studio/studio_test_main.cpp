@@ -1,18 +1,21 @@
 // The studio's tests run Catch2 inside a QApplication (offscreen platform,
 // set by CTest), so widgets, timers and queued signals work as in the studio.
-// Each run keeps its QSettings in a folder of its own, empty at the start:
-// CTest runs test cases as parallel processes, and a user's settings (or
+// Each run keeps its QSettings and its application data (the autosave's
+// recovery files) in a folder of its own, empty at the start: CTest runs
+// test cases as parallel processes, and a user's settings or files (or
 // another case's) must not change what a case sees.
 #define CATCH_CONFIG_RUNNER
 #include <catch2/catch.hpp>
 
 #include <QApplication>
+#include <QDir>
 #include <QSettings>
 #include <QTemporaryDir>
 
 int main(int argc, char** argv) {
   if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
   const QTemporaryDir settingsDir;
+  qputenv("XDG_DATA_HOME", QDir(settingsDir.path()).filePath("data").toLocal8Bit());
   QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settingsDir.path());
   QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir.path());
   QApplication app(argc, argv);

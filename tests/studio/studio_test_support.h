@@ -1,9 +1,13 @@
 // Helpers of the studio's tests: waiting on the event loop for a condition,
 // the oracle a pick and a drag are checked against (brute force over the
-// document's scene), and a from-scratch render to compare frames with.
+// document's scene), a from-scratch render to compare frames with, and a
+// small shown window to drive.
 #pragma once
 
+#include <catch2/catch.hpp>
+
 #include <QApplication>
+#include <QTest>
 #include <QElapsedTimer>
 #include <QPoint>
 
@@ -11,15 +15,14 @@
 #include <functional>
 #include <optional>
 
+#include "main_window.h"
 #include "render/progressive_renderer.h"
 #include "render/render_session.h"
+#include "scene/builtin_scenes.h"
 #include "scene/scene.h"
+#include "viewport_widget.h"
 
 class QWidget;
-
-namespace hgrid::studio {
-class MainWindow;
-}
 
 namespace hgrid::test {
 
@@ -50,5 +53,31 @@ std::shared_ptr<const Frame> waitForConvergedFrame(studio::MainWindow& window);
 
 // The widget position of the centre of render pixel (x, y) in the viewport.
 QPoint widgetPosOfPixel(studio::MainWindow& window, int x, int y);
+
+// A small window on the sphereflake, rendering few samples so that tests converge quickly.
+struct Studio {
+  explicit Studio(Scene scene = makeBuiltinScene("sphereflake:2"), QString filePath = {})
+      : window(std::move(scene), std::move(filePath)) {
+    RenderOptions options = window.document().renderOptions();
+    options.spp = 2;
+    window.document().setRenderOptions(options);
+    window.document().undoStack()->clear();
+    window.resize(900, 600);
+    window.show();
+    REQUIRE(QTest::qWaitForWindowExposed(&window));
+    // The render size follows the viewport: wait for a frame at its size.
+    REQUIRE(waitFor([&] {
+      const auto& f = window.viewport()->frame();
+      const QSize want = window.viewport()->wantedRenderSize();
+      return f && f->image.width == want.width() && f->image.height == want.height();
+    }));
+  }
+  studio::SceneDocument& doc() { return window.document(); }
+  studio::ViewportWidget* viewport() { return window.viewport(); }
+  int width() { return viewport()->frame()->image.width; }
+  int height() { return viewport()->frame()->image.height; }
+
+  studio::MainWindow window;
+};
 
 }  // namespace hgrid::test

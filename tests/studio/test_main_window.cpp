@@ -43,30 +43,7 @@ namespace {
 
 using test::waitFor;
 
-// A small window on the sphereflake, rendering few samples so that tests converge quickly.
-struct Studio {
-  explicit Studio(Scene scene = makeBuiltinScene("sphereflake:2")) : window(std::move(scene), {}) {
-    RenderOptions options = window.document().renderOptions();
-    options.spp = 2;
-    window.document().setRenderOptions(options);
-    window.document().undoStack()->clear();
-    window.resize(900, 600);
-    window.show();
-    REQUIRE(QTest::qWaitForWindowExposed(&window));
-    // The render size follows the viewport: wait for a frame at its size.
-    REQUIRE(waitFor([&] {
-      const auto& f = window.viewport()->frame();
-      const QSize want = window.viewport()->wantedRenderSize();
-      return f && f->image.width == want.width() && f->image.height == want.height();
-    }));
-  }
-  SceneDocument& doc() { return window.document(); }
-  ViewportWidget* viewport() { return window.viewport(); }
-  int width() { return viewport()->frame()->image.width; }
-  int height() { return viewport()->frame()->image.height; }
-
-  MainWindow window;
-};
+using test::Studio;
 
 // The pixel nearest the projected centre of the scene's largest sphere
 // whose ray (brute force) hits that sphere.

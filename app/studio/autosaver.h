@@ -1,0 +1,69 @@
+// The autosave (issue 11, "Nothing lost"): every interval, and only when the
+// document is modified and has changed since the last autosave, the document
+// is written to its recovery file (recovery_file.h). The file goes when the
+// document becomes unmodified again (saved, or undone to its saved state),
+// when another document replaces it, and when the Autosaver is destroyed,
+// which is a clean exit: a file that outlives its studio was left by a crash.
+//
+// A running studio holds a QLockFile beside each recovery file it writes
+// (stale lock time 0: only a dead owner makes a lock stale, never its age),
+// so a second studio never offers, or writes over, the file of a document
+// open in the first; the lock also tells a crash's leftover from a live file
+// (recovery_offer.h).
+#pragma once
+
+#include <QLockFile>
+#include <QObject>
+#include <QTimer>
+
+#include <memory>
+
+#include "recovery_file.h"
+
+namespace hgrid::studio {
+
+class SceneDocument;
+
+class Autosaver : public QObject {
+  Q_OBJECT
+
+ public:
+  static constexpr int kDefaultIntervalSeconds = 60;
+
+  explicit Autosaver(SceneDocument& document, QObject* parent = nullptr);
+  ~Autosaver() override;  // a clean exit: the recovery file is removed
+
+  void setIntervalSeconds(int seconds);  // 0 (or less): no autosave; at most 24 h
+  int intervalSeconds() const { return m_timer.isActive() ? m_timer.interval() / 1000 : 0; }
+
+  // Writes the recovery file now if the document is modified and changed
+  // since the last autosave; false (and failed() emitted) when writing fails.
+  bool saveNow();
+  // The file the next autosave writes (empty until the first one).
+  QString recoveryFile() const { return m_info.file; }
+
+  // Takes over a crashed studio's recovery file and its lock, for the
+  // document now holding what it recovered (which is modified): the next
+  // autosave writes there and a clean exit removes it.
+  void adopt(const RecoveryInfo& info, std::shared_ptr<QLockFile> lock);
+
+ Q_SIGNALS:
+  void autosaved(const QString& file);
+  void failed(const QString& why);
+
+ private:
+  void onChanged();
+  void onCleanChanged(bool clean);
+  void onFilePathChanged();
+  bool claimFile();  // picks this document's file name and locks it
+  void removeFile();
+
+  SceneDocument& m_document;
+  QTimer m_timer;
+  bool m_changedSinceSave = false;
+  QString m_unsavedIdentity;  // for a document without a path: unique per document
+  RecoveryInfo m_info;
+  std::shared_ptr<QLockFile> m_lock;
+};
+
+}  // namespace hgrid::studio

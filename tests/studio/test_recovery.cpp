@@ -1,0 +1,229 @@
+// Autosave and recovery (issue 11, "Nothing lost"), for real: a studio
+// started as a child process on a project, edited through its test hook,
+// autosaving every second, killed with SIGKILL once the autosave is on disk;
+// then a studio finds the leftover, recovers it, and holds the project as
+// loaded with the same edits applied by the engine's own applyEdit (the
+// oracle), modified and with the project's path. Also: nothing is written
+// while unmodified, the file goes when the document is clean again and on a
+// clean exit, a running studio's file is never offered, Later keeps a
+// leftover and Discard deletes it.
+#include <catch2/catch.hpp>
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFile>
+#include <QProcess>
+#include <QProcessEnvironment>
+#include <QTemporaryDir>
+
+#include <csignal>
+#include <optional>
+
+#include <signal.h>
+
+#include "autosaver.h"
+#include "document_commands.h"
+#include "io/project_file.h"
+#include "recovery_file.h"
+#include "recovery_offer.h"
+#include "scene/scene_edit.h"
+#include "studio_test_support.h"
+
+namespace hgrid::studio {
+namespace {
+
+using test::Studio;
+using test::waitFor;
+
+// The studio's application names and an application-data folder of the
+// test's own, so that recoveryFolder() is the one a child studio started
+// with XDG_DATA_HOME=`dataHome` uses.
+class StudioDataScope {
+ public:
+  explicit StudioDataScope(const QString& dataHome)
+      : m_organization(QCoreApplication::organizationName()),
+        m_application(QCoreApplication::applicationName()),
+        m_dataHome(qgetenv("XDG_DATA_HOME")) {
+    qputenv("XDG_DATA_HOME", dataHome.toLocal8Bit());
+    QCoreApplication::setOrganizationName("HGrid");
+    QCoreApplication::setApplicationName("HGrid Studio");
+  }
+  ~StudioDataScope() {
+    qputenv("XDG_DATA_HOME", m_dataHome);
+    QCoreApplication::setOrganizationName(m_organization);
+    QCoreApplication::setApplicationName(m_application);
+  }
+
+ private:
+  QString m_organization, m_application;
+  QByteArray m_dataHome;
+};
+
+QStringList recoveryFiles() {
+  return QDir(recoveryFolder()).entryList({"*.hgrid-recovery"}, QDir::Files);
+}
+
+// One move of the first object: the document is modified.
+void moveFirstObject(SceneDocument& doc) {
+  const SceneObject& o = doc.scene().objects.front();
+  Transform moved = o.transform;
+  moved.translation.y += 0.5f;
+  pushTransforms(doc, {{o.id, moved}}, newInteraction());
+}
+
+}  // namespace
+
+TEST_CASE("recovery: the autosave writes only when modified and goes when clean or on a clean exit",
+          "[studio][recovery]") {
+  const QTemporaryDir data;
+  const StudioDataScope scope(data.path());
+  QString file;
+  {
+    Studio s(makeBuiltinScene("sphereflake:1"));
+    Autosaver& autosaver = s.window.autosaver();
+    REQUIRE(autosaver.saveNow());
+    CHECK(recoveryFiles().isEmpty());  // unmodified: nothing to recover
+
+    moveFirstObject(s.doc());
+    REQUIRE(autosaver.saveNow());
+    file = autosaver.recoveryFile();
+    REQUIRE(QFile::exists(file));
+    const RecoveryInfo info = readRecoveryInfo(file);
+    CHECK(info.objects == qint64(s.doc().scene().objects.size()));
+    CHECK(info.originalPath.isEmpty());
+    CHECK(loadRecoveredScene(info) == s.doc().scene());
+
+    s.doc().undoStack()->undo();  // back to the state on disk (none): nothing to recover
+    CHECK_FALSE(QFile::exists(file));
+    s.doc().undoStack()->redo();
+    REQUIRE(autosaver.saveNow());
+    file = autosaver.recoveryFile();
+    REQUIRE(QFile::exists(file));
+    CHECK(findLeftovers().empty());  // ours, locked: not a crash's leftover
+  }
+  CHECK_FALSE(QFile::exists(file));  // the window closed: a clean exit
+  CHECK(recoveryFiles().isEmpty());
+}
+
+TEST_CASE("recovery: a studio killed with SIGKILL after an autosave is recovered as it was", "[studio][recovery]") {
+  const QTemporaryDir folder;
+  const QString dataHome = QDir(folder.path()).filePath("data");
+  const StudioDataScope scope(dataHome);
+  const QString project = QDir(folder.path()).filePath("flake.hgrid");
+  saveProject(makeBuiltinScene("sphereflake:2"), project.toStdString());
+
+  // What the hook's edits make of the project, by the engine's applyEdit.
+  constexpr int kMoves = 5;
+  Scene expected = loadProject(project.toStdString());
+  for (int i = 0; i < kMoves; ++i) {
+    const SceneObject& o = expected.objects[std::size_t(i)];
+    REQUIRE(applyEdit(expected, edit::Move{o.id, o.transform.translation + glm::vec3(1, 0, 0)}).applied());
+  }
+
+  QProcess studio;
+  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+  env.insert("QT_QPA_PLATFORM", "offscreen");
+  env.insert("XDG_DATA_HOME", dataHome);
+  env.insert("XDG_CONFIG_HOME", QDir(folder.path()).filePath("config"));
+  studio.setProcessEnvironment(env);
+  studio.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+  studio.start(HGRID_STUDIO_EXECUTABLE,
+               {project, "--autosave-interval", "1", "--test-move-objects", QString::number(kMoves)});
+  REQUIRE(studio.waitForStarted());
+  QByteArray out;
+  REQUIRE(waitFor([&] {
+    studio.waitForReadyRead(50);
+    out += studio.readAllStandardOutput();
+    return out.contains("moved 5 objects");
+  }));
+  // Killed once the autosave holding every edit is on disk.
+  const QString folderPath = recoveryFolder();
+  REQUIRE(waitFor([&] {
+    const QStringList files = QDir(folderPath).entryList({"*.hgrid-recovery"}, QDir::Files);
+    if (files.size() != 1) return false;
+    try {
+      return loadRecoveredScene(readRecoveryInfo(QDir(folderPath).filePath(files.front()))) == expected;
+    } catch (const std::exception&) {
+      return false;  // read between the save's steps
+    }
+  }));
+  const QDateTime killedAt = QDateTime::currentDateTimeUtc();
+  REQUIRE(::kill(pid_t(studio.processId()), SIGKILL) == 0);
+  REQUIRE(studio.waitForFinished());
+  CHECK(studio.exitStatus() == QProcess::CrashExit);
+
+  std::vector<Leftover> leftovers = findLeftovers();
+  REQUIRE(leftovers.size() == 1);
+  Leftover& leftover = leftovers.front();
+  CHECK(leftover.error.isEmpty());
+  CHECK(leftover.info.originalPath == QFileInfo(project).absoluteFilePath());
+  CHECK(leftover.info.objects == qint64(expected.objects.size()));
+  CHECK(leftover.info.savedAt <= killedAt);
+  CHECK(leftover.info.savedAt.secsTo(killedAt) < 60);
+
+  const QString file = leftover.info.file;
+  {
+    Studio s(makeBuiltinScene("sphereflake:1"));
+    QString error;
+    const bool recovered = s.window.recover(leftover, &error);
+    INFO(error.toStdString());
+    REQUIRE(recovered);
+    CHECK(s.doc().scene() == expected);
+    CHECK(s.doc().isModified());
+    CHECK(s.doc().filePath() == QFileInfo(project).absoluteFilePath());
+    CHECK(s.window.windowTitle().startsWith("flake.hgrid"));
+    CHECK(findLeftovers().empty());  // the recovered file is this studio's now
+    CHECK(s.window.autosaver().recoveryFile() == file);
+    // The frame shows the recovered scene.
+    const auto frame = test::waitForConvergedFrame(s.window);
+    REQUIRE(frame);
+    CHECK(test::compareImages(frame->image, test::renderFromScratch(expected, s.doc().sessionRenderOptions()), 1e-3f)
+              .fractionOver < 1e-3);
+  }
+  CHECK_FALSE(QFile::exists(file));  // closed cleanly: nothing left
+}
+
+TEST_CASE("recovery: Later keeps a leftover, Discard deletes it, an unreadable one is named", "[studio][recovery]") {
+  const QTemporaryDir data;
+  const StudioDataScope scope(data.path());
+  Studio s(makeBuiltinScene("sphereflake:1"));
+  const Scene before = s.doc().scene();
+
+  Scene lost = makeBuiltinScene("sphereflake:1");
+  lost.objects.pop_back();
+  RecoveryInfo info;
+  info.file = QDir(recoveryFolder()).filePath(recoveryFileName("lost", "lost-identity"));
+  info.displayName = "lost";
+  writeRecoveryFile(info, lost, QDateTime::currentDateTimeUtc());
+  const QString broken = QDir(recoveryFolder()).filePath("broken.hgrid-recovery");
+  {
+    QFile out(broken);
+    REQUIRE(out.open(QIODevice::WriteOnly));
+    out.write("{ \"format\": \"hgrid-recovery\", ");
+  }
+
+  std::vector<QString> offered;
+  const auto answer = [&](RecoveryChoice choice) {
+    return [&offered, choice](const Leftover& leftover) {
+      offered.push_back(leftover.error.isEmpty() ? leftover.info.displayName : leftover.error);
+      return choice;
+    };
+  };
+  CHECK_FALSE(offerLeftovers(s.window, answer(RecoveryChoice::Later)));
+  REQUIRE(offered.size() == 2);
+  CHECK(offered[0] == "lost");  // readable first
+  CHECK(offered[1].contains("broken.hgrid-recovery"));
+  CHECK(offered[1].contains("not JSON"));
+  CHECK(QFile::exists(info.file));
+  CHECK(QFile::exists(broken));
+  CHECK(s.doc().scene() == before);
+
+  offered.clear();
+  CHECK_FALSE(offerLeftovers(s.window, answer(RecoveryChoice::Discard)));
+  CHECK(offered.size() == 2);
+  CHECK(recoveryFiles().isEmpty());
+  CHECK(s.doc().scene() == before);
+  CHECK_FALSE(s.doc().isModified());
+}
+
+}  // namespace hgrid::studio
