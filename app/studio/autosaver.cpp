@@ -26,7 +26,7 @@ std::unique_ptr<QLockFile> lockFor(const QString& recoveryFile) {
 Autosaver::Autosaver(SceneDocument& document, QObject* parent)
     : QObject(parent), m_document(document), m_unsavedIdentity(QUuid::createUuid().toString()) {
   m_timer.setInterval(kDefaultIntervalSeconds * 1000);
-  connect(&m_timer, &QTimer::timeout, this, [this] { saveNow(); });
+  connect(&m_timer, &QTimer::timeout, this, [this] { startWrite(); });
   m_timer.start();
   connect(&document, &SceneDocument::changed, this, &Autosaver::onChanged);
   connect(document.undoStack(), &QUndoStack::indexChanged, this, &Autosaver::onChanged);
@@ -35,7 +35,7 @@ Autosaver::Autosaver(SceneDocument& document, QObject* parent)
   m_changedSinceSave = document.isModified();
 }
 
-Autosaver::~Autosaver() { removeFile(); }
+Autosaver::~Autosaver() { removeFile(); }  // waits for a write under way first
 
 void Autosaver::setIntervalSeconds(int seconds) {
   if (seconds <= 0) {
@@ -81,20 +81,44 @@ bool Autosaver::claimFile() {
   return false;
 }
 
-bool Autosaver::saveNow() {
-  if (!m_document.isModified() || !m_changedSinceSave) return true;
+bool Autosaver::startWrite() {
+  if (m_write.valid() || !m_document.isModified() || !m_changedSinceSave) return false;
   if (!m_lock && !claimFile()) return false;
   m_info.originalPath = m_document.filePath();
   m_info.displayName = m_document.displayName();
-  try {
-    writeRecoveryFile(m_info, m_document.scene(), QDateTime::currentDateTimeUtc());
-  } catch (const std::exception& e) {
-    Q_EMIT failed(tr("Autosave failed: %1").arg(QString::fromUtf8(e.what())));
-    return false;
-  }
   m_changedSinceSave = false;
-  Q_EMIT autosaved(m_info.file);
+  m_write = std::async(std::launch::async, [this, info = m_info, scene = std::make_shared<const Scene>(m_document.scene()),
+                                            at = QDateTime::currentDateTimeUtc()] {
+    QString error;
+    try {
+      writeRecoveryFile(info, *scene, at);
+    } catch (const std::exception& e) {
+      error = QString::fromUtf8(e.what());
+    }
+    // Dropped if the autosaver is gone by then (its destructor waits for this thread first).
+    QMetaObject::invokeMethod(this, &Autosaver::finishWrite, Qt::QueuedConnection);
+    return error;
+  });
   return true;
+}
+
+void Autosaver::finishWrite() {
+  if (!m_write.valid()) return;  // already finished by saveNow() or removeFile()
+  const QString error = m_write.get();
+  if (!error.isEmpty()) {
+    m_changedSinceSave = true;  // tried again at the next tick
+    Q_EMIT failed(tr("Autosave failed: %1").arg(error));
+  } else {
+    Q_EMIT autosaved(m_info.file);
+  }
+}
+
+bool Autosaver::saveNow() {
+  if (m_write.valid()) finishWrite();  // the one under way may hold older changes
+  if (!m_document.isModified() || !m_changedSinceSave) return true;
+  if (!startWrite()) return false;  // no file to write to: failed() said why
+  finishWrite();
+  return !m_changedSinceSave;  // set again when the write failed
 }
 
 void Autosaver::adopt(const RecoveryInfo& info, std::shared_ptr<QLockFile> lock) {
@@ -105,6 +129,7 @@ void Autosaver::adopt(const RecoveryInfo& info, std::shared_ptr<QLockFile> lock)
 }
 
 void Autosaver::removeFile() {
+  if (m_write.valid()) finishWrite();  // a write under way would bring the file back
   if (!m_lock) return;
   QFile::remove(m_info.file);
   m_lock->unlock();  // removes the lock file

@@ -5,6 +5,11 @@
 // when another document replaces it, and when the Autosaver is destroyed,
 // which is a clean exit: a file that outlives its studio was left by a crash.
 //
+// The scene is copied on the GUI thread (a millisecond for the sphereflake)
+// and written on a thread of its own (the sphereflake's 3.4 MB take 0.2 s):
+// the window never waits for an autosave, and a tick while one is being
+// written waits for the next.
+//
 // A running studio holds a QLockFile beside each recovery file it writes
 // (stale lock time 0: only a dead owner makes a lock stale, never its age),
 // so a second studio never offers, or writes over, the file of a document
@@ -16,6 +21,7 @@
 #include <QObject>
 #include <QTimer>
 
+#include <future>
 #include <memory>
 
 #include "recovery_file.h"
@@ -36,8 +42,9 @@ class Autosaver : public QObject {
   void setIntervalSeconds(int seconds);  // 0 (or less): no autosave; at most 24 h
   int intervalSeconds() const { return m_timer.isActive() ? m_timer.interval() / 1000 : 0; }
 
-  // Writes the recovery file now if the document is modified and changed
-  // since the last autosave; false (and failed() emitted) when writing fails.
+  // Writes the recovery file now, waiting for it, if the document is
+  // modified and changed since the last autosave; false (and failed()
+  // emitted) when writing fails.
   bool saveNow();
   // The file the next autosave writes (empty until the first one).
   QString recoveryFile() const { return m_info.file; }
@@ -56,6 +63,8 @@ class Autosaver : public QObject {
   void onCleanChanged(bool clean);
   void onFilePathChanged();
   bool claimFile();  // picks this document's file name and locks it
+  bool startWrite();  // false when there is nothing to write or no file to write to
+  void finishWrite();  // on the GUI thread, once the write has ended
   void removeFile();
 
   SceneDocument& m_document;
@@ -64,6 +73,7 @@ class Autosaver : public QObject {
   QString m_unsavedIdentity;  // for a document without a path: unique per document
   RecoveryInfo m_info;
   std::shared_ptr<QLockFile> m_lock;
+  std::future<QString> m_write;  // the write under way: its error, empty when it succeeded
 };
 
 }  // namespace hgrid::studio

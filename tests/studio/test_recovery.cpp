@@ -11,12 +11,14 @@
 
 #include <QCoreApplication>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QProcess>
 #include <QProcessEnvironment>
 #include <QTemporaryDir>
 
 #include <csignal>
+#include <iostream>
 #include <optional>
 
 #include <signal.h>
@@ -103,6 +105,24 @@ TEST_CASE("recovery: the autosave writes only when modified and goes when clean 
   }
   CHECK_FALSE(QFile::exists(file));  // the window closed: a clean exit
   CHECK(recoveryFiles().isEmpty());
+
+  // What one autosave of the whole sphereflake (7,383 objects) costs: the
+  // copy on the GUI thread, the write on the autosave's own. Printed, not
+  // asserted.
+  const Scene flake = makeBuiltinScene("sphereflake");
+  RecoveryInfo big;
+  big.file = QDir(recoveryFolder()).filePath("flake-timing.hgrid-recovery");
+  QElapsedTimer clock;
+  clock.start();
+  const auto copy = std::make_shared<const Scene>(flake);
+  const double copyMs = double(clock.nsecsElapsed()) * 1e-6;
+  clock.restart();
+  writeRecoveryFile(big, *copy, QDateTime::currentDateTimeUtc());
+  std::cout << "recovery: an autosave of the sphereflake (" << flake.objects.size() << " objects, "
+            << QFileInfo(big.file).size() / 1024 << " KiB): copy " << copyMs << " ms on the GUI thread, write "
+            << clock.elapsed() << " ms on the autosave's\n";
+  CHECK(loadRecoveredScene(readRecoveryInfo(big.file)) == flake);
+  QFile::remove(big.file);
 }
 
 TEST_CASE("recovery: a studio killed with SIGKILL after an autosave is recovered as it was", "[studio][recovery]") {
