@@ -26,6 +26,7 @@ add_library(hgrid_core STATIC
   accel/embree_accel.cpp
   scene/builtin_scenes.cpp
   scene/scene.cpp
+  scene/mesh_placeholder.cpp
   scene/scene_shapes.cpp
   scene/scene_checks.cpp
   scene/scene_edit.cpp

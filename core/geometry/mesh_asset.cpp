@@ -59,4 +59,18 @@ MeshAsset makeUvSphereMesh(const glm::vec3& center, float radius, int rings, int
   return m;
 }
 
+MeshAsset makeBoxMesh(const Aabb& box) {
+  MeshAsset m;
+  m.name = "box";
+  // Corner i takes hi on axis k when bit k of i is set.
+  for (std::uint32_t i = 0; i < 8; ++i)
+    m.positions.push_back(
+        {(i & 1) ? box.hi.x : box.lo.x, (i & 2) ? box.hi.y : box.lo.y, (i & 4) ? box.hi.z : box.lo.z});
+  // Each face's corners counter-clockwise from outside: -x, +x, -y, +y, -z, +z.
+  constexpr std::uint32_t kFaces[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4},
+                                          {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
+  for (const auto& f : kFaces) m.indices.insert(m.indices.end(), {f[0], f[1], f[2], f[0], f[2], f[3]});
+  return m;
+}
+
 }  // namespace hgrid

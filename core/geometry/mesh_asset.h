@@ -39,4 +39,8 @@ void validateMesh(const MeshAsset& mesh);
 // and as a built-in mesh. Shared vertices, so neighbours share exact edges.
 MeshAsset makeUvSphereMesh(const glm::vec3& center, float radius, int rings, int segments);
 
+// The box as a closed mesh of 12 triangles over its 8 corners, each wound
+// counter-clockwise seen from outside (geometric normals point out).
+MeshAsset makeBoxMesh(const Aabb& box);
+
 }  // namespace hgrid

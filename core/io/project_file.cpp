@@ -9,6 +9,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <optional>
 #include <unordered_set>
 
 #include <unistd.h>
@@ -18,6 +19,7 @@
 
 #include "geometry/input_check.h"
 #include "io/scene_import.h"
+#include "scene/mesh_placeholder.h"
 #include "scene/scene_checks.h"
 #include "scene/scene_shapes.h"
 
@@ -43,9 +45,11 @@ class Node {
   Node(const Json& value, std::string path, const std::string& file)
       : m_value(value), m_path(std::move(path)), m_file(file) {}
 
-  [[noreturn]] void fail(const std::string& why) const {
-    throw ProjectError(m_file + ": " + (m_path.empty() ? "/" : m_path) + ": " + why);
+  // "FILE: /JSON/PATH: why", the form of every complaint about the file.
+  std::string message(const std::string& why) const {
+    return m_file + ": " + (m_path.empty() ? "/" : m_path) + ": " + why;
   }
+  [[noreturn]] void fail(const std::string& why) const { throw ProjectError(message(why)); }
   const std::string& path() const { return m_path; }
 
   bool has(const char* key) const { return object().contains(key); }
@@ -186,38 +190,77 @@ Material readMaterial(const Node& node) {
   return m;
 }
 
-// The files a project's meshes come from, each imported once per load.
-using ImportCache = std::map<fs::path, ImportedScene>;
+// How one load reads the project's meshes: each file imported once (a file
+// may hold several meshes, each saved as its own entry; a file that fails
+// fails once), what a mesh that cannot be read becomes, and the warnings.
+struct MeshLoading {
+  struct ImportedFile {
+    std::optional<ImportedScene> scene;
+    std::string error;  // why it could not be imported, when it could not
+  };
+  MissingMeshes missing = MissingMeshes::Refuse;
+  std::map<fs::path, ImportedFile> files;
+  std::vector<std::string> warnings;
 
-// Resolves the mesh's path against the project's folder and takes the mesh
-// of that name from the file (a file may hold several meshes, each saved as
-// its own entry); no name, the file's own name, or a file of one mesh means
-// the whole file as one flattened mesh, as a hand-written project expects.
-MeshResource readMesh(const Node& node, const fs::path& projectDir, ImportCache& imports) {
-  MeshResource mesh;
-  node.optional("name", [&](const Node& n) { mesh.name = n.string(); });
+  const ImportedFile& import(const fs::path& file) {
+    auto found = files.find(file);
+    if (found != files.end()) return found->second;
+    ImportedFile imported;
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec)) {
+      imported.error = "no such mesh file: " + file.string();
+    } else {
+      try {
+        imported.scene = importScene(file);
+      } catch (const std::exception& e) {  // ImportError, InvalidGeometry
+        imported.error = e.what();
+      }
+    }
+    return files.emplace(file, std::move(imported)).first->second;
+  }
+};
+
+// The mesh of that name in the file; no name, the file's own name, or a file
+// of one mesh means the whole file as one flattened mesh, as a hand-written
+// project expects. Null with `why` (naming the file) when it is not there.
+MeshBlasPtr findMesh(const MeshLoading::ImportedFile& file, const fs::path& path, const std::string& name,
+                     std::string& why) {
+  if (!file.scene) {
+    why = file.error;
+    return nullptr;
+  }
+  const ImportedScene& imported = *file.scene;
+  for (auto it = imported.meshes.rbegin(); it != imported.meshes.rend(); ++it)  // the last of a name, as ever
+    if (it->name == name) return it->blas;
+  if (name.empty() || name == path.filename().string() || imported.meshes.size() == 1) {
+    try {
+      return std::make_shared<const MeshBlas>(flattenImport(imported));
+    } catch (const std::exception& e) {  // InvalidGeometry
+      why = path.string() + ": " + e.what();
+      return nullptr;
+    }
+  }
+  why = path.string() + " has no mesh named '" + name + "'";
+  return nullptr;
+}
+
+// Resolves the mesh's path against the project's folder and takes its mesh
+// from the file. One that cannot be read is refused, or (MissingMeshes::
+// Placeholder) becomes the placeholder box with a warning: the same message.
+MeshResource readMesh(const Node& node, const fs::path& projectDir, MeshLoading& loading) {
+  std::string name;
+  node.optional("name", [&](const Node& n) { name = n.string(); });
   const Node pathNode = node["path"];
   const fs::path relative = fs::path(pathNode.string());
   if (relative.empty()) pathNode.fail("empty mesh path");
   const fs::path resolved = (projectDir / relative).lexically_normal();
-  std::error_code ec;
-  if (!fs::is_regular_file(resolved, ec)) pathNode.fail("no such mesh file: " + resolved.string());
-  try {
-    auto found = imports.find(resolved);
-    if (found == imports.end()) found = imports.emplace(resolved, importScene(resolved)).first;
-    const ImportedScene& imported = found->second;
-    for (const MeshResource& candidate : imported.meshes)
-      if (candidate.name == mesh.name) mesh.blas = candidate.blas;
-    const bool wholeFile =
-        mesh.name.empty() || mesh.name == resolved.filename().string() || imported.meshes.size() == 1;
-    if (!mesh.blas && wholeFile) mesh.blas = std::make_shared<const MeshBlas>(flattenImport(imported));
-  } catch (const std::exception& e) {  // ImportError, InvalidGeometry
-    pathNode.fail(e.what());
-  }
-  if (!mesh.blas) pathNode.fail("the file has no mesh named '" + mesh.name + "'");
-  mesh.path = resolved.string();
-  if (mesh.name.empty()) mesh.name = resolved.filename().string();
-  return mesh;
+  std::string why;
+  MeshBlasPtr blas = findMesh(loading.import(resolved), resolved, name, why);
+  if (name.empty()) name = resolved.filename().string();
+  if (blas) return {std::move(name), resolved.string(), std::move(blas)};
+  if (loading.missing == MissingMeshes::Refuse) pathNode.fail(why);
+  loading.warnings.push_back(pathNode.message(why));
+  return missingMeshResource(std::move(name), resolved.string(), std::move(why));
 }
 
 SceneObject readObject(const Node& node, const Scene& scene) {
@@ -297,7 +340,7 @@ void upgrade(Json& document, int version) {
   document["version"] = kProjectVersion;
 }
 
-Scene readScene(const Node& root, const fs::path& projectDir) {
+Scene readScene(const Node& root, const fs::path& projectDir, MeshLoading& meshes) {
   Scene scene;
   root.optional("name", [&](const Node& n) { scene.name = n.string(); });
   root.optional("settings", [&](const Node& n) { readSettings(n, scene.settings); });
@@ -310,8 +353,7 @@ Scene readScene(const Node& root, const fs::path& projectDir) {
     if (scene.materials.empty()) n.fail("a project needs at least one material");
   });
   root.optional("meshes", [&](const Node& n) {
-    ImportCache imports;
-    for (const Node& m : n.elements()) scene.meshes.push_back(readMesh(m, projectDir, imports));
+    for (const Node& m : n.elements()) scene.meshes.push_back(readMesh(m, projectDir, meshes));
   });
   std::unordered_set<SceneObjectId> ids;
   SceneObjectId maxId = 0;
@@ -453,7 +495,7 @@ std::string serializeProject(const Scene& scene, const fs::path& file) {
   return root.dump(2) + "\n";
 }
 
-Scene parseProject(std::string_view text, const fs::path& file) {
+LoadedProject parseProject(std::string_view text, const fs::path& file, const ProjectLoadOptions& options) {
   const std::string name = file.string();
   Json document;
   try {
@@ -471,10 +513,12 @@ Scene parseProject(std::string_view text, const fs::path& file) {
     root["version"].fail("version " + std::to_string(version) + " is newer than this build reads (up to " +
                          std::to_string(kProjectVersion) + ")");
   upgrade(document, version);
-  return readScene(root, projectFolder(file));
+  MeshLoading meshes{.missing = options.missingMeshes};
+  Scene scene = readScene(root, projectFolder(file), meshes);
+  return {std::move(scene), std::move(meshes.warnings)};
 }
 
-Scene loadProject(const fs::path& file) {
+LoadedProject loadProject(const fs::path& file, const ProjectLoadOptions& options) {
   std::error_code ec;
   const std::uintmax_t size = fs::file_size(file, ec);
   if (ec) throw ProjectError(file.string() + ": cannot read: " + ec.message());
@@ -483,8 +527,12 @@ Scene loadProject(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   std::string text(size, '\0');
   if (!in.read(text.data(), std::streamsize(size))) throw ProjectError(file.string() + ": cannot read");
-  return parseProject(text, file);
+  return parseProject(text, file, options);
 }
+
+Scene parseProject(std::string_view text, const fs::path& file) { return parseProject(text, file, {}).scene; }
+
+Scene loadProject(const fs::path& file) { return loadProject(file, {}).scene; }
 
 void saveProject(const Scene& scene, const fs::path& file) {
   const std::string text = serializeProject(scene, file);

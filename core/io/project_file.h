@@ -8,7 +8,10 @@
 // is byte-identical. Saving is atomic (a temporary file in the same folder,
 // then a rename). A bad file is a ProjectError naming the file and the JSON
 // path of the bad field (e.g. "/objects/3/transform/scale"); loading returns
-// a new Scene, so the caller's scene is untouched on error. The format is
+// a new Scene, so the caller's scene is untouched on error. A mesh file that
+// is missing or unreadable is such an error, unless the caller opts in to
+// placeholders (MissingMeshes): then the mesh keeps its name and path, stands
+// as a unit box, and saving writes its entry back as it was. The format is
 // described in README.md, "Project files".
 #pragma once
 
@@ -16,6 +19,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "scene/scene.h"
 
@@ -30,12 +34,34 @@ class ProjectError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Reads, upgrades, validates and imports the meshes of a project file.
+// What a load does with a mesh whose file is missing, unreadable, broken or
+// without the named mesh.
+enum class MissingMeshes {
+  Refuse,       // a ProjectError, like any bad field (hgrid render, info, check)
+  Placeholder,  // the placeholder box of scene/mesh_placeholder.h and a warning (the studio)
+};
+
+struct ProjectLoadOptions {
+  MissingMeshes missingMeshes = MissingMeshes::Refuse;
+};
+
+// A loaded project and one warning per mesh that stands as a placeholder:
+// the message Refuse would have thrown ("FILE: /meshes/1/path: no such mesh
+// file: /abs/gone.obj"), in the order of the entries.
+struct LoadedProject {
+  Scene scene;
+  std::vector<std::string> warnings;
+};
+
+// Reads, upgrades, validates and imports the meshes of a project file; a
+// mesh that cannot be read is an error.
 Scene loadProject(const std::filesystem::path& file);
+LoadedProject loadProject(const std::filesystem::path& file, const ProjectLoadOptions& options);
 
 // The same from text; `file` names the project in messages and is where mesh
 // paths are resolved from (its folder).
 Scene parseProject(std::string_view text, const std::filesystem::path& file);
+LoadedProject parseProject(std::string_view text, const std::filesystem::path& file, const ProjectLoadOptions& options);
 
 // Writes atomically; throws ProjectError when the file cannot be written or a
 // mesh has no file to refer to (a generated mesh), leaving any old file as it was.

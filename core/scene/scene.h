@@ -55,7 +55,12 @@ struct MeshResource {
   std::string name;
   std::string path;
   MeshBlasPtr blas;
+  // Why the file at `path` could not be read (naming it), or empty. A missing
+  // mesh's blas is the placeholder box of scene/mesh_placeholder.h, never
+  // the file's geometry: the project keeps only its name and path.
+  std::string missing;
 
+  bool isMissing() const { return !missing.empty(); }
   bool operator==(const MeshResource&) const = default;  // the blas by pointer: the same asset
 };
 

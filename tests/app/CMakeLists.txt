@@ -100,5 +100,14 @@ hgrid_cli_test(check_project 0 LAST_LINE "^checked [0-9]+ rays on brute,hgrid: 0
   COMMAND check ${PROJECT_SOURCE_DIR}/resources/examples/two-spheres.hgrid --accel brute,hgrid --rays 1000)
 hgrid_cli_test(check_bad_project 2 STDERR "bad_project.hgrid: /objects/0/kind: unknown kind 'cube'"
   COMMAND check ${cli_data}/bad_project.hgrid --accel brute)
+# A project whose mesh file is missing: the studio opens it with a
+# placeholder, the commands keep refusing it with the error naming the file.
+set(missing_mesh_error "missing_mesh_project.hgrid: /meshes/0/path: no such mesh file: [^\n]*/no-such-mesh-file.obj")
+hgrid_cli_test(info_missing_mesh_project 2 STDERR "${missing_mesh_error}"
+  COMMAND info ${cli_data}/missing_mesh_project.hgrid)
+hgrid_cli_test(render_missing_mesh_project 2 STDERR "${missing_mesh_error}"
+  COMMAND render ${cli_data}/missing_mesh_project.hgrid -o ${CMAKE_CURRENT_BINARY_DIR}/missing.png --size 16x16 --spp 1)
+hgrid_cli_test(check_missing_mesh_project 2 STDERR "${missing_mesh_error}"
+  COMMAND check ${cli_data}/missing_mesh_project.hgrid --accel brute --rays 10)
 hgrid_cli_test(check_cornell 0 LAST_LINE "${checked_line}"
   COMMAND check builtin:cornell --accel brute,hgrid --rays 1000)

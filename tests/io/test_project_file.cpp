@@ -5,11 +5,13 @@
 #include <sstream>
 #include <variant>
 
+#include "accel/accelerator.h"
 #include "io/project_file.h"
 #include "io/scene_import.h"
 #include "render/progressive_renderer.h"
 #include "scene/builtin_scenes.h"
 #include "scene/scene_shapes.h"
+#include "temp_file.h"
 #include "test_data.h"
 
 using namespace hgrid;
@@ -17,30 +19,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string readText(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void writeText(const fs::path& file, const std::string& text) {
-  fs::create_directories(file.parent_path());
-  std::ofstream(file, std::ios::binary) << text;
-}
-
-// A fresh, empty folder per test case, removed afterwards.
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& name) : path(fs::temp_directory_path() / ("hgrid-project-test-" + name)) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path, ignored);
-  }
-};
+using test::readText;
+using test::TempDir;
+using test::writeText;
 
 const fs::path kExample = fs::path(HGRID_RESOURCES_DIR) / "examples" / "two-spheres.hgrid";
 
@@ -279,4 +260,150 @@ TEST_CASE("A failed load leaves the caller's scene untouched", "[io][project][in
   CHECK_THROWS_WITH(scene = loadProject(dir.path / "bad.hgrid"), Catch::Contains("/objects/0/kind: missing"));
   CHECK(scene.objects.size() == 12);
   CHECK(scene.name == "sphereflake:1");
+}
+
+// ------------------------------------------------- missing mesh files (issue 11)
+
+namespace {
+
+// OBJ files of two meshes each: a (the tetrahedron) and c, or a and b.
+const std::string kMeshesAC = std::string("o a\n") + kTetrahedronObj + "o c\nv 0 0 2\nv 1 0 2\nv 0 1 2\nf 5 6 7\n";
+const std::string kMeshesAB = std::string("o a\n") + kTetrahedronObj + "o b\nv 0 0 3\nv 1 0 3\nv 0 1 3\nf 5 6 7\n";
+
+// A folder with a project of five mesh entries, all present when it was
+// saved (so the file is in the writer's own form), then: gone.obj deleted
+// (two entries use it), broken.obj overwritten with garbage, two.obj left
+// with meshes a and b but not the "c" an entry names. here.obj stays.
+struct MissingMeshProject {
+  TempDir dir{"missing-meshes"};
+  fs::path file = dir.path / "p.hgrid";
+  fs::path path(const char* name) const { return (dir.path / name).lexically_normal(); }
+
+  MissingMeshProject() {
+    writeText(dir.path / "here.obj", kTetrahedronObj);
+    writeText(dir.path / "gone.obj", kTetrahedronObj);
+    writeText(dir.path / "broken.obj", kTetrahedronObj);
+    writeText(dir.path / "two.obj", kMeshesAC);
+    writeText(file, R"({"format": "hgrid-project", "version": 1,
+      "materials": [{"name": "grey"}, {"name": "red", "baseColor": [1, 0, 0]}],
+      "meshes": [{"name": "here", "path": "here.obj"}, {"name": "gone", "path": "gone.obj"},
+                 {"name": "broken", "path": "./broken.obj"}, {"name": "c", "path": "two.obj"},
+                 {"name": "gone too", "path": "gone.obj"}],
+      "objects": [{"id": 0, "kind": "sphere"},
+                  {"id": 3, "kind": "mesh", "mesh": 0},
+                  {"id": 5, "kind": "mesh", "mesh": 1, "material": 1,
+                   "transform": {"translation": [2, 0, 0], "scale": [2, 3, 4]}},
+                  {"id": 7, "kind": "mesh", "mesh": 2,
+                   "transform": {"translation": [0, 5, 0], "rotation": [0.6, 0.8, 0, 0]}},
+                  {"id": 9, "kind": "mesh", "mesh": 3}, {"id": 11, "kind": "mesh", "mesh": 4}]})");
+    saveProject(loadProject(file), file);
+    fs::remove(dir.path / "gone.obj");
+    writeText(dir.path / "broken.obj", "this is not a mesh\n\x01\x02\x03 f 9 9 9\n");
+    writeText(dir.path / "two.obj", kMeshesAB);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("Missing mesh files: refused by default with the error they always gave", "[io][project][missing]") {
+  MissingMeshProject p;
+  const std::string expected = p.file.string() + ": /meshes/1/path: no such mesh file: " + p.path("gone.obj").string();
+  CHECK_THROWS_AS(loadProject(p.file), ProjectError);
+  CHECK_THROWS_WITH(loadProject(p.file), expected);
+  CHECK_THROWS_WITH(loadProject(p.file, {.missingMeshes = MissingMeshes::Refuse}), expected);
+  // A file that is there but broken is refused too, naming it.
+  writeText(p.dir.path / "gone.obj", kTetrahedronObj);
+  CHECK_THROWS_WITH(loadProject(p.file),
+                    Catch::StartsWith(p.file.string() + ": /meshes/2/path: " + p.path("broken.obj").string()));
+}
+
+TEST_CASE("Missing mesh files: placeholders with one warning each, the entries saved back byte for byte",
+          "[io][project][missing]") {
+  MissingMeshProject p;
+  const std::string original = readText(p.file);
+  const LoadedProject loaded = loadProject(p.file, {.missingMeshes = MissingMeshes::Placeholder});
+  const Scene& scene = loaded.scene;
+
+  // One warning per entry that could not be read, in order, each naming the
+  // project, the entry and the mesh file; the first is the default's error.
+  REQUIRE(loaded.warnings.size() == 4);
+  try {
+    loadProject(p.file);
+    FAIL("the default load accepted a missing mesh");
+  } catch (const ProjectError& e) {
+    CHECK(loaded.warnings[0] == e.what());
+  }
+  const char* const files[] = {"gone.obj", "broken.obj", "two.obj", "gone.obj"};
+  for (std::size_t w = 0; w < 4; ++w) {
+    const std::string entry = "/meshes/" + std::to_string(w + 1) + "/path: ";
+    CHECK_THAT(loaded.warnings[w],
+               Catch::StartsWith(p.file.string() + ": " + entry) && Catch::Contains(p.path(files[w]).string()));
+  }
+  CHECK_THAT(loaded.warnings[2], Catch::Contains("has no mesh named 'c'"));
+
+  // The mesh that is there is the file's; the others keep name and path,
+  // say why, and stand as the unit box.
+  REQUIRE(scene.meshes.size() == 5);
+  CHECK_FALSE(scene.meshes[0].isMissing());
+  CHECK(scene.meshes[0].blas->mesh().triangleCount() == 4);
+  const std::pair<const char*, const char*> entries[] = {
+      {"gone", "gone.obj"}, {"broken", "broken.obj"}, {"c", "two.obj"}, {"gone too", "gone.obj"}};
+  for (std::size_t m = 1; m < 5; ++m) {
+    const MeshResource& mesh = scene.meshes[m];
+    INFO(mesh.name);
+    CHECK(mesh.isMissing());
+    CHECK(mesh.name == entries[m - 1].first);
+    CHECK(mesh.path == p.path(entries[m - 1].second).string());
+    CHECK_THAT(mesh.missing, Catch::Contains(mesh.path));
+    CHECK_THAT(loaded.warnings[m - 1], Catch::EndsWith(mesh.missing));
+    REQUIRE(mesh.blas);
+    CHECK(mesh.blas->mesh().triangleCount() == 12);
+    CHECK(mesh.blas->mesh().bounds().lo == glm::vec3(-0.5f));
+    CHECK(mesh.blas->mesh().bounds().hi == glm::vec3(0.5f));
+  }
+
+  // The instances keep their ids, transforms, materials and mesh indices.
+  const SceneObject* gone = scene.find(5);
+  REQUIRE(gone);
+  CHECK(gone->mesh == 1);
+  CHECK(gone->material == 1);
+  CHECK(gone->transform.translation == glm::vec3(2, 0, 0));
+  CHECK(gone->transform.scale == glm::vec3(2, 3, 4));
+  CHECK(scene.find(7)->transform.rotation == glm::quat(0.6f, 0.8f, 0.0f, 0.0f));
+  CHECK(scene.objects.size() == 6);
+
+  // Saved, the file is the one read, byte for byte: the mesh entries too.
+  CHECK(serializeProject(scene, p.file) == original);
+  const fs::path copy = p.dir.path / "copy.hgrid";
+  saveProject(scene, copy);
+  CHECK(readText(copy) == original);
+  // Loaded again, the missing meshes are equal (the placeholder is one
+  // asset; a file's mesh is a new one each load), and so are the objects.
+  const Scene again = loadProject(copy, {.missingMeshes = MissingMeshes::Placeholder}).scene;
+  for (std::size_t m = 1; m < 5; ++m) CHECK(again.meshes[m] == scene.meshes[m]);
+  CHECK(again.objects == scene.objects);
+
+  // The placeholder traces as the box: a ray along +y through the centre of
+  // instance 5 (half-extent 1.5 in y) meets it at y = -1.5, t = 8.5.
+  const SceneGeometryView view = buildGeometry(scene);
+  auto brute = makeAccelerator(AccelKind::Brute);
+  brute->build(view.geometry);
+  brute->commit();
+  Hit hit;
+  REQUIRE(brute->intersect(Ray{{2.0f, -10.0f, 0.0f}, {0.0f, 1.0f, 0.0f}}, hit));
+  CHECK(scene.objects[view.objectIndex[hit.object]].id == 5);
+  CHECK(hit.t == Approx(8.5f));
+
+  // With the files back, the same project loads whole and without warnings.
+  writeText(p.dir.path / "gone.obj", kTetrahedronObj);
+  writeText(p.dir.path / "broken.obj", kTetrahedronObj);
+  writeText(p.dir.path / "two.obj", kMeshesAC);
+  const LoadedProject whole = loadProject(copy, {.missingMeshes = MissingMeshes::Placeholder});
+  CHECK(whole.warnings.empty());
+  for (const MeshResource& mesh : whole.scene.meshes) CHECK_FALSE(mesh.isMissing());
+  CHECK(whole.scene.meshes[1].blas->mesh().triangleCount() == 4);
+  CHECK(whole.scene.meshes[3].blas->mesh().triangleCount() == 1);
+  CHECK_FALSE(whole.scene.meshes[1] == scene.meshes[1]);
+  CHECK(whole.scene.meshes[1].path == scene.meshes[1].path);
+  CHECK(loadProject(copy).meshes.size() == 5);
 }
