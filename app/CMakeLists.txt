@@ -54,6 +54,7 @@ add_library(hgrid_studio STATIC
   studio/session_host.cpp
   studio/main_window.cpp
   studio/studio_settings.cpp
+  studio/missing_mesh_notice.cpp
 )
 set_target_properties(hgrid_studio PROPERTIES AUTOMOC ON)
 target_include_directories(hgrid_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/studio)

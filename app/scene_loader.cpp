@@ -25,9 +25,9 @@ Scene fromBuiltin(std::string_view spec) {
   }
 }
 
-Scene fromProject(const std::filesystem::path& file) {
+LoadedProject fromProject(const std::filesystem::path& file, MissingMeshes missingMeshes) {
   try {
-    return loadProject(file);
+    return loadProject(file, {.missingMeshes = missingMeshes});
   } catch (const ProjectError& e) {
     throw InputError(e.what());
   }
@@ -82,7 +82,14 @@ Scene loadSceneSpec(std::string_view spec, const SceneLoadOptions& options) {
   if (isMeshFileSpec(spec)) return fromMeshFile(std::filesystem::path(std::string(spec)), options);
   if (options.meshAsInstance) throw InputError(std::string(spec) + ": --as-instance applies to mesh files only");
   if (spec.starts_with(kBuiltinPrefix)) return fromBuiltin(spec);
-  return fromProject(std::filesystem::path(std::string(spec)));
+  return fromProject(std::filesystem::path(std::string(spec)), MissingMeshes::Refuse).scene;
+}
+
+EditableScene loadSceneForEditing(std::string_view spec) {
+  if (isMeshFileSpec(spec) || spec.starts_with(kBuiltinPrefix))
+    return {loadSceneSpec(spec, {.meshAsInstance = isMeshFileSpec(spec)}), {}};
+  LoadedProject loaded = fromProject(std::filesystem::path(std::string(spec)), MissingMeshes::Placeholder);
+  return {std::move(loaded.scene), std::move(loaded.warnings)};
 }
 
 std::string describeContents(const SceneGeometry& geometry) {

@@ -13,6 +13,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "accel/scene_geometry.h"
 #include "scene/scene.h"
@@ -29,6 +30,18 @@ bool isMeshFileSpec(std::string_view spec);
 // Throws InputError naming the scene and what is wrong with it. The scene's
 // name is "sphereflake:4", the project's or the mesh file's name.
 Scene loadSceneSpec(std::string_view spec, const SceneLoadOptions& options = {});
+
+// What the studio opens, and what was wrong without stopping it.
+struct EditableScene {
+  Scene scene;
+  std::vector<std::string> warnings;  // one per mesh of a project standing as a placeholder
+};
+
+// The studio's way to open SCENE: a mesh file as instances (meshAsInstance),
+// a project whose mesh files are missing or unreadable with placeholders and
+// a warning each (io/project_file.h, MissingMeshes::Placeholder); otherwise
+// as loadSceneSpec, whose callers (the commands) keep refusing such projects.
+EditableScene loadSceneForEditing(std::string_view spec);
 
 // "7381 spheres, 2 triangles, 0 meshes (0 triangles)": what the geometry holds.
 std::string describeContents(const SceneGeometry& geometry);

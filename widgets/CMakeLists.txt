@@ -4,6 +4,7 @@
 add_library(hgrid_widgets STATIC
   camera_navigation.cpp
   frame_image.cpp
+  missing_mesh_marks.cpp
   number_field.cpp
   outliner_dock.cpp
   outliner_model.cpp

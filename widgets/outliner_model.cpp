@@ -1,6 +1,10 @@
 #include "outliner_model.h"
 
+#include <QApplication>
 #include <QFont>
+#include <QPalette>
+
+#include "missing_mesh_marks.h"
 
 namespace hgrid::studio {
 
@@ -25,16 +29,16 @@ QString kindName(const Scene& scene, const SceneObject& o) {
     case ShapeKind::Triangle:
       return QObject::tr("triangle");
     case ShapeKind::Mesh:
-      if (o.mesh < scene.meshes.size())
-        return QObject::tr("mesh: %1").arg(QString::fromStdString(scene.meshes[o.mesh].name));
-      return QObject::tr("mesh");
+      if (o.mesh >= scene.meshes.size()) return QObject::tr("mesh");
+      return (scene.meshes[o.mesh].isMissing() ? QObject::tr("mesh: %1 (missing)") : QObject::tr("mesh: %1"))
+          .arg(QString::fromStdString(scene.meshes[o.mesh].name));
   }
   return {};
 }
 
 }  // namespace
 
-OutlinerModel::OutlinerModel(QObject* parent) : QAbstractItemModel(parent) {}
+OutlinerModel::OutlinerModel(QObject* parent) : QAbstractItemModel(parent), m_missingIcon(missingMeshIcon()) {}
 
 void OutlinerModel::setScene(const Scene* scene) {
   beginResetModel();
@@ -132,6 +136,25 @@ QVariant OutlinerModel::data(const QModelIndex& index, int role) const {
         return kindName(*m_scene, *o);
       case IdColumn:
         return QString::number(o->id);
+    }
+  }
+  // An instance of a mesh whose file could not be read: warning icon, the
+  // file and why in the tooltip, greyed italics.
+  if (const MeshResource* missing = missingMeshOf(*m_scene, *o)) {
+    switch (role) {
+      case Qt::DecorationRole:
+        return index.column() == NameColumn ? QVariant(m_missingIcon) : QVariant();
+      case Qt::ToolTipRole:
+        return describeMissingMesh(*missing);
+      case Qt::ForegroundRole:
+        return QApplication::palette().brush(QPalette::Disabled, QPalette::Text);
+      case Qt::FontRole: {
+        QFont italic;
+        italic.setItalic(true);
+        return italic;
+      }
+      default:
+        break;
     }
   }
   return {};

@@ -3,10 +3,13 @@
 // in the document's order. Lazy: it holds one index list per kind and answers
 // data() from the scene, so a 7,381-sphere scene costs a vector, not a widget
 // per row. Renaming through setData() does not change the scene: it emits
-// renameRequested, which the main window turns into an undo command.
+// renameRequested, which the main window turns into an undo command. An
+// instance of a mesh whose file could not be read is marked: the style's
+// warning icon, a tooltip naming the file and why, greyed italics.
 #pragma once
 
 #include <QAbstractItemModel>
+#include <QIcon>
 
 #include <array>
 #include <optional>
@@ -58,6 +61,8 @@ class OutlinerModel : public QAbstractItemModel {
   const Scene* m_scene = nullptr;
   std::vector<Group> m_groups;                                     // the kinds present, in ShapeKind order
   std::unordered_map<SceneObjectId, std::pair<int, int>> m_where;  // id -> (group, row)
+  // Marks the instances of a missing mesh (made once: data() is called per row).
+  QIcon m_missingIcon;
 };
 
 }  // namespace hgrid::studio

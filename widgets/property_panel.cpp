@@ -13,6 +13,7 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QStackedWidget>
+#include <QStringList>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -21,6 +22,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "accel/accelerator.h"
+#include "missing_mesh_marks.h"
 #include "number_field.h"
 #include "scene/scene_checks.h"
 
@@ -101,6 +103,13 @@ QWidget* PropertyPanel::makeObjectPage() {
   auto* layout = new QVBoxLayout(page);
   m_objectHeader = new QLabel(page);
   layout->addWidget(m_objectHeader);
+  m_missingMesh = new QLabel(page);
+  m_missingMesh->setObjectName("missingMesh");
+  m_missingMesh->setWordWrap(true);
+  m_missingMesh->setTextInteractionFlags(Qt::TextSelectableByMouse);  // the path can be copied
+  m_missingMesh->setStyleSheet("color: #c07000;");
+  m_fields["missingMesh"] = m_missingMesh;
+  layout->addWidget(m_missingMesh);
 
   auto* form = new QFormLayout;
   m_name = new QLineEdit(page);
@@ -298,6 +307,13 @@ void PropertyPanel::refreshObjects() {
   if (!m_name->hasFocus() || !m_name->isModified())
     m_name->setText(objects.size() == 1 ? QString::fromStdString(objects[0]->name) : QString());
   m_name->setEnabled(objects.size() == 1);
+  // The missing meshes among the selection's, each said once.
+  QStringList missing;
+  for (const SceneObject* o : objects)
+    if (const MeshResource* mesh = missingMeshOf(*m_scene, *o))
+      if (const QString text = describeMissingMesh(*mesh); !missing.contains(text)) missing.push_back(text);
+  m_missingMesh->setText(missing.join("\n\n"));
+  m_missingMesh->setVisible(!missing.isEmpty());
   for (int v = 0; v < 3; ++v)
     for (int a = 0; a < 3; ++a) {
       std::vector<double> values;

@@ -1,7 +1,8 @@
 // The property panel dock (Blender's properties, appleseed.studio's entity
 // editor). With objects selected: name, translation, rotation (degrees,
 // XYZ Euler), scale and the material the objects use (colour button and
-// sliders for diffuse, specular, mirror); several selected objects edit
+// sliders for diffuse, specular, mirror), and a note naming the file of a
+// mesh instance whose mesh is missing; several selected objects edit
 // together (a field shows a value when they agree, "mixed" when they do not,
 // and an edit sets that one component on each). With nothing selected: the
 // structure (switched live) and its resolution, levels, branching and rebuild
@@ -83,6 +84,7 @@ class PropertyPanel : public QDockWidget {
 
   QStackedWidget* m_pages = nullptr;
   QLabel* m_objectHeader = nullptr;
+  QLabel* m_missingMesh = nullptr;  // the selection's missing mesh files, hidden when none
   QLineEdit* m_name = nullptr;
   std::array<std::array<NumberField*, 3>, 3> m_vectors{};  // [Vector][axis]
   QLabel* m_materialLabel = nullptr;

@@ -24,6 +24,7 @@
 #include "io/image_io.h"
 #include "io/project_file.h"
 #include "io/scene_import.h"
+#include "missing_mesh_notice.h"
 #include "render/pinhole_camera.h"
 #include "outliner_dock.h"
 #include "property_panel.h"
@@ -116,6 +117,9 @@ MainWindow::MainWindow(Scene scene, QString filePath, QWidget* parent) : QMainWi
   m_error->setStyleSheet("color: #d04040;");
   statusBar()->addWidget(m_status, 1);
   statusBar()->addPermanentWidget(m_error);
+  m_missingMeshes = new MissingMeshNotice(this);
+  statusBar()->addPermanentWidget(m_missingMeshes);
+  m_missingMeshes->refresh(m_document->scene());
 
   createActions();
   createMenus();
@@ -380,6 +384,7 @@ void MainWindow::onDocumentChanged(const DocumentChange& change) {
     case Kind::Objects:
       m_outliner->model()->setScene(&m_document->scene());
       m_outliner->setSelection(m_document->selection());
+      m_missingMeshes->refresh(m_document->scene());
       break;
     case Kind::ObjectData:
       m_outliner->model()->objectsChanged(change.ids);
@@ -434,10 +439,10 @@ bool MainWindow::maybeSave() {
 }
 
 bool MainWindow::openScene(const QString& spec, QString* error) {
-  Scene scene;
+  cli::EditableScene loaded;
   try {
-    scene = cli::loadSceneSpec(spec.toStdString(), {.meshAsInstance = cli::isMeshFileSpec(spec.toStdString())});
-    ObjectPositions check(scene);  // an id twice: refused before the document is touched
+    loaded = cli::loadSceneForEditing(spec.toStdString());
+    ObjectPositions check(loaded.scene);  // an id twice: refused before the document is touched
   } catch (const std::exception& e) {
     const QString why = QString::fromUtf8(e.what());
     if (error)
@@ -448,8 +453,9 @@ bool MainWindow::openScene(const QString& spec, QString* error) {
   }
   if (!maybeSave()) return false;
   const bool project = spec.endsWith(".hgrid", Qt::CaseInsensitive);
-  m_document->replace(std::move(scene), project ? QFileInfo(spec).absoluteFilePath() : QString());
+  m_document->replace(std::move(loaded.scene), project ? QFileInfo(spec).absoluteFilePath() : QString());
   if (!spec.startsWith("builtin:")) settings::addRecentFile(spec);
+  m_missingMeshes->showWarnings(spec, loaded.warnings);
   return true;
 }
 

@@ -19,6 +19,7 @@ class QMenu;
 
 namespace hgrid::studio {
 
+class MissingMeshNotice;
 class OutlinerDock;
 class PropertyPanel;
 class SessionHost;
@@ -37,11 +38,14 @@ class MainWindow : public QMainWindow {
   ViewportWidget* viewport() const { return m_viewport; }
   OutlinerDock* outliner() const { return m_outliner; }
   PropertyPanel* propertyPanel() const { return m_panel; }
+  MissingMeshNotice* missingMeshNotice() const { return m_missingMeshes; }
   QAction* action(const QString& name) const;  // by objectName, for tests
 
   // Opens SCENE (a project, a mesh file, builtin:NAME) in place of the
   // document, asking about unsaved changes first. On failure the document is
   // untouched and `error` (when given) gets why; otherwise a dialog says it.
+  // A project's missing or unreadable meshes open as placeholders, named in
+  // a non-modal warning (missingMeshNotice()).
   bool openScene(const QString& spec, QString* error = nullptr);
   // Imports a mesh file as one instance at the camera's target, an undo
   // step; on failure nothing changes and `error` (or a dialog) says why.
@@ -77,6 +81,7 @@ class MainWindow : public QMainWindow {
   PropertyPanel* m_panel = nullptr;
   QLabel* m_status = nullptr;
   QLabel* m_error = nullptr;
+  MissingMeshNotice* m_missingMeshes = nullptr;
   QDockWidget* m_history = nullptr;
   QMenu* m_recentMenu = nullptr;
   QMenu* m_levelMenu = nullptr;

@@ -5,7 +5,8 @@
 // until the frame has N samples per pixel (8 by default) at the viewport's
 // size, grabs the whole window into FILE and exits 0; it exits 1 with a
 // message when the scene cannot be loaded or no such frame comes within a
-// minute.
+// minute. A project's missing mesh files open as placeholders, each named in
+// a warning (on stderr and in the window).
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QElapsedTimer>
@@ -16,6 +17,7 @@
 #include <memory>
 
 #include "main_window.h"
+#include "missing_mesh_notice.h"
 #include "scene_loader.h"
 #include "session_host.h"
 #include "viewport_widget.h"
@@ -94,21 +96,21 @@ int main(int argc, char** argv) {
   }
   const bool grabbing = parser.isSet(screenshot);
 
-  hgrid::Scene scene;
+  hgrid::cli::EditableScene loaded;
   QString path;
   try {
-    scene = hgrid::cli::loadSceneSpec(spec.toStdString(),
-                                      {.meshAsInstance = hgrid::cli::isMeshFileSpec(spec.toStdString())});
+    loaded = hgrid::cli::loadSceneForEditing(spec.toStdString());
     if (spec.endsWith(".hgrid", Qt::CaseInsensitive)) path = spec;
   } catch (const std::exception& e) {
     std::cerr << "hgrid-studio: " << e.what() << "\n";
     if (grabbing) return 1;
     QMessageBox::critical(nullptr, "HGrid Studio", QString("Cannot open %1:\n%2").arg(spec, e.what()));
-    scene = hgrid::cli::loadSceneSpec(kDefaultScene);
+    loaded.scene = hgrid::cli::loadSceneSpec(kDefaultScene);
   }
+  for (const std::string& warning : loaded.warnings) std::cerr << "hgrid-studio: warning: " << warning << "\n";
 
   try {
-    hgrid::studio::MainWindow window(std::move(scene), path);
+    hgrid::studio::MainWindow window(std::move(loaded.scene), path);
     if (grabbing) {
       hgrid::RenderOptions options = window.document().renderOptions();
       options.spp = std::max(options.spp, spp);
@@ -116,6 +118,7 @@ int main(int argc, char** argv) {
       scheduleScreenshot(window, parser.value(screenshot), spp);
     }
     window.show();
+    window.missingMeshNotice()->showWarnings(spec, loaded.warnings);
     return app.exec();
   } catch (const std::exception& e) {
     std::cerr << "hgrid-studio: " << e.what() << "\n";
