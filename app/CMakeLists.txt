@@ -60,6 +60,7 @@ add_library(hgrid_studio STATIC
   studio/project_watcher.cpp
   studio/recovery_file.cpp
   studio/recovery_offer.cpp
+  studio/missing_mesh_notice.cpp
 )
 set_target_properties(hgrid_studio PROPERTIES AUTOMOC ON)
 target_include_directories(hgrid_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/studio)

@@ -28,6 +28,7 @@
 #include "io/image_io.h"
 #include "io/project_file.h"
 #include "io/scene_import.h"
+#include "missing_mesh_notice.h"
 #include "render/pinhole_camera.h"
 #include "outliner_dock.h"
 #include "preferences_dialog.h"
@@ -144,6 +145,9 @@ MainWindow::MainWindow(Scene scene, QString filePath, QWidget* parent) : QMainWi
   m_error->setStyleSheet("color: #d04040;");
   statusBar()->addWidget(m_status, 1);
   statusBar()->addPermanentWidget(m_error);
+  m_missingMeshes = new MissingMeshNotice(this);
+  statusBar()->addPermanentWidget(m_missingMeshes);
+  m_missingMeshes->refresh(m_document->scene());
 
   createActions();
   createMenus();
@@ -449,6 +453,7 @@ void MainWindow::onDocumentChanged(const DocumentChange& change) {
     case Kind::Objects:
       m_outliner->model()->setScene(&m_document->scene());
       m_outliner->setSelection(m_document->selection());
+      m_missingMeshes->refresh(m_document->scene());
       break;
     case Kind::ObjectData:
       m_outliner->model()->objectsChanged(change.ids);
@@ -506,12 +511,11 @@ bool MainWindow::openScene(const QString& spec, QString* error) { return loadSce
 
 bool MainWindow::loadScene(const QString& spec, QString* error, bool askAboutChanges) {
   const std::string path = spec.toStdString();
-  const bool meshFile = cli::isMeshFileSpec(path);
-  Scene scene;
+  cli::EditableScene loaded;
   const JobOutcome outcome =
       runInBackground(this, tr("Opening %1…").arg(QFileInfo(spec).fileName()), [&](const JobProgress&) {
-        scene = cli::loadSceneSpec(path, {.meshAsInstance = meshFile});
-        ObjectPositions check(scene);  // an id twice: refused before the document is touched
+        loaded = cli::loadSceneForEditing(path);
+        ObjectPositions check(loaded.scene);  // an id twice: refused before the document is touched
       });
   if (outcome.cancelled) {
     if (error) *error = tr("Opening %1 was cancelled").arg(spec);
@@ -526,18 +530,19 @@ bool MainWindow::loadScene(const QString& spec, QString* error, bool askAboutCha
     return false;
   }
   if (askAboutChanges && !maybeSave()) return false;
-  if (meshFile) scene.settings.accel = m_preferences.defaultStructure;
-  m_document->replace(std::move(scene), isProjectFile(spec) ? QFileInfo(spec).absoluteFilePath() : QString());
+  if (cli::isMeshFileSpec(path)) loaded.scene.settings.accel = m_preferences.defaultStructure;
+  m_document->replace(std::move(loaded.scene), isProjectFile(spec) ? QFileInfo(spec).absoluteFilePath() : QString());
   if (!spec.startsWith("builtin:")) settings::addRecentFile(spec);
+  m_missingMeshes->showWarnings(spec, loaded.warnings);
   return true;
 }
 
 bool MainWindow::recover(Leftover& leftover, QString* error) {
-  Scene scene;
+  LoadedProject loaded;
   const JobOutcome outcome =
       runInBackground(this, tr("Recovering %1…").arg(leftover.info.displayName), [&](const JobProgress&) {
-        scene = loadRecoveredScene(leftover.info);
-        ObjectPositions check(scene);
+        loaded = loadRecoveredScene(leftover.info);
+        ObjectPositions check(loaded.scene);
       });
   if (!outcome.succeeded()) {
     const QString why = outcome.error ? errorMessage(outcome.error) : tr("cancelled");
@@ -548,9 +553,10 @@ bool MainWindow::recover(Leftover& leftover, QString* error) {
     return false;
   }
   if (!maybeSave()) return false;
-  m_document->replace(std::move(scene), leftover.info.originalPath);
+  m_document->replace(std::move(loaded.scene), leftover.info.originalPath);
   m_document->markModified();  // it differs from its file, if it has one
   m_autosaver->adopt(leftover.info, std::move(leftover.lock));
+  m_missingMeshes->showWarnings(leftover.info.displayName, loaded.warnings);
   return true;
 }
 

@@ -9,7 +9,6 @@
 #include <QSaveFile>
 #include <QStandardPaths>
 
-#include "io/project_file.h"
 
 namespace hgrid::studio {
 
@@ -96,10 +95,10 @@ RecoveryInfo readRecoveryInfo(const QString& file) {
   return info;
 }
 
-Scene loadRecoveredScene(const RecoveryInfo& info) {
+LoadedProject loadRecoveredScene(const RecoveryInfo& info) {
   const std::string project = readRoot(info.file).value("project").toString().toStdString();
   try {
-    return parseProject(project, projectBase(info));
+    return parseProject(project, projectBase(info), {.missingMeshes = MissingMeshes::Placeholder});
   } catch (const std::exception& e) {
     fail(info.file, QString::fromUtf8(e.what()));
   }

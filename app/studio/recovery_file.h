@@ -21,6 +21,7 @@
 
 #include <stdexcept>
 
+#include "io/project_file.h"
 #include "scene/scene.h"
 
 namespace hgrid::studio {
@@ -57,8 +58,9 @@ void writeRecoveryFile(const RecoveryInfo& info, const Scene& scene, const QDate
 // for a file that is not one.
 RecoveryInfo readRecoveryInfo(const QString& file);
 
-// The scene a recovery file holds, meshes imported; throws RecoveryError or
-// what the project loader throws (naming the recovery file).
-Scene loadRecoveredScene(const RecoveryInfo& info);
+// The scene a recovery file holds, meshes imported, a missing or unreadable
+// one as a placeholder with a warning (as the studio opens projects);
+// throws RecoveryError naming the recovery file.
+LoadedProject loadRecoveredScene(const RecoveryInfo& info);
 
 }  // namespace hgrid::studio

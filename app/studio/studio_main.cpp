@@ -6,10 +6,11 @@
 // until the frame has N samples per pixel (8 by default) at the viewport's
 // size, grabs the whole window into FILE and exits 0 (offering nothing); it
 // exits 1 with a message when the scene cannot be loaded or no such frame
-// comes within a minute. --autosave-interval overrides the preference for
-// this run. The hidden --test-move-objects N is the recovery test's hook: it
-// moves each of the first N objects by +1 along x, one undo step each, and
-// says so on stdout.
+// comes within a minute. A project's missing mesh files open as
+// placeholders, each named in a warning (on stderr and in the window).
+// --autosave-interval overrides the preference for this run. The hidden
+// --test-move-objects N is the recovery test's hook: it moves each of the
+// first N objects by +1 along x, one undo step each, and says so on stdout.
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QElapsedTimer>
@@ -23,6 +24,7 @@
 #include "document_commands.h"
 #include "autosaver.h"
 #include "main_window.h"
+#include "missing_mesh_notice.h"
 #include "recovery_offer.h"
 #include "scene_loader.h"
 #include "session_host.h"
@@ -134,21 +136,21 @@ int main(int argc, char** argv) {
     }
   }
 
-  hgrid::Scene scene;
+  hgrid::cli::EditableScene loaded;
   QString path;
   try {
-    scene = hgrid::cli::loadSceneSpec(spec.toStdString(),
-                                      {.meshAsInstance = hgrid::cli::isMeshFileSpec(spec.toStdString())});
+    loaded = hgrid::cli::loadSceneForEditing(spec.toStdString());
     if (spec.endsWith(".hgrid", Qt::CaseInsensitive)) path = spec;
   } catch (const std::exception& e) {
     std::cerr << "hgrid-studio: " << e.what() << "\n";
     if (grabbing) return 1;
     QMessageBox::critical(nullptr, "HGrid Studio", QString("Cannot open %1:\n%2").arg(spec, e.what()));
-    scene = hgrid::cli::loadSceneSpec(kDefaultScene);
+    loaded.scene = hgrid::cli::loadSceneSpec(kDefaultScene);
   }
+  for (const std::string& warning : loaded.warnings) std::cerr << "hgrid-studio: warning: " << warning << "\n";
 
   try {
-    hgrid::studio::MainWindow window(std::move(scene), path);
+    hgrid::studio::MainWindow window(std::move(loaded.scene), path);
     if (grabbing) {
       hgrid::RenderOptions options = window.document().renderOptions();
       options.spp = std::max(options.spp, spp);
@@ -157,6 +159,7 @@ int main(int argc, char** argv) {
     }
     if (autosaveSeconds) window.autosaver().setIntervalSeconds(*autosaveSeconds);
     window.show();
+    window.missingMeshNotice()->showWarnings(spec, loaded.warnings);
     if (!grabbing)
       QTimer::singleShot(0, &window, [&window] {
         hgrid::studio::offerLeftovers(window, [&window](const hgrid::studio::Leftover& leftover) {

@@ -93,7 +93,7 @@ TEST_CASE("recovery: the autosave writes only when modified and goes when clean 
     const RecoveryInfo info = readRecoveryInfo(file);
     CHECK(info.objects == qint64(s.doc().scene().objects.size()));
     CHECK(info.originalPath.isEmpty());
-    CHECK(loadRecoveredScene(info) == s.doc().scene());
+    CHECK(loadRecoveredScene(info).scene == s.doc().scene());
 
     s.doc().undoStack()->undo();  // back to the state on disk (none): nothing to recover
     CHECK_FALSE(QFile::exists(file));
@@ -121,7 +121,7 @@ TEST_CASE("recovery: the autosave writes only when modified and goes when clean 
   std::cout << "recovery: an autosave of the sphereflake (" << flake.objects.size() << " objects, "
             << QFileInfo(big.file).size() / 1024 << " KiB): copy " << copyMs << " ms on the GUI thread, write "
             << clock.elapsed() << " ms on the autosave's\n";
-  CHECK(loadRecoveredScene(readRecoveryInfo(big.file)) == flake);
+  CHECK(loadRecoveredScene(readRecoveryInfo(big.file)).scene == flake);
   QFile::remove(big.file);
 }
 
@@ -162,7 +162,7 @@ TEST_CASE("recovery: a studio killed with SIGKILL after an autosave is recovered
     const QStringList files = QDir(folderPath).entryList({"*.hgrid-recovery"}, QDir::Files);
     if (files.size() != 1) return false;
     try {
-      return loadRecoveredScene(readRecoveryInfo(QDir(folderPath).filePath(files.front()))) == expected;
+      return loadRecoveredScene(readRecoveryInfo(QDir(folderPath).filePath(files.front()))).scene == expected;
     } catch (const std::exception&) {
       return false;  // read between the save's steps
     }
