@@ -62,7 +62,7 @@ bool Autosaver::claimFile() {
   try {
     folder = recoveryFolder();
   } catch (const std::exception& e) {
-    Q_EMIT failed(QString::fromUtf8(e.what()));
+    Q_EMIT failed(tr("Autosave failed: %1").arg(QString::fromUtf8(e.what())));
     return false;
   }
   for (int attempt = 0; attempt < kMaxNameAttempts; ++attempt) {
@@ -77,7 +77,7 @@ bool Autosaver::claimFile() {
     m_info = {file, m_document.filePath(), m_document.displayName(), {}, 0};
     return true;
   }
-  Q_EMIT failed(tr("No free recovery file name for %1 in %2").arg(m_document.displayName(), folder));
+  Q_EMIT failed(tr("Autosave failed: no free recovery file name for %1 in %2").arg(m_document.displayName(), folder));
   return false;
 }
 
