@@ -36,7 +36,6 @@ add_executable(hgrid
   bench/bench_command.cpp
   bench/bench_context.cpp
   bench/bench_suites.cpp
-  bench/ray_batches.cpp
 )
 # Every benchmark suite is one file that registers itself (bench/bench_suites.h).
 file(GLOB HGRID_BENCH_SUITES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/suite_*.cpp)

@@ -72,8 +72,8 @@ AccelKind parseKind(const std::string& name, std::string_view option) {
 std::vector<AccelKind> parseAccelList(const std::string& text, AccelKind oracle) {
   std::vector<AccelKind> kinds;
   if (text == "all") {
-    for (AccelKind k : allAccelKinds())
-      if (k != oracle && k != AccelKind::Brute) kinds.push_back(k);
+    for (AccelKind k : comparedAccelKinds())
+      if (k != oracle) kinds.push_back(k);
     return kinds;
   }
   for (const std::string& name : splitList(text)) {
@@ -106,13 +106,6 @@ CheckOptions parseCheckOptions(const ParsedArgs& args) {
   if (args.has("--threads")) o.threads = args.unsignedOr("--threads", 0, 1, 4096);
   o.asInstance = args.has("--as-instance");
   return o;
-}
-
-// Where Embree answers, on either side, its own sphere and triangle kernels
-// differ from ours by more than rounding (hit_check.h).
-Tolerance toleranceBetween(AccelKind oracle, AccelKind checked) {
-  if (oracle == AccelKind::Embree) return checked == AccelKind::Embree ? kBruteTolerance : kEmbreeOracleTolerance;
-  return checked == AccelKind::Embree ? kEmbreeTolerance : kBruteTolerance;
 }
 
 double millisecondsSince(std::chrono::steady_clock::time_point start) {

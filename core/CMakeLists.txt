@@ -31,6 +31,7 @@ add_library(hgrid_core STATIC
   scene/scene_edit.cpp
   render/film.cpp
   render/tracer.cpp
+  render/ray_batch.cpp
   render/progressive_renderer.cpp
   render/session_edit.cpp
   render/session_world.cpp

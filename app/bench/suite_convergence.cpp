@@ -24,12 +24,11 @@
 #include <map>
 #include <optional>
 #include <sstream>
-#include <thread>
 
 #include "accel/hit_check.h"
 #include "accel/ray_families.h"
 #include "bench/bench_suites.h"
-#include "bench/ray_batches.h"
+#include "render/ray_batch.h"
 
 namespace hgrid::bench {
 
@@ -164,8 +163,6 @@ std::string formatted(double value, int precision = 3) {
   return out.str();
 }
 
-Tolerance toleranceFor(AccelKind kind) { return kind == AccelKind::Embree ? kEmbreeTolerance : kBruteTolerance; }
-
 double rate(std::uint64_t count, std::uint64_t rays) { return rays ? double(count) / double(rays) : 0.0; }
 
 struct SceneCase {
@@ -181,9 +178,8 @@ struct Totals {
 BenchReport runConvergenceSuite(const BenchContext& context) {
   BenchReport report("convergence");
   const Sizes sizes = sizesFor(context);
-  const std::vector<AccelKind> kinds{AccelKind::Grid, AccelKind::InteractiveGrid, AccelKind::HierarchicalGrid,
-                                     AccelKind::Bvh, AccelKind::Embree};
-  const int threads = int(std::max(1u, std::thread::hardware_concurrency()));
+  const std::vector<AccelKind>& kinds = comparedAccelKinds();  // Embree last
+  const int threads = resolveThreads(0);  // every core
   std::map<AccelKind, Totals> totals;
 
   for (const SceneCase& sceneCase : {SceneCase{"sphereflake", "builtin:sphereflake", sizes.sphereflakeSpp},
@@ -314,7 +310,7 @@ BenchReport runConvergenceSuite(const BenchContext& context) {
     const std::vector<Timing> timings = timeInterleaved(jobs, context.repeats());
 
     for (std::size_t k = 0; k < kinds.size(); ++k) {
-      const CheckReport check = checkAgainstAnswers(scene.geometry(), answers, *accels[k], rays, toleranceFor(kinds[k]));
+      const CheckReport check = checkAgainstAnswers(scene.geometry(), answers, *accels[k], rays, toleranceBetween(AccelKind::Brute, kinds[k]));
       const double mrays = mraysPerSecond(primary.size(), timings[k].median());
       const std::string name(accelName(kinds[k]));
       report.addRow({{"table", "accuracy"},

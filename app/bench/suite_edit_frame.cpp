@@ -19,12 +19,11 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
-#include <thread>
 
 #include "accel/random_edits.h"
 #include "accel/ray_families.h"
 #include "bench/bench_suites.h"
-#include "bench/ray_batches.h"
+#include "render/ray_batch.h"
 
 namespace hgrid::bench {
 
@@ -102,7 +101,7 @@ std::string headlineSuffix(std::size_t k) { return k == 1 ? "k1" : std::to_strin
 
 BenchReport runEditFrameSuite(const BenchContext& context) {
   BenchReport report("edit-frame");
-  const int threads = int(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = resolveThreads(0);  // every core
   const int warmup = context.quick ? 1 : 2;
   const int frames = context.quick ? 9 : 21;
 

@@ -7,7 +7,7 @@
 #include <utility>
 
 #include "bench/bench_suites.h"
-#include "bench/ray_batches.h"
+#include "render/ray_batch.h"
 
 namespace hgrid::bench {
 
@@ -30,13 +30,12 @@ const char* kindName(bool shadow) { return shadow ? "shadow" : "primary"; }
 BenchReport runEmbreeSuite(const BenchContext& context) {
   BenchReport report("embree");
   const int side = context.quick ? 256 : 512;
-  const std::vector<AccelKind> kinds{AccelKind::Grid, AccelKind::InteractiveGrid, AccelKind::HierarchicalGrid,
-                                     AccelKind::Bvh, AccelKind::Embree};
+  const std::vector<AccelKind>& kinds = comparedAccelKinds();  // Embree last
   for (const SceneCase& sceneCase : sceneCases(context)) {
     const LoadedScene scene = loadBenchScene(sceneCase.spec);
     std::vector<std::unique_ptr<Accelerator>> accels;
     for (AccelKind kind : kinds) accels.push_back(buildAccel(kind, scene.geometry()));
-    const RayBatch batch = makeRayBatch(scene, *accels.back(), side, side);
+    const RayBatch batch = makeRayBatch(scene.scene, *scene.view, *accels.back(), scene.scene.camera, side, side);
     context.log << "  " << sceneCase.label << ": " << batch.primary.size() << " primary, " << batch.shadow.size()
                 << " shadow rays\n";
 

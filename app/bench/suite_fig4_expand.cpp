@@ -62,8 +62,7 @@ BenchReport runFig4ExpandSuite(const BenchContext& context) {
 
   LoadedScene scene = loadBenchScene("builtin:triangles-expanding");
   const std::vector<Mover> moving = movers(scene);
-  const std::vector<AccelKind> kinds{AccelKind::Grid, AccelKind::InteractiveGrid, AccelKind::HierarchicalGrid,
-                                     AccelKind::Bvh, AccelKind::Embree};
+  const std::vector<AccelKind>& kinds = comparedAccelKinds();
   std::vector<std::unique_ptr<Accelerator>> accels;
   std::vector<std::function<void()>> renders;
   for (AccelKind kind : kinds) {

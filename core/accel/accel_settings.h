@@ -17,6 +17,10 @@ enum class AccelKind { Brute, Grid, InteractiveGrid, HierarchicalGrid, Bvh, Embr
 std::string_view accelName(AccelKind kind);
 std::optional<AccelKind> parseAccelKind(std::string_view name);
 const std::vector<AccelKind>& allAccelKinds();
+// Every structure but brute force, the oracle they are checked against: what
+// `hgrid check` checks by default, the benchmarks set side by side and the
+// studio compares. In the order of allAccelKinds, so Embree comes last.
+const std::vector<AccelKind>& comparedAccelKinds();
 
 // How the Embree adapter hands edits to Embree (embree_accel.h says what
 // Embree does in each): rebuild the flat geometries, refit them, or give

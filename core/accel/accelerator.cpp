@@ -56,4 +56,14 @@ const std::vector<AccelKind>& allAccelKinds() {
   return kinds;
 }
 
+const std::vector<AccelKind>& comparedAccelKinds() {
+  static const std::vector<AccelKind> kinds = [] {
+    std::vector<AccelKind> v;
+    for (AccelKind kind : allAccelKinds())
+      if (kind != AccelKind::Brute) v.push_back(kind);
+    return v;
+  }();
+  return kinds;
+}
+
 }  // namespace hgrid

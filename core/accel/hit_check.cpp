@@ -150,6 +150,11 @@ std::string describeRay(const Ray& r) {
   return s.str();
 }
 
+Tolerance toleranceBetween(AccelKind oracle, AccelKind checked) {
+  if (oracle == AccelKind::Embree) return checked == AccelKind::Embree ? kBruteTolerance : kEmbreeOracleTolerance;
+  return checked == AccelKind::Embree ? kEmbreeTolerance : kBruteTolerance;
+}
+
 std::vector<Answer> closestHits(const Accelerator& accel, std::span<const Ray> rays) {
   std::vector<Answer> answers(rays.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rays.size(), 256), [&](const auto& range) {

@@ -45,6 +45,10 @@ inline constexpr Tolerance kBruteTolerance{1e-5f, ForeignKernels::None};  // sam
 inline constexpr Tolerance kEmbreeTolerance{2e-4f, ForeignKernels::Checked};      // Embree checked against ours
 inline constexpr Tolerance kEmbreeOracleTolerance{2e-4f, ForeignKernels::Oracle};  // ours checked against Embree
 
+// The tolerance for `checked` against `oracle` (brute or embree): Embree's
+// on either side, unless both are Embree.
+Tolerance toleranceBetween(AccelKind oracle, AccelKind checked);
+
 struct Answer {
   bool hit = false;
   Hit data;

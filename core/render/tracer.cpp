@@ -51,11 +51,8 @@ glm::vec3 Tracer::lightFrom(const SurfacePoint& s, const glm::vec3& origin, cons
   const glm::vec3 wi = toLight / std::sqrt(distance2);
   const float cosTheta = glm::dot(s.normal, wi);
   if (cosTheta <= 0.0f) return glm::vec3(0.0f);
-  const glm::vec3 shadowPath = target - origin;
-  const float shadowLength = glm::length(shadowPath);
   ++t_raysTraced;
-  if (m_accel.occluded(Ray{origin, shadowPath / shadowLength, 0.0f, shadowLength * (1.0f - kShadowRayShortening)}))
-    return glm::vec3(0.0f);
+  if (m_accel.occluded(shadowRayTo(origin, target))) return glm::vec3(0.0f);
 
   const Material& m = *s.material;
   const glm::vec3 irradiance = intensity * (falloff ? cosTheta / distance2 : cosTheta);

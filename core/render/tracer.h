@@ -24,6 +24,7 @@
 
 #include <cstdint>
 
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 #include "accel/accelerator.h"
@@ -37,6 +38,13 @@ namespace hgrid {
 // Far above float rounding of the hit distance (~1e-7 relative), far below
 // any gap a scene would model between a light and an occluder.
 inline constexpr float kShadowRayShortening = 1e-4f;
+
+// The shadow ray from `origin` (the offset hit point) to a light point `target`.
+inline Ray shadowRayTo(const glm::vec3& origin, const glm::vec3& target) {
+  const glm::vec3 path = target - origin;
+  const float length = glm::length(path);
+  return Ray{origin, path / length, 0.0f, length * (1.0f - kShadowRayShortening)};
+}
 
 struct TraceOptions {
   int maxDepth = 5;                 // mirror bounces after the primary hit

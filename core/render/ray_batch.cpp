@@ -1,7 +1,10 @@
-#include "bench/ray_batches.h"
+#include "render/ray_batch.h"
 
+#include <algorithm>
 #include <atomic>
+#include <thread>
 
+#include <glm/geometric.hpp>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -10,7 +13,7 @@
 #include "math/float_util.h"
 #include "render/tracer.h"
 
-namespace hgrid::bench {
+namespace hgrid {
 
 namespace {
 
@@ -19,7 +22,7 @@ constexpr std::size_t kRaysPerTask = 1024;
 template <class PerRay>
 std::size_t countInParallel(std::span<const Ray> rays, int threads, PerRay&& perRay) {
   std::atomic<std::size_t> total{0};
-  tbb::task_arena arena(threads);
+  tbb::task_arena arena(resolveThreads(threads));
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rays.size(), kRaysPerTask),
                       [&](const tbb::blocked_range<std::size_t>& range) {
@@ -33,24 +36,27 @@ std::size_t countInParallel(std::span<const Ray> rays, int threads, PerRay&& per
 
 }  // namespace
 
-RayBatch makeRayBatch(const LoadedScene& scene, const Accelerator& reference, int width, int height) {
-  const Camera& camera = scene.scene.camera;
+RayBatch makeRayBatch(const Scene& scene, const SceneGeometryView& view, const Accelerator& reference,
+                      const Camera& camera, int width, int height) {
   RayBatch batch;
   batch.primary = cameraRays(camera.from, camera.at, camera.up, camera.fovDegrees, width, height);
-  const Tracer tracer(scene.scene, *scene.view, reference);
+  const Tracer tracer(scene, view, reference);
   for (const Ray& ray : batch.primary) {
     Hit hit;
     if (!reference.intersect(ray, hit)) continue;
     const SurfacePoint surface = tracer.surfaceAt(ray, hit);
     const glm::vec3 origin = offsetRayOrigin(surface.position, surface.normal);
-    for (const PointLight& light : scene.scene.pointLights) {
+    for (const PointLight& light : scene.pointLights) {
       const glm::vec3 toLight = light.position - origin;
-      const float distance = glm::length(toLight);
-      if (!(distance > 0.0f) || glm::dot(toLight, surface.normal) <= 0.0f) continue;
-      batch.shadow.push_back(Ray{origin, toLight / distance, 0.0f, distance * (1.0f - kShadowRayShortening)});
+      if (!(glm::length(toLight) > 0.0f) || glm::dot(toLight, surface.normal) <= 0.0f) continue;
+      batch.shadow.push_back(shadowRayTo(origin, light.position));
     }
   }
   return batch;
+}
+
+int resolveThreads(int threads) {
+  return threads > 0 ? threads : int(std::max(1u, std::thread::hardware_concurrency()));
 }
 
 std::size_t traceClosest(const Accelerator& accel, std::span<const Ray> rays, int threads) {
@@ -64,4 +70,4 @@ std::size_t traceOccluded(const Accelerator& accel, std::span<const Ray> rays, i
   return countInParallel(rays, threads, [&](const Ray& ray) { return std::size_t(accel.occluded(ray)); });
 }
 
-}  // namespace hgrid::bench
+}  // namespace hgrid

@@ -1,0 +1,42 @@
+// The rays a throughput measurement fires, the same for every structure:
+// one primary ray per pixel centre of a camera, and for each primary hit one
+// shadow ray to each point light (from the offset hit point, as the renderer
+// starts them), with the tracing loops that time them on a chosen number of
+// threads. `hgrid bench embree` and the studio's structure comparison
+// (structure_comparison.h) both fire these, so their Mrays/s can agree.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "accel/accelerator.h"
+#include "math/ray.h"
+#include "scene/scene.h"
+#include "scene/scene_shapes.h"
+
+namespace hgrid {
+
+struct RayBatch {
+  std::vector<Ray> primary;
+  std::vector<Ray> shadow;
+};
+
+// The camera's width x height primary rays, and shadow rays from the hits of
+// `reference` (any correct structure over `view`'s geometry) to the scene's
+// point lights, in pixel order. Area lights get none.
+RayBatch makeRayBatch(const Scene& scene, const SceneGeometryView& view, const Accelerator& reference,
+                      const Camera& camera, int width, int height);
+
+// The threads `threads` asks for: itself, or every core for 0.
+int resolveThreads(int threads);
+
+// Closest hits / any hits of every ray, tile-parallel on `threads` threads
+// (0: every core). Returns the number of hits, so the work cannot be
+// optimised away.
+std::size_t traceClosest(const Accelerator& accel, std::span<const Ray> rays, int threads);
+std::size_t traceOccluded(const Accelerator& accel, std::span<const Ray> rays, int threads);
+
+// Rays per second in millions from a median time.
+inline double mraysPerSecond(std::size_t rays, double seconds) { return double(rays) / seconds * 1e-6; }
+
+}  // namespace hgrid
