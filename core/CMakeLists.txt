@@ -32,6 +32,7 @@ add_library(hgrid_core STATIC
   render/film.cpp
   render/tracer.cpp
   render/ray_batch.cpp
+  render/structure_comparison.cpp
   render/progressive_renderer.cpp
   render/session_edit.cpp
   render/session_world.cpp

@@ -34,6 +34,7 @@ add_executable(hgrid_core_tests
   render/test_tracer.cpp
   render/test_progressive.cpp
   render/test_image_io.cpp
+  render/test_structure_comparison.cpp
 )
 target_link_libraries(hgrid_core_tests PRIVATE hgrid_core Catch2::Catch2 hgrid_warnings)
 target_include_directories(hgrid_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
