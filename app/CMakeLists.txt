@@ -53,6 +53,8 @@ add_library(hgrid_studio STATIC
   studio/session_host.cpp
   studio/main_window.cpp
   studio/studio_settings.cpp
+  studio/comparison_runner.cpp
+  studio/structure_comparison_dock.cpp
 )
 set_target_properties(hgrid_studio PROPERTIES AUTOMOC ON)
 target_include_directories(hgrid_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/studio)

@@ -30,6 +30,7 @@
 #include "scene/builtin_scenes.h"
 #include "scene_loader.h"
 #include "session_host.h"
+#include "structure_comparison_dock.h"
 #include "studio_settings.h"
 #include "viewport_widget.h"
 
@@ -108,6 +109,10 @@ MainWindow::MainWindow(Scene scene, QString filePath, QWidget* parent) : QMainWi
   history->setEmptyLabel(tr("<opened>"));
   m_history->setWidget(history);
   addDockWidget(Qt::RightDockWidgetArea, m_history);
+  m_comparison = new StructureComparisonDock(
+      [this] { return comparisonRequestOf(*m_document, m_host->latestFrame().get()); }, this);
+  addDockWidget(Qt::BottomDockWidgetArea, m_comparison);
+  m_comparison->hide();  // Tools > Compare Structures… shows it
 
   m_status = new QLabel(this);
   m_status->setObjectName("statusText");
@@ -134,6 +139,7 @@ MainWindow::~MainWindow() {
   // is still whole (a field losing focus may still commit an edit), and the
   // document's last signals (the undo stack's, as it is cleared) find nobody.
   m_document->setPoster({});
+  delete m_comparison;  // cancels and joins a comparison running
   m_host.reset();
   delete m_history;
   delete m_panel;
@@ -238,6 +244,11 @@ void MainWindow::createActions() {
   make(
       "controls", tr("&Controls"), [this] { showControls(); },
       standardKeys(QKeySequence::HelpContents, QKeySequence(Qt::Key_F1)));
+  make("compareStructures", tr("Compare &Structures…"), [this] {
+    m_comparison->show();
+    m_comparison->raise();
+    m_comparison->run();
+  });
   make("about", tr("&About HGrid Studio"), [this] {
     QMessageBox::about(this, tr("About HGrid Studio"),
                        tr("<b>HGrid Studio</b><p>A scene editor whose viewport is a progressive CPU ray tracer on "
@@ -292,6 +303,9 @@ void MainWindow::createMenus() {
   view->addAction(m_panel->toggleViewAction());
   view->addAction(m_history->toggleViewAction());
   view->addAction(overlays->toggleViewAction());
+
+  QMenu* tools = menuBar()->addMenu(tr("&Tools"));
+  tools->addAction(action("compareStructures"));
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(action("controls"));

@@ -22,6 +22,7 @@ namespace hgrid::studio {
 class OutlinerDock;
 class PropertyPanel;
 class SessionHost;
+class StructureComparisonDock;
 class ViewportWidget;
 
 class MainWindow : public QMainWindow {
@@ -78,6 +79,7 @@ class MainWindow : public QMainWindow {
   QLabel* m_status = nullptr;
   QLabel* m_error = nullptr;
   QDockWidget* m_history = nullptr;
+  StructureComparisonDock* m_comparison = nullptr;
   QMenu* m_recentMenu = nullptr;
   QMenu* m_levelMenu = nullptr;
   QActionGroup* m_levelGroup = nullptr;

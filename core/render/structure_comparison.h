@@ -36,7 +36,7 @@ struct ComparisonRequest {
   std::vector<SceneObjectId> moved;    // the objects whose update is timed (the selection)
   int threads = 0;                     // tracing threads; 0 = every core
   int repeats = 3;                     // timed runs after one warm-up; each figure is their median
-  std::uint64_t oracleBudget = 400'000'000;  // object tests brute force may spend on the check
+  std::uint64_t oracleBudget = 200'000'000;  // object tests brute force may spend on the check (~2 s)
 };
 
 // What a run fires, known before the first structure is measured.

@@ -59,6 +59,6 @@ std::vector<AccelConfig> structuresUnderTest() {
   return configs;
 }
 
-Tolerance toleranceFor(AccelKind kind) { return kind == AccelKind::Embree ? kEmbreeTolerance : kBruteTolerance; }
+Tolerance toleranceFor(AccelKind kind) { return toleranceBetween(AccelKind::Brute, kind); }
 
 }  // namespace hgrid::test

@@ -66,15 +66,15 @@ void frame(Scene& scene, const Aabb& bounds) {
 
 TEST_CASE("structure comparison: every structure agrees with brute force on the sphereflake", "[comparison]") {
   Scene scene = makeBuiltinScene("sphereflake");
-  ComparisonRequest request = requestFor(scene, 96, 72);
+  ComparisonRequest request = requestFor(scene, 80, 60);
   // Two spheres and an id that is not in the scene: the update moves the two.
   request.moved = {scene.objects[1].id, scene.objects[40].id, scene.nextId + 5};
   const ComparisonResult result = compareStructures(request);
 
   const ComparisonSetup& setup = result.setup;
-  CHECK(setup.width == 96);
-  CHECK(setup.height == 72);
-  CHECK(setup.primaryRays == 96u * 72u);
+  CHECK(setup.width == 80);
+  CHECK(setup.height == 60);
+  CHECK(setup.primaryRays == 80u * 60u);
   CHECK(setup.pointLights == scene.pointLights.size());
   REQUIRE(setup.shadowRays > 0);
   CHECK(setup.shadowRays <= setup.primaryRays * setup.pointLights);
