@@ -40,8 +40,7 @@ void ComparisonRunner::launch(ComparisonRequest request) {
     };
     ComparisonCallbacks callbacks;
     callbacks.onSetup = [&](const ComparisonSetup& setup) { toGui([this, setup] { Q_EMIT setupReady(setup); }); };
-    callbacks.onStructure = [&](AccelKind kind) { toGui([this, kind] { Q_EMIT structureStarted(kind); }); };
-    callbacks.onRow = [&](const StructureRow& row) { toGui([this, row] { Q_EMIT rowReady(row); }); };
+    callbacks.onProgress = [&](const ComparisonProgress& p) { toGui([this, p] { Q_EMIT progressed(p); }); };
     callbacks.cancelled = [cancel] { return cancel->load(); };
     std::optional<ComparisonResult> result;
     QString failure;

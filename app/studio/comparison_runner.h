@@ -34,8 +34,7 @@ class ComparisonRunner : public QObject {
  Q_SIGNALS:
   void runStarted();
   void setupReady(const hgrid::ComparisonSetup& setup);
-  void structureStarted(hgrid::AccelKind kind);
-  void rowReady(const hgrid::StructureRow& row);
+  void progressed(const hgrid::ComparisonProgress& progress);
   void runFinished(const hgrid::ComparisonResult& result);  // also when cancelled
   void runFailed(const QString& why);
 

@@ -21,6 +21,7 @@ namespace hgrid::studio {
 namespace {
 
 constexpr int kViewMaxSide = 512;  // the view's rays, at most this many a side: a run takes seconds
+constexpr int kRepeats = 3;         // timed runs of each figure, as bench --quick
 
 // Three significant digits down to microseconds (an hgrid update takes a few).
 QString milliseconds(double ms) {
@@ -29,7 +30,7 @@ QString milliseconds(double ms) {
   return QString::number(ms, 'g', 3);
 }
 QString mrays(double value) { return QString::number(value, 'f', 2); }
-QString mebibytes(std::uint64_t bytes) { return QString::number(double(bytes) / (1024.0 * 1024.0), 'f', 2); }
+QString kibibytes(std::uint64_t bytes) { return QString::number(double(bytes) / 1024.0, 'f', 1); }
 QString count(std::uint64_t n) { return QString::number(n); }
 
 // A CSV field: quoted when it holds a comma, a quote or a line break (RFC 4180).
@@ -49,6 +50,7 @@ ComparisonRequest comparisonRequestOf(const SceneDocument& document, const Frame
   request.height = latest ? latest->image.height : options.height;
   request.maxSide = kViewMaxSide;
   request.moved = document.selection();
+  request.repeats = kRepeats;
   return request;
 }
 
@@ -74,7 +76,7 @@ StructureComparisonDock::StructureComparisonDock(std::function<ComparisonRequest
   m_copy->setObjectName("comparisonCopyCsv");
   m_progress = new QProgressBar(body);
   m_progress->setObjectName("comparisonProgress");
-  m_progress->setRange(0, int(comparedAccelKinds().size()) + 1);  // the rays and brute force, then each structure
+  m_progress->setTextVisible(true);
   controls->addWidget(m_size);
   controls->addWidget(m_run);
   controls->addWidget(m_cancel);
@@ -87,8 +89,18 @@ StructureComparisonDock::StructureComparisonDock(std::function<ComparisonRequest
   m_table = new QTableWidget(0, ColumnCount, body);
   m_table->setObjectName("comparisonTable");
   m_table->setHorizontalHeaderLabels({tr("structure"), tr("build (ms)"), tr("update selection (ms)"),
-                                      tr("primary (Mrays/s)"), tr("shadow (Mrays/s)"), tr("memory (MiB)"),
+                                      tr("primary (Mrays/s)"), tr("shadow (Mrays/s)"), tr("memory (KiB)"),
                                       tr("checked rays"), tr("mismatches"), tr("ambiguous"), tr("ties")});
+  m_table->horizontalHeaderItem(MemoryColumn)
+      ->setToolTip(tr("The structure's own memory (AccelStats::memoryBytes). A mesh's BVH belongs to the mesh, shared "
+                      "by its instances, and is not counted; Embree's figure includes its own copy of the mesh."));
+  m_table->horizontalHeaderItem(UpdateColumn)
+      ->setToolTip(tr("update() of every selected object and commit(), after the objects moved a small step, and "
+                      "again after they moved back: the median."));
+  m_table->horizontalHeaderItem(MismatchColumn)
+      ->setToolTip(tr("Closest hits and any hits that disagree with brute force, by the rule of hgrid check."));
+  m_table->horizontalHeaderItem(AmbiguousColumn)
+      ->setToolTip(tr("Embree only: answers decided by one rounding, where its kernels and ours may both be right."));
   m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
   m_table->setSelectionMode(QAbstractItemView::NoSelection);
   m_table->verticalHeader()->hide();
@@ -103,8 +115,7 @@ StructureComparisonDock::StructureComparisonDock(std::function<ComparisonRequest
   connect(m_copy, &QPushButton::clicked, this, [this] { QGuiApplication::clipboard()->setText(csv()); });
   connect(m_runner, &ComparisonRunner::runStarted, this, &StructureComparisonDock::onRunStarted);
   connect(m_runner, &ComparisonRunner::setupReady, this, &StructureComparisonDock::onSetup);
-  connect(m_runner, &ComparisonRunner::structureStarted, this, &StructureComparisonDock::onStructure);
-  connect(m_runner, &ComparisonRunner::rowReady, this, &StructureComparisonDock::onRow);
+  connect(m_runner, &ComparisonRunner::progressed, this, &StructureComparisonDock::onProgress);
   connect(m_runner, &ComparisonRunner::runFinished, this, &StructureComparisonDock::onFinished);
   connect(m_runner, &ComparisonRunner::runFailed, this, &StructureComparisonDock::onFailed);
   setRunning(false);
@@ -135,8 +146,9 @@ int StructureComparisonDock::rowOf(AccelKind kind) const {
 }
 
 void StructureComparisonDock::onRunStarted() {
-  m_measured = 0;
+  m_progress->setRange(0, 1);
   m_progress->setValue(0);
+  m_progress->setFormat(tr("starting"));
   m_setup->setText(tr("Making the rays and brute force's answers to them…"));
   const auto& kinds = comparedAccelKinds();
   m_table->clearContents();
@@ -148,9 +160,13 @@ void StructureComparisonDock::onRunStarted() {
   setRunning(true);
 }
 
+void StructureComparisonDock::onProgress(const ComparisonProgress& progress) {
+  m_progress->setRange(0, progress.total);
+  m_progress->setValue(progress.done);
+  m_progress->setFormat(QString::fromStdString(progress.step) + " (%p%)");
+}
+
 void StructureComparisonDock::onSetup(const ComparisonSetup& setup) {
-  m_lastSetup = setup;
-  m_progress->setValue(1);
   QString text = tr("%1 × %2 rays: %3 primary + %4 shadow rays to %5 point lights · traced on %6 threads · ")
                      .arg(setup.width)
                      .arg(setup.height)
@@ -169,18 +185,13 @@ void StructureComparisonDock::onSetup(const ComparisonSetup& setup) {
                                 .arg(moved)
                                 .arg(setup.stepLength, 0, 'g', 3)
                           : tr(" · update: nothing selected");
-  text += tr(" · times are medians of the runs after a warm-up");
+  text += tr(" · each time the median of %1 runs after a warm-up, the structures interleaved").arg(setup.repeats);
   m_setup->setText(text);
 }
 
-void StructureComparisonDock::onStructure(AccelKind kind) {
-  if (QTableWidgetItem* item = m_table->item(rowOf(kind), BuildColumn)) item->setText(tr("measuring…"));
-}
-
-void StructureComparisonDock::onRow(const StructureRow& row) {
+void StructureComparisonDock::showRow(const StructureRow& row, const ComparisonSetup& setup) {
   const int r = rowOf(row.kind);
   const auto set = [&](int column, const QString& text) { m_table->item(r, column)->setText(text); };
-  m_progress->setValue(1 + ++m_measured);
   if (!row.failure.empty()) {
     set(BuildColumn, tr("failed: %1").arg(QString::fromUtf8(row.failure.c_str())));
     for (int c = UpdateColumn; c < CheckedColumn; ++c) set(c, tr("—"));
@@ -189,9 +200,9 @@ void StructureComparisonDock::onRow(const StructureRow& row) {
     set(UpdateColumn, row.updateMs ? milliseconds(*row.updateMs) : tr("no selection"));
     set(PrimaryColumn, mrays(row.primaryMrays));
     set(ShadowColumn, row.shadowMrays ? mrays(*row.shadowMrays)
-                      : m_lastSetup.pointLights == 0 ? tr("no point lights")
-                                                     : tr("no shadow rays"));
-    set(MemoryColumn, mebibytes(row.memoryBytes));
+                      : setup.pointLights == 0 ? tr("no point lights")
+                                               : tr("no shadow rays"));
+    set(MemoryColumn, kibibytes(row.memoryBytes));
   }
   set(CheckedColumn, count(row.checkedRays));
   set(MismatchColumn, count(row.mismatches));
@@ -208,9 +219,10 @@ void StructureComparisonDock::onRow(const StructureRow& row) {
 
 void StructureComparisonDock::onFinished(const ComparisonResult& result) {
   if (result.cancelled) {
-    for (int r = 0; r < m_table->rowCount(); ++r)
-      if (m_table->item(r, CheckedColumn)->text().isEmpty()) m_table->item(r, BuildColumn)->setText(tr("cancelled"));
+    m_setup->setText(tr("Cancelled."));
+    m_table->setRowCount(0);
   }
+  for (const StructureRow& row : result.rows) showRow(row, result.setup);
   setRunning(m_runner->busy());
 }
 

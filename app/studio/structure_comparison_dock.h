@@ -1,11 +1,13 @@
 // The structure comparison dock (Tools > Compare Structures…): speed beside
 // error, for the scene as it is and the view as it is shown. Run asks the
 // window for a request (the scene, the latest frame's camera and size, the
-// selection) and hands it to a ComparisonRunner, so the GUI never waits; the
-// table fills in a row per structure as each is measured, in the engine's
-// order (comparedAccelKinds), with build and update times, Mrays/s of primary
-// and shadow rays, memory and the mismatches, ambiguous answers and ties
-// against brute force. A line above the table says what was fired: the ray
+// selection) and hands it to a ComparisonRunner, so the GUI never waits; a
+// progress bar names the step going on (the structures are timed
+// interleaved, so the rows come together at the end), then the table shows
+// a row per structure in the engine's order (comparedAccelKinds): build and
+// update times, Mrays/s of primary and shadow rays, memory, and the
+// mismatches, ambiguous answers and ties against brute force. A line above
+// the table says what was fired: the ray
 // grid (the view's size, at most 512 a side, or the bench's square sizes),
 // the rays, the threads, how much brute force answered and what moved.
 // Copy as CSV puts the table's cells, headers first, on the clipboard.
@@ -66,8 +68,8 @@ class StructureComparisonDock : public QDockWidget {
  private:
   void onRunStarted();
   void onSetup(const ComparisonSetup& setup);
-  void onStructure(AccelKind kind);
-  void onRow(const StructureRow& row);
+  void onProgress(const ComparisonProgress& progress);
+  void showRow(const StructureRow& row, const ComparisonSetup& setup);
   void onFinished(const ComparisonResult& result);
   void onFailed(const QString& why);
   void setRunning(bool running);
@@ -82,8 +84,6 @@ class StructureComparisonDock : public QDockWidget {
   QProgressBar* m_progress = nullptr;
   QLabel* m_setup = nullptr;
   QTableWidget* m_table = nullptr;
-  ComparisonSetup m_lastSetup;
-  int m_measured = 0;
 };
 
 }  // namespace hgrid::studio

@@ -6,15 +6,17 @@
 // same rays compared with brute force by the rule of `hgrid check`
 // (hit_check.h, toleranceBetween), so its figures can be set beside theirs.
 //
-// Each time is the median of a few runs after a warm-up; the rays are traced
-// on the threads asked for. Updating the selection is timed as the structure
-// sees it in the session: the objects set one small step away in the
-// geometry, then update() each and commit() (timed), then back (timed).
-// Brute force tests every object for every ray, so on a large scene it
-// answers only every k-th ray (k chosen to keep it within a budget of object
-// tests); the setup says which. The structures are measured one after the
-// other, one alive at a time, and a caller's cancel flag is polled between
-// timed runs.
+// Timing follows the bench's rule (app/bench/bench_timing.h): every figure
+// is the median of a few runs after a warm-up, and the structures are timed
+// interleaved (run 1 of each, then run 2 of each, ...), so a neighbour's
+// burst, or the viewport rendering beside the comparison, slows all of them
+// alike. The rays are traced on the threads asked for. Updating the
+// selection is timed as the session does it: the objects set one small step
+// away in the geometry, then update() each and commit() (timed), then back
+// (timed). Brute force tests every object on every ray, so on a large scene
+// it answers every k-th ray only (k keeps it within a budget of object
+// tests); the setup says which. A caller's cancel flag is polled between
+// steps.
 #pragma once
 
 #include <cstdint>
@@ -43,6 +45,7 @@ struct ComparisonRequest {
 struct ComparisonSetup {
   int width = 0, height = 0;  // one primary ray per pixel of this grid
   int threads = 0;
+  int repeats = 0;  // timed runs of each figure
   std::uint64_t primaryRays = 0, shadowRays = 0;
   std::uint64_t pointLights = 0;
   std::uint64_t checkStride = 1;  // brute force answered every checkStride-th ray of each kind
@@ -68,15 +71,20 @@ struct StructureRow {
 
 struct ComparisonResult {
   ComparisonSetup setup;
-  std::vector<StructureRow> rows;  // comparedAccelKinds(), in its order
-  bool cancelled = false;          // then rows holds the structures measured before
+  std::vector<StructureRow> rows;  // comparedAccelKinds(), in its order; none when cancelled
+  bool cancelled = false;
+};
+
+// Where a run is: `done` of `total` steps, the one starting now described.
+struct ComparisonProgress {
+  int done = 0, total = 1;
+  std::string step;
 };
 
 // Called on the thread that runs the comparison.
 struct ComparisonCallbacks {
   std::function<void(const ComparisonSetup&)> onSetup;
-  std::function<void(AccelKind)> onStructure;  // about to be measured
-  std::function<void(const StructureRow&)> onRow;
+  std::function<void(const ComparisonProgress&)> onProgress;
   std::function<bool()> cancelled;  // polled between steps
 };
 

@@ -4,8 +4,8 @@
 // bunny (as the studio opens a mesh file: one instance; and as the bench
 // loads it: one object per triangle), with the figures that go with them
 // present; the ray grid is capped, the sample past the oracle's budget is
-// every k-th ray, a cancel stops between structures, and a scene without
-// point lights has no shadow figures.
+// every k-th ray, progress counts its steps, a cancel stops the run, and a
+// scene without point lights has no shadow figures.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -82,6 +82,7 @@ TEST_CASE("structure comparison: every structure agrees with brute force on the 
   CHECK(setup.checkedRays == setup.primaryRays + setup.shadowRays);
   CHECK(setup.moved == 2);
   CHECK(setup.threads >= 1);
+  CHECK(setup.repeats == 1);
   requireAllAgree(result);
   for (const StructureRow& row : result.rows) {
     INFO(accelName(row.kind));
@@ -165,15 +166,30 @@ TEST_CASE("structure comparison: without point lights there are no shadow rays, 
   }
 }
 
-TEST_CASE("structure comparison: a cancel stops between structures and keeps the rows measured", "[comparison]") {
-  int rows = 0;
+TEST_CASE("structure comparison: progress counts every step; a cancel stops the run", "[comparison]") {
+  const ComparisonRequest request = requestFor(makeBuiltinScene("sphereflake:2"), 32, 32);
+  std::vector<ComparisonProgress> steps;
   ComparisonCallbacks callbacks;
-  callbacks.onRow = [&](const StructureRow&) { ++rows; };
-  callbacks.cancelled = [&] { return rows >= 2; };
-  const ComparisonResult result = compareStructures(requestFor(makeBuiltinScene("sphereflake:2"), 32, 32), callbacks);
-  CHECK(result.cancelled);
-  CHECK(result.rows.size() == 2);
-  CHECK(rows == 2);
+  callbacks.onProgress = [&](const ComparisonProgress& p) { steps.push_back(p); };
+  SECTION("a whole run reports steps 0 .. total - 1, once each") {
+    const ComparisonResult result = compareStructures(request, callbacks);
+    requireAllAgree(result);
+    REQUIRE(!steps.empty());
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+      INFO(steps[i].step);
+      CHECK(steps[i].done == int(i));
+      CHECK(steps[i].total == steps.back().total);
+      CHECK(!steps[i].step.empty());
+    }
+    CHECK(int(steps.size()) == steps.back().total);
+  }
+  SECTION("cancelled after three steps: no rows") {
+    callbacks.cancelled = [&] { return steps.size() >= 3; };
+    const ComparisonResult result = compareStructures(request, callbacks);
+    CHECK(result.cancelled);
+    CHECK(result.rows.empty());
+    CHECK(steps.size() == 3);
+  }
 }
 
 TEST_CASE("structure comparison: bad requests are refused with the reason", "[comparison]") {

@@ -10,6 +10,7 @@
 #include <QClipboard>
 #include <QGuiApplication>
 #include <QLabel>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QTableWidget>
 #include <QTest>
@@ -177,7 +178,10 @@ TEST_CASE("comparison dock: closing the window during a run cancels it", "[studi
     ComparisonStudio s(makeBuiltinScene("sphereflake"));
     s.window.action("compareStructures")->trigger();
     REQUIRE(s.dock()->running());
-    REQUIRE(waitFor([&] { return s.cell(0, StructureComparisonDock::BuildColumn) == "measuring…"; }, kRunTimeout));
+    // Past the rays and brute force: building and tracing.
+    const auto* progress = s.window.findChild<QProgressBar*>("comparisonProgress");
+    REQUIRE(waitFor([&] { return progress->value() >= 2; }, kRunTimeout));
+    REQUIRE(s.dock()->running());
     s.window.close();
   }  // the window goes with the run still going: its destructor cancels and joins
   SUCCEED("the window closed during a run");
