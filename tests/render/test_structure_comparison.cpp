@@ -166,7 +166,7 @@ TEST_CASE("structure comparison: without point lights there are no shadow rays, 
   }
 }
 
-TEST_CASE("structure comparison: progress counts every step; a cancel stops the run", "[comparison]") {
+TEST_CASE("structure comparison: progress counts every step and a cancel stops the run", "[comparison]") {
   const ComparisonRequest request = requestFor(makeBuiltinScene("sphereflake:2"), 32, 32);
   std::vector<ComparisonProgress> steps;
   ComparisonCallbacks callbacks;

@@ -159,7 +159,7 @@ TEST_CASE("comparison dock: no mismatches on the bunny opened as a mesh file", "
     CHECK(s.cell(r, StructureComparisonDock::UpdateColumn) == "no selection");
 }
 
-TEST_CASE("comparison dock: a run started during another replaces it; a scene without point lights says so",
+TEST_CASE("comparison dock: a run started during another replaces it, a scene without point lights says so",
           "[studio][comparison]") {
   Scene scene = makeBuiltinScene("sphereflake:3");
   scene.pointLights.clear();
