@@ -36,7 +36,6 @@ add_executable(hgrid
   bench/bench_command.cpp
   bench/bench_context.cpp
   bench/bench_suites.cpp
-  bench/ray_batches.cpp
 )
 # Every benchmark suite is one file that registers itself (bench/bench_suites.h).
 file(GLOB HGRID_BENCH_SUITES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/suite_*.cpp)
@@ -61,6 +60,8 @@ add_library(hgrid_studio STATIC
   studio/recovery_file.cpp
   studio/recovery_offer.cpp
   studio/missing_mesh_notice.cpp
+  studio/comparison_runner.cpp
+  studio/structure_comparison_dock.cpp
 )
 set_target_properties(hgrid_studio PROPERTIES AUTOMOC ON)
 target_include_directories(hgrid_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/studio)

@@ -34,6 +34,7 @@ add_executable(hgrid_core_tests
   render/test_tracer.cpp
   render/test_progressive.cpp
   render/test_image_io.cpp
+  render/test_structure_comparison.cpp
 )
 target_link_libraries(hgrid_core_tests PRIVATE hgrid_core Catch2::Catch2 hgrid_warnings)
 target_include_directories(hgrid_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -74,6 +75,7 @@ add_executable(hgrid_studio_tests
   studio/test_background_work.cpp
   studio/test_watch_and_preferences.cpp
   studio/test_missing_meshes.cpp
+  studio/test_structure_comparison_dock.cpp
 )
 set_target_properties(hgrid_studio_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(hgrid_studio_tests PRIVATE hgrid_studio Qt6::Test Catch2::Catch2 hgrid_warnings)

@@ -30,6 +30,7 @@ class ProjectWatcher;
 struct Leftover;
 class PropertyPanel;
 class SessionHost;
+class StructureComparisonDock;
 class ViewportWidget;
 
 class MainWindow : public QMainWindow {
@@ -110,6 +111,7 @@ class MainWindow : public QMainWindow {
   QLabel* m_error = nullptr;
   MissingMeshNotice* m_missingMeshes = nullptr;
   QDockWidget* m_history = nullptr;
+  StructureComparisonDock* m_comparison = nullptr;
   QMenu* m_recentMenu = nullptr;
   QMenu* m_levelMenu = nullptr;
   QActionGroup* m_levelGroup = nullptr;
