@@ -35,6 +35,8 @@ struct LevelStats {
   std::uint64_t references = 0;
   std::uint64_t objects = 0;        // objects whose home is this level
   float cellSize = 0.0f;            // longest-axis cell edge
+
+  bool operator==(const LevelStats&) const = default;
 };
 
 struct AccelStats {
@@ -82,6 +84,10 @@ class Accelerator {
   virtual bool occluded(const Ray& ray) const = 0;
 
   virtual AccelStats stats() const = 0;
+  // The grids' per-level figures of stats().levels, kept up to date as the
+  // structure changes, so reading them costs O(levels), not O(cells): what
+  // the session publishes with every frame. Empty for structures without cells.
+  virtual std::vector<LevelStats> levelStats() const { return {}; }
   // Cells written by the last insert or update (removals excluded): the count
   // behind the constant-time claim. Structures without cells report 0.
   virtual std::uint64_t lastInsertCellCount() const { return 0; }

@@ -104,6 +104,7 @@ void StaticGrid::rebuild() {
       for (int y = r.lo.y; y <= r.hi.y; ++y)
         for (int x = r.lo.x; x <= r.hi.x; ++x) m_objectIds[fill[m_lattice.linearIndex({x, y, z})]++] = ids[i];
   }
+  m_level = countLevel();
 }
 
 bool StaticGrid::intersect(const Ray& r, Hit& hit, TraversalCounters* counters) const {
@@ -146,14 +147,18 @@ AccelStats StaticGrid::stats() const {
   s.references = m_objectIds.size();
   s.memoryBytes = m_cellStart.capacity() * sizeof(std::uint32_t) + m_objectIds.capacity() * sizeof(ObjectId) +
                   m_held.capacity() * sizeof(std::uint8_t);
-  LevelStats level;
-  level.cells = s.cells;
-  for (std::size_t c = 0; c + 1 < m_cellStart.size(); ++c) level.occupiedCells += m_cellStart[c + 1] > m_cellStart[c];
-  level.references = s.references;
-  level.objects = s.objects;
-  level.cellSize = longestCellEdge(m_lattice);
-  s.levels.push_back(level);
+  s.levels.push_back(countLevel());
   return s;
+}
+
+LevelStats StaticGrid::countLevel() const {
+  LevelStats level;
+  level.cells = m_lattice.cellCount();
+  for (std::size_t c = 0; c + 1 < m_cellStart.size(); ++c) level.occupiedCells += m_cellStart[c + 1] > m_cellStart[c];
+  level.references = m_objectIds.size();
+  level.objects = m_objectCount;
+  level.cellSize = longestCellEdge(m_lattice);
+  return level;
 }
 
 std::optional<GridOverlay> StaticGrid::overlay(std::size_t cellCapPerLevel, std::optional<ObjectId> selected) const {

@@ -33,6 +33,8 @@ class StaticGrid final : public Accelerator {
   bool intersect(const Ray& ray, Hit& hit, TraversalCounters* counters = nullptr) const override;
   bool occluded(const Ray& ray) const override;
   AccelStats stats() const override;
+  // The one level of the last commit, counted when it was built.
+  std::vector<LevelStats> levelStats() const override { return {m_level}; }
   // Cells the last inserted or updated object occupies after the rebuild.
   std::uint64_t lastInsertCellCount() const override { return m_lastInsertCells; }
   // One level, logical = physical. Like the queries, it shows the grid of the
@@ -45,6 +47,7 @@ class StaticGrid final : public Accelerator {
  private:
   void hold(ObjectId id, bool held);
   void rebuild();
+  LevelStats countLevel() const;  // O(cells), over the built arrays
 
   AccelSettings m_settings;
   const SceneGeometry* m_geometry = nullptr;
@@ -56,6 +59,7 @@ class StaticGrid final : public Accelerator {
   std::vector<std::uint32_t> m_cellStart;  // cell c holds m_objectIds[m_cellStart[c] .. m_cellStart[c+1])
   std::vector<ObjectId> m_objectIds;
   std::size_t m_objectCount = 0;  // objects in the built grid
+  LevelStats m_level;             // countLevel() of the built grid
 
   ObjectId m_lastInserted = kInvalidObject;
   std::uint64_t m_lastInsertCells = 0;

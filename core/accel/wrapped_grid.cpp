@@ -88,6 +88,8 @@ void WrappedGrid::setUpLevels(const Aabb& bounds, std::size_t objectCount) {
   m_logical = leaf.physicalRange();
   m_physicalDiagonal = leaf.diagonalOf(m_logical);
   m_levelObjects.assign(m_levels.size(), 0);
+  m_levelOccupied.assign(m_levels.size(), 0);
+  m_levelReferences.assign(m_levels.size(), 0);
   m_topOccupied = -1;
   m_hasLattice = true;
 }
@@ -192,10 +194,13 @@ bool WrappedGrid::place(ObjectId id, const Placement& at) {
   ++m_objectCount;
   countHome(at.level, +1);
 
+  std::uint64_t& occupied = m_levelOccupied[std::size_t(at.level)];
   forEachPhysicalCell(at.level, at.range, [&](std::uint32_t cell) {
+    occupied += m_cells.cell(cell).empty();
     m_cells.add(id, cell, at.outside);
     m_occupied.set(cell);
   });
+  m_levelReferences[std::size_t(at.level)] += m_cells.cellsOf(id);
   return extendLogical(at.leafRange);
 }
 
@@ -221,7 +226,12 @@ void WrappedGrid::forEachPhysicalCell(int level, const CellRange& range, F&& f) 
 }
 
 void WrappedGrid::unplace(ObjectId id) {
-  m_cells.removeAll(id, [&](std::uint32_t emptied) { m_occupied.clearLater(emptied); });
+  const std::size_t home = std::size_t(m_home[id]);
+  m_levelReferences[home] -= m_cells.cellsOf(id);
+  m_cells.removeAll(id, [&](std::uint32_t emptied) {
+    m_occupied.clearLater(emptied);
+    --m_levelOccupied[home];
+  });
   countHome(m_home[id], -1);
   m_home[id] = -1;
   m_homeRange[id] = {};
@@ -384,6 +394,18 @@ AccelStats WrappedGrid::stats() const {
     s.levels.push_back(level);
   }
   return s;
+}
+
+std::vector<LevelStats> WrappedGrid::levelStats() const {
+  std::vector<LevelStats> levels(m_levels.size());
+  for (std::size_t l = 0; l < m_levels.size(); ++l)
+    levels[l] = {.level = int(l),
+                 .cells = m_levels[l].cellCount(),
+                 .occupiedCells = m_levelOccupied[l],
+                 .references = m_levelReferences[l],
+                 .objects = m_levelObjects[l],
+                 .cellSize = longestCellEdge(m_levels[l])};
+  return levels;
 }
 
 GridOverlay WrappedGrid::overlay(std::size_t cellCapPerLevel, std::optional<ObjectId> selected) const {

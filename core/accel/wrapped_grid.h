@@ -65,7 +65,8 @@ class WrappedGrid {
 
   bool intersect(const Ray& ray, Hit& hit, TraversalCounters* counters) const;
   bool occluded(const Ray& ray) const;
-  AccelStats stats() const;
+  AccelStats stats() const;  // O(cells): counts the lists afresh
+  std::vector<LevelStats> levelStats() const;  // O(levels): from the counts kept per level
   std::uint64_t lastInsertCellCount() const { return m_lastInsertCells; }
   // Accelerator::overlay: the occupied cells of every level and the physical
   // cells the selected object's entries are in (wrapped ones inside the
@@ -131,6 +132,10 @@ class WrappedGrid {
   std::vector<CellRange> m_homeRange;     // per object id: logical cells at its level
   std::vector<std::uint8_t> m_outside;    // per object id: not contained in the physical box
   std::vector<std::uint64_t> m_levelObjects;  // objects living at each level
+  // Per level, kept by place() and unplace() at no extra cost per cell
+  // written: cells whose list is not empty, and entries in them.
+  std::vector<std::uint64_t> m_levelOccupied;
+  std::vector<std::uint64_t> m_levelReferences;
   int m_topOccupied = -1;                 // highest level holding an object
   std::size_t m_objectCount = 0;
 
@@ -154,6 +159,7 @@ class WrappedGridAccelerator : public Accelerator {
   }
   bool occluded(const Ray& ray) const override { return m_grid.occluded(ray); }
   AccelStats stats() const override { return m_grid.stats(); }
+  std::vector<LevelStats> levelStats() const override { return m_grid.levelStats(); }
   std::uint64_t lastInsertCellCount() const override { return m_grid.lastInsertCellCount(); }
   float logicalOverPhysicalDiagonal() const override { return float(m_grid.logicalOverPhysicalDiagonal()); }
   std::optional<GridOverlay> overlay(std::size_t cellCapPerLevel,
