@@ -44,6 +44,7 @@ struct RenderSession::Worker {
 
   std::uint64_t post(Edit edit);
   std::shared_ptr<const Frame> latestFrame() const;
+  std::vector<FrameSample> samplesSince(std::uint64_t afterNumber) const;
   std::shared_ptr<const Frame> waitUntilIdle(std::chrono::milliseconds timeout);
 
  private:
@@ -95,6 +96,7 @@ struct RenderSession::Worker {
 
   mutable std::mutex m_frameMutex;
   std::shared_ptr<const Frame> m_frame;
+  std::vector<FrameSample> m_samples = std::vector<FrameSample>(kFrameSamples);  // frame n at n % kFrameSamples
 
   // The worker's own.
   SessionOptions m_options;
@@ -106,6 +108,7 @@ struct RenderSession::Worker {
   bool m_playing = false;
   float m_animationTime = 0.0f;  // seconds of animation played before m_playStart
   SessionClock::time_point m_playStart;
+  float m_shownTime = 0.0f;      // the time of the last animation step: where the objects are
   bool m_overlayEnabled = false;
   std::size_t m_overlayCap = 4096;
   std::optional<SceneObjectId> m_selected;
@@ -168,6 +171,16 @@ std::uint64_t RenderSession::Worker::post(Edit edit) {
 std::shared_ptr<const Frame> RenderSession::Worker::latestFrame() const {
   std::lock_guard lock(m_frameMutex);
   return m_frame;
+}
+
+std::vector<FrameSample> RenderSession::Worker::samplesSince(std::uint64_t afterNumber) const {
+  std::lock_guard lock(m_frameMutex);
+  const std::uint64_t newest = m_frame ? m_frame->number : 0;
+  const std::uint64_t first = std::max(afterNumber + 1, newest >= kFrameSamples ? newest - kFrameSamples + 1 : 1);
+  std::vector<FrameSample> samples;
+  if (first <= newest) samples.reserve(newest - first + 1);
+  for (std::uint64_t n = first; n <= newest; ++n) samples.push_back(m_samples[n % kFrameSamples]);
+  return samples;
 }
 
 std::shared_ptr<const Frame> RenderSession::Worker::waitUntilIdle(std::chrono::milliseconds timeout) {
@@ -333,9 +346,9 @@ void RenderSession::Worker::applyWorldEdit(const Edit& edit, BatchEffects& effec
   }
   if (std::holds_alternative<edit::SetCamera>(edit)) effects.cameraChanged = true;
   if (replaces) effects.structureReplaced = true;
-  if (loads) {
-    m_animationTime = 0.0f;
-    m_playStart = SessionClock::now();
+  if (loads) {  // a new scene starts paused at time 0
+    m_playing = false;
+    m_animationTime = m_shownTime = 0.0f;
   }
 }
 
@@ -344,7 +357,7 @@ void RenderSession::Worker::setPlaying(bool playing) {
   if (playing)
     m_playStart = SessionClock::now();
   else
-    m_animationTime = animationTime();
+    m_animationTime = m_shownTime;  // what is shown: playing again goes on from there
   m_playing = playing;
 }
 
@@ -434,13 +447,22 @@ bool RenderSession::Worker::animationStepDue() const {
 
 bool RenderSession::Worker::postAnimationStep() {
   const float t = animationTime();
-  bool posted = false;
+  std::vector<Edit> moves;
   for (const MotionPath& motion : m_world.scene().motions)
-    if (m_world.geometryIdOf(motion.object)) {
-      post(edit::Move{motion.object, motion.positionAt(t)});
-      posted = true;
-    }
-  return posted;
+    if (m_world.geometryIdOf(motion.object)) moves.push_back(edit::Move{motion.object, motion.positionAt(t)});
+  if (moves.empty()) return false;
+  // Queued as one, behind what was posted before; but a load or a pause
+  // posted meanwhile decides what plays, and these moves are of the state
+  // before it (of another scene, after a load): then they are not posted.
+  std::lock_guard lock(m_mutex);
+  const bool superseded = std::any_of(m_queue.begin(), m_queue.end(), [](const Posted& p) {
+    return std::holds_alternative<edit::LoadScene>(p.edit) || std::holds_alternative<edit::SetPlaying>(p.edit);
+  });
+  if (superseded) return true;  // the queue has work either way
+  const auto now = SessionClock::now();
+  for (Edit& move : moves) m_queue.push_back(Posted{++m_lastSeq, now, std::move(move)});
+  m_shownTime = t;
+  return true;
 }
 
 void RenderSession::Worker::renderPass() {
@@ -485,6 +507,7 @@ void RenderSession::Worker::publish(const PassResult& pass, double traceMs, std:
   auto frame = std::make_shared<Frame>();
   const auto now = SessionClock::now();
   frame->number = ++m_frameCount;
+  frame->publishedAt = now;
   frame->failed = !passError.empty();
   if (frame->failed) {
     const std::shared_ptr<const Frame> last = latestFrame();
@@ -501,6 +524,9 @@ void RenderSession::Worker::publish(const PassResult& pass, double traceMs, std:
   frame->converged = m_renderer->finished();
   frame->editSeq = m_appliedSeq;
   frame->overlay = m_overlay;
+  frame->playing = m_playing;
+  frame->animationTime = m_shownTime;
+  frame->levels = m_world.accel().levelStats();
   frame->error = std::move(m_errors);
   m_errors.clear();
   if (!passError.empty()) frame->error += (frame->error.empty() ? "" : "; ") + passError;
@@ -522,6 +548,7 @@ void RenderSession::Worker::publish(const PassResult& pass, double traceMs, std:
   }
   {
     std::lock_guard lock(m_frameMutex);
+    m_samples[frame->number % kFrameSamples] = sampleOf(*frame);
     m_frame = std::move(frame);
   }
   if (!m_options.onFrame) return;
@@ -554,6 +581,15 @@ std::future<Scene> RenderSession::snapshot() {
 }
 
 std::shared_ptr<const Frame> RenderSession::latestFrame() const { return m_worker->latestFrame(); }
+
+std::vector<FrameSample> RenderSession::samplesSince(std::uint64_t afterNumber) const {
+  return m_worker->samplesSince(afterNumber);
+}
+
+FrameSample sampleOf(const Frame& frame) {
+  return {frame.number, frame.publishedAt, frame.samplesPerPixel, frame.blockSize,
+          frame.playing, frame.animationTime, frame.stats};
+}
 
 std::shared_ptr<const Frame> RenderSession::waitUntilIdle(std::chrono::milliseconds timeout) {
   return m_worker->waitUntilIdle(timeout);

@@ -35,7 +35,14 @@
 // * Playing advances the scene's motion paths: after each full-resolution
 //   pass the worker posts the moves for the current animation time to its
 //   own queue, so they take the same path as the user's edits (previews are
-//   skipped while playing).
+//   skipped while playing). A frame carries the time its objects are at;
+//   pausing keeps that time, so playing again goes on from what is shown.
+//   A load stops playing: a new scene starts paused at time 0.
+// * Figures for charts: every frame's figures (FrameSample, no image) also
+//   go into a ring of the last kFrameSamples, which samplesSince() reads, so
+//   a reader that misses frames still sees every frame's figures. The grids'
+//   per-level counts ride on each frame at O(levels) (levelStats()), never
+//   O(cells).
 // * Errors are values: an edit applyEdit refuses (a NaN, an unknown mesh, a
 //   material past the end) and a bad render size are not applied, are
 //   counted in editsRejected, and their reasons ride on the next frame;
@@ -53,7 +60,9 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "accel/accelerator.h"
 #include "render/image.h"
 #include "render/progressive_renderer.h"
 #include "render/session_edit.h"
@@ -78,10 +87,13 @@ struct SessionStats {
   float logicalOverPhysicalDiagonal = 1.0f;
   std::uint64_t editsPosted = 0, editsApplied = 0, editsCoalesced = 0, editsDropped = 0, editsRejected = 0;
   std::size_t objects = 0;
+
+  bool operator==(const SessionStats&) const = default;
 };
 
 struct Frame {
   std::uint64_t number = 0;  // publication count, from 1
+  SessionClock::time_point publishedAt;
   Image image;               // displayable (see ProgressiveRenderer::image)
   Camera camera;             // the image's: overlays are projected with it
   int samplesPerPixel = 0;
@@ -89,10 +101,29 @@ struct Frame {
   bool converged = false;    // the target spp is reached
   std::uint64_t editSeq = 0;  // every edit posted with a sequence number <= this is shown
   SessionStats stats;
+  bool playing = false;        // the motion paths are playing
+  float animationTime = 0.0f;  // seconds: the motion paths' time the objects are at
+  std::vector<LevelStats> levels;  // the structure's levelStats(): grids only, [0] = leaves
   std::shared_ptr<const GridOverlay> overlay;  // when enabled and the structure is a grid
   std::string error;  // edits rejected since the last frame, or the pass's exception
   bool failed = false;  // the pass threw: image is the last good one
 };
+
+// A frame's figures without its image, as samplesSince() keeps them.
+struct FrameSample {
+  std::uint64_t number = 0;
+  SessionClock::time_point publishedAt;
+  int samplesPerPixel = 0;
+  int blockSize = 1;
+  bool playing = false;
+  float animationTime = 0.0f;
+  SessionStats stats;
+
+  bool operator==(const FrameSample&) const = default;
+};
+FrameSample sampleOf(const Frame& frame);
+
+inline constexpr std::size_t kFrameSamples = 1024;  // frames samplesSince() can look back
 
 struct SessionOptions {
   std::function<void()> onFrame;  // on the worker after each publication; must not block
@@ -121,6 +152,11 @@ class RenderSession {
   std::future<Scene> snapshot();
 
   std::shared_ptr<const Frame> latestFrame() const;
+  // The figures of the frames published after frame `afterNumber`, oldest
+  // first: all of them while they are among the last kFrameSamples, else
+  // the last kFrameSamples. Thread-safe; copies under the lock the worker
+  // takes once per frame.
+  std::vector<FrameSample> samplesSince(std::uint64_t afterNumber) const;
   // Blocks until every edit posted so far is applied, the render has reached
   // its spp (or failed), nothing moves (paused, or no motion path has its
   // object) and no rebuild runs; returns the frame then, or nullptr after

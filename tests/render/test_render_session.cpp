@@ -19,7 +19,9 @@
 
 #include "render/render_fixtures.h"
 #include "render/render_session.h"
+#include "render/session_world.h"
 #include "scene/builtin_scenes.h"
+#include "scene/scene_shapes.h"
 
 namespace hgrid {
 namespace {
@@ -637,6 +639,154 @@ TEST_CASE("RenderSession ends with the document's scene: random edits, refused o
     CHECK(s.editsApplied + s.editsCoalesced == applied);
     requireSameScene(session.snapshot().get(), document);
   }
+}
+
+}  // namespace hgrid
+
+namespace hgrid {
+namespace {
+
+// Every frame as published (the worker calls onFrame right after, so
+// latestFrame() there is that frame), from the one published after `live`
+// is set.
+struct FrameRecorder {
+  std::atomic<RenderSession*> live{nullptr};
+  std::mutex mutex;
+  std::vector<std::shared_ptr<const Frame>> frames;
+
+  SessionOptions options() {
+    SessionOptions o;
+    o.onFrame = [this] {
+      if (RenderSession* s = live.load()) {
+        std::lock_guard lock(mutex);
+        frames.push_back(s->latestFrame());
+      }
+    };
+    return o;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("RenderSession keeps every frame's figures for a reader that misses frames", "[session][samples]") {
+  Scene model = sceneWith(AccelKind::HierarchicalGrid);
+  RenderOptions options = smallOptions();
+  options.spp = 8;
+  FrameRecorder recorder;
+  RenderSession session(model, options, recorder.options());
+  recorder.live = &session;
+  EditMaker edits(model, 7, model.nextId);
+  for (int i = 0; i < 60; ++i) {
+    session.post(edits.next());
+    if (i % 6 == 0) std::this_thread::sleep_for(2ms);  // some mid-pass, some between passes
+  }
+  const auto last = idle(session);
+  const std::vector<FrameSample> all = session.samplesSince(0);
+  REQUIRE(last->number < kFrameSamples);  // all of them are kept
+  REQUIRE(all.size() == last->number);
+  for (std::size_t i = 0; i < all.size(); ++i) REQUIRE(all[i].number == i + 1);  // in order, none missing
+  CHECK(all.back() == sampleOf(*last));
+  {
+    std::lock_guard lock(recorder.mutex);
+    REQUIRE(recorder.frames.size() > 10);
+    for (const auto& frame : recorder.frames) {
+      INFO("frame " << frame->number);
+      CHECK(all[frame->number - 1] == sampleOf(*frame));
+    }
+  }
+  // From a number on: only the newer ones.
+  const std::vector<FrameSample> newer = session.samplesSince(last->number - 3);
+  REQUIRE(newer.size() == 3);
+  CHECK(newer.front().number == last->number - 2);
+  CHECK(session.samplesSince(last->number).empty());
+}
+
+TEST_CASE("RenderSession's frame samples keep the newest when a reader falls behind", "[session][samples]") {
+  RenderOptions options = smallOptions();
+  options.width = options.height = 4;
+  options.spp = int(kFrameSamples) + 500;  // a frame per pass: more than the ring holds
+  RenderSession session(sceneWith(AccelKind::HierarchicalGrid), options);
+  const auto last = idle(session);
+  REQUIRE(last->number > kFrameSamples);
+  const std::vector<FrameSample> kept = session.samplesSince(0);
+  REQUIRE(kept.size() == kFrameSamples);
+  CHECK(kept.front().number == last->number - kFrameSamples + 1);
+  CHECK(kept.back() == sampleOf(*last));
+  for (std::size_t i = 1; i < kept.size(); ++i) REQUIRE(kept[i].number == kept[i - 1].number + 1);
+}
+
+TEST_CASE("RenderSession frames carry the per-level counts of the live structure", "[session][samples]") {
+  Scene model = sceneWith(AccelKind::HierarchicalGrid);
+  // No background rebuild: the session's structure keeps its lattice, so a
+  // world given the same edits one by one holds the same placements.
+  model.settings.accelSettings.rebuildThreshold = 1e6f;  // the largest the scene checks allow
+  SessionWorld oracle(model);
+  RenderSession session(model, smallOptions());
+  auto frame = idle(session);
+  CHECK(frame->levels == oracle.accel().stats().levels);
+  CHECK(frame->levels.size() > 1);
+
+  EditMaker edits(model, 11, model.nextId);
+  for (int i = 0; i < 40; ++i) {
+    const Edit e = edits.next();
+    session.post(e);
+    oracle.apply(e);
+  }
+  oracle.flush();
+  frame = idle(session);
+  CHECK(frame->levels == oracle.accel().stats().levels);
+
+  // A flat grid: its one level; a BVH: none.
+  session.post(edit::SwitchAccel{AccelKind::Grid, AccelSettings{}});
+  frame = idle(session);
+  REQUIRE(frame->levels.size() == 1);
+  const Scene now = session.snapshot().get();
+  SceneGeometryView view = buildGeometry(now);
+  auto grid = makeAccelerator(AccelKind::Grid, now.settings.accelSettings);
+  grid->build(view.geometry);
+  CHECK(frame->levels == grid->stats().levels);
+  session.post(edit::SwitchAccel{AccelKind::Bvh, AccelSettings{}});
+  CHECK(idle(session)->levels.empty());
+}
+
+TEST_CASE("RenderSession frames carry the animation time, pausing keeps it, a load stops playing",
+          "[session][animation]") {
+  Scene scene = sceneWith(AccelKind::HierarchicalGrid);
+  const SceneObjectId bouncing = scene.objects[3].id;
+  const glm::vec3 authored = scene.objects[3].transform.translation;
+  const MotionPath path{bouncing, authored, {0.1f, 0.0f, 0.0f}, {0.0f, 0.0f, 0.5f}, 2.0f, 0.0f};
+  scene.motions.push_back(path);
+  RenderSession session(scene, smallOptions());
+  CHECK_FALSE(idle(session)->playing);
+  CHECK(session.latestFrame()->animationTime == 0.0f);
+
+  session.post(edit::SetPlaying{true});
+  REQUIRE(waitFor([&] { return session.latestFrame()->animationTime > 0.05f; }));
+  CHECK(session.latestFrame()->playing);
+  session.post(edit::SetPlaying{false});
+  const auto paused = idle(session);
+  CHECK_FALSE(paused->playing);
+  // The object is where its path puts it at the frame's time.
+  const Scene played = session.snapshot().get();
+  CHECK(played.find(bouncing)->transform.translation == path.positionAt(paused->animationTime));
+  std::this_thread::sleep_for(30ms);
+  session.post(edit::Select{bouncing});  // a frame without a pass: the time stays
+  const auto later = idle(session);
+  CHECK(later->number > paused->number);
+  CHECK(later->animationTime == paused->animationTime);
+
+  // Playing again goes on from the paused time.
+  session.post(edit::SetPlaying{true});
+  REQUIRE(waitFor([&] { return session.latestFrame()->animationTime > paused->animationTime; }));
+  const std::vector<FrameSample> samples = session.samplesSince(later->number);
+  for (const FrameSample& s : samples) CHECK(s.animationTime >= paused->animationTime);
+
+  // A load stops playing: the new scene starts paused at time 0, where it was authored.
+  session.post(edit::LoadScene{std::make_shared<const Scene>(scene)});
+  const auto loaded = idle(session);
+  CHECK_FALSE(loaded->playing);
+  CHECK(loaded->animationTime == 0.0f);
+  CHECK(session.snapshot().get().find(bouncing)->transform.translation == authored);
 }
 
 }  // namespace hgrid
