@@ -49,6 +49,7 @@ target_compile_definitions(hgrid PRIVATE HGRID_DEFAULT_DATA_DIR="${PROJECT_SOURC
 # hgrid-studio: the editor window. Its document, undo commands, session host
 # and main window are a library, so that the studio's tests drive the same code.
 add_library(hgrid_studio STATIC
+  studio/animation_controls.cpp
   studio/scene_document.cpp
   studio/document_commands.cpp
   studio/session_host.cpp

@@ -70,6 +70,8 @@ add_executable(hgrid_studio_tests
   studio/test_scene_document.cpp
   studio/test_main_window.cpp
   studio/test_screenshot.cpp
+  studio/test_stats_dock.cpp
+  studio/test_stats_history.cpp
 )
 set_target_properties(hgrid_studio_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(hgrid_studio_tests PRIVATE hgrid_studio Qt6::Test Catch2::Catch2 hgrid_warnings)

@@ -1,14 +1,17 @@
 # hgrid_widgets: the studio's Qt widgets (viewport, overlays, outliner,
-# property panel). They read the document's scene and emit intent signals;
+# property panel, the stats dock's charts). They read the document's scene and emit intent signals;
 # the document and its undo commands live in app/studio.
 add_library(hgrid_widgets STATIC
   camera_navigation.cpp
+  chart_view.cpp
   frame_image.cpp
   number_field.cpp
   outliner_dock.cpp
   outliner_model.cpp
   overlay_painter.cpp
   property_panel.cpp
+  stats_dock.cpp
+  stats_history.cpp
   translate_gizmo.cpp
   viewport_widget.cpp
   studio_types.h
@@ -17,4 +20,4 @@ set_target_properties(hgrid_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(hgrid_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # TBB's headers use `emit` as a name: Qt's keywords stay off (Q_EMIT, Q_SLOTS).
 target_compile_definitions(hgrid_widgets PUBLIC QT_NO_KEYWORDS)
-target_link_libraries(hgrid_widgets PUBLIC hgrid_core Qt6::Widgets PRIVATE hgrid_warnings)
+target_link_libraries(hgrid_widgets PUBLIC hgrid_core Qt6::Widgets Qt6::Charts PRIVATE hgrid_warnings)

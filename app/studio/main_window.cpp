@@ -20,6 +20,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "animation_controls.h"
 #include "document_commands.h"
 #include "io/image_io.h"
 #include "io/project_file.h"
@@ -30,6 +31,7 @@
 #include "scene/builtin_scenes.h"
 #include "scene_loader.h"
 #include "session_host.h"
+#include "stats_dock.h"
 #include "studio_settings.h"
 #include "viewport_widget.h"
 
@@ -78,6 +80,7 @@ const char* const kControls = R"(<h3>Mouse</h3>
 <tr><td><b>S</b></td><td>scale the selection with the mouse; click to keep, Esc or right click to cancel</td></tr>
 <tr><td><b>Delete</b></td><td>delete the selection</td></tr>
 <tr><td><b>Esc</b></td><td>cancel a drag</td></tr>
+<tr><td><b>Space</b></td><td>play or pause the motion paths (the document keeps the authored positions)</td></tr>
 </table>
 <p>Moving the camera is not an undo step; every change of the scene is.</p>)";
 
@@ -108,6 +111,13 @@ MainWindow::MainWindow(Scene scene, QString filePath, QWidget* parent) : QMainWi
   history->setEmptyLabel(tr("<opened>"));
   m_history->setWidget(history);
   addDockWidget(Qt::RightDockWidgetArea, m_history);
+  m_stats = new StatsDock(this);
+  m_stats->setScene(&m_document->scene());
+  m_stats->setSampleSource([this](std::uint64_t after) { return m_host->session().samplesSince(after); });
+  addDockWidget(Qt::BottomDockWidgetArea, m_stats);
+  m_stats->hide();  // the View menu and the toolbar show it; the saved layout may too
+  m_animation = new AnimationControls(*m_document, [this](Edit edit) { m_host->post(std::move(edit)); }, this);
+  m_viewport->addAction(m_animation->playAction());  // Space plays in the viewport
 
   m_status = new QLabel(this);
   m_status->setObjectName("statusText");
@@ -135,6 +145,7 @@ MainWindow::~MainWindow() {
   // document's last signals (the undo stack's, as it is cleared) find nobody.
   m_document->setPoster({});
   m_host.reset();
+  delete m_stats;  // its timer asks the session for figures
   delete m_history;
   delete m_panel;
   delete m_outliner;
@@ -235,6 +246,7 @@ void MainWindow::createActions() {
   toggle("overlaySelectedCells", tr("&Cells of the Selection"), true);
   toggle("overlayCost", tr("Traversal &Cost Heat Map"), false);
 
+  for (QAction* a : {m_animation->playAction(), m_animation->rewindAction()}) m_actions[a->objectName()] = a;
   make(
       "controls", tr("&Controls"), [this] { showControls(); },
       standardKeys(QKeySequence::HelpContents, QKeySequence(Qt::Key_F1)));
@@ -284,6 +296,8 @@ void MainWindow::createMenus() {
     view->addAction(action(name));
     overlays->addAction(action(name));
   }
+  overlays->addSeparator();
+  overlays->addAction(m_stats->toggleViewAction());
   m_levelMenu = view->addMenu(tr("Voxel &Level"));
   m_levelGroup = new QActionGroup(this);
   rebuildLevelMenu(0);
@@ -292,6 +306,16 @@ void MainWindow::createMenus() {
   view->addAction(m_panel->toggleViewAction());
   view->addAction(m_history->toggleViewAction());
   view->addAction(overlays->toggleViewAction());
+  view->addAction(m_stats->toggleViewAction());
+  view->addSeparator();
+  QToolBar* animation = addToolBar(tr("Animation"));
+  animation->setObjectName("animationToolbar");
+  for (const char* name : {"playAnimation", "rewindAnimation"}) {
+    view->addAction(action(name));
+    animation->addAction(action(name));
+  }
+  animation->addWidget(m_animation->timeLabel());
+  view->addAction(animation->toggleViewAction());
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(action("controls"));
@@ -376,6 +400,7 @@ void MainWindow::onDocumentChanged(const DocumentChange& change) {
   switch (change.kind) {
     case Kind::Reset:
       m_viewport->setScene(&m_document->scene());  // a drag or a pick of the old scene is dropped
+      m_stats->setScene(&m_document->scene());
       [[fallthrough]];
     case Kind::Objects:
       m_outliner->model()->setScene(&m_document->scene());
@@ -383,6 +408,9 @@ void MainWindow::onDocumentChanged(const DocumentChange& change) {
       break;
     case Kind::ObjectData:
       m_outliner->model()->objectsChanged(change.ids);
+      break;
+    case Kind::Settings:
+      m_stats->setScene(&m_document->scene());  // the structure and its threshold
       break;
     default:
       break;
@@ -400,6 +428,8 @@ void MainWindow::onSelectionChanged(const ObjectIds& ids) {
 
 void MainWindow::onFrame(const std::shared_ptr<const Frame>& frame) {
   m_viewport->showFrame(frame);
+  m_stats->showFrame(frame);
+  m_animation->showFrame(*frame);
   const SessionStats& s = frame->stats;
   // A frame without a pass or without a new edit keeps the last figures.
   if (s.rays > 0) m_lastMrays = s.mraysPerSecond;

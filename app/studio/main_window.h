@@ -19,9 +19,11 @@ class QMenu;
 
 namespace hgrid::studio {
 
+class AnimationControls;
 class OutlinerDock;
 class PropertyPanel;
 class SessionHost;
+class StatsDock;
 class ViewportWidget;
 
 class MainWindow : public QMainWindow {
@@ -37,6 +39,7 @@ class MainWindow : public QMainWindow {
   ViewportWidget* viewport() const { return m_viewport; }
   OutlinerDock* outliner() const { return m_outliner; }
   PropertyPanel* propertyPanel() const { return m_panel; }
+  StatsDock* statsDock() const { return m_stats; }
   QAction* action(const QString& name) const;  // by objectName, for tests
 
   // Opens SCENE (a project, a mesh file, builtin:NAME) in place of the
@@ -78,6 +81,8 @@ class MainWindow : public QMainWindow {
   QLabel* m_status = nullptr;
   QLabel* m_error = nullptr;
   QDockWidget* m_history = nullptr;
+  StatsDock* m_stats = nullptr;
+  AnimationControls* m_animation = nullptr;
   QMenu* m_recentMenu = nullptr;
   QMenu* m_levelMenu = nullptr;
   QActionGroup* m_levelGroup = nullptr;
