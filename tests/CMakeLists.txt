@@ -19,6 +19,7 @@ add_executable(hgrid_core_tests
   accel/test_interactive_grid.cpp
   accel/test_hierarchical_grid.cpp
   accel/test_grid_overlay.cpp
+  accel/test_level_stats.cpp
   accel/test_grid_numerics.cpp
   accel/test_bvh.cpp
   accel/test_embree.cpp
@@ -76,6 +77,8 @@ add_executable(hgrid_studio_tests
   studio/test_watch_and_preferences.cpp
   studio/test_missing_meshes.cpp
   studio/test_structure_comparison_dock.cpp
+  studio/test_stats_dock.cpp
+  studio/test_stats_history.cpp
 )
 set_target_properties(hgrid_studio_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(hgrid_studio_tests PRIVATE hgrid_studio Qt6::Test Catch2::Catch2 hgrid_warnings)

@@ -25,12 +25,14 @@ namespace hgrid::studio {
 
 class Autosaver;
 class MissingMeshNotice;
+class AnimationControls;
 class OutlinerDock;
 class ProjectWatcher;
 struct Leftover;
 class PropertyPanel;
 class SessionHost;
 class StructureComparisonDock;
+class StatsDock;
 class ViewportWidget;
 
 class MainWindow : public QMainWindow {
@@ -47,6 +49,7 @@ class MainWindow : public QMainWindow {
   OutlinerDock* outliner() const { return m_outliner; }
   PropertyPanel* propertyPanel() const { return m_panel; }
   MissingMeshNotice* missingMeshNotice() const { return m_missingMeshes; }
+  StatsDock* statsDock() const { return m_stats; }
   QAction* action(const QString& name) const;  // by objectName, for tests
 
   // Opens SCENE (a project, a mesh file, builtin:NAME) in place of the
@@ -112,6 +115,8 @@ class MainWindow : public QMainWindow {
   MissingMeshNotice* m_missingMeshes = nullptr;
   QDockWidget* m_history = nullptr;
   StructureComparisonDock* m_comparison = nullptr;
+  StatsDock* m_stats = nullptr;
+  AnimationControls* m_animation = nullptr;
   QMenu* m_recentMenu = nullptr;
   QMenu* m_levelMenu = nullptr;
   QActionGroup* m_levelGroup = nullptr;
