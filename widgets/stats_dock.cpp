@@ -209,6 +209,12 @@ void StatsDock::showEvent(QShowEvent* event) {
   m_dirty = true;  // what came while hidden is drawn at the next tick
 }
 
+void StatsDock::sessionRestarted() {
+  m_history.clear();
+  m_frame.reset();
+  m_dirty = true;
+}
+
 void StatsDock::tick() {
   ++m_ticks;
   if (m_source) {

@@ -55,6 +55,8 @@ class StatsDock : public QDockWidget {
   void setSampleSource(SampleSource source);
   void setScene(const Scene* scene);  // the document's: the structure and its rebuild threshold
   void showFrame(const std::shared_ptr<const Frame>& frame);
+  // A new session numbers its frames from 1 again: the history starts over.
+  void sessionRestarted();
 
   // What the timer does each tick: take the new figures, redraw when
   // something changed and the dock is visible. Public for tests.

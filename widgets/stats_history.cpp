@@ -24,10 +24,7 @@ void StatsHistory::append(const std::vector<FrameSample>& samples) {
   while (!m_rebuildTimes.empty() && m_rebuildTimes.front() < start) m_rebuildTimes.pop_front();
 }
 
-void StatsHistory::clear() {
-  m_samples.clear();
-  m_rebuildTimes.clear();
-}
+void StatsHistory::clear() { *this = StatsHistory(m_window); }
 
 double StatsHistory::secondsOf(SessionClock::time_point t) const {
   return m_origin ? std::chrono::duration<double>(t - *m_origin).count() : 0.0;

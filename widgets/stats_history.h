@@ -34,6 +34,8 @@ class StatsHistory {
   // Samples newer than lastNumber(), oldest first; older ones are ignored.
   // Drops what falls out of the window behind the newest.
   void append(const std::vector<FrameSample>& samples);
+  // Forgets everything, the frame numbering and the time origin too (a new
+  // session counts its frames from 1 again).
   void clear();
 
   std::uint64_t lastNumber() const { return m_lastNumber; }

@@ -207,6 +207,8 @@ void MainWindow::startSession() {
   const ObjectIds& selection = m_document->selection();
   if (!selection.empty()) m_host->post(edit::Select{selection.front()});
   connect(m_host.get(), &SessionHost::frameReady, this, &MainWindow::onFrame);
+  if (m_stats) m_stats->sessionRestarted();
+  if (m_animation && m_animation->playAction()->isChecked()) m_host->post(edit::SetPlaying{true});  // plays on
 }
 
 void MainWindow::setPreferences(const settings::Preferences& preferences) {

@@ -17,6 +17,8 @@
 #include "io/project_file.h"
 #include "preferences_dialog.h"
 #include "project_watcher.h"
+#include "session_host.h"
+#include "stats_dock.h"
 #include "studio_settings.h"
 #include "studio_test_support.h"
 
@@ -132,6 +134,11 @@ TEST_CASE("preferences: the dialog edits them, they are kept, each takes effect"
   const auto frame = test::waitForConvergedFrame(s.window);
   REQUIRE(frame);
   CHECK(frame->blockSize == 1);
+  // The statistics follow the new session, whose frames count from 1 again.
+  s.window.statsDock()->tick();
+  const std::vector<FrameSample> samples = s.window.session().session().samplesSince(0);
+  REQUIRE(!samples.empty());
+  CHECK(s.window.statsDock()->history().lastNumber() == samples.back().number);
   CHECK(test::compareImages(frame->image, test::renderFromScratch(s.doc().scene(), s.doc().sessionRenderOptions()),
                             1e-3f)
             .fractionOver < 1e-3);
