@@ -28,6 +28,7 @@
 #include "recovery_offer.h"
 #include "scene_loader.h"
 #include "session_host.h"
+#include "studio_settings.h"
 #include "viewport_widget.h"
 
 namespace {
@@ -141,6 +142,7 @@ int main(int argc, char** argv) {
   try {
     loaded = hgrid::cli::loadSceneForEditing(spec.toStdString());
     if (spec.endsWith(".hgrid", Qt::CaseInsensitive)) path = spec;
+    if (!spec.startsWith("builtin:")) hgrid::studio::settings::addRecentFile(spec);  // as File → Open does
   } catch (const std::exception& e) {
     std::cerr << "hgrid-studio: " << e.what() << "\n";
     if (grabbing) return 1;

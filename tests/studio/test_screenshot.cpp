@@ -1,13 +1,19 @@
 // `hgrid-studio --screenshot` as the README's first command runs it where
 // there is no display: the process exits 0 and the picture's viewport (the
-// window's centre, between the docks) is a real rendering, not a blank.
+// window's centre, between the docks) is a real rendering, not a blank. And
+// what one run of the studio remembers (the recent files) the next finds.
 #include <catch2/catch.hpp>
 
+#include <QDir>
 #include <QImage>
 #include <QProcess>
+#include <QSettings>
+#include <QTemporaryDir>
 
 #include <unordered_set>
 
+#include "io/project_file.h"
+#include "scene/builtin_scenes.h"
 #include "temp_file.h"
 
 TEST_CASE("studio: --screenshot writes the window with a rendered viewport", "[studio][screenshot]") {
@@ -40,4 +46,29 @@ TEST_CASE("studio: --screenshot of a scene that cannot load exits non-zero with 
   REQUIRE(studio.waitForFinished(60'000));
   CHECK(studio.exitCode() != 0);
   CHECK(studio.readAllStandardError().contains("/nonexistent/scene.hgrid"));
+}
+
+TEST_CASE("studio: the recent files of one run are there in the next", "[studio][files]") {
+  const QTemporaryDir folder;
+  const QString config = QDir(folder.path()).filePath("config");
+  QStringList projects;
+  for (const char* name : {"first.hgrid", "second.hgrid"}) {
+    projects.push_back(QDir(folder.path()).filePath(name));
+    hgrid::saveProject(hgrid::makeBuiltinScene("sphereflake:1"), projects.back().toStdString());
+  }
+  // Two runs, each opening one project; the second starts where the first left its settings.
+  for (const QString& project : projects) {
+    QProcess studio;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("QT_QPA_PLATFORM", "offscreen");
+    env.insert("XDG_CONFIG_HOME", config);
+    env.insert("XDG_DATA_HOME", QDir(folder.path()).filePath("data"));
+    studio.setProcessEnvironment(env);
+    studio.start(HGRID_STUDIO_EXECUTABLE, {project, "--screenshot", QDir(folder.path()).filePath("shot.png"), "--spp", "1"});
+    REQUIRE(studio.waitForFinished(120'000));
+    INFO(studio.readAllStandardError().toStdString());
+    REQUIRE(studio.exitCode() == 0);
+  }
+  const QSettings kept(QDir(config).filePath("HGrid/HGrid Studio.conf"), QSettings::IniFormat);
+  CHECK(kept.value("files/recent").toStringList() == QStringList({projects[1], projects[0]}));
 }
