@@ -10,6 +10,7 @@
 #include <QTest>
 #include <QElapsedTimer>
 #include <QPoint>
+#include <QProcessEnvironment>
 
 #include <chrono>
 #include <functional>
@@ -53,6 +54,11 @@ std::shared_ptr<const Frame> waitForConvergedFrame(studio::MainWindow& window);
 
 // The widget position of the centre of render pixel (x, y) in the viewport.
 QPoint widgetPosOfPixel(studio::MainWindow& window, int x, int y);
+
+// The environment of a studio started as a child process: offscreen, its
+// settings in <home>/config and its application data (recovery files) in
+// <home>/data, so that it neither reads nor writes the user's.
+QProcessEnvironment childStudioEnvironment(const QString& home);
 
 // A small window on the sphereflake, rendering few samples so that tests converge quickly.
 struct Studio {

@@ -141,11 +141,7 @@ TEST_CASE("recovery: a studio killed with SIGKILL after an autosave is recovered
   }
 
   QProcess studio;
-  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-  env.insert("QT_QPA_PLATFORM", "offscreen");
-  env.insert("XDG_DATA_HOME", dataHome);
-  env.insert("XDG_CONFIG_HOME", QDir(folder.path()).filePath("config"));
-  studio.setProcessEnvironment(env);
+  studio.setProcessEnvironment(test::childStudioEnvironment(folder.path()));  // its data in dataHome
   studio.setProcessChannelMode(QProcess::ForwardedErrorChannel);
   studio.start(HGRID_STUDIO_EXECUTABLE,
                {project, "--autosave-interval", "1", "--test-move-objects", QString::number(kMoves)});

@@ -14,6 +14,7 @@
 
 #include "io/project_file.h"
 #include "scene/builtin_scenes.h"
+#include "studio_test_support.h"
 #include "temp_file.h"
 
 TEST_CASE("studio: --screenshot writes the window with a rendered viewport", "[studio][screenshot]") {
@@ -50,7 +51,6 @@ TEST_CASE("studio: --screenshot of a scene that cannot load exits non-zero with 
 
 TEST_CASE("studio: the recent files of one run are there in the next", "[studio][files]") {
   const QTemporaryDir folder;
-  const QString config = QDir(folder.path()).filePath("config");
   QStringList projects;
   for (const char* name : {"first.hgrid", "second.hgrid"}) {
     projects.push_back(QDir(folder.path()).filePath(name));
@@ -59,16 +59,12 @@ TEST_CASE("studio: the recent files of one run are there in the next", "[studio]
   // Two runs, each opening one project; the second starts where the first left its settings.
   for (const QString& project : projects) {
     QProcess studio;
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert("QT_QPA_PLATFORM", "offscreen");
-    env.insert("XDG_CONFIG_HOME", config);
-    env.insert("XDG_DATA_HOME", QDir(folder.path()).filePath("data"));
-    studio.setProcessEnvironment(env);
+    studio.setProcessEnvironment(hgrid::test::childStudioEnvironment(folder.path()));
     studio.start(HGRID_STUDIO_EXECUTABLE, {project, "--screenshot", QDir(folder.path()).filePath("shot.png"), "--spp", "1"});
     REQUIRE(studio.waitForFinished(120'000));
     INFO(studio.readAllStandardError().toStdString());
     REQUIRE(studio.exitCode() == 0);
   }
-  const QSettings kept(QDir(config).filePath("HGrid/HGrid Studio.conf"), QSettings::IniFormat);
+  const QSettings kept(QDir(folder.path()).filePath("config/HGrid/HGrid Studio.conf"), QSettings::IniFormat);
   CHECK(kept.value("files/recent").toStringList() == QStringList({projects[1], projects[0]}));
 }
