@@ -35,7 +35,11 @@ Autosaver::Autosaver(SceneDocument& document, QObject* parent)
   m_changedSinceSave = document.isModified();
 }
 
-Autosaver::~Autosaver() { removeFile(); }  // waits for a write under way first
+Autosaver::~Autosaver() {
+  if (m_write.valid()) m_write.wait();  // its thread refers to this object
+}
+
+void Autosaver::closedCleanly() { removeFile(); }
 
 void Autosaver::setIntervalSeconds(int seconds) {
   if (seconds <= 0) {
@@ -48,7 +52,10 @@ void Autosaver::setIntervalSeconds(int seconds) {
 void Autosaver::onChanged() { m_changedSinceSave = true; }
 
 void Autosaver::onCleanChanged(bool clean) {
-  if (clean) removeFile();  // saved, or undone to the saved state: nothing to recover
+  if (clean)
+    removeFile();  // saved, or undone to the saved state: nothing to recover
+  else
+    m_changedSinceSave = true;  // modified with no edit (kept over a changed file, a recovery)
 }
 
 void Autosaver::onFilePathChanged() {
@@ -86,9 +93,8 @@ bool Autosaver::startWrite() {
   if (!m_lock && !claimFile()) return false;
   m_info.originalPath = m_document.filePath();
   m_info.displayName = m_document.displayName();
-  m_changedSinceSave = false;
-  m_write = std::async(std::launch::async, [this, info = m_info, scene = std::make_shared<const Scene>(m_document.scene()),
-                                            at = QDateTime::currentDateTimeUtc()] {
+  const auto write = [this, info = m_info, scene = std::make_shared<const Scene>(m_document.scene()),
+                      at = QDateTime::currentDateTimeUtc()] {
     QString error;
     try {
       writeRecoveryFile(info, *scene, at);
@@ -98,7 +104,14 @@ bool Autosaver::startWrite() {
     // Dropped if the autosaver is gone by then (its destructor waits for this thread first).
     QMetaObject::invokeMethod(this, &Autosaver::finishWrite, Qt::QueuedConnection);
     return error;
-  });
+  };
+  try {
+    m_write = std::async(std::launch::async, write);
+  } catch (const std::system_error& e) {  // no thread to be had: tried again at the next tick
+    Q_EMIT failed(tr("Autosave failed: %1").arg(QString::fromUtf8(e.what())));
+    return false;
+  }
+  m_changedSinceSave = false;
   return true;
 }
 

@@ -2,8 +2,10 @@
 // document is modified and has changed since the last autosave, the document
 // is written to its recovery file (recovery_file.h). The file goes when the
 // document becomes unmodified again (saved, or undone to its saved state),
-// when another document replaces it, and when the Autosaver is destroyed,
-// which is a clean exit: a file that outlives its studio was left by a crash.
+// when another document replaces it, and on a clean exit (closedCleanly(),
+// once the window's close is accepted); never in the destructor, which also
+// runs when an exception unwinds the studio: a file that outlives its studio
+// was left by a crash.
 //
 // The scene is copied on the GUI thread (a millisecond for the sphereflake)
 // and written on a thread of its own (the sphereflake's 3.4 MB take 0.2 s):
@@ -37,7 +39,10 @@ class Autosaver : public QObject {
   static constexpr int kDefaultIntervalSeconds = 60;
 
   explicit Autosaver(SceneDocument& document, QObject* parent = nullptr);
-  ~Autosaver() override;  // a clean exit: the recovery file is removed
+  ~Autosaver() override;  // waits for a write under way; the file stays
+
+  // The window closed as the user asked (saved or discarded): nothing to recover.
+  void closedCleanly();
 
   void setIntervalSeconds(int seconds);  // 0 (or less): no autosave; at most 24 h
   int intervalSeconds() const { return m_timer.isActive() ? m_timer.interval() / 1000 : 0; }

@@ -11,8 +11,10 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QScopedValueRollback>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTimer>
 #include <QToolBar>
 #include <QUndoView>
 #include <QDir>
@@ -180,8 +182,8 @@ MainWindow::~MainWindow() {
   // The worker stops first; then the widgets go while the document they read
   // is still whole (a field losing focus may still commit an edit), and the
   // document's last signals (the undo stack's, as it is cleared) find nobody.
-  // The autosaver goes first of all: this is a clean exit, so its recovery
-  // file goes with it.
+  // The autosaver goes first of all, so that the undo stack's last signals
+  // do not remove a recovery file (only an accepted close does).
   m_autosaver.reset();
   m_document->setPoster({});
   delete m_comparison;  // cancels and joins a comparison running
@@ -200,9 +202,10 @@ QAction* MainWindow::action(const QString& name) const {
 }
 
 void MainWindow::startSession() {
-  m_host.reset();  // the old worker stops before the new one starts
-  m_host = std::make_unique<SessionHost>(m_document->scene(), m_document->sessionRenderOptions(),
-                                         m_preferences.threads);
+  // Made before the old one goes: if it cannot start, the old one renders on.
+  auto host = std::make_unique<SessionHost>(m_document->scene(), m_document->sessionRenderOptions(),
+                                            m_preferences.threads);
+  m_host = std::move(host);
   m_host->post(edit::SetOverlay{true, kOverlayCellCap});
   const ObjectIds& selection = m_document->selection();
   if (!selection.empty()) m_host->post(edit::Select{selection.front()});
@@ -217,7 +220,19 @@ void MainWindow::setPreferences(const settings::Preferences& preferences) {
   settings::setPreferences(preferences);
   m_autosaver->setIntervalSeconds(preferences.autosaveSeconds);
   m_document->setPreviews(preferences.previews);
-  if (restart) startSession();
+  if (!restart) return;
+  try {
+    startSession();
+  } catch (const std::exception& e) {
+    m_error->setText(tr("The render could not restart on %1 threads: %2").arg(preferences.threads).arg(e.what()));
+  }
+}
+
+bool MainWindow::refuseWhileBusy(QString* error) {
+  const QString why = tr("A file is being read; wait for it or cancel it first");
+  if (error) *error = why;
+  m_error->setText(why);
+  return false;
 }
 
 void MainWindow::showPreferences() {
@@ -237,7 +252,7 @@ void MainWindow::createActions() {
   make(
       "new", tr("&New"),
       [this] {
-        if (!maybeSave()) return;
+        if (m_busy || !maybeSave()) return;
         Scene scene{.name = "untitled"};
         scene.settings.accel = m_preferences.defaultStructure;
         m_document->replace(std::move(scene), {});
@@ -556,6 +571,8 @@ bool MainWindow::maybeSave() {
 bool MainWindow::openScene(const QString& spec, QString* error) { return loadScene(spec, error, true); }
 
 bool MainWindow::loadScene(const QString& spec, QString* error, bool askAboutChanges) {
+  if (m_busy) return refuseWhileBusy(error);
+  const QScopedValueRollback<bool> busy(m_busy, true);
   const std::string path = spec.toStdString();
   cli::EditableScene loaded;
   const JobOutcome outcome =
@@ -584,6 +601,8 @@ bool MainWindow::loadScene(const QString& spec, QString* error, bool askAboutCha
 }
 
 bool MainWindow::recover(Leftover& leftover, QString* error) {
+  if (m_busy) return refuseWhileBusy(error);
+  const QScopedValueRollback<bool> busy(m_busy, true);
   LoadedProject loaded;
   const JobOutcome outcome =
       runInBackground(this, tr("Recovering %1…").arg(leftover.info.displayName), [&](const JobProgress&) {
@@ -607,6 +626,10 @@ bool MainWindow::recover(Leftover& leftover, QString* error) {
 }
 
 void MainWindow::onProjectChangedOnDisk(const QString& file) {
+  if (m_busy) {  // asked once the file being read is in
+    QTimer::singleShot(250, this, [this, file] { onProjectChangedOnDisk(file); });
+    return;
+  }
   QMessageBox box(QMessageBox::Question, tr("Changed on disk"), QString(), QMessageBox::Yes | QMessageBox::No, this);
   box.setText(m_document->isModified()
                   ? tr("'%1' was changed on disk. Reload it and lose your unsaved changes?").arg(QFileInfo(file).fileName())
@@ -620,6 +643,8 @@ void MainWindow::onProjectChangedOnDisk(const QString& file) {
 }
 
 bool MainWindow::importMesh(const QString& file, QString* error, std::optional<glm::vec3> centre) {
+  if (m_busy) return refuseWhileBusy(error);
+  const QScopedValueRollback<bool> busy(m_busy, true);
   const std::filesystem::path path = std::filesystem::absolute(file.toStdString());
   MeshResource mesh;
   const JobOutcome outcome =
@@ -719,11 +744,12 @@ void MainWindow::showControls() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-  if (!maybeSave()) {
+  if (m_busy || !maybeSave()) {  // busy: the progress dialog's Cancel comes first
     event->ignore();
     return;
   }
   settings::setWindowLayout(saveGeometry(), saveState());
+  m_autosaver->closedCleanly();
   event->accept();
 }
 
@@ -733,7 +759,7 @@ void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
 
 void MainWindow::dropEvent(QDropEvent* event) {
   const QStringList files = droppableFiles(event->mimeData());
-  if (files.isEmpty()) return;
+  if (files.isEmpty() || m_busy) return;
   event->acceptProposedAction();
   // Meshes land where they were dropped in the view (at the target's depth);
   // a project opens instead of the document. The work runs after the drop

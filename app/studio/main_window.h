@@ -86,6 +86,10 @@ class MainWindow : public QMainWindow {
   void connectDocument();
   void startSession();  // a session on the document as it is now
   bool loadScene(const QString& spec, QString* error, bool askAboutChanges);
+  // While a file is read in the background (its dialog's nested event loop
+  // lets timers, drops and shortcuts in), nothing else may replace or add to
+  // the document: opening, importing, recovering and closing wait.
+  bool refuseWhileBusy(QString* error);
   void onProjectChangedOnDisk(const QString& file);
   void onDocumentChanged(const DocumentChange& change);
   void onSelectionChanged(const ObjectIds& ids);
@@ -107,6 +111,7 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<Autosaver> m_autosaver;
   ProjectWatcher* m_watcher = nullptr;
   settings::Preferences m_preferences;
+  bool m_busy = false;  // a file is being read (refuseWhileBusy)
   ViewportWidget* m_viewport = nullptr;
   OutlinerDock* m_outliner = nullptr;
   PropertyPanel* m_panel = nullptr;

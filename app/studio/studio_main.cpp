@@ -14,6 +14,7 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QElapsedTimer>
+#include <QFileInfo>
 #include <QMessageBox>
 #include <QTimer>
 
@@ -141,7 +142,7 @@ int main(int argc, char** argv) {
   QString path;
   try {
     loaded = hgrid::cli::loadSceneForEditing(spec.toStdString());
-    if (spec.endsWith(".hgrid", Qt::CaseInsensitive)) path = spec;
+    if (spec.endsWith(".hgrid", Qt::CaseInsensitive)) path = QFileInfo(spec).absoluteFilePath();
     if (!spec.startsWith("builtin:")) hgrid::studio::settings::addRecentFile(spec);  // as File → Open does
   } catch (const std::exception& e) {
     std::cerr << "hgrid-studio: " << e.what() << "\n";

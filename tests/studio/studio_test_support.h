@@ -6,7 +6,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <QAbstractButton>
 #include <QApplication>
+#include <QMessageBox>
+#include <QTimer>
 #include <QTest>
 #include <QElapsedTimer>
 #include <QPoint>
@@ -59,6 +62,27 @@ QPoint widgetPosOfPixel(studio::MainWindow& window, int x, int y);
 // settings in <home>/config and its application data (recovery files) in
 // <home>/data, so that it neither reads nor writes the user's.
 QProcessEnvironment childStudioEnvironment(const QString& home);
+
+// Answers every message box that comes up with `button`, counting them.
+// (each tick is delivered in the innermost event loop: the box's own).
+class BoxAnswerer {
+ public:
+  explicit BoxAnswerer(QMessageBox::StandardButton button) {
+    QObject::connect(&m_timer, &QTimer::timeout, [this, button] {
+      if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+        ++asked;
+        lastText = box->text();
+        box->button(button)->click();
+      }
+    });
+    m_timer.start(10);
+  }
+  int asked = 0;
+  QString lastText;
+
+ private:
+  QTimer m_timer;
+};
 
 // A small window on the sphereflake, rendering few samples so that tests converge quickly.
 struct Studio {

@@ -18,6 +18,7 @@
 
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "document_commands.h"
 #include "io/project_file.h"
@@ -93,6 +94,31 @@ TEST_CASE("background import: Cancel leaves the document unchanged", "[studio][i
   CHECK(s.window.findChild<QProgressDialog*>("backgroundJobDialog") == nullptr);  // gone with its job
 }
 
+TEST_CASE("background import: nothing else replaces or adds to the document while it runs", "[studio][import]") {
+  const QTemporaryDir folder;
+  const std::string terrain = writeTerrain(folder, 300);
+  Studio s(makeBuiltinScene("sphereflake:1"));
+  const std::size_t before = s.doc().scene().objects.size();
+  // What a menu, a drop or a reload would do while the dialog's loop turns.
+  std::optional<bool> opened, imported;
+  QString openError;
+  QTimer meanwhile;
+  meanwhile.setSingleShot(true);
+  QObject::connect(&meanwhile, &QTimer::timeout, [&] {
+    opened = s.window.openScene("builtin:sphereflake:2", &openError);
+    imported = s.window.importMesh(QString::fromStdString(terrain));
+  });
+  meanwhile.start(0);
+  QString error;
+  REQUIRE(s.window.importMesh(QString::fromStdString(terrain), &error));
+  REQUIRE(opened.has_value());
+  CHECK_FALSE(*opened);
+  CHECK(openError.contains("being read"));
+  CHECK_FALSE(*imported);
+  CHECK(s.doc().scene().name == makeBuiltinScene("sphereflake:1").name);  // still this document,
+  CHECK(s.doc().scene().objects.size() == before + 1);                    // with the one import
+}
+
 TEST_CASE("background import: the event loop keeps turning while the bunny imports", "[studio][import]") {
   HGRID_REQUIRE_DATA_DIR(data);
   const std::filesystem::path bunny = data / "stanford-bunny.obj";
@@ -152,19 +178,12 @@ TEST_CASE("drag and drop: a mesh file lands where it is dropped, a project opens
   // A project dropped on a modified document asks first; Discard opens it.
   const QString project = QDir(folder.path()).filePath("dropped.hgrid");
   saveProject(makeBuiltinScene("sphereflake:2"), project.toStdString());
-  bool asked = false;
-  QTimer answer;  // each tick is delivered in the innermost event loop: the box's
-  QObject::connect(&answer, &QTimer::timeout, [&] {
-    if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
-      asked = true;
-      box->button(QMessageBox::Discard)->click();
-    }
-  });
-  answer.start(10);
-  dropFiles(s.window, {project}, dropAt);
-  REQUIRE(waitFor([&] { return s.doc().filePath() == QFileInfo(project).absoluteFilePath(); }));
-  answer.stop();
-  CHECK(asked);
+  {
+    test::BoxAnswerer discard(QMessageBox::Discard);
+    dropFiles(s.window, {project}, dropAt);
+    REQUIRE(waitFor([&] { return s.doc().filePath() == QFileInfo(project).absoluteFilePath(); }));
+    CHECK(discard.asked == 1);
+  }
   CHECK(s.doc().scene() == loadProject(project.toStdString()));
 
   // Anything else is refused.

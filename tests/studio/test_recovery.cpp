@@ -102,8 +102,36 @@ TEST_CASE("recovery: the autosave writes only when modified and goes when clean 
     file = autosaver.recoveryFile();
     REQUIRE(QFile::exists(file));
     CHECK(findLeftovers().empty());  // ours, locked: not a crash's leftover
+    test::BoxAnswerer discard(QMessageBox::Discard);
+    REQUIRE(s.window.close());
+    CHECK(discard.asked == 1);
+    CHECK_FALSE(QFile::exists(file));  // the window closed as asked: a clean exit
   }
-  CHECK_FALSE(QFile::exists(file));  // the window closed: a clean exit
+  CHECK(recoveryFiles().isEmpty());
+
+  // A window that goes without a close (an exception unwinding the studio)
+  // leaves its file, for the next start to offer.
+  {
+    Studio s(makeBuiltinScene("sphereflake:1"));
+    moveFirstObject(s.doc());
+    REQUIRE(s.window.autosaver().saveNow());
+    file = s.window.autosaver().recoveryFile();
+  }
+  CHECK(QFile::exists(file));
+  std::vector<Leftover> left = findLeftovers();
+  REQUIRE(left.size() == 1);
+  CHECK(left.front().info.file == file);
+  discardLeftover(left.front());
+
+  // Modified with no edit (kept over a file changed on disk): autosaved too.
+  {
+    Studio s(makeBuiltinScene("sphereflake:1"));
+    s.doc().markModified();
+    REQUIRE(s.window.autosaver().saveNow());
+    CHECK(QFile::exists(s.window.autosaver().recoveryFile()));
+    test::BoxAnswerer discard(QMessageBox::Discard);
+    REQUIRE(s.window.close());
+  }
   CHECK(recoveryFiles().isEmpty());
 
   // What one autosave of the whole sphereflake (7,383 objects) costs: the
@@ -195,8 +223,10 @@ TEST_CASE("recovery: a studio killed with SIGKILL after an autosave is recovered
     REQUIRE(frame);
     CHECK(test::compareImages(frame->image, test::renderFromScratch(expected, s.doc().sessionRenderOptions()), 1e-3f)
               .fractionOver < 1e-3);
+    test::BoxAnswerer discard(QMessageBox::Discard);
+    REQUIRE(s.window.close());
   }
-  CHECK_FALSE(QFile::exists(file));  // closed cleanly: nothing left
+  CHECK_FALSE(QFile::exists(file));  // closed as asked: nothing left
 }
 
 TEST_CASE("recovery: Later keeps a leftover, Discard deletes it, an unreadable one is named", "[studio][recovery]") {

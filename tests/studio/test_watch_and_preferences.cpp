@@ -26,27 +26,8 @@ namespace hgrid::studio {
 namespace {
 
 using test::Studio;
+using test::BoxAnswerer;
 using test::waitFor;
-
-// Answers every message box that comes up with `button`, counting them.
-class BoxAnswerer {
- public:
-  explicit BoxAnswerer(QMessageBox::StandardButton button) {
-    QObject::connect(&m_timer, &QTimer::timeout, [this, button] {
-      if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
-        ++asked;
-        lastText = box->text();
-        box->button(button)->click();
-      }
-    });
-    m_timer.start(10);
-  }
-  int asked = 0;
-  QString lastText;
-
- private:
-  QTimer m_timer;
-};
 
 Scene otherScene() {
   Scene scene = makeBuiltinScene("sphereflake:1");
