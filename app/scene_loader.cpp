@@ -10,6 +10,7 @@
 #include "io/project_file.h"
 #include "io/scene_import.h"
 #include "scene/builtin_scenes.h"
+#include "scene/scene_shapes.h"
 
 namespace hgrid::cli {
 
@@ -50,16 +51,7 @@ Scene fromMeshFile(const std::filesystem::path& file, const SceneLoadOptions& op
     // The file's node hierarchy as named instances, with its materials.
     appendImport(scene, imported);
   } else {
-    scene.objects.reserve(flat.triangleCount());
-    for (std::size_t i = 0; i < flat.triangleCount(); ++i) {
-      const Triangle t = flat.triangle(i);
-      SceneObject o;
-      o.kind = ShapeKind::Triangle;
-      o.vertices[0] = t.v0;
-      o.vertices[1] = t.v1;
-      o.vertices[2] = t.v2;
-      scene.add(std::move(o));
-    }
+    addTriangleObjects(scene, flat);
   }
   // A light above and beside the camera, bright enough for an irradiance of
   // about 1 at the centre of the mesh.

@@ -51,4 +51,17 @@ SceneGeometryView buildGeometry(const Scene& scene) {
   return view;
 }
 
+void addTriangleObjects(Scene& scene, const MeshAsset& mesh) {
+  scene.objects.reserve(scene.objects.size() + mesh.triangleCount());
+  for (std::size_t i = 0; i < mesh.triangleCount(); ++i) {
+    const Triangle t = mesh.triangle(i);
+    SceneObject o;
+    o.kind = ShapeKind::Triangle;
+    o.vertices[0] = t.v0;
+    o.vertices[1] = t.v1;
+    o.vertices[2] = t.v2;
+    scene.add(std::move(o));
+  }
+}
+
 }  // namespace hgrid

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "accel/scene_geometry.h"
+#include "geometry/mesh_asset.h"
 #include "scene/scene.h"
 
 namespace hgrid {
@@ -25,5 +26,10 @@ struct SceneGeometryView {
 };
 
 SceneGeometryView buildGeometry(const Scene& scene);
+
+// Every triangle of a mesh as one triangle object of the scene (the mesh
+// flattened into what the grids index, as the bench and `hgrid check` load
+// a mesh file), with the default material.
+void addTriangleObjects(Scene& scene, const MeshAsset& mesh);
 
 }  // namespace hgrid

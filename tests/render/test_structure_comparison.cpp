@@ -111,15 +111,7 @@ TEST_CASE("structure comparison: every structure agrees with brute force on the 
   SECTION("as the bench loads it: one object per triangle, brute force on a sample") {
     const MeshAsset mesh = importMesh(file);
     Scene scene;
-    for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
-      const Triangle tri = mesh.triangle(t);
-      SceneObject o;
-      o.kind = ShapeKind::Triangle;
-      o.vertices[0] = tri.v0;
-      o.vertices[1] = tri.v1;
-      o.vertices[2] = tri.v2;
-      scene.add(o);
-    }
+    addTriangleObjects(scene, mesh);
     frame(scene, mesh.bounds());
     ComparisonRequest request = requestFor(scene, 64, 64);
     request.oracleBudget = 50'000'000;
