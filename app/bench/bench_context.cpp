@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "accel/embree_accel.h"
+#include "render/ray_batch.h"
 #include "scene_loader.h"
 
 namespace hgrid::bench {
@@ -76,6 +77,17 @@ RenderOptions frameOptions(int width, int height, int spp) {
 
 void renderFrame(const LoadedScene& scene, const Accelerator& accel, const RenderOptions& options) {
   (void)render(scene.scene, *scene.view, accel, options);
+}
+
+void addTraversalCounts(Json& row, const Accelerator& accel, std::span<const Ray> rays) {
+  const TraversalCounters c = countClosest(accel, rays);
+  if (c.cellsVisited == 0 && c.objectsTested == 0) return;
+  const double n = double(rays.size());
+  row["cells_per_ray"] = perItem(double(c.cellsVisited), n);
+  row["leaf_steps_per_ray"] = perItem(double(c.leafSteps), n);
+  row["objects_tested_per_ray"] = perItem(double(c.objectsTested), n);
+  row["duplicates_skipped_per_ray"] = perItem(double(c.duplicatesSkipped), n);
+  row["retests_per_ray"] = perItem(double(c.retests), n);
 }
 
 }  // namespace hgrid::bench

@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <ostream>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -82,5 +83,11 @@ ObjectId largestObject(const SceneGeometry& geometry);
 
 // total / count, or 0 when there are no items, for rows.
 inline double perItem(double total, double count) { return count > 0 ? total / count : 0.0; }
+
+// Per-ray averages of a structure's traversal counters (countClosest over
+// `rays`) as row fields: cells, leaf steps, objects tested, duplicates the
+// mailbox skipped, retests it let through. Nothing for a structure that does
+// not count (Embree): its fields stay out of the row.
+void addTraversalCounts(Json& row, const Accelerator& accel, std::span<const Ray> rays);
 
 }  // namespace hgrid::bench

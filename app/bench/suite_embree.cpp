@@ -51,14 +51,17 @@ BenchReport runEmbreeSuite(const BenchContext& context) {
         const double embreeSeconds = timings.back().median();
         for (std::size_t k = 0; k < kinds.size(); ++k) {
           const double seconds = timings[k].median();
-          report.addRow({{"scene", sceneCase.label},
-                         {"rays", kindName(shadow)},
-                         {"threads", threads},
-                         {"accel", accelName(kinds[k])},
-                         {"ray_count", rays.size()},
-                         {"median_s", seconds},
-                         {"mrays_per_s", mraysPerSecond(rays.size(), seconds)},
-                         {"speed_vs_embree", embreeSeconds / seconds}});
+          Json row{{"scene", sceneCase.label},
+                   {"rays", kindName(shadow)},
+                   {"threads", threads},
+                   {"accel", accelName(kinds[k])},
+                   {"ray_count", rays.size()},
+                   {"median_s", seconds},
+                   {"mrays_per_s", mraysPerSecond(rays.size(), seconds)},
+                   {"speed_vs_embree", embreeSeconds / seconds}};
+          // Why a structure is as fast as it is: its work per primary ray.
+          if (!shadow && threads == 1) addTraversalCounts(row, *accels[k], rays);
+          report.addRow(std::move(row));
           if (kinds[k] == AccelKind::HierarchicalGrid && threads == 2)
             report.setHeadline("hgrid_vs_embree_" + std::string(kindName(shadow)) + "_" + sceneCase.label,
                                embreeSeconds / seconds);

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "accel/ray_families.h"
 #include "bench/bench_suites.h"
 
 namespace hgrid::bench {
@@ -79,6 +80,10 @@ BenchReport runFig3Suite(const BenchContext& context) {
     }
     context.log << "  " << sceneName << ": " << all.size() << " structures, " << side << "x" << side << "\n";
     const std::vector<Timing> timings = timeInterleaved(jobs, context.repeats());
+    // The frame's camera rays, one per pixel centre, for the counters.
+    const Camera& camera = scene.scene.camera;
+    const std::vector<Ray> cameraRays =
+        hgrid::cameraRays(camera.from, camera.at, camera.up, camera.fovDegrees, side, side);
 
     const double gridBest = bestSeconds(all, timings, AccelKind::Grid);
     for (std::size_t i = 0; i < all.size(); ++i) {
@@ -100,6 +105,7 @@ BenchReport runFig3Suite(const BenchContext& context) {
       // hgrid's power-of-branching rounding) and the levels built.
       row["leaf_cells"] = stats.levels.empty() ? 0 : stats.levels.front().cells;
       row["levels_built"] = stats.levels.size();
+      addTraversalCounts(row, *accels[i], cameraRays);
       report.addRow(std::move(row));
     }
 

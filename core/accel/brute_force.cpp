@@ -25,10 +25,12 @@ void BruteForce::remove(ObjectId id) {
 
 bool BruteForce::intersect(const Ray& r, Hit& hit, TraversalCounters* counters) const {
   const TraceRay ray(r);
-  ClosestHitSearch search(*m_geometry, ray, counters);
-  for (ObjectId id : m_ids) search.test(id);
-  if (search.found()) hit = search.hit();
-  return search.found();
+  return dispatchCounting(counters, [&]<bool kCount>() {
+    ClosestHitSearch<kCount> search(*m_geometry, ray, counters);
+    for (ObjectId id : m_ids) search.test(id);
+    if (search.found()) hit = search.hit();
+    return search.found();
+  });
 }
 
 bool BruteForce::occluded(const Ray& r) const {

@@ -9,6 +9,7 @@
 #include <span>
 #include <vector>
 
+#include "accel/traversal_counters.h"
 #include "math/aabb.h"
 #include "math/ray.h"
 
@@ -20,11 +21,6 @@ struct BvhNode {
   std::uint16_t count = 0;  // 0 for an inner node
   std::uint16_t axis = 0;   // inner: split axis, for near-child-first order
   bool isLeaf() const { return count != 0; }
-};
-
-struct TraversalCounters {
-  std::uint64_t cellsVisited = 0;    // grid cells or BVH nodes
-  std::uint64_t objectsTested = 0;   // primitive intersection tests
 };
 
 class BvhTree {

@@ -9,6 +9,7 @@ HierarchicalGrid::HierarchicalGrid(const AccelSettings& settings)
                                                .maxLevels = settings.levels,
                                                .resolution = settings.resolution,
                                                .rebuildThreshold = settings.rebuildThreshold,
-                                               .skipEmptySpace = settings.skipEmptySpace}) {}
+                                               .skipEmptySpace = settings.skipEmptySpace,
+                                               .cellsPerAxis = settings.cellsPerAxis}) {}
 
 }  // namespace hgrid

@@ -53,7 +53,7 @@ bool isTie(const SceneGeometry& geometry, const Ray& ray, ObjectId a, ObjectId b
 // different kernels disagree.
 Answer ownBruteForceAnswer(const SceneGeometry& geometry, const Ray& ray) {
   const TraceRay traceRay(ray);
-  ClosestHitSearch search(geometry, traceRay, nullptr);
+  ClosestHitSearch<> search(geometry, traceRay, nullptr);
   for (ObjectId id : geometry.liveIds()) search.test(id);
   return {search.found(), search.hit()};
 }

@@ -54,6 +54,7 @@ Aabb checkedBounds(const Shape& shape) {
 ObjectId SceneGeometry::add(Shape shape) {
   const Aabb bounds = checkedBounds(shape);  // before anything changes
   const auto id = ObjectId(m_shapes.size());
+  m_hot.emplace_back();
   m_shapes.emplace_back();
   m_bounds.emplace_back();
   m_worldToObject.emplace_back(1.0f);
@@ -73,12 +74,25 @@ void SceneGeometry::remove(ObjectId id) {
   if (!alive(id)) throw std::out_of_range("no live object " + std::to_string(id));
   m_alive[id] = 0;
   m_shapes[id] = Sphere{};
+  m_hot[id] = HotShape{};
   m_bounds[id] = Aabb{};
   --m_liveCount;
 }
 
 void SceneGeometry::store(ObjectId id, Shape&& shape, const Aabb& bounds) {
-  if (const auto* m = std::get_if<MeshInstance>(&shape)) m_worldToObject[id] = glm::inverse(m->objectToWorld);
+  HotShape& hot = m_hot[id];
+  hot = HotShape{};
+  hot.kind = ShapeKind(shape.index());
+  if (const auto* s = std::get_if<Sphere>(&shape)) {
+    hot.p0 = s->center;
+    hot.radius = s->radius;
+  } else if (const auto* t = std::get_if<Triangle>(&shape)) {
+    hot.p0 = t->v0;
+    hot.p1 = t->v1;
+    hot.p2 = t->v2;
+  } else {
+    m_worldToObject[id] = glm::inverse(std::get<MeshInstance>(shape).objectToWorld);
+  }
   m_bounds[id] = bounds;
   m_shapes[id] = std::move(shape);
 }
@@ -108,47 +122,25 @@ std::size_t SceneGeometry::triangleCount() const {
   return n;
 }
 
-bool SceneGeometry::intersect(ObjectId id, const TraceRay& ray, float tMin, float tMax, Hit& hit,
-                              TraversalCounters* counters) const {
-  const Shape& shape = m_shapes[id];
-  switch (shape.index()) {
-    case 0: {
-      float t;
-      if (!intersectSphere(*std::get_if<Sphere>(&shape), ray.ray, tMin, tMax, t)) return false;
-      hit = Hit{t, id, 0, 0.0f, 0.0f};
-      return true;
-    }
-    case 1: {
-      TriangleHit th;
-      if (!intersectTriangle(*std::get_if<Triangle>(&shape), ray, tMin, tMax, th)) return false;
-      hit = Hit{th.t, id, 0, th.u, th.v};
-      return true;
-    }
-    default: {
-      const auto& inst = *std::get_if<MeshInstance>(&shape);
-      const glm::mat4& toObject = m_worldToObject[id];
-      // Not normalised, so t is the same in both spaces.
-      Ray local{transformPoint(toObject, ray.ray.origin), transformVector(toObject, ray.ray.direction),
-                ray.ray.tMin, ray.ray.tMax};
-      Hit h;
-      if (!inst.blas->intersect(TraceRay(local), tMin, tMax, h, counters)) return false;
-      h.object = id;
-      hit = h;
-      return true;
-    }
-  }
+bool SceneGeometry::intersectMesh(ObjectId id, const TraceRay& ray, float tMin, float tMax, Hit& hit,
+                                  TraversalCounters* counters) const {
+  const auto& inst = *std::get_if<MeshInstance>(&m_shapes[id]);
+  const glm::mat4& toObject = m_worldToObject[id];
+  // Not normalised, so t is the same in both spaces.
+  const Ray local{transformPoint(toObject, ray.ray.origin), transformVector(toObject, ray.ray.direction),
+                  ray.ray.tMin, ray.ray.tMax};
+  Hit h;
+  if (!inst.blas->intersect(TraceRay(local), tMin, tMax, h, counters)) return false;
+  h.object = id;
+  hit = h;
+  return true;
 }
 
-bool SceneGeometry::occluded(ObjectId id, const TraceRay& ray, float tMin, float tMax) const {
-  const Shape& shape = m_shapes[id];
-  if (shape.index() != 2) {
-    Hit unused;
-    return intersect(id, ray, tMin, tMax, unused);
-  }
-  const auto& inst = *std::get_if<MeshInstance>(&shape);
+bool SceneGeometry::occludedMesh(ObjectId id, const TraceRay& ray, float tMin, float tMax) const {
+  const auto& inst = *std::get_if<MeshInstance>(&m_shapes[id]);
   const glm::mat4& toObject = m_worldToObject[id];
-  Ray local{transformPoint(toObject, ray.ray.origin), transformVector(toObject, ray.ray.direction), ray.ray.tMin,
-            ray.ray.tMax};
+  const Ray local{transformPoint(toObject, ray.ray.origin), transformVector(toObject, ray.ray.direction),
+                  ray.ray.tMin, ray.ray.tMax};
   return inst.blas->occluded(TraceRay(local), tMin, tMax);
 }
 

@@ -1,8 +1,15 @@
 // The objects every acceleration structure indexes: spheres, triangles and
 // mesh instances, each under a stable ObjectId that is never reused. The
-// structures store ids; intersecting an object goes through here, by a switch
-// on its kind (no virtual call per object). Edits change an object here first,
-// then tell the structures which id changed.
+// structures store ids; intersecting an object goes through here. Edits
+// change an object here first, then tell the structures which id changed.
+//
+// What a ray test reads is kept apart from the Shape variant (128 bytes, a
+// mesh instance's matrices included): a 48-byte hot record per id holding the
+// kind and a sphere's centre and radius or a triangle's vertices, written by
+// the same store() that writes the shape, so it is in step in O(1) per edit.
+// The tests are inline, dispatched on the record's kind: a grid's innermost
+// loop makes no call and reads no variant; only a mesh instance goes on to
+// its cold out-of-line path.
 #pragma once
 
 #include <cstddef>
@@ -16,6 +23,7 @@
 
 #include "accel/bvh_tree.h"
 #include "accel/mesh_blas.h"
+#include "accel/traversal_counters.h"
 #include "geometry/hit.h"
 #include "geometry/shape_kind.h"
 #include "geometry/sphere.h"
@@ -35,6 +43,16 @@ MeshInstance makeMeshInstance(MeshBlasPtr blas, const glm::mat4& objectToWorld);
 
 using Shape = std::variant<Sphere, Triangle, MeshInstance>;  // in ShapeKind order
 static_assert(std::is_same_v<std::variant_alternative_t<std::size_t(ShapeKind::Mesh), Shape>, MeshInstance>);
+
+// One object as the ray tests see it (see the file comment).
+struct alignas(16) HotShape {
+  glm::vec3 p0{0.0f};  // sphere: centre; triangle: v0
+  float radius = 0.0f;  // sphere only
+  glm::vec3 p1{0.0f};  // triangle: v1
+  ShapeKind kind = ShapeKind::Sphere;
+  glm::vec3 p2{0.0f};  // triangle: v2
+};
+static_assert(sizeof(HotShape) == 48);
 
 class SceneGeometry {
  public:
@@ -57,12 +75,38 @@ class SceneGeometry {
 
   // Closest hit of one object in (tMin, tMax); fills hit (object id included).
   bool intersect(ObjectId id, const TraceRay& ray, float tMin, float tMax, Hit& hit,
-                 TraversalCounters* counters = nullptr) const;
-  bool occluded(ObjectId id, const TraceRay& ray, float tMin, float tMax) const;
+                 TraversalCounters* counters = nullptr) const {
+    const HotShape& h = m_hot[id];
+    switch (h.kind) {
+      case ShapeKind::Sphere: {
+        float t;
+        if (!intersectSphere(h.p0, h.radius, ray.ray, tMin, tMax, t)) return false;
+        hit = Hit{t, id, 0, 0.0f, 0.0f};
+        return true;
+      }
+      case ShapeKind::Triangle: {
+        TriangleHit th;
+        if (!intersectTriangle(h.p0, h.p1, h.p2, ray, tMin, tMax, th)) return false;
+        hit = Hit{th.t, id, 0, th.u, th.v};
+        return true;
+      }
+      default:
+        return intersectMesh(id, ray, tMin, tMax, hit, counters);
+    }
+  }
+  bool occluded(ObjectId id, const TraceRay& ray, float tMin, float tMax) const {
+    if (m_hot[id].kind == ShapeKind::Mesh) return occludedMesh(id, ray, tMin, tMax);
+    Hit unused;
+    return intersect(id, ray, tMin, tMax, unused);
+  }
 
  private:
   void store(ObjectId id, Shape&& shape, const Aabb& bounds);
+  bool intersectMesh(ObjectId id, const TraceRay& ray, float tMin, float tMax, Hit& hit,
+                     TraversalCounters* counters) const;
+  bool occludedMesh(ObjectId id, const TraceRay& ray, float tMin, float tMax) const;
 
+  std::vector<HotShape> m_hot;  // per id, in step with m_shapes
   std::vector<Shape> m_shapes;
   std::vector<Aabb> m_bounds;
   std::vector<glm::mat4> m_worldToObject;  // used by mesh instances only
@@ -77,16 +121,18 @@ Aabb shapeBounds(const Shape& shape);
 Aabb checkedBounds(const Shape& shape);
 
 // The running closest hit of one ray over candidate objects, each tested
-// over (tMin, best so far): the inner step every structure shares.
+// over (tMin, best so far): the inner step every structure shares. kCount
+// says whether tests are counted (traversal_counters.h).
+template <bool kCount = false>
 class ClosestHitSearch {
  public:
   ClosestHitSearch(const SceneGeometry& geometry, const TraceRay& ray, TraversalCounters* counters)
       : m_geometry(geometry), m_ray(ray), m_best(ray.ray.tMax), m_counters(counters) {}
 
   void test(ObjectId id) {
-    if (m_counters) ++m_counters->objectsTested;
+    if constexpr (kCount) ++m_counters->objectsTested;
     Hit h;
-    if (m_geometry.intersect(id, m_ray, m_ray.ray.tMin, m_best, h, m_counters)) {
+    if (m_geometry.intersect(id, m_ray, m_ray.ray.tMin, m_best, h, kCount ? m_counters : nullptr)) {
       m_best = h.t;
       m_hit = h;
       m_found = true;

@@ -109,11 +109,19 @@ void StaticGrid::rebuild() {
 
 bool StaticGrid::intersect(const Ray& r, Hit& hit, TraversalCounters* counters) const {
   if (m_objectIds.empty()) return false;
+  return dispatchCounting(counters, [&]<bool kCount>() { return closestHit<kCount>(r, hit, counters); });
+}
+
+template <bool kCount>
+bool StaticGrid::closestHit(const Ray& r, Hit& hit, TraversalCounters* counters) const {
   const TraceRay ray(r);
-  ClosestHitSearch search(*m_geometry, ray, counters);
-  RayMailbox mailbox;
+  ClosestHitSearch<kCount> search(*m_geometry, ray, counters);
+  RayMailbox<kCount> mailbox(counters);
   walkGridCells(m_lattice, m_lattice.physicalRange(), r, [&](const DdaCell& c) {
-    if (counters) ++counters->cellsVisited;
+    if constexpr (kCount) {
+      ++counters->cellsVisited;
+      ++counters->leafSteps;
+    }
     const std::uint32_t cell = m_lattice.linearIndex(c.cell);
     for (std::uint32_t i = m_cellStart[cell], end = m_cellStart[cell + 1]; i < end; ++i)
       if (!mailbox.testedBefore(m_objectIds[i])) search.test(m_objectIds[i]);
@@ -128,7 +136,7 @@ bool StaticGrid::occluded(const Ray& r) const {
   if (m_objectIds.empty()) return false;
   const TraceRay ray(r);
   bool blocked = false;
-  RayMailbox mailbox;
+  RayMailbox<> mailbox;
   walkGridCells(m_lattice, m_lattice.physicalRange(), r, [&](const DdaCell& c) {
     const std::uint32_t cell = m_lattice.linearIndex(c.cell);
     for (std::uint32_t i = m_cellStart[cell], end = m_cellStart[cell + 1]; i < end && !blocked; ++i) {

@@ -45,6 +45,8 @@ class StaticGrid final : public Accelerator {
   const GridLattice& lattice() const { return m_lattice; }
 
  private:
+  template <bool kCount>
+  bool closestHit(const Ray& ray, Hit& hit, TraversalCounters* counters) const;
   void hold(ObjectId id, bool held);
   void rebuild();
   LevelStats countLevel() const;  // O(cells), over the built arrays

@@ -52,6 +52,9 @@ WrappedGrid::WrappedGrid(const WrappedGridConfig& config) : m_config(config) {
     if (config.branching != 2 && config.branching != 4)
       throw std::invalid_argument("hierarchical grid branching must be 2 or 4, not " +
                                   std::to_string(config.branching));
+    if (config.cellsPerAxis < 2 || config.cellsPerAxis > 4)
+      throw std::invalid_argument("hierarchical grid cells per axis must be 2 to 4, not " +
+                                  std::to_string(config.cellsPerAxis));
     m_shiftPerLevel = config.branching == 2 ? 1 : 2;
   }
   setUpLevels(Aabb{}, 0);
@@ -152,20 +155,23 @@ int WrappedGrid::chooseLevel(const Aabb& box, const CellRange& leafRange) const 
   const glm::dvec3 extent = glm::dvec3(box.hi) - glm::dvec3(box.lo);
   // The paper's heuristic: grid diagonal / object diagonal says how many
   // levels below the root the object belongs.
+  // With k cells per axis allowed, the object may be k - 1 cells wide: its
+  // diagonal is measured against cells that much smaller.
+  const int k = m_config.cellsPerAxis;
   int level = 0;
-  const double diagonal = glm::length(extent);
+  const double diagonal = glm::length(extent) / double(k - 1);
   if (diagonal > 0.0) {
     const double ratio = m_physicalDiagonal / diagonal;
     const int below = ratio <= 1.0 ? 0 : floorLogPowerOfTwo(ratio, m_shiftPerLevel);
     level = std::clamp(m_fullDepth - below, 0, top);
   }
-  // Raise it until no axis extent exceeds the cell: then the object overlaps
-  // at most 2 cells per axis, 8 in all, whatever its size.
+  // Raise it until no axis extent exceeds k - 1 cells: then the object
+  // overlaps at most k cells per axis, k^3 in all, whatever its size.
   const auto fits = [&](int l) {
     const glm::dvec3& cell = m_levels[std::size_t(l)].cellSize();
     const glm::ivec3 cells = leafRange.shifted(m_shiftPerLevel * l).size();
     for (int a = 0; a < 3; ++a)
-      if (extent[a] > cell[a] || cells[a] > 2) return false;
+      if (extent[a] > double(k - 1) * cell[a] || cells[a] > k) return false;
     return true;
   };
   while (level < top && !fits(level)) ++level;
@@ -275,9 +281,9 @@ void WrappedGrid::rebuild() {
 // The traversal of both grids: the 3D-DDA over the leaf cells of the logical
 // box, and for each leaf the level cells of Fig. 2. test(id) -> bool (stop)
 // is called once per candidate object; done(exitT) -> bool after each leaf.
-template <class TestObject, class Done>
+template <bool kCount, class TestObject, class Done>
 void WrappedGrid::walk(const Ray& ray, TestObject&& test, Done&& done, TraversalCounters* counters) const {
-  RayMailbox mailbox;
+  RayMailbox<kCount> mailbox(counters);
   const int top = m_topOccupied;
   const unsigned lowBits = (1u << m_shiftPerLevel) - 1u;
 
@@ -288,7 +294,7 @@ void WrappedGrid::walk(const Ray& ray, TestObject&& test, Done&& done, Traversal
     const glm::ivec3 logical = leaf >> (m_shiftPerLevel * l);
     const bool insidePhysical = lattice.physicalRange().contains(logical);
     const std::uint32_t cell = m_levelStart[std::size_t(l)] + lattice.linearIndex(lattice.wrap(logical));
-    if (counters) ++counters->cellsVisited;
+    if constexpr (kCount) ++counters->cellsVisited;
     if (!m_occupied.test(cell)) return false;
     for (const CellEntry& entry : m_cells.cell(cell)) {
       // Fig. 1: an outside object only where its logical cells are; an
@@ -341,9 +347,14 @@ void WrappedGrid::walk(const Ray& ray, TestObject&& test, Done&& done, Traversal
 
 bool WrappedGrid::intersect(const Ray& r, Hit& hit, TraversalCounters* counters) const {
   if (m_objectCount == 0) return false;
+  return dispatchCounting(counters, [&]<bool kCount>() { return closestHit<kCount>(r, hit, counters); });
+}
+
+template <bool kCount>
+bool WrappedGrid::closestHit(const Ray& r, Hit& hit, TraversalCounters* counters) const {
   const TraceRay ray(r);
-  ClosestHitSearch search(*m_geometry, ray, counters);
-  walk(
+  ClosestHitSearch<kCount> search(*m_geometry, ray, counters);
+  walk<kCount>(
       r,
       [&](ObjectId id) {
         search.test(id);
@@ -360,7 +371,7 @@ bool WrappedGrid::occluded(const Ray& r) const {
   if (m_objectCount == 0) return false;
   const TraceRay ray(r);
   bool blocked = false;
-  walk(
+  walk<false>(
       r,
       [&](ObjectId id) {
         blocked = m_geometry->occluded(id, ray, r.tMin, r.tMax);

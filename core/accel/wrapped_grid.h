@@ -21,7 +21,8 @@
 //    its entries and at most retags them.
 // The hierarchical part: each object lives at one level, chosen from the grid
 // diagonal / object diagonal ratio and raised until no axis extent exceeds
-// the cell, so it touches at most 2 cells per axis; traversal visits, for each
+// the cell, so it touches at most 2 cells per axis (k - 1 cells and k per
+// axis with cellsPerAxis = k, ours); traversal visits, for each
 // leaf cell of the DDA, the ancestors that changed with the last step (the
 // bitmask walk of Fig. 2), up to the highest level holding any object.
 // Beyond the paper, the walk jumps over any cell with nothing below it
@@ -51,6 +52,12 @@ struct WrappedGridConfig {
   // (cell_occupancy.h). Not in the paper, whose walk visits every leaf; off,
   // the traversal is exactly Fig. 2's.
   bool skipEmptySpace = true;
+  // Hierarchical: the most cells per axis an object may overlap at its home
+  // level, 2 to 4 (AccelSettings::cellsPerAxis). 2 is the paper's rule; at k
+  // the home is the finest level whose cells are at least 1/(k-1) of the
+  // object's extent, which cuts the rays that meet its cells without
+  // reaching it, at up to k^3 cells written.
+  int cellsPerAxis = 2;
 };
 
 class WrappedGrid {
@@ -112,8 +119,10 @@ class WrappedGrid {
   template <class F>
   void forEachPhysicalCell(int level, const CellRange& range, F&& f) const;
 
-  template <class TestObject, class Done>
+  template <bool kCount, class TestObject, class Done>
   void walk(const Ray& ray, TestObject&& test, Done&& done, TraversalCounters* counters) const;
+  template <bool kCount>
+  bool closestHit(const Ray& ray, Hit& hit, TraversalCounters* counters) const;
 
   WrappedGridConfig m_config;
   int m_shiftPerLevel = 0;  // log2(branching): bits of a leaf index per level

@@ -70,4 +70,15 @@ std::size_t traceOccluded(const Accelerator& accel, std::span<const Ray> rays, i
   return countInParallel(rays, threads, [&](const Ray& ray) { return std::size_t(accel.occluded(ray)); });
 }
 
+TraversalCounters countClosest(const Accelerator& accel, std::span<const Ray> rays) {
+  TraversalCounters sum;
+  for (const Ray& ray : rays) {
+    TraversalCounters one;
+    Hit hit;
+    accel.intersect(ray, hit, &one);
+    sum += one;
+  }
+  return sum;
+}
+
 }  // namespace hgrid

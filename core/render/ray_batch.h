@@ -36,6 +36,10 @@ int resolveThreads(int threads);
 std::size_t traceClosest(const Accelerator& accel, std::span<const Ray> rays, int threads);
 std::size_t traceOccluded(const Accelerator& accel, std::span<const Ray> rays, int threads);
 
+// The counters of closest-hit queries of every ray, summed (one thread, not
+// timed): what a structure did per ray, beside its speed in the benchmarks.
+TraversalCounters countClosest(const Accelerator& accel, std::span<const Ray> rays);
+
 // Rays per second in millions from a median time.
 inline double mraysPerSecond(std::size_t rays, double seconds) { return double(rays) / seconds * 1e-6; }
 

@@ -34,12 +34,22 @@ inline AccelSettings withBranching(int branching) {
   return s;
 }
 
-// The three grids, hgrid with both branching factors.
+// hgrid under the paper's rule: objects overlap at most 2 cells per axis.
+inline AccelSettings paperHoming(int branching) {
+  AccelSettings s = withBranching(branching);
+  s.cellsPerAxis = 2;
+  return s;
+}
+
+// The three grids, hgrid with both branching factors, homing objects by our
+// default rule and by the paper's.
 inline std::vector<GridConfig> gridConfigs() {
   return {{AccelKind::Grid, {}, "grid"},
           {AccelKind::InteractiveGrid, {}, "igrid"},
           {AccelKind::HierarchicalGrid, withBranching(2), "hgrid b2"},
-          {AccelKind::HierarchicalGrid, withBranching(4), "hgrid b4"}};
+          {AccelKind::HierarchicalGrid, withBranching(4), "hgrid b4"},
+          {AccelKind::HierarchicalGrid, paperHoming(2), "hgrid b2 paper homing"},
+          {AccelKind::HierarchicalGrid, paperHoming(4), "hgrid b4 paper homing"}};
 }
 
 // The dynamic grids only (wrap-around, logical bounds, rebuilds).

@@ -1,6 +1,6 @@
 // The hierarchical grid (paper, section 4): constant-time insertion counted
-// in cells (at most 8, ground plane to 1e-4 triangle, both branching
-// factors), the level structure (powers of the branching factor per axis,
+// in cells (at most k^3 for k cells per axis, 8 under the paper's rule,
+// ground plane to 1e-4 triangle, both branching factors), the level structure (powers of the branching factor per axis,
 // cell size leaf * b^l, objects at interior levels and the root), the
 // bitmask ancestor walk of Fig. 2 stopping at the highest occupied level,
 // and wrap-around, tags and rebuilds shared with the interactive grid.
@@ -25,14 +25,18 @@ bool isPowerOf(int n, int b) {
 }
 }  // namespace
 
-TEST_CASE("hgrid: an insert touches at most 8 cells, plane to 1e-4 triangle", "[accel][hgrid]") {
+TEST_CASE("hgrid: an insert touches at most k^3 cells (8 by the paper's rule), plane to 1e-4 triangle",
+          "[accel][hgrid]") {
+  for (int perAxis : {2, 3, 4})
   for (int branching : {2, 4})
     for (int resolution : {0, 64})
-      DYNAMIC_SECTION("branching " << branching << " resolution " << resolution) {
+      DYNAMIC_SECTION(perAxis << " cells per axis, branching " << branching << " resolution " << resolution) {
+        const std::uint64_t bound = std::uint64_t(perAxis * perAxis * perAxis);
         SceneGeometry g;
         addRandomObjects(g, 300, {glm::vec3(0.0f), glm::vec3(10.0f)}, 1e-3f, 0.5f, 71);
         AccelSettings settings = withBranching(branching);
         settings.resolution = resolution;
+        settings.cellsPerAxis = perAxis;
         settings.rebuildThreshold = 1e30f;  // keep the physical box through the far moves
         HierarchicalGrid grid(settings);
         grid.build(g);
@@ -49,21 +53,36 @@ TEST_CASE("hgrid: an insert touches at most 8 cells, plane to 1e-4 triangle", "[
           const ObjectId id = g.add(tri);
           grid.insert(id);
           INFO("object of size " << size << " at level " << grid.grid().homeLevel(id));
-          CHECK(grid.lastInsertCellCount() <= 8);
+          CHECK(grid.lastInsertCellCount() <= bound);
           CHECK(grid.lastInsertCellCount() >= 1);
           most = std::max(most, grid.lastInsertCellCount());
-          // Moved far outside (wrapped): still at most 8.
+          // Moved far outside (wrapped): still within the bound.
           g.set(id, movedBy(g.shape(id), {-23.3f, 31.7f, -47.1f}));
           grid.update(id);
-          CHECK(grid.lastInsertCellCount() <= 8);
+          CHECK(grid.lastInsertCellCount() <= bound);
           grid.remove(id);
           g.remove(id);
         }
-        // The plane lives at the root.
+        // The plane, wider than the scene, lives at the finest level whose
+        // cells are at least 1/(k-1) of its extent and where it overlaps at
+        // most k of them per axis: the root by the paper's rule (k = 2).
         const ObjectId plane = g.add(makeTriangle({-0.5f, -0.5f, 5}, {10.5f, -0.5f, 5}, {-0.5f, 10.5f, 5}));
         grid.insert(plane);
-        CHECK(grid.grid().homeLevel(plane) == grid.grid().levelCount() - 1);
-        CHECK(grid.lastInsertCellCount() <= 8);
+        const Aabb& box = g.bounds(plane);
+        const auto fits = [&](int l) {
+          const GridLattice& lattice = grid.grid().level(l);
+          const glm::ivec3 cells = lattice.cellsOverlapping(box).size();
+          for (int a = 0; a < 3; ++a)
+            if (double(box.hi[a]) - double(box.lo[a]) > double(perAxis - 1) * lattice.cellSize()[a] ||
+                cells[a] > perAxis)
+              return false;
+          return true;
+        };
+        int expected = 0;
+        while (expected < grid.grid().levelCount() - 1 && !fits(expected)) ++expected;
+        CHECK(grid.grid().homeLevel(plane) == expected);
+        if (perAxis == 2) CHECK(expected == grid.grid().levelCount() - 1);
+        CHECK(grid.lastInsertCellCount() <= bound);
         CHECK(most >= 2);
       }
 }
