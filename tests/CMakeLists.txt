@@ -18,6 +18,7 @@ add_executable(hgrid_core_tests
   accel/test_static_grid.cpp
   accel/test_interactive_grid.cpp
   accel/test_hierarchical_grid.cpp
+  accel/test_traversal_counters.cpp
   accel/test_grid_overlay.cpp
   accel/test_level_stats.cpp
   accel/test_grid_numerics.cpp

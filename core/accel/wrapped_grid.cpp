@@ -314,6 +314,7 @@ void WrappedGrid::walk(const Ray& ray, TestObject&& test, Done&& done, Traversal
     // (negative step) are zero up to that level. The first cell visits all;
     // after a jump over empty space, the levels whose cell differs from the
     // one before the jump.
+    if constexpr (kCount) ++counters->leafSteps;
     const bool jumped = c.axis < 0 && started;
     unsigned changed = c.axis < 0 ? 0u : unsigned(c.step > 0 ? c.cell[c.axis] : c.cell[c.axis] + 1);
     for (int l = 0; l <= top; ++l) {

@@ -208,6 +208,7 @@ TEST_CASE("hgrid: only leaf objects means only leaf cells are visited", "[accel]
       return false;
     });
     CHECK(counters.cellsVisited == leaves);
+    CHECK(counters.leafSteps == leaves);
   }
 }
 
