@@ -10,6 +10,9 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# No fused multiply-add the source does not write: the SIMD kernels are
+# checked lane for lane against the scalar ones, which must round alike.
+add_compile_options(-ffp-contract=off)
 
 option(HGRID_BUILD_TESTS "Build the Catch2 tests" ON)
 option(HGRID_WERROR "Treat warnings as errors" OFF)

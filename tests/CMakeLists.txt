@@ -6,6 +6,7 @@ add_executable(hgrid_core_tests
   test_main.cpp
   math/test_aabb.cpp
   geometry/test_sphere.cpp
+  geometry/test_sphere_batch.cpp
   geometry/test_triangle.cpp
   geometry/test_mesh_asset.cpp
   accel/scene_fixtures.cpp

@@ -27,6 +27,7 @@
 #include "geometry/hit.h"
 #include "geometry/shape_kind.h"
 #include "geometry/sphere.h"
+#include "geometry/sphere_batch.h"
 #include "geometry/triangle.h"
 
 namespace hgrid {
@@ -69,6 +70,7 @@ class SceneGeometry {
 
   ShapeKind kind(ObjectId id) const { return ShapeKind(m_shapes[id].index()); }
   const Shape& shape(ObjectId id) const { return m_shapes[id]; }
+  const HotShape& hot(ObjectId id) const { return m_hot[id]; }
   const Aabb& bounds(ObjectId id) const { return m_bounds[id]; }
   Aabb sceneBounds() const;  // of all live objects
   std::size_t triangleCount() const;  // triangles + mesh triangles of live objects
@@ -123,32 +125,73 @@ Aabb checkedBounds(const Shape& shape);
 // The running closest hit of one ray over candidate objects, each tested
 // over (tMin, best so far): the inner step every structure shares. kCount
 // says whether tests are counted (traversal_counters.h).
+//
+// Spheres are tested four at a time (sphere_batch.h): a sphere waits until
+// three more have come or the answer is asked for. Each batch's lanes are
+// tested over (tMin, best before the batch) and the closest of them wins,
+// the first on equal t, which is what testing them one after the other
+// gives. Other kinds are tested at once, so two different objects at
+// exactly the same t may come out in the other order: a tie.
 template <bool kCount = false>
 class ClosestHitSearch {
  public:
   ClosestHitSearch(const SceneGeometry& geometry, const TraceRay& ray, TraversalCounters* counters)
-      : m_geometry(geometry), m_ray(ray), m_best(ray.ray.tMax), m_counters(counters) {}
+      : m_geometry(geometry), m_ray(ray), m_batchRay(ray.ray), m_best(ray.ray.tMax), m_counters(counters) {}
 
   void test(ObjectId id) {
     if constexpr (kCount) ++m_counters->objectsTested;
-    Hit h;
-    if (m_geometry.intersect(id, m_ray, m_ray.ray.tMin, m_best, h, kCount ? m_counters : nullptr)) {
-      m_best = h.t;
-      m_hit = h;
-      m_found = true;
+    if (m_geometry.hot(id).kind == ShapeKind::Sphere) {
+      m_pending[m_pendingCount++] = id;
+      if (m_pendingCount == 4) testPendingSpheres();
+      return;
     }
+    Hit h;
+    if (m_geometry.intersect(id, m_ray, m_ray.ray.tMin, m_best, h, kCount ? m_counters : nullptr)) take(h);
   }
-  bool found() const { return m_found; }
-  float best() const { return m_best; }  // tMax until something is hit
-  const Hit& hit() const { return m_hit; }
+  bool found() {
+    flush();
+    return m_found;
+  }
+  float best() {  // tMax until something is hit
+    flush();
+    return m_best;
+  }
+  const Hit& hit() {
+    flush();
+    return m_hit;
+  }
 
  private:
+  void take(const Hit& h) {
+    m_best = h.t;
+    m_hit = h;
+    m_found = true;
+  }
+  void flush() {
+    if (m_pendingCount == 0) return;
+    // Fill the batch with repeats of its first sphere: the same answer again.
+    while (m_pendingCount < 4) m_pending[m_pendingCount++] = m_pending[0];
+    testPendingSpheres();
+  }
+  void testPendingSpheres() {
+    const float* spheres[4];
+    for (int i = 0; i < 4; ++i) spheres[i] = &m_geometry.hot(m_pending[i]).p0.x;
+    float t[4];
+    const int hits = intersectSpheres4(m_batchRay, spheres, m_ray.ray.tMin, m_best, t);
+    for (int i = 0; i < 4; ++i)
+      if ((hits >> i & 1) && t[i] < m_best) take(Hit{t[i], m_pending[i], 0, 0.0f, 0.0f});
+    m_pendingCount = 0;
+  }
+
   const SceneGeometry& m_geometry;
   const TraceRay& m_ray;
+  SphereBatchRay m_batchRay;
   float m_best;
   TraversalCounters* m_counters;
   Hit m_hit;
   bool m_found = false;
+  ObjectId m_pending[4];
+  int m_pendingCount = 0;
 };
 
 }  // namespace hgrid
