@@ -23,6 +23,7 @@ add_executable(hgrid_core_tests
   accel/test_grid_numerics.cpp
   accel/test_bvh.cpp
   accel/test_embree.cpp
+  accel/test_batch_queries.cpp
   accel/test_real_meshes.cpp
   accel/test_scene_geometry.cpp
   scene/test_builtin_scenes.cpp

@@ -27,6 +27,19 @@ const std::vector<AccelKind>& comparedAccelKinds();
 // every object its own scene under a two-level instance scene.
 enum class EmbreeMode { Rebuild, Refit, Instanced };
 
+// How Embree builds the world scene: Dynamic is what the viewport edits
+// (ROBUST | DYNAMIC at LOW quality, a fast commit); the static builds drop
+// DYNAMIC and build at MEDIUM or HIGH quality (Embree's best trees for a
+// frame that does not change, every commit a full build). All stay ROBUST,
+// the watertight answers the grids give.
+enum class EmbreeBuild { Dynamic, StaticMedium, StaticHigh };
+
+// How the Embree adapter answers a batch of rays (Accelerator::intersectBatch):
+// one rtcIntersect1 / rtcOccluded1 per ray, or ray streams
+// (rtcIntersect1M / rtcOccluded1M), which Embree traces as packets when the
+// batch is marked coherent.
+enum class EmbreeRays { Single, Stream };
+
 struct AccelSettings {
   int resolution = 0;             // cells along the longest axis (leaf level); 0 = automatic
   int levels = 0;                 // hgrid: number of levels; 0 = from the resolution
@@ -34,6 +47,8 @@ struct AccelSettings {
   float rebuildThreshold = 2.0f;  // igrid/hgrid: rebuild when logical/physical diagonal exceeds this
   bool skipEmptySpace = true;     // hgrid: jump over cells with nothing below them (ours, not the paper's)
   EmbreeMode embreeMode = EmbreeMode::Rebuild;  // embree: how edits reach Embree
+  EmbreeBuild embreeBuild = EmbreeBuild::Dynamic;  // embree: how the world scene is built
+  EmbreeRays embreeRays = EmbreeRays::Single;      // embree: how batches are traced
 
   bool operator==(const AccelSettings&) const = default;
 };

@@ -1,6 +1,7 @@
 #include "accel/accelerator.h"
 
 #include <array>
+#include <cassert>
 #include <stdexcept>
 
 #include "accel/brute_force.h"
@@ -23,6 +24,20 @@ constexpr std::array<std::pair<AccelKind, std::string_view>, 6> kNames{{
 }};
 }  // namespace
 
+void Accelerator::intersectBatch(std::span<const Ray> rays, std::span<Hit> hits, RayCoherence) const {
+  assert(hits.size() == rays.size());
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    Hit hit;
+    if (!intersect(rays[i], hit)) hit = Hit{};
+    hits[i] = hit;
+  }
+}
+
+void Accelerator::occludedBatch(std::span<const Ray> rays, std::span<std::uint8_t> blocked, RayCoherence) const {
+  assert(blocked.size() == rays.size());
+  for (std::size_t i = 0; i < rays.size(); ++i) blocked[i] = std::uint8_t(occluded(rays[i]));
+}
+
 std::unique_ptr<Accelerator> makeAccelerator(AccelKind kind, const AccelSettings& settings) {
   switch (kind) {
     case AccelKind::Brute: return std::make_unique<BruteForce>();
@@ -30,7 +45,7 @@ std::unique_ptr<Accelerator> makeAccelerator(AccelKind kind, const AccelSettings
     case AccelKind::InteractiveGrid: return std::make_unique<InteractiveGrid>(settings);
     case AccelKind::HierarchicalGrid: return std::make_unique<HierarchicalGrid>(settings);
     case AccelKind::Bvh: return std::make_unique<Bvh>();
-    case AccelKind::Embree: return std::make_unique<EmbreeAccel>(settings.embreeMode);
+    case AccelKind::Embree: return std::make_unique<EmbreeAccel>(settings);
   }
   throw std::invalid_argument("unknown accelerator kind");
 }

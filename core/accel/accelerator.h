@@ -11,11 +11,18 @@
 // commit() and the next edit; no query may run during an edit or between an
 // edit and its commit() (Embree shares its buffers with the structure, and a
 // grid is mid-update then): the caller stops tracing to edit.
+//
+// Batch queries (intersectBatch, occludedBatch) answer many rays in one
+// virtual call, exactly as the single-ray calls would; the default loops over
+// them, a structure with a faster path for many rays (Embree's streams)
+// overrides them. They have their own names, not overloads of intersect, so
+// the single-ray override of a structure does not hide them.
 #pragma once
 
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -69,6 +76,12 @@ struct GridOverlay {
   std::vector<GridOverlayLevel> levels;  // [0] = leaves
 };
 
+// Whether the rays of a batch are coherent: neighbours in the batch start
+// close together and point alike, as camera rays in pixel order and the
+// shadow rays from their hits to one light do. A hint for the traversal
+// (Embree's RTC_INTERSECT_CONTEXT_FLAG_COHERENT); it never changes an answer.
+enum class RayCoherence { Incoherent, Coherent };
+
 class Accelerator {
  public:
   virtual ~Accelerator() = default;
@@ -82,6 +95,12 @@ class Accelerator {
 
   virtual bool intersect(const Ray& ray, Hit& hit, TraversalCounters* counters = nullptr) const = 0;
   virtual bool occluded(const Ray& ray) const = 0;
+
+  // hits[i] = the closest hit of rays[i], Hit{} (invalid) when it misses;
+  // blocked[i] = occluded(rays[i]). The spans have the same length.
+  virtual void intersectBatch(std::span<const Ray> rays, std::span<Hit> hits, RayCoherence coherence) const;
+  virtual void occludedBatch(std::span<const Ray> rays, std::span<std::uint8_t> blocked,
+                             RayCoherence coherence) const;
 
   virtual AccelStats stats() const = 0;
   // The grids' per-level figures of stats().levels, kept up to date as the

@@ -37,6 +37,26 @@ constexpr std::array<std::pair<EmbreeMode, std::string_view>, 3> kModeNames{{
     {EmbreeMode::Refit, "refit"},
     {EmbreeMode::Instanced, "instanced"},
 }};
+constexpr std::array<std::pair<EmbreeBuild, std::string_view>, 3> kBuildNames{{
+    {EmbreeBuild::Dynamic, "dynamic"},
+    {EmbreeBuild::StaticMedium, "static-medium"},
+    {EmbreeBuild::StaticHigh, "static-high"},
+}};
+constexpr std::array<std::pair<EmbreeRays, std::string_view>, 2> kRaysNames{{
+    {EmbreeRays::Single, "single"},
+    {EmbreeRays::Stream, "stream"},
+}};
+
+template <class Enum, std::size_t N>
+std::string_view nameIn(const std::array<std::pair<Enum, std::string_view>, N>& names, Enum value) {
+  for (const auto& [v, name] : names)
+    if (v == value) return name;
+  return "?";
+}
+
+// Rays per Embree stream call: Embree cuts a stream into packets itself, so
+// this only bounds the stack the converted rays take.
+constexpr std::size_t kStreamRays = 256;
 
 // The Embree vertices of a sphere (1: x, y, z, r) or a triangle (3, w = 0);
 // returns how many.
@@ -106,17 +126,63 @@ bool toEmbreeRay(const Ray& r, RTCRay& out, float& shift) {
   return true;
 }
 
+// A ray of a stream that no structure can hit (toEmbreeRay said so): Embree
+// skips a stream's rays whose tnear exceeds their tfar.
+void setInactive(RTCRay& out) {
+  out = RTCRay{};
+  out.tnear = 1.0f;
+  out.tfar = 0.0f;
+  out.mask = ~0u;
+}
+
+// Whether Embree's streams would mistrace the ray: they miss hits of rays
+// with a zero or denormal direction component (Embree 3.13.5, found by
+// test_batch_queries.cpp: coherent ones anywhere, incoherent ones through
+// instances), which its single-ray robust traversal finds. Those rays are
+// traced one at a time.
+bool streamsMiss(const Ray& r) {
+  const glm::vec3 d = glm::abs(r.direction);
+  constexpr float tiny = std::numeric_limits<float>::min();  // the smallest normal float
+  return d.x < tiny || d.y < tiny || d.z < tiny;
+}
+
+RTCIntersectContext contextFor(RayCoherence coherence) {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = coherence == RayCoherence::Coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT
+                                                      : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+  return context;
+}
+
 }  // namespace
 
-std::string_view embreeModeName(EmbreeMode mode) {
-  for (const auto& [m, name] : kModeNames)
-    if (m == mode) return name;
-  return "?";
-}
+std::string_view embreeModeName(EmbreeMode mode) { return nameIn(kModeNames, mode); }
+std::string_view embreeBuildName(EmbreeBuild build) { return nameIn(kBuildNames, build); }
+std::string_view embreeRaysName(EmbreeRays rays) { return nameIn(kRaysNames, rays); }
 
 const std::vector<EmbreeMode>& allEmbreeModes() {
   static const std::vector<EmbreeMode> modes{EmbreeMode::Rebuild, EmbreeMode::Refit, EmbreeMode::Instanced};
   return modes;
+}
+
+const std::vector<EmbreeBuild>& allEmbreeBuilds() {
+  static const std::vector<EmbreeBuild> builds{EmbreeBuild::Dynamic, EmbreeBuild::StaticMedium,
+                                               EmbreeBuild::StaticHigh};
+  return builds;
+}
+
+std::string embreeConfigLabel(const AccelSettings& settings) {
+  std::string label = "embree";
+  if (settings.embreeMode != EmbreeMode::Rebuild) label += "-" + std::string(embreeModeName(settings.embreeMode));
+  if (settings.embreeBuild != EmbreeBuild::Dynamic || settings.embreeRays != EmbreeRays::Single)
+    label += "-" + std::string(embreeBuildName(settings.embreeBuild)) + "-" +
+             std::string(embreeRaysName(settings.embreeRays));
+  return label;
+}
+
+EmbreeAccel::EmbreeAccel(const AccelSettings& settings) : EmbreeAccel(settings.embreeMode) {
+  m_build = settings.embreeBuild;
+  m_rays = settings.embreeRays;
 }
 
 EmbreeAccel::EmbreeAccel(EmbreeMode mode) : m_mode(mode) {
@@ -167,14 +233,21 @@ void EmbreeAccel::build(const SceneGeometry& geometry) {
   releaseWorld();
   m_geometry = &geometry;
   m_scene = rtcNewScene(m_device);
-  rtcSetSceneFlags(m_scene, RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_DYNAMIC);
-  // Embree's advice for scenes edited between frames: a fast build each
-  // commit rather than the best tree. LOW makes it two-level, a BVH per
-  // geometry, which per-geometry refit needs. A world of instances only
-  // (Instanced) gains nothing from that: its top BVH is rebuilt on every
-  // commit either way, and Embree's single-level SAH over 10^4 instances
-  // rebuilds in about half the time of the two-level one, tracing as fast.
-  rtcSetSceneBuildQuality(m_scene, m_mode == EmbreeMode::Instanced ? RTC_BUILD_QUALITY_MEDIUM : RTC_BUILD_QUALITY_LOW);
+  if (m_build == EmbreeBuild::Dynamic) {
+    rtcSetSceneFlags(m_scene, RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_DYNAMIC);
+    // Embree's advice for scenes edited between frames: a fast build each
+    // commit rather than the best tree. LOW makes it two-level, a BVH per
+    // geometry, which per-geometry refit needs. A world of instances only
+    // (Instanced) gains nothing from that: its top BVH is rebuilt on every
+    // commit either way, and Embree's single-level SAH over 10^4 instances
+    // rebuilds in about half the time of the two-level one, tracing as fast.
+    rtcSetSceneBuildQuality(m_scene,
+                            m_mode == EmbreeMode::Instanced ? RTC_BUILD_QUALITY_MEDIUM : RTC_BUILD_QUALITY_LOW);
+  } else {
+    rtcSetSceneFlags(m_scene, RTC_SCENE_FLAG_ROBUST);
+    rtcSetSceneBuildQuality(m_scene, m_build == EmbreeBuild::StaticHigh ? RTC_BUILD_QUALITY_HIGH
+                                                                         : RTC_BUILD_QUALITY_MEDIUM);
+  }
   // Keep the mesh scenes of the previous build: the assets are likely the
   // same. Those no instance uses any more are dropped below.
   for (auto& [mesh, blas] : m_blas) blas.users = 0;
@@ -463,6 +536,28 @@ void EmbreeAccel::throwIfFailed(const char* where) {
   if (!message.empty()) throw std::runtime_error(std::string("EmbreeAccel::") + where + ": " + message);
 }
 
+Hit EmbreeAccel::hitFromEmbree(unsigned instID, unsigned geomID, unsigned primID, float u, float v, float t) const {
+  Hit h;
+  h.t = t;
+  if (instID != RTC_INVALID_GEOMETRY_ID) {
+    // A mesh names its triangle; an own sphere or triangle reads as a flat one.
+    const Instance& inst = m_instances[instID - kFirstInstanceGeomID];
+    h.object = inst.object;
+    if (inst.kind == ShapeKind::Mesh) h.primitive = primID;
+    if (inst.kind != ShapeKind::Sphere) {
+      h.u = u;
+      h.v = v;
+    }
+  } else if (geomID == kTriangleGeomID) {
+    h.object = m_triangles.objects[primID];
+    h.u = u;
+    h.v = v;
+  } else {
+    h.object = m_spheres.objects[primID];  // sphere u, v are not barycentrics: left 0 as ours
+  }
+  return h;
+}
+
 bool EmbreeAccel::intersect(const Ray& r, Hit& hit, TraversalCounters*) const {
   RTCRayHit rh;
   float shift;
@@ -473,26 +568,7 @@ bool EmbreeAccel::intersect(const Ray& r, Hit& hit, TraversalCounters*) const {
   rtcInitIntersectContext(&context);
   rtcIntersect1(m_scene, &context, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
-
-  Hit h;
-  h.t = rh.ray.tfar + shift;
-  if (rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID) {
-    // A mesh names its triangle; an own sphere or triangle reads as a flat one.
-    const Instance& inst = m_instances[rh.hit.instID[0] - kFirstInstanceGeomID];
-    h.object = inst.object;
-    if (inst.kind == ShapeKind::Mesh) h.primitive = rh.hit.primID;
-    if (inst.kind != ShapeKind::Sphere) {
-      h.u = rh.hit.u;
-      h.v = rh.hit.v;
-    }
-  } else if (rh.hit.geomID == kTriangleGeomID) {
-    h.object = m_triangles.objects[rh.hit.primID];
-    h.u = rh.hit.u;
-    h.v = rh.hit.v;
-  } else {
-    h.object = m_spheres.objects[rh.hit.primID];  // sphere u, v are not barycentrics: left 0 as ours
-  }
-  hit = h;
+  hit = hitFromEmbree(rh.hit.instID[0], rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v, rh.ray.tfar + shift);
   return true;
 }
 
@@ -504,6 +580,64 @@ bool EmbreeAccel::occluded(const Ray& r) const {
   rtcInitIntersectContext(&context);
   rtcOccluded1(m_scene, &context, &ray);
   return ray.tfar == -kInfinity;  // Embree's mark of a hit
+}
+
+void EmbreeAccel::intersectBatch(std::span<const Ray> rays, std::span<Hit> hits, RayCoherence coherence) const {
+  assert(hits.size() == rays.size());
+  if (!tracesStreams()) {
+    Accelerator::intersectBatch(rays, hits, coherence);
+    return;
+  }
+  RTCIntersectContext context = contextFor(coherence);
+  std::array<RTCRayHit, kStreamRays> stream;  // RTCRayHit is 16-byte aligned, as a stream needs
+  std::array<float, kStreamRays> shifts;
+  for (std::size_t first = 0; first < rays.size(); first += kStreamRays) {
+    const std::size_t n = std::min(kStreamRays, rays.size() - first);
+    std::array<bool, kStreamRays> single{};
+    for (std::size_t i = 0; i < n; ++i) {
+      RTCRayHit& rh = stream[i];
+      single[i] = streamsMiss(rays[first + i]);
+      if (single[i] || !toEmbreeRay(rays[first + i], rh.ray, shifts[i])) setInactive(rh.ray);
+      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+      rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    }
+    rtcIntersect1M(m_scene, &context, stream.data(), unsigned(n), sizeof(RTCRayHit));
+    for (std::size_t i = 0; i < n; ++i) {
+      const RTCRayHit& rh = stream[i];
+      if (single[i]) {
+        Hit hit;
+        hits[first + i] = intersect(rays[first + i], hit) ? hit : Hit{};
+        continue;
+      }
+      hits[first + i] = rh.hit.geomID == RTC_INVALID_GEOMETRY_ID
+                            ? Hit{}
+                            : hitFromEmbree(rh.hit.instID[0], rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v,
+                                            rh.ray.tfar + shifts[i]);
+    }
+  }
+}
+
+void EmbreeAccel::occludedBatch(std::span<const Ray> rays, std::span<std::uint8_t> blocked,
+                                RayCoherence coherence) const {
+  assert(blocked.size() == rays.size());
+  if (!tracesStreams()) {
+    Accelerator::occludedBatch(rays, blocked, coherence);
+    return;
+  }
+  RTCIntersectContext context = contextFor(coherence);
+  std::array<RTCRay, kStreamRays> stream;
+  for (std::size_t first = 0; first < rays.size(); first += kStreamRays) {
+    const std::size_t n = std::min(kStreamRays, rays.size() - first);
+    float shift;
+    std::array<bool, kStreamRays> single{};
+    for (std::size_t i = 0; i < n; ++i) {
+      single[i] = streamsMiss(rays[first + i]);
+      if (single[i] || !toEmbreeRay(rays[first + i], stream[i], shift)) setInactive(stream[i]);
+    }
+    rtcOccluded1M(m_scene, &context, stream.data(), unsigned(n), sizeof(RTCRay));
+    for (std::size_t i = 0; i < n; ++i)
+      blocked[first + i] = std::uint8_t(single[i] ? occluded(rays[first + i]) : stream[i].tfar == -kInfinity);
+  }
 }
 
 std::size_t EmbreeAccel::hostBytes() const {

@@ -31,6 +31,23 @@
 //    Embree traverses instance BVHs with its fast box test (its instance
 //    intersectors have no robust variant), so an own triangle's bounds are
 //    widened by two vertices Embree never hits; see padOwnTriangle.
+// The EmbreeBuild (AccelSettings) sets the world scene's flags: Dynamic is
+// the above; StaticMedium / StaticHigh drop DYNAMIC for a single-level build
+// of the whole world at that quality on every commit (HIGH adds spatial
+// splits), Embree's best tree for a frame that does not change. The
+// EmbreeRays setting picks how a batch of rays is traced: one rtcIntersect1
+// per ray (the base class's loop) or ray streams, rtcIntersect1M /
+// rtcOccluded1M, with RTC_INTERSECT_CONTEXT_FLAG_COHERENT when the caller
+// marks the batch coherent (Embree then traces it as packets). A ray with a
+// zero or denormal direction component, whose hits Embree's streams miss,
+// goes alone through rtcIntersect1. Streams give
+// Embree's packet kernels, whose sphere distances differ from its single-ray
+// kernel's in the last bits, and which miss or hit a ray through an edge by
+// their own rounding: they are checked against brute force with Embree's
+// tolerance, not for equality with rtcIntersect1. An Instanced world is
+// traced one ray at a time whatever the setting: Embree 3.13.5 hung in
+// rtcOccluded1M (coherent) on such a world of 300 own-scene instances in
+// our tests, after streams had run on another device.
 // Edits are applied to our buffers at once and handed to Embree by commit();
 // Embree's errors arrive through the device error callback and are thrown
 // from build() and commit(), never from a query. Queries are const and may
@@ -61,11 +78,20 @@ namespace hgrid {
 
 std::string_view embreeModeName(EmbreeMode mode);  // "rebuild", "refit", "instanced"
 const std::vector<EmbreeMode>& allEmbreeModes();
+std::string_view embreeBuildName(EmbreeBuild build);  // "dynamic", "static-medium", "static-high"
+const std::vector<EmbreeBuild>& allEmbreeBuilds();
+std::string_view embreeRaysName(EmbreeRays rays);  // "single", "stream"
+// The label of an Embree configuration in rows and tests: "embree" for the
+// viewport's (rebuild, dynamic, single rays), else "embree" followed by the
+// mode when it is not rebuild and by build and rays when they are not the
+// viewport's: "embree-refit", "embree-static-high-stream".
+std::string embreeConfigLabel(const AccelSettings& settings);
 
 class EmbreeAccel final : public Accelerator {
  public:
   // Throws std::runtime_error when Embree cannot make a device.
   explicit EmbreeAccel(EmbreeMode mode = EmbreeMode::Rebuild);
+  explicit EmbreeAccel(const AccelSettings& settings);  // its embree* fields
   ~EmbreeAccel() override;
   EmbreeAccel(const EmbreeAccel&) = delete;
   EmbreeAccel& operator=(const EmbreeAccel&) = delete;
@@ -80,9 +106,15 @@ class EmbreeAccel final : public Accelerator {
   // Counters are not filled: Embree does not expose its traversal.
   bool intersect(const Ray& ray, Hit& hit, TraversalCounters* counters = nullptr) const override;
   bool occluded(const Ray& ray) const override;
+  // Streams when the EmbreeRays setting says so, else one call per ray.
+  void intersectBatch(std::span<const Ray> rays, std::span<Hit> hits, RayCoherence coherence) const override;
+  void occludedBatch(std::span<const Ray> rays, std::span<std::uint8_t> blocked,
+                     RayCoherence coherence) const override;
   AccelStats stats() const override;
 
   EmbreeMode mode() const { return m_mode; }
+  EmbreeBuild buildKind() const { return m_build; }
+  EmbreeRays rays() const { return m_rays; }
 
  private:
   // The spheres or the world triangles: one Embree geometry whose primitives
@@ -145,7 +177,11 @@ class EmbreeAccel final : public Accelerator {
   void commitOwnScenes();
   void releaseWorld();
   void throwIfFailed(const char* where);
+  // Our hit from Embree's: the instance or geometry and primitive it names,
+  // Embree's barycentrics where they are ours, at distance t.
+  Hit hitFromEmbree(unsigned instID, unsigned geomID, unsigned primID, float u, float v, float t) const;
   FlatGeometry& flatFor(ShapeKind kind) { return kind == ShapeKind::Sphere ? m_spheres : m_triangles; }
+  bool tracesStreams() const { return m_rays == EmbreeRays::Stream && m_mode != EmbreeMode::Instanced && m_scene; }
   std::size_t hostBytes() const;
 
   // Embree's device callbacks, defined with Embree's own signatures in the .cpp.
@@ -153,6 +189,8 @@ class EmbreeAccel final : public Accelerator {
   friend struct Callbacks;
 
   EmbreeMode m_mode;
+  EmbreeBuild m_build = EmbreeBuild::Dynamic;
+  EmbreeRays m_rays = EmbreeRays::Single;
   const SceneGeometry* m_geometry = nullptr;
   RTCDeviceTy* m_device = nullptr;
   RTCSceneTy* m_scene = nullptr;

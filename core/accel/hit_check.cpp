@@ -170,21 +170,29 @@ CheckReport checkAgainstOracle(const SceneGeometry& geometry, const Accelerator&
 
 CheckReport checkAgainstAnswers(const SceneGeometry& geometry, std::span<const Answer> expectedAnswers,
                                 const Accelerator& actual, std::span<const Ray> rays, Tolerance tolerance,
-                                bool checkOcclusion) {
+                                bool checkOcclusion, std::optional<RayCoherence> batches) {
   if (expectedAnswers.size() != rays.size())
     throw std::invalid_argument("checkAgainstAnswers: " + std::to_string(expectedAnswers.size()) +
                                 " answers for " + std::to_string(rays.size()) + " rays");
   std::vector<Agreement> agreement(rays.size());
   std::vector<std::uint8_t> occlusionWrong(rays.size(), 0);
   std::vector<Answer> actualAnswers(rays.size());
+  std::vector<Hit> batchHits(batches ? rays.size() : 0);
+  std::vector<std::uint8_t> batchBlocked(batches ? rays.size() : 0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rays.size(), 256), [&](const auto& range) {
+    if (batches) {
+      const std::size_t first = range.begin(), n = range.size();
+      actual.intersectBatch(rays.subspan(first, n), std::span(batchHits).subspan(first, n), *batches);
+      if (checkOcclusion)
+        actual.occludedBatch(rays.subspan(first, n), std::span(batchBlocked).subspan(first, n), *batches);
+    }
     for (std::size_t i = range.begin(); i != range.end(); ++i) {
-      actualAnswers[i] = closestHit(actual, rays[i]);
+      actualAnswers[i] = batches ? Answer{batchHits[i].valid(), batchHits[i]} : closestHit(actual, rays[i]);
       agreement[i] = compareAnswers(geometry, rays[i], expectedAnswers[i], actualAnswers[i], tolerance);
       // Any-hit is compared where the closest hits agree (ties included);
       // an ambiguous ray has no single right answer to compare with.
       if (checkOcclusion && (agreement[i] == Agreement::Same || agreement[i] == Agreement::Tie))
-        occlusionWrong[i] = actual.occluded(rays[i]) != expectedAnswers[i].hit;
+        occlusionWrong[i] = (batches ? bool(batchBlocked[i]) : actual.occluded(rays[i])) != expectedAnswers[i].hit;
     }
   });
   CheckReport report;

@@ -23,6 +23,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -77,11 +78,13 @@ CheckReport checkAgainstOracle(const SceneGeometry& geometry, const Accelerator&
 
 // The same in two steps, so that several structures are checked against one
 // run of a slow oracle: its closest hits once (answers[i] for rays[i]), then
-// each structure against those answers.
+// each structure against those answers. With `batches`, the structure
+// answers through its batch calls (intersectBatch, occludedBatch) in batches
+// of at most 256 rays with that coherence hint, instead of one call per ray.
 std::vector<Answer> closestHits(const Accelerator& accel, std::span<const Ray> rays);
 CheckReport checkAgainstAnswers(const SceneGeometry& geometry, std::span<const Answer> expected,
                                 const Accelerator& actual, std::span<const Ray> rays, Tolerance tolerance,
-                                bool checkOcclusion = true);
+                                bool checkOcclusion = true, std::optional<RayCoherence> batches = std::nullopt);
 
 std::string describeRay(const Ray& ray);
 

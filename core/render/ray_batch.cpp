@@ -1,6 +1,7 @@
 #include "render/ray_batch.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <thread>
 
@@ -18,16 +19,22 @@ namespace hgrid {
 namespace {
 
 constexpr std::size_t kRaysPerTask = 1024;
+// Rays per batch call: enough to pay the virtual call and Embree's stream
+// set-up once for many rays, few enough for the answers to sit on the stack.
+constexpr std::size_t kRaysPerBatch = 256;
 
-template <class PerRay>
-std::size_t countInParallel(std::span<const Ray> rays, int threads, PerRay&& perRay) {
+// Each task cuts its range of rays into batches and sums what perBatch
+// counts in each.
+template <class PerBatch>
+std::size_t countInParallel(std::span<const Ray> rays, int threads, PerBatch&& perBatch) {
   std::atomic<std::size_t> total{0};
   tbb::task_arena arena(resolveThreads(threads));
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rays.size(), kRaysPerTask),
                       [&](const tbb::blocked_range<std::size_t>& range) {
                         std::size_t count = 0;
-                        for (std::size_t i = range.begin(); i != range.end(); ++i) count += perRay(rays[i]);
+                        for (std::size_t i = range.begin(); i < range.end(); i += kRaysPerBatch)
+                          count += perBatch(rays.subspan(i, std::min(kRaysPerBatch, range.end() - i)));
                         total.fetch_add(count, std::memory_order_relaxed);
                       });
   });
@@ -59,15 +66,21 @@ int resolveThreads(int threads) {
   return threads > 0 ? threads : int(std::max(1u, std::thread::hardware_concurrency()));
 }
 
-std::size_t traceClosest(const Accelerator& accel, std::span<const Ray> rays, int threads) {
-  return countInParallel(rays, threads, [&](const Ray& ray) {
-    Hit hit;
-    return std::size_t(accel.intersect(ray, hit));
+std::size_t traceClosest(const Accelerator& accel, std::span<const Ray> rays, int threads, RayCoherence coherence) {
+  return countInParallel(rays, threads, [&](std::span<const Ray> batch) {
+    std::array<Hit, kRaysPerBatch> hits;
+    accel.intersectBatch(batch, std::span(hits).first(batch.size()), coherence);
+    return std::size_t(
+        std::count_if(hits.begin(), hits.begin() + batch.size(), [](const Hit& h) { return h.valid(); }));
   });
 }
 
-std::size_t traceOccluded(const Accelerator& accel, std::span<const Ray> rays, int threads) {
-  return countInParallel(rays, threads, [&](const Ray& ray) { return std::size_t(accel.occluded(ray)); });
+std::size_t traceOccluded(const Accelerator& accel, std::span<const Ray> rays, int threads, RayCoherence coherence) {
+  return countInParallel(rays, threads, [&](std::span<const Ray> batch) {
+    std::array<std::uint8_t, kRaysPerBatch> blocked;
+    accel.occludedBatch(batch, std::span(blocked).first(batch.size()), coherence);
+    return std::size_t(std::count(blocked.begin(), blocked.begin() + batch.size(), std::uint8_t(1)));
+  });
 }
 
 }  // namespace hgrid

@@ -4,6 +4,7 @@
 // starts them), with the tracing loops that time them on a chosen number of
 // threads. `hgrid bench embree` and the studio's structure comparison
 // (structure_comparison.h) both fire these, so their Mrays/s can agree.
+// Both sets are in pixel order, so coherent (RayCoherence).
 #pragma once
 
 #include <span>
@@ -31,10 +32,13 @@ RayBatch makeRayBatch(const Scene& scene, const SceneGeometryView& view, const A
 int resolveThreads(int threads);
 
 // Closest hits / any hits of every ray, tile-parallel on `threads` threads
-// (0: every core). Returns the number of hits, so the work cannot be
-// optimised away.
-std::size_t traceClosest(const Accelerator& accel, std::span<const Ray> rays, int threads);
-std::size_t traceOccluded(const Accelerator& accel, std::span<const Ray> rays, int threads);
+// (0: every core), each task handing the structure batches of a few hundred
+// rays (Accelerator::intersectBatch) with the coherence hint. Returns the
+// number of hits, so the work cannot be optimised away.
+std::size_t traceClosest(const Accelerator& accel, std::span<const Ray> rays, int threads,
+                         RayCoherence coherence = RayCoherence::Incoherent);
+std::size_t traceOccluded(const Accelerator& accel, std::span<const Ray> rays, int threads,
+                          RayCoherence coherence = RayCoherence::Incoherent);
 
 // Rays per second in millions from a median time.
 inline double mraysPerSecond(std::size_t rays, double seconds) { return double(rays) / seconds * 1e-6; }

@@ -213,7 +213,11 @@ class Comparison {
         for (std::size_t k = 0; k < m_rows.size(); ++k) {
           if (!m_accels[k]) continue;
           const Accelerator& accel = *m_accels[k];
-          const double s = secondsOf([&] { shadow ? traceOccluded(accel, rays, threads) : traceClosest(accel, rays, threads); });
+          const double s = secondsOf([&] {
+            // The bench's rays, in pixel order: coherent, as the bench traces them.
+            shadow ? traceOccluded(accel, rays, threads, RayCoherence::Coherent)
+                   : traceClosest(accel, rays, threads, RayCoherence::Coherent);
+          });
           if (r > 0) seconds[k].push_back(s);
         }
       }

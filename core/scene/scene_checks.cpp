@@ -85,9 +85,20 @@ void checkAccelSettings(const AccelSettings& settings) {
   switch (settings.embreeMode) {
     case EmbreeMode::Rebuild:
     case EmbreeMode::Refit:
-    case EmbreeMode::Instanced: return;
+    case EmbreeMode::Instanced: break;
+    default: throw std::invalid_argument("unknown Embree mode " + std::to_string(int(settings.embreeMode)));
   }
-  throw std::invalid_argument("unknown Embree mode " + std::to_string(int(settings.embreeMode)));
+  switch (settings.embreeBuild) {
+    case EmbreeBuild::Dynamic:
+    case EmbreeBuild::StaticMedium:
+    case EmbreeBuild::StaticHigh: break;
+    default: throw std::invalid_argument("unknown Embree build " + std::to_string(int(settings.embreeBuild)));
+  }
+  switch (settings.embreeRays) {
+    case EmbreeRays::Single:
+    case EmbreeRays::Stream: return;
+  }
+  throw std::invalid_argument("unknown Embree ray calls " + std::to_string(int(settings.embreeRays)));
 }
 
 void checkSceneSettings(const SceneSettings& settings) {

@@ -56,6 +56,12 @@ std::vector<AccelConfig> structuresUnderTest() {
     settings.embreeMode = mode;
     configs.push_back({AccelKind::Embree, settings, "embree (" + std::string(embreeModeName(mode)) + ")"});
   }
+  // The static builds the benchmarks trace beside the viewport's dynamic one.
+  for (EmbreeBuild build : {EmbreeBuild::StaticMedium, EmbreeBuild::StaticHigh}) {
+    AccelSettings settings;
+    settings.embreeBuild = build;
+    configs.push_back({AccelKind::Embree, settings, "embree (" + std::string(embreeBuildName(build)) + ")"});
+  }
   return configs;
 }
 

@@ -33,7 +33,8 @@ struct AccelConfig {
 };
 
 // Every non-oracle structure: hgrid with both branching factors, Embree in
-// each of its edit modes.
+// each of its edit modes and in its two static builds (single rays; the
+// streams are checked against these in test_batch_queries.cpp).
 std::vector<AccelConfig> structuresUnderTest();
 
 Tolerance toleranceFor(AccelKind kind);
