@@ -24,6 +24,7 @@ add_library(hgrid_core STATIC
   accel/hierarchical_grid.cpp
   accel/bvh.cpp
   accel/embree_accel.cpp
+  accel/trace_isa.cpp
   scene/builtin_scenes.cpp
   scene/scene.cpp
   scene/mesh_placeholder.cpp

@@ -4,6 +4,7 @@
 #include <iomanip>
 #include <iostream>
 
+#include "accel/trace_isa.h"
 #include "bench/bench_suites.h"
 #include "cli_args.h"
 
@@ -30,8 +31,13 @@ bool isSuite(std::string_view name) {
 void runSuite(const Suite& suite, const BenchContext& context, const std::filesystem::path& out) {
   context.log << "bench " << suite.name << (context.quick ? " (quick)" : "") << ": running\n";
   const auto start = std::chrono::steady_clock::now();
-  const BenchReport report = suite.run(context);
+  BenchReport report = suite.run(context);
   const double seconds = bench::secondsSince(start);
+  // Which instruction sets traced: ours as compiled, Embree's as it chose.
+  const EmbreeDeviceInfo& embree = embreeDeviceInfo();
+  report.setMachineInfo("isa", compiledIsa());
+  report.setMachineInfo("embree",
+                        {{"version", embree.version}, {"isa", embree.isa}, {"intersector", embree.intersector}});
   for (const auto& path : report.write(out, context.log)) std::cout << "wrote " << path.string() << "\n";
   std::cout << "bench " << suite.name << " (" << std::fixed << std::setprecision(1) << seconds << " s):";
   for (const auto& [name, value] : report.headline().items())

@@ -68,8 +68,10 @@ Json machineDescription() {
 Json BenchReport::toJson() const {
   Json plots = Json::array();
   for (const PlotSpec& p : m_plots) plots.push_back(plotJson(p));
-  return Json{{"suite", m_suite}, {"machine", machineDescription()}, {"headline", m_headline},
-              {"rows", m_rows},   {"plots", plots},                  {"notes", m_notes}};
+  Json machine = machineDescription();
+  for (const auto& [key, value] : m_machine.items()) machine[key] = value;
+  return Json{{"suite", m_suite}, {"machine", machine}, {"headline", m_headline},
+              {"rows", m_rows},   {"plots", plots},     {"notes", m_notes}};
 }
 
 void BenchReport::writeCsv(std::ostream& out) const {

@@ -1,7 +1,7 @@
 // What one benchmark suite produces (issue 4, DESIGN.md "hgrid bench"): a
 // headline of named numbers, rows of measurements, and the plots to draw
 // from those rows. write() puts DIR/SUITE.json
-// ({"suite", "machine": {cpu, cores, build}, "headline", "rows", "plots"}),
+// ({"suite", "machine": {cpu, cores, build, ...}, "headline", "rows", "plots"}),
 // DIR/SUITE.csv (one column per row key, in first-seen order) and, through
 // the project's plot script (matplotlib), the PNG plots the suite declared.
 #pragma once
@@ -43,6 +43,9 @@ class BenchReport {
   void addRow(Json row) { m_rows.push_back(std::move(row)); }
   void addPlot(PlotSpec plot) { m_plots.push_back(std::move(plot)); }
   void addNote(std::string note) { m_notes.push_back(std::move(note)); }
+  // A fact about the machine beyond machineDescription()'s, under "machine"
+  // (the front end adds what only the engine knows: the ISAs that trace).
+  void setMachineInfo(const std::string& key, Json value) { m_machine[key] = std::move(value); }
 
   const Json& headline() const { return m_headline; }
   const std::vector<Json>& rows() const { return m_rows; }
@@ -60,10 +63,12 @@ class BenchReport {
   std::vector<Json> m_rows;
   std::vector<PlotSpec> m_plots;
   std::vector<std::string> m_notes;
+  Json m_machine = Json::object();
 };
 
-// {cpu, cores, build}: the CPU model from /proc/cpuinfo, the hardware
-// threads, and the compiler, build type and flags hgrid was built with.
+// {cpu, cores, build}: the CPU model from /proc/cpuinfo ("model name"), the
+// hardware threads, and the compiler, build type and flags hgrid was built
+// with.
 Json machineDescription();
 
 }  // namespace hgrid::bench
