@@ -7,6 +7,7 @@ add_library(hgrid_core STATIC
   geometry/mesh_asset.cpp
   geometry/input_check.cpp
   accel/bvh_tree.cpp
+  accel/wide_bvh.cpp
   accel/scene_geometry.cpp
   accel/mesh_blas.cpp
   accel/accelerator.cpp

@@ -22,6 +22,7 @@ add_executable(hgrid_core_tests
   accel/test_level_stats.cpp
   accel/test_grid_numerics.cpp
   accel/test_bvh.cpp
+  accel/test_wide_bvh.cpp
   accel/test_embree.cpp
   accel/test_real_meshes.cpp
   accel/test_scene_geometry.cpp

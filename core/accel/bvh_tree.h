@@ -50,6 +50,11 @@ class BvhTree {
   bool empty() const { return m_nodes.empty(); }
   const Aabb& bounds() const { return m_nodes.front().bounds; }
   std::size_t nodeCount() const { return m_nodes.size(); }
+  // The nodes (root first; an inner node's left child follows it, its right
+  // child is `first`) and the primitive ids in leaf order, for structures
+  // built from this one (the wide BVH of wide_bvh.h collapses it).
+  std::span<const BvhNode> nodes() const { return m_nodes; }
+  std::span<const std::uint32_t> primitiveOrder() const { return m_primIndices; }
   std::size_t memoryBytes() const {
     return m_nodes.capacity() * sizeof(BvhNode) + m_primIndices.capacity() * sizeof(std::uint32_t);
   }

@@ -1,6 +1,6 @@
 #include "accel/mesh_blas.h"
 
-#include <vector>
+#include "accel/wide_bvh_traversal.h"
 
 namespace hgrid {
 
@@ -8,42 +8,46 @@ MeshBlas::MeshBlas(MeshAsset mesh) : m_mesh(std::move(mesh)) {
   validateMesh(m_mesh);
   std::vector<Aabb> boxes(m_mesh.triangleCount());
   for (std::size_t i = 0; i < boxes.size(); ++i) boxes[i] = m_mesh.triangle(i).bounds();
-  m_tree.build(boxes);
-  m_bounds = m_tree.empty() ? Aabb{} : m_tree.bounds();
+  // The binary tree is the builder; only its collapsed form is kept.
+  BvhTree tree;
+  tree.build(boxes);
+  m_bounds = tree.empty() ? Aabb{} : tree.bounds();
+  m_bvh = WideBvh(tree);
+  const std::span<const std::uint32_t> order = tree.primitiveOrder();
+  m_leafTriangleIds.assign(order.begin(), order.end());
+  m_leafTriangles.reserve(order.size());
+  for (std::uint32_t tri : order) m_leafTriangles.push_back(m_mesh.triangle(tri));
 }
 
 std::size_t MeshBlas::memoryBytes() const {
-  return m_tree.memoryBytes() + m_mesh.positions.capacity() * sizeof(glm::vec3) +
+  return m_bvh.memoryBytes() + m_leafTriangles.capacity() * sizeof(Triangle) +
+         m_leafTriangleIds.capacity() * sizeof(std::uint32_t) + m_mesh.positions.capacity() * sizeof(glm::vec3) +
          m_mesh.indices.capacity() * sizeof(std::uint32_t);
 }
 
 bool MeshBlas::intersect(const TraceRay& ray, float tMin, float tMax, Hit& hit,
                          TraversalCounters* counters) const {
-  const auto& pos = m_mesh.positions;
-  const auto& idx = m_mesh.indices;
-  return m_tree.closestHit(
-      ray, tMin, tMax,
-      [&](std::uint32_t tri, float& tBest) {
+  const Triangle* tris = m_leafTriangles.data();
+  return wideClosestHit(
+      m_bvh, ray, tMin, tMax,
+      [&](std::uint32_t position, float& tBest) {
         TriangleHit th;
-        if (!intersectTriangle(pos[idx[3 * tri]], pos[idx[3 * tri + 1]], pos[idx[3 * tri + 2]], ray, tMin, tBest,
-                               th))
-          return false;
+        if (!intersectTriangle(tris[position], ray, tMin, tBest, th)) return false;
         tBest = th.t;
         hit.t = th.t;
         hit.u = th.u;
         hit.v = th.v;
-        hit.primitive = tri;
+        hit.primitive = m_leafTriangleIds[position];
         return true;
       },
       counters);
 }
 
 bool MeshBlas::occluded(const TraceRay& ray, float tMin, float tMax) const {
-  const auto& pos = m_mesh.positions;
-  const auto& idx = m_mesh.indices;
-  return m_tree.anyHit(ray, tMin, tMax, [&](std::uint32_t tri) {
+  const Triangle* tris = m_leafTriangles.data();
+  return wideAnyHit(m_bvh, ray, tMin, tMax, [&](std::uint32_t position) {
     TriangleHit th;
-    return intersectTriangle(pos[idx[3 * tri]], pos[idx[3 * tri + 1]], pos[idx[3 * tri + 2]], ray, tMin, tMax, th);
+    return intersectTriangle(tris[position], ray, tMin, tMax, th);
   });
 }
 

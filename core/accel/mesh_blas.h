@@ -2,11 +2,18 @@
 // two-level structure). A mesh instance in the world is one object whose rays
 // are moved into object space and tested against this BLAS, so moving or
 // scaling a 100k-triangle mesh is one constant-time update of the world.
+//
+// The BVH is the binary SAH tree collapsed to 4-wide nodes (wide_bvh.h). The
+// triangles' vertices are copied out of the indexed mesh in the order the
+// leaves reference them, so a leaf is one contiguous run and a ray reads no
+// index array; they are the mesh's own floats, so the watertight test
+// answers exactly as it does on the indexed mesh.
 #pragma once
 
 #include <memory>
+#include <vector>
 
-#include "accel/bvh_tree.h"
+#include "accel/wide_bvh.h"
 #include "geometry/hit.h"
 #include "geometry/mesh_asset.h"
 
@@ -19,6 +26,8 @@ class MeshBlas {
 
   const MeshAsset& mesh() const { return m_mesh; }
   const Aabb& bounds() const { return m_bounds; }
+  const WideBvh& bvh() const { return m_bvh; }
+  // The mesh, its BVH and the leaf-ordered triangles.
   std::size_t memoryBytes() const;
 
   // Closest hit in (tMin, tMax) of an object-space ray; fills t, primitive, u, v.
@@ -28,7 +37,9 @@ class MeshBlas {
  private:
   MeshAsset m_mesh;
   Aabb m_bounds;
-  BvhTree m_tree;
+  WideBvh m_bvh;
+  std::vector<Triangle> m_leafTriangles;      // in leaf order
+  std::vector<std::uint32_t> m_leafTriangleIds;  // the mesh's triangle index of each
 };
 
 using MeshBlasPtr = std::shared_ptr<const MeshBlas>;
