@@ -7,6 +7,7 @@ add_executable(hgrid_core_tests
   math/test_aabb.cpp
   geometry/test_sphere.cpp
   geometry/test_triangle.cpp
+  geometry/test_triangle_packet.cpp
   geometry/test_mesh_asset.cpp
   accel/scene_fixtures.cpp
   accel/test_differential.cpp

@@ -5,9 +5,12 @@
 //
 // The BVH is the binary SAH tree collapsed to 4-wide nodes (wide_bvh.h). The
 // triangles' vertices are copied out of the indexed mesh in the order the
-// leaves reference them, so a leaf is one contiguous run and a ray reads no
-// index array; they are the mesh's own floats, so the watertight test
-// answers exactly as it does on the indexed mesh.
+// leaves reference them, four to a packet (geometry/triangle_packet.h), so a
+// leaf is one contiguous run of packets tested four triangles at a time and a
+// ray reads no index array. They are the mesh's own floats and the packet
+// test is the scalar watertight test lane for lane, with the triangles of a
+// leaf accepted in leaf order as one scalar test after another would, so the
+// answers are exactly those of intersectTriangle on the indexed mesh.
 #pragma once
 
 #include <memory>
@@ -16,6 +19,7 @@
 #include "accel/wide_bvh.h"
 #include "geometry/hit.h"
 #include "geometry/mesh_asset.h"
+#include "geometry/triangle_packet.h"
 
 namespace hgrid {
 
@@ -27,7 +31,7 @@ class MeshBlas {
   const MeshAsset& mesh() const { return m_mesh; }
   const Aabb& bounds() const { return m_bounds; }
   const WideBvh& bvh() const { return m_bvh; }
-  // The mesh, its BVH and the leaf-ordered triangles.
+  // The mesh, its BVH and the triangle packets.
   std::size_t memoryBytes() const;
 
   // Closest hit in (tMin, tMax) of an object-space ray; fills t, primitive, u, v.
@@ -38,8 +42,8 @@ class MeshBlas {
   MeshAsset m_mesh;
   Aabb m_bounds;
   WideBvh m_bvh;
-  std::vector<Triangle> m_leafTriangles;      // in leaf order
-  std::vector<std::uint32_t> m_leafTriangleIds;  // the mesh's triangle index of each
+  std::vector<TrianglePacket> m_packets;   // leaves' triangles in leaf order, a leaf's last packet padded
+  std::vector<std::uint32_t> m_packetIds;  // per lane: the mesh's triangle index
 };
 
 using MeshBlasPtr = std::shared_ptr<const MeshBlas>;

@@ -51,6 +51,16 @@ class WideBvh {
   // from the binary tree's depth bound, which this never exceeds.
   int depth() const;
 
+  // Re-point every leaf child at the caller's own storage: its first becomes
+  // relocate(first, count), called leaf by leaf in node order. The mesh BLAS
+  // stores its triangles in packets (geometry/triangle_packet.h).
+  template <class Relocate>
+  void relocateLeaves(Relocate&& relocate) {
+    for (WideBvhNode& node : m_nodes)
+      for (int i = 0; i < node.childCount; ++i)
+        if (node.isLeaf(i)) node.child[i] = relocate(node.child[i], std::uint32_t(node.count[i]));
+  }
+
  private:
   std::uint32_t collapse(const BvhTree& tree, std::uint32_t binaryNode);
 

@@ -145,8 +145,7 @@ bool closestHit(const WideBvh& bvh, const WideRay& ray, float tMin, float tMax, 
         ++counters->cellsVisited;
         counters->objectsTested += cur.count;
       }
-      for (std::uint32_t i = 0; i < cur.count; ++i)
-        if (test(cur.index + i, tMax)) hit = true;
+      if (test(cur.index, cur.count, tMax)) hit = true;
     }
     // Pop the next entry that can still hold a closer hit: one entered past
     // the best hit is a box the scalar test would now reject too.
@@ -183,16 +182,16 @@ bool anyHit(const WideBvh& bvh, const WideRay& ray, float tMin, float tMax, Prim
       ++counters->cellsVisited;
       counters->objectsTested += cur.count;
     }
-    for (std::uint32_t i = 0; i < cur.count; ++i)
-      if (test(cur.index + i)) return true;
+    if (test(cur.index, cur.count)) return true;
   }
   return false;
 }
 
 }  // namespace wide_bvh_detail
 
-// test(position, tMax&) -> bool: intersect the primitive at that leaf-order
-// position, shrinking tMax on a hit. Returns whether anything was hit.
+// test(first, count, tMax&) -> bool: intersect a leaf's primitives (first is
+// the leaf's child reference, see WideBvh::relocateLeaves), shrinking tMax on
+// a hit. Returns whether anything was hit.
 template <class PrimTest>
 bool wideClosestHit(const WideBvh& bvh, const TraceRay& ray, float tMin, float tMax, PrimTest&& test,
                 TraversalCounters* counters = nullptr) {
@@ -206,7 +205,7 @@ bool wideClosestHit(const WideBvh& bvh, const TraceRay& ray, float tMin, float t
                   : detail::closestHit<false, false>(bvh, wide, tMin, tMax, test, counters);
 }
 
-// test(position) -> bool: any hit within (tMin, tMax).
+// test(first, count) -> bool: any hit of a leaf's primitives within (tMin, tMax).
 template <class PrimTest>
 bool wideAnyHit(const WideBvh& bvh, const TraceRay& ray, float tMin, float tMax, PrimTest&& test,
             TraversalCounters* counters = nullptr) {
