@@ -7,6 +7,7 @@ add_library(hgrid_core STATIC
   geometry/mesh_asset.cpp
   geometry/input_check.cpp
   accel/bvh_tree.cpp
+  accel/wide_bvh.cpp
   accel/scene_geometry.cpp
   accel/mesh_blas.cpp
   accel/accelerator.cpp
@@ -46,6 +47,9 @@ add_library(hgrid_core STATIC
   io/image_io.cpp
   io/mesh_checks.cpp
 )
+# The packet triangle test equals the scalar one bit for bit only while
+# neither is contracted into FMA (geometry/triangle_packet.h).
+set_source_files_properties(geometry/triangle.cpp accel/mesh_blas.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # OpenMesh (mesh checks and normals) is used by core alone.
 find_package(OpenMesh REQUIRED)
 find_package(PNG REQUIRED)

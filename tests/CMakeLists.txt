@@ -8,6 +8,7 @@ add_executable(hgrid_core_tests
   geometry/test_sphere.cpp
   geometry/test_sphere_batch.cpp
   geometry/test_triangle.cpp
+  geometry/test_triangle_packet.cpp
   geometry/test_mesh_asset.cpp
   accel/scene_fixtures.cpp
   accel/test_differential.cpp
@@ -24,6 +25,7 @@ add_executable(hgrid_core_tests
   accel/test_level_stats.cpp
   accel/test_grid_numerics.cpp
   accel/test_bvh.cpp
+  accel/test_wide_bvh.cpp
   accel/test_embree.cpp
   accel/test_batch_queries.cpp
   accel/test_real_meshes.cpp
