@@ -47,9 +47,8 @@ add_library(hgrid_core STATIC
   io/image_io.cpp
   io/mesh_checks.cpp
 )
-# The packet triangle test equals the scalar one bit for bit only while
-# neither is contracted into FMA (geometry/triangle_packet.h).
-set_source_files_properties(geometry/triangle.cpp accel/mesh_blas.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# -ffp-contract=off, which the packet and batch kernels need to equal the
+# scalar ones bit for bit, is set for every target in the top CMakeLists.txt.
 # OpenMesh (mesh checks and normals) is used by core alone.
 find_package(OpenMesh REQUIRED)
 find_package(PNG REQUIRED)
