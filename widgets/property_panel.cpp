@@ -83,6 +83,16 @@ QSpinBox* PropertyPanel::addSpin(const QString& name, int lo, int hi, const QStr
   return s;
 }
 
+QComboBox* PropertyPanel::addChoice(const QString& name, const std::vector<std::pair<QString, int>>& items,
+                                    std::function<void(int)> set) {
+  auto* c = new QComboBox;
+  c->setObjectName(name);
+  for (const auto& [label, value] : items) c->addItem(label, value);
+  connect(c, &QComboBox::activated, this, [c, set = std::move(set)](int row) { set(c->itemData(row).toInt()); });
+  m_fields[name] = c;
+  return c;
+}
+
 QSlider* PropertyPanel::addSlider(const QString& name) {
   auto* s = new QSlider(Qt::Horizontal);
   s->setObjectName(name);
@@ -207,15 +217,16 @@ QWidget* PropertyPanel::makeScenePage() {
   connect(m_levels, &QSpinBox::valueChanged, this,
           [this](int v) { editSettings([&](SceneSettings& s) { s.accelSettings.levels = v; }); });
   sform->addRow(tr("Levels"), m_levels);
-  m_branching = new QComboBox(structure);
-  m_branching->setObjectName("branching");
-  m_fields["branching"] = m_branching;
-  m_branching->addItem("2", 2);
-  m_branching->addItem("4", 4);
-  connect(m_branching, &QComboBox::activated, this, [this](int row) {
-    editSettings([&](SceneSettings& s) { s.accelSettings.branching = m_branching->itemData(row).toInt(); });
+  m_branching = addChoice("branching", {{"2", 2}, {"4", 4}}, [this](int v) {
+    editSettings([&](SceneSettings& s) { s.accelSettings.branching = v; });
   });
   sform->addRow(tr("Branching"), m_branching);
+  // How many cells per axis an object may span at its level (hgrid).
+  m_cellsPerAxis = addChoice("cellsPerAxis", {{tr("2 (the paper)"), 2}, {"3", 3}, {"4", 4}}, [this](int v) {
+    editSettings([&](SceneSettings& s) { s.accelSettings.cellsPerAxis = v; });
+  });
+  m_cellsPerAxis->setToolTip(tr("An object lives at the finest level where it spans at most this many cells per axis"));
+  sform->addRow(tr("Cells per object axis"), m_cellsPerAxis);
   m_rebuildThreshold = addField("rebuildThreshold", kMinRebuildThreshold, kMaxRebuildThreshold, 0.25);
   connect(m_rebuildThreshold, &NumberField::valueEdited, this, [this](double v, quint64) {
     editSettings([&](SceneSettings& s) { s.accelSettings.rebuildThreshold = float(v); });
@@ -349,11 +360,13 @@ void PropertyPanel::refreshScene() {
   m_resolution->setValue(s.accelSettings.resolution);
   m_levels->setValue(s.accelSettings.levels);
   m_branching->setCurrentIndex(m_branching->findData(s.accelSettings.branching));
+  m_cellsPerAxis->setCurrentIndex(m_cellsPerAxis->findData(s.accelSettings.cellsPerAxis));
   m_rebuildThreshold->setValue(s.accelSettings.rebuildThreshold);
   const bool grid = s.accel == AccelKind::Grid || isWrappedGrid(s.accel);
   m_resolution->setEnabled(grid);
   m_levels->setEnabled(s.accel == AccelKind::HierarchicalGrid);
   m_branching->setEnabled(s.accel == AccelKind::HierarchicalGrid);
+  m_cellsPerAxis->setEnabled(s.accel == AccelKind::HierarchicalGrid);
   m_rebuildThreshold->setEnabled(isWrappedGrid(s.accel));
   m_spp->setValue(m_options->spp);
   m_depth->setValue(m_options->trace.maxDepth);

@@ -17,6 +17,8 @@
 #include <array>
 #include <functional>
 #include <map>
+#include <utility>
+#include <vector>
 
 #include "render/progressive_renderer.h"
 #include "scene/scene.h"
@@ -64,6 +66,9 @@ class PropertyPanel : public QDockWidget {
   QWidget* makeScenePage();
   NumberField* addField(const QString& name, double lo, double hi, double step);
   QSpinBox* addSpin(const QString& name, int lo, int hi, const QString& special = {});
+  // A list of (label, integer value) choices; set(value) when one is chosen.
+  QComboBox* addChoice(const QString& name, const std::vector<std::pair<QString, int>>& items,
+                       std::function<void(int)> set);
   QSlider* addSlider(const QString& name);
   void refreshObjects();
   void refreshScene();
@@ -98,6 +103,7 @@ class PropertyPanel : public QDockWidget {
   QSpinBox* m_resolution = nullptr;
   QSpinBox* m_levels = nullptr;
   QComboBox* m_branching = nullptr;
+  QComboBox* m_cellsPerAxis = nullptr;
   NumberField* m_rebuildThreshold = nullptr;
   QSpinBox* m_spp = nullptr;
   QSpinBox* m_depth = nullptr;

@@ -325,6 +325,8 @@ void readSettings(const Node& node, SceneSettings& settings) {
     a.branching = int(n.integer(2, 4));
     if (!isValidBranching(a.branching)) n.fail("branching must be 2 or 4");
   });
+  node.optional("cellsPerAxis",
+                [&](const Node& n) { a.cellsPerAxis = int(n.integer(kMinCellsPerAxis, kMaxCellsPerAxis)); });
   node.optional("rebuildThreshold", [&](const Node& n) {
     a.rebuildThreshold = n.number(kMinRebuildThreshold, kMaxRebuildThreshold);
   });
@@ -462,6 +464,7 @@ std::string serializeProject(const Scene& scene, const fs::path& file) {
                  {"resolution", a.resolution},
                  {"levels", a.levels},
                  {"branching", a.branching},
+                 {"cellsPerAxis", a.cellsPerAxis},
                  {"rebuildThreshold", shortest(a.rebuildThreshold)}}},
                {"camera",
                 {{"from", toJson(scene.camera.from)},

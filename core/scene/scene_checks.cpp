@@ -80,6 +80,8 @@ void checkAccelSettings(const AccelSettings& settings) {
     outside("levels", settings.levels, 0, kMaxAccelLevels);
   if (!isValidBranching(settings.branching))
     throw std::invalid_argument("branching must be 2 or 4, got " + std::to_string(settings.branching));
+  if (!(settings.cellsPerAxis >= kMinCellsPerAxis && settings.cellsPerAxis <= kMaxCellsPerAxis))
+    outside("cellsPerAxis", settings.cellsPerAxis, kMinCellsPerAxis, kMaxCellsPerAxis);
   if (!(settings.rebuildThreshold >= kMinRebuildThreshold && settings.rebuildThreshold <= kMaxRebuildThreshold))
     outside("rebuildThreshold", settings.rebuildThreshold, kMinRebuildThreshold, kMaxRebuildThreshold);
   switch (settings.embreeMode) {

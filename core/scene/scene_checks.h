@@ -24,6 +24,8 @@ inline constexpr int kMaxAccelLevels = 32;            // in [0 (from the resolut
 inline constexpr float kMinRebuildThreshold = 1.0f;   // in [this, kMaxRebuildThreshold]
 inline constexpr float kMaxRebuildThreshold = 1e6f;
 inline constexpr bool isValidBranching(int branching) { return branching == 2 || branching == 4; }
+inline constexpr int kMinCellsPerAxis = 2;            // hgrid homing: [this (the paper's rule), kMaxCellsPerAxis]
+inline constexpr int kMaxCellsPerAxis = 4;
 
 // A camera an image can be made with: finite, the eye away from its target,
 // up neither zero nor along the view, the field of view inside (0, 180).

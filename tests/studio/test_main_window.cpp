@@ -13,6 +13,7 @@
 #include <QPainter>
 #include <QScrollBar>
 #include <QSortFilterProxyModel>
+#include <QComboBox>
 #include <QTest>
 #include <QTimer>
 #include <QTreeView>
@@ -425,6 +426,23 @@ TEST_CASE("studio: a property edit moves the object in the next frame, a NaN pos
     CHECK(x->text() == "1.25");  // the old value back in the field
   }
   CHECK(s.doc().scene() == before);
+}
+
+TEST_CASE("studio: the panel's homing rule reaches the structure, and undo brings the default back",
+          "[studio][panel]") {
+  Studio s;
+  REQUIRE(s.doc().scene().settings.accel == AccelKind::HierarchicalGrid);
+  auto* choice = qobject_cast<QComboBox*>(s.window.propertyPanel()->field("cellsPerAxis"));
+  REQUIRE(choice);
+  CHECK(choice->isEnabled());
+  CHECK(choice->currentData().toInt() == AccelSettings{}.cellsPerAxis);
+  // Choose the paper's rule as a person would: open the list, pick the first entry.
+  choice->setFocus();
+  QTest::keyClick(choice, Qt::Key_Home);
+  CHECK(s.doc().scene().settings.accelSettings.cellsPerAxis == 2);
+  s.doc().undoStack()->undo();
+  CHECK(s.doc().scene().settings.accelSettings.cellsPerAxis == AccelSettings{}.cellsPerAxis);
+  CHECK(choice->currentData().toInt() == AccelSettings{}.cellsPerAxis);
 }
 
 TEST_CASE("studio: opening a broken project changes nothing and names the JSON path", "[studio][files]") {
