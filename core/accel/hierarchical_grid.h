@@ -6,10 +6,11 @@
 // it overlaps at most 8 cells: insert and remove take constant time through
 // back-references into those cells. That is the paper's rule
 // (AccelSettings::cellsPerAxis = 2); by default an object may span 3 cells
-// per axis at a level twice as fine, 27 cells at most, still constant. Traversal is the leaf-level 3D-DDA with
-// the bitmask ancestor walk of Fig. 2, stopping at the highest occupied
-// level. Wrap-around, logical bounds, outside tags and the rebuild threshold
-// are the interactive grid's, from the shared engine in wrapped_grid.h.
+// per axis at a finer level, 27 cells at most, still constant. Traversal is
+// the leaf-level 3D-DDA with the bitmask ancestor walk of Fig. 2, stopping at
+// the highest occupied level. Wrap-around, logical bounds, outside tags and
+// the rebuild threshold are the interactive grid's, from the shared engine in
+// wrapped_grid.h.
 #pragma once
 
 #include "accel/wrapped_grid.h"
