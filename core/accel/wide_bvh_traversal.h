@@ -33,6 +33,7 @@
 #include <cstdint>
 
 #include "accel/bvh_tree.h"
+#include "accel/traversal_counters.h"
 #include "accel/wide_bvh.h"
 #include "math/ray.h"
 
@@ -194,29 +195,27 @@ bool anyHit(const WideBvh& bvh, const WideRay& ray, float tMin, float tMax, Prim
 // a hit. Returns whether anything was hit.
 template <class PrimTest>
 bool wideClosestHit(const WideBvh& bvh, const TraceRay& ray, float tMin, float tMax, PrimTest&& test,
-                TraversalCounters* counters = nullptr) {
+                    TraversalCounters* counters = nullptr) {
   namespace detail = wide_bvh_detail;
   if (bvh.empty()) return false;
   const WideRay wide(ray);
-  if (wide.anyParallel)
-    return counters ? detail::closestHit<true, true>(bvh, wide, tMin, tMax, test, counters)
-                    : detail::closestHit<false, true>(bvh, wide, tMin, tMax, test, counters);
-  return counters ? detail::closestHit<true, false>(bvh, wide, tMin, tMax, test, counters)
-                  : detail::closestHit<false, false>(bvh, wide, tMin, tMax, test, counters);
+  return dispatchCounting(counters, [&]<bool kCount>() {
+    return wide.anyParallel ? detail::closestHit<kCount, true>(bvh, wide, tMin, tMax, test, counters)
+                            : detail::closestHit<kCount, false>(bvh, wide, tMin, tMax, test, counters);
+  });
 }
 
 // test(first, count) -> bool: any hit of a leaf's primitives within (tMin, tMax).
 template <class PrimTest>
 bool wideAnyHit(const WideBvh& bvh, const TraceRay& ray, float tMin, float tMax, PrimTest&& test,
-            TraversalCounters* counters = nullptr) {
+                TraversalCounters* counters = nullptr) {
   namespace detail = wide_bvh_detail;
   if (bvh.empty()) return false;
   const WideRay wide(ray);
-  if (wide.anyParallel)
-    return counters ? detail::anyHit<true, true>(bvh, wide, tMin, tMax, test, counters)
-                    : detail::anyHit<false, true>(bvh, wide, tMin, tMax, test, counters);
-  return counters ? detail::anyHit<true, false>(bvh, wide, tMin, tMax, test, counters)
-                  : detail::anyHit<false, false>(bvh, wide, tMin, tMax, test, counters);
+  return dispatchCounting(counters, [&]<bool kCount>() {
+    return wide.anyParallel ? detail::anyHit<kCount, true>(bvh, wide, tMin, tMax, test, counters)
+                            : detail::anyHit<kCount, false>(bvh, wide, tMin, tMax, test, counters);
+  });
 }
 
 }  // namespace hgrid
