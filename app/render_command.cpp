@@ -17,6 +17,7 @@
 #include "geometry/input_check.h"
 #include "io/image_io.h"
 #include "render/progressive_renderer.h"
+#include "scene/scene_checks.h"
 #include "scene/scene_shapes.h"
 #include "scene_loader.h"
 
@@ -31,6 +32,7 @@ constexpr int kMaxSide = 16384;
 constexpr OptionSpec kOptions[] = {
     {"-o", "FILE", "output image: .png (8-bit sRGB) or .pfm (float); required"},
     {"--accel", "A", "acceleration structure (default hgrid)"},
+    {"--resolution", "R", "grid cells along the longest axis (default: the scene's setting)"},
     {"--size", "WxH", "image size in pixels (default 512x512)"},
     {"--spp", "N", "samples per pixel (default 4)"},
     {"--threads", "N", "worker threads (default all cores)"},
@@ -45,6 +47,7 @@ struct RenderCommandOptions {
   std::string scene;
   std::string output;
   AccelKind accel = AccelKind::HierarchicalGrid;
+  std::optional<int> resolution;  // overrides the scene's structure setting
   RenderOptions render;
   std::optional<std::uint64_t> threads;
 };
@@ -68,6 +71,8 @@ RenderCommandOptions parseRenderOptions(const ParsedArgs& args) {
     o.accel = *kind;
   else
     throw InputError("--accel: unknown structure '" + accel + "'");
+  if (args.has("--resolution"))
+    o.resolution = int(args.unsignedOr("--resolution", 0, 1, kMaxAccelResolution));
   o.render.width = o.render.height = kDefaultSize;
   if (const auto size = args.value("--size")) parseSize(*size, o.render);
   o.render.spp = int(args.unsignedOr("--spp", kDefaultSpp, 1, 1u << 20));
@@ -140,7 +145,9 @@ int render(const RenderCommandOptions& o) {
   std::cout << "scene " << scene.name << ": " << describeContents(view.geometry) << "\n";
 
   const auto start = std::chrono::steady_clock::now();
-  const std::unique_ptr<Accelerator> accel = makeAccelerator(o.accel, scene.settings.accelSettings);
+  AccelSettings settings = scene.settings.accelSettings;
+  if (o.resolution) settings.resolution = *o.resolution;
+  const std::unique_ptr<Accelerator> accel = makeAccelerator(o.accel, settings);
   accel->build(view.geometry);
   accel->commit();
   const auto built = std::chrono::steady_clock::now();

@@ -16,6 +16,8 @@ add_library(hgrid_core STATIC
   accel/ray_families.cpp
   accel/random_edits.cpp
   accel/grid_lattice.cpp
+  accel/grid_homing.cpp
+  accel/grid_cost_model.cpp
   accel/cell_lists.cpp
   accel/cell_occupancy.cpp
   accel/grid_overlay.cpp

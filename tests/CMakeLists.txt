@@ -21,6 +21,7 @@ add_executable(hgrid_core_tests
   accel/test_interactive_grid.cpp
   accel/test_hierarchical_grid.cpp
   accel/test_traversal_counters.cpp
+  accel/test_grid_cost_model.cpp
   accel/test_grid_overlay.cpp
   accel/test_level_stats.cpp
   accel/test_grid_numerics.cpp

@@ -1,7 +1,6 @@
 #include "accel/wrapped_grid.h"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -9,6 +8,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
+#include "accel/grid_cost_model.h"
 #include "accel/grid_dda.h"
 #include "accel/grid_overlay.h"
 #include "accel/ray_mailbox.h"
@@ -34,12 +34,6 @@ struct WrappedRun {
 
 bool sameRange(const CellRange& a, const CellRange& b) { return a.lo == b.lo && a.hi == b.hi; }
 
-// floor(log_b(x)) for b = 2^shift and x >= 1: the binary exponent of x, exact
-// (no log() rounding at powers of b), and large but finite for x = inf.
-int floorLogPowerOfTwo(double x, int shift) {
-  return (int(std::bit_cast<std::uint64_t>(x) >> 52) - 1023) / shift;
-}
-
 // `start` is lo wrapped (floorMod(lo, n)).
 WrappedRun wrappedRun(int lo, int hi, int start, int n) {
   const int length = hi - lo + 1;
@@ -57,28 +51,35 @@ WrappedGrid::WrappedGrid(const WrappedGridConfig& config) : m_config(config) {
                                   std::to_string(config.cellsPerAxis));
     m_shiftPerLevel = config.branching == 2 ? 1 : 2;
   }
-  setUpLevels(Aabb{}, 0);
+  setUpLevels(Aabb{}, {});
   m_hasLattice = false;
 }
 
-void WrappedGrid::setUpLevels(const Aabb& bounds, std::size_t objectCount) {
-  const GridLattice leaf = fitLattice(bounds, {.longestAxisCells = m_config.resolution,
-                                               .objectCount = objectCount,
+int WrappedGrid::leafResolutionFor(const Aabb& bounds, std::span<const ObjectId> ids) const {
+  if (m_config.resolution > 0 || !m_config.hierarchical || ids.empty()) return m_config.resolution;
+  std::vector<Aabb> boxes;
+  boxes.reserve(ids.size());
+  for (ObjectId id : ids) boxes.push_back(m_geometry->bounds(id));
+  return costModelResolution(boxes, bounds,
+                             {.shiftPerLevel = m_shiftPerLevel,
+                              .maxLevels = m_config.maxLevels,
+                              .cellsPerAxis = m_config.cellsPerAxis,
+                              .skipEmptySpace = m_config.skipEmptySpace,
+                              .maxLeafCells = kMaxLeafCells});
+}
+
+void WrappedGrid::setUpLevels(const Aabb& bounds, std::span<const ObjectId> ids) {
+  const GridLattice leaf = fitLattice(bounds, {.longestAxisCells = leafResolutionFor(bounds, ids),
+                                               .objectCount = ids.size(),
                                                .maxCells = kMaxLeafCells,
                                                .powerOf = m_config.hierarchical ? m_config.branching : 0});
   m_levels.assign(1, leaf);
-  m_fullDepth = 0;
+  m_homing = {.cellsPerAxis = m_config.cellsPerAxis};
   if (m_config.hierarchical) {
-    // Levels up to the one whose single cell spans the longest axis.
-    const glm::ivec3& n = leaf.resolution();
-    const int longest = std::max({n.x, n.y, n.z});
-    while ((1 << (m_shiftPerLevel * m_fullDepth)) < longest) ++m_fullDepth;
-    int count = m_fullDepth + 1;
-    if (m_config.maxLevels > 0) count = std::min(count, m_config.maxLevels);
-    for (int l = 1; l < count; ++l) {
-      const int shift = m_shiftPerLevel * l;
-      m_levels.emplace_back(leaf.origin(), leaf.cellSize() * double(1 << shift), glm::max(glm::ivec3(1), n >> shift));
-    }
+    m_homing.levels = levelStackFor(leaf.resolution(), m_shiftPerLevel, m_config.maxLevels);
+    for (int l = 1; l < m_homing.levels.count; ++l)
+      m_levels.emplace_back(leaf.origin(), levelCellSize(leaf, m_shiftPerLevel, l),
+                            glm::max(glm::ivec3(1), leaf.resolution() >> (m_shiftPerLevel * l)));
   }
   m_levelStart.assign(m_levels.size() + 1, 0);
   for (std::size_t l = 0; l < m_levels.size(); ++l)
@@ -90,6 +91,7 @@ void WrappedGrid::setUpLevels(const Aabb& bounds, std::size_t objectCount) {
   m_occupied.reset(std::move(occupancyLevels), m_shiftPerLevel);
   m_logical = leaf.physicalRange();
   m_physicalDiagonal = leaf.diagonalOf(m_logical);
+  m_homing.physicalDiagonal = m_physicalDiagonal;
   m_levelObjects.assign(m_levels.size(), 0);
   m_levelOccupied.assign(m_levels.size(), 0);
   m_levelReferences.assign(m_levels.size(), 0);
@@ -105,13 +107,13 @@ void WrappedGrid::build(const SceneGeometry& geometry) {
   m_objectCount = 0;
   m_rebuilds = 0;
   const std::vector<ObjectId> ids = geometry.liveIds();
-  setUpLevels(geometry.sceneBounds(), ids.size());
+  setUpLevels(geometry.sceneBounds(), ids);
   m_hasLattice = !ids.empty();
   for (ObjectId id : ids) place(id, locate(id));
 }
 
 void WrappedGrid::insert(ObjectId id) {
-  if (!m_hasLattice) setUpLevels(m_geometry->bounds(id), 1);
+  if (!m_hasLattice) setUpLevels(m_geometry->bounds(id), std::span(&id, 1));
   const Placement at = locate(id);
   bool grew;
   if (homeLevel(id) == at.level && sameRange(m_homeRange[id], at.range)) {
@@ -149,40 +151,11 @@ void WrappedGrid::countHome(int level, int delta) {
     while (m_topOccupied >= 0 && m_levelObjects[std::size_t(m_topOccupied)] == 0) --m_topOccupied;
 }
 
-int WrappedGrid::chooseLevel(const Aabb& box, const CellRange& leafRange) const {
-  const int top = int(m_levels.size()) - 1;
-  if (top == 0) return 0;
-  const glm::dvec3 extent = glm::dvec3(box.hi) - glm::dvec3(box.lo);
-  // The paper's heuristic: grid diagonal / object diagonal says how many
-  // levels below the root the object belongs.
-  // With k cells per axis allowed, the object may be k - 1 cells wide: its
-  // diagonal is measured against cells that much smaller.
-  const int k = m_config.cellsPerAxis;
-  int level = 0;
-  const double diagonal = glm::length(extent) / double(k - 1);
-  if (diagonal > 0.0) {
-    const double ratio = m_physicalDiagonal / diagonal;
-    const int below = ratio <= 1.0 ? 0 : floorLogPowerOfTwo(ratio, m_shiftPerLevel);
-    level = std::clamp(m_fullDepth - below, 0, top);
-  }
-  // Raise it until no axis extent exceeds k - 1 cells: then the object
-  // overlaps at most k cells per axis, k^3 in all, whatever its size.
-  const auto fits = [&](int l) {
-    const glm::dvec3& cell = m_levels[std::size_t(l)].cellSize();
-    const glm::ivec3 cells = leafRange.shifted(m_shiftPerLevel * l).size();
-    for (int a = 0; a < 3; ++a)
-      if (extent[a] > double(k - 1) * cell[a] || cells[a] > k) return false;
-    return true;
-  };
-  while (level < top && !fits(level)) ++level;
-  return level;
-}
-
 WrappedGrid::Placement WrappedGrid::locate(ObjectId id) const {
   const Aabb& box = m_geometry->bounds(id);
   Placement at;
   at.leafRange = m_levels[0].cellsOverlapping(box);
-  at.level = at.leafRange.isEmpty() ? 0 : chooseLevel(box, at.leafRange);
+  at.level = at.leafRange.isEmpty() ? 0 : hgrid::homeLevel(m_homing, m_levels[0], box, at.leafRange);
   at.range = at.leafRange.shifted(m_shiftPerLevel * at.level);
   at.outside = !at.leafRange.isEmpty() && !m_levels[0].physicalRange().contains(at.leafRange);
   return at;
@@ -274,7 +247,7 @@ void WrappedGrid::rebuild() {
     m_home[id] = -1;
   }
   m_objectCount = 0;
-  setUpLevels(bounds, ids.size());
+  setUpLevels(bounds, ids);
   for (ObjectId id : ids) place(id, locate(id));
 }
 

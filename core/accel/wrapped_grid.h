@@ -33,11 +33,13 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "accel/accelerator.h"
 #include "accel/cell_lists.h"
 #include "accel/cell_occupancy.h"
+#include "accel/grid_homing.h"
 #include "accel/grid_lattice.h"
 
 namespace hgrid {
@@ -46,7 +48,10 @@ struct WrappedGridConfig {
   bool hierarchical = false;  // false: the interactive grid (one level)
   int branching = 2;          // hierarchical: cells per axis per level step, 2 or 4
   int maxLevels = 0;          // hierarchical: 0 = until the root has one cell per axis
-  int resolution = 0;         // leaf cells along the longest axis; 0 = automatic
+  // Leaf cells along the longest axis; 0 = automatic: the hierarchical
+  // grid's from the cost model (grid_cost_model.h), the interactive grid's
+  // from the objects per cell (grid_lattice.h).
+  int resolution = 0;
   float rebuildThreshold = 2.0f;
   // Hierarchical: step over a cell with nothing occupied below it at once
   // (cell_occupancy.h). Not in the paper, whose walk visits every leaf; off,
@@ -100,7 +105,11 @@ class WrappedGrid {
     bool outside = false;
   };
 
-  void setUpLevels(const Aabb& bounds, std::size_t objectCount);
+  // The levels over `bounds` for the objects `ids` (their count sizes an
+  // automatic lattice; the hierarchical grid's comes from the cost model,
+  // grid_cost_model.h).
+  void setUpLevels(const Aabb& bounds, std::span<const ObjectId> ids);
+  int leafResolutionFor(const Aabb& bounds, std::span<const ObjectId> ids) const;
   Placement locate(ObjectId id) const;
   bool place(ObjectId id, const Placement& at);  // true when the logical box grew
   void unplace(ObjectId id);
@@ -109,7 +118,6 @@ class WrappedGrid {
   void flushEmptied() {
     m_occupied.flush([&](std::uint32_t cell) { return m_cells.cell(cell).empty(); });
   }
-  int chooseLevel(const Aabb& box, const CellRange& leafRange) const;
   void rebuildIfStretched(bool logicalGrew);
   void rebuild();
   void countHome(int level, int delta);
@@ -130,7 +138,7 @@ class WrappedGrid {
 
   std::vector<GridLattice> m_levels;        // [0] = leaves
   std::vector<std::uint32_t> m_levelStart;  // first cell of each level in m_cells
-  int m_fullDepth = 0;                      // levels above the leaves until one root cell
+  HomingRule m_homing;                      // the level stack's shape and where objects live in it
   double m_physicalDiagonal = 1.0;
   bool m_hasLattice = false;                // false until the first object arrives
   CellRange m_logical;                      // leaf cells; contains the physical range

@@ -49,6 +49,10 @@ hgrid_cli_test(render_bad_mode 2 STDERR "--mode: must be shaded, cost or normals
   COMMAND render builtin:sphereflake:1 -o ${CMAKE_CURRENT_BINARY_DIR}/x.png --mode sketch)
 hgrid_cli_test(render_bad_size 2 STDERR "--size width: 0 is outside"
   COMMAND render builtin:sphereflake:1 -o ${CMAKE_CURRENT_BINARY_DIR}/x.png --size 0x10)
+hgrid_cli_test(render_resolution 0 LAST_LINE "^wrote .*sphereflake1-r64.png$"
+  COMMAND render builtin:sphereflake:1 -o ${CMAKE_CURRENT_BINARY_DIR}/sphereflake1-r64.png --size 16x16 --spp 1 --resolution 64)
+hgrid_cli_test(render_bad_resolution 2 STDERR "--resolution: 0 is outside"
+  COMMAND render builtin:sphereflake:1 -o ${CMAKE_CURRENT_BINARY_DIR}/x.png --resolution 0)
 hgrid_cli_test(render_unwritable 2 STDERR "cannot write /nonexistent-dir/x.png"
   COMMAND render builtin:sphereflake:1 -o /nonexistent-dir/x.png)
 hgrid_cli_test(render_unknown_scene 2 STDERR "builtin scene 'nosuch': unknown scene"
