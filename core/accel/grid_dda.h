@@ -2,10 +2,12 @@
 // clipped to a box of LOGICAL cells (the logical bounding box of section 3,
 // or the physical box of the static grid) and steps from cell to cell in
 // order of t. It terminates on t, the ray's exit from that box or its tMax,
-// never on a cell index, since indices wrap. Each axis's next boundary t is
-// computed afresh from the cell index, (boundary - origin) * invDirection, in
-// double, rather than accumulated; an axis whose direction component is
-// negligible (0, -0, denormal) never steps. The visitor also learns which
+// never on a cell index, since indices wrap. Each axis's boundary t is
+// computed afresh from the cell index, tBase + i * tStep in double (tBase
+// where the ray crosses the lattice origin's plane, tStep a cell's width in
+// t), rather than accumulated, and the clip to the box uses the same
+// expression; an axis whose direction component is negligible (0, -0,
+// denormal) never steps. The visitor also learns which
 // axis the last step was along and in which direction: what the hierarchical
 // grid's ancestor walk (Fig. 2) needs.
 //
@@ -51,24 +53,26 @@ void walkGridCells(const GridLattice& lattice, const CellRange& range, const Ray
   double tEnter = ray.tMin, tExit = ray.tMax;
   if (!(tEnter <= tExit)) return;
 
-  double origin[3], invDirection[3], nextT[3];
+  double origin[3], tBase[3], tStep[3], nextT[3];
   int step[3];
+  // Where the ray crosses the lower face of cell index i along axis a.
+  const auto boundaryT = [&](int a, int i) { return tBase[a] + double(i) * tStep[a]; };
   // Clip to the range's box with the same boundary expression the steps use,
   // so the last cell's exit along an axis equals the clip exactly.
   for (int a = 0; a < 3; ++a) {
     origin[a] = double(ray.origin[a]);
-    const double lo = lattice.boundary(a, range.lo[a]);
-    const double hi = lattice.boundary(a, range.hi[a] + 1);
     if (isNegligibleDirection(ray.direction[a])) {
       step[a] = 0;
-      invDirection[a] = 0.0;
-      if (origin[a] < lo || origin[a] > hi) return;
+      tBase[a] = tStep[a] = 0.0;
+      if (origin[a] < lattice.boundary(a, range.lo[a]) || origin[a] > lattice.boundary(a, range.hi[a] + 1)) return;
       continue;
     }
     step[a] = ray.direction[a] > 0.0f ? 1 : -1;
-    invDirection[a] = 1.0 / double(ray.direction[a]);
-    double tNear = (lo - origin[a]) * invDirection[a];
-    double tFar = (hi - origin[a]) * invDirection[a];
+    const double invDirection = 1.0 / double(ray.direction[a]);
+    tBase[a] = (lattice.origin()[a] - origin[a]) * invDirection;
+    tStep[a] = lattice.cellSize()[a] * invDirection;
+    double tNear = boundaryT(a, range.lo[a]);
+    double tFar = boundaryT(a, range.hi[a] + 1);
     if (tNear > tFar) std::swap(tNear, tFar);
     tEnter = tNear > tEnter ? tNear : tEnter;
     tExit = tFar < tExit ? tFar : tExit;
@@ -80,15 +84,12 @@ void walkGridCells(const GridLattice& lattice, const CellRange& range, const Ray
   for (int a = 0; a < 3; ++a) {
     const double p = step[a] == 0 ? origin[a] : origin[a] + tEnter * double(ray.direction[a]);
     c.cell[a] = std::clamp(lattice.cellCoordinate(a, p), range.lo[a], range.hi[a]);
-    nextT[a] = step[a] == 0 ? kInfinity
-                            : (lattice.boundary(a, c.cell[a] + (step[a] > 0 ? 1 : 0)) - origin[a]) * invDirection[a];
+    nextT[a] = step[a] == 0 ? kInfinity : boundaryT(a, c.cell[a] + (step[a] > 0 ? 1 : 0));
   }
 
   // Where the ray crosses the boundary of cell index i along axis a on its
   // way out (its far face in the step direction).
-  const auto exitBoundaryT = [&](int a, int i) {
-    return (lattice.boundary(a, i + (step[a] > 0 ? 1 : 0)) - origin[a]) * invDirection[a];
-  };
+  const auto exitBoundaryT = [&](int a, int i) { return boundaryT(a, i + (step[a] > 0 ? 1 : 0)); };
 
   for (;;) {
     const int axis = nextT[0] < nextT[1] ? (nextT[0] < nextT[2] ? 0 : 2) : (nextT[1] < nextT[2] ? 1 : 2);

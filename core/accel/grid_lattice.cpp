@@ -57,11 +57,6 @@ GridLattice::GridLattice(const glm::dvec3& origin, const glm::dvec3& cellSize, c
       m_powerOfTwo(std::has_single_bit(unsigned(resolution.x)) && std::has_single_bit(unsigned(resolution.y)) &&
                    std::has_single_bit(unsigned(resolution.z))) {}
 
-int GridLattice::cellCoordinate(int axis, double x) const {
-  const double c = std::floor((x - m_origin[axis]) * m_invCellSize[axis]);
-  return int(std::clamp(c, double(-kMaxLogicalCell), double(kMaxLogicalCell)));
-}
-
 CellRange GridLattice::cellsOverlapping(const Aabb& box) const {
   CellRange r;
   if (box.isEmpty()) return r;

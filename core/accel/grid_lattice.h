@@ -9,6 +9,7 @@
 // steps across agree far more closely than the insertion margin.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 
@@ -63,7 +64,16 @@ class GridLattice {
   // 3D-DDA and the logical-box clip both use this one expression.
   double boundary(int axis, int i) const { return m_origin[axis] + double(i) * m_cellSize[axis]; }
   // The logical cell holding coordinate x along an axis (floor, clamped).
-  int cellCoordinate(int axis, double x) const;
+  // Inline and without std::floor, which baseline x86-64 (no SSE4.1 round)
+  // makes a library call: the clamped value truncated, one down for a
+  // negative non-integer. Clamping first to integral bounds keeps it the
+  // floor of the clamped value.
+  int cellCoordinate(int axis, double x) const {
+    const double c = std::clamp((x - m_origin[axis]) * m_invCellSize[axis], double(-kMaxLogicalCell),
+                                double(kMaxLogicalCell));
+    const int i = int(c);
+    return double(i) > c ? i - 1 : i;
+  }
   // The logical cells an object's box overlaps, the box padded by a margin of
   // 1e-4 of a cell plus its float rounding error, so that float error in the
   // traversal can never skip the cell that holds a hit.
