@@ -85,6 +85,7 @@ void WrappedGrid::setUpLevels(const Aabb& bounds, std::span<const ObjectId> ids)
   for (std::size_t l = 0; l < m_levels.size(); ++l)
     m_levelStart[l + 1] = m_levelStart[l] + std::uint32_t(m_levels[l].cellCount());
   m_cells.reset(m_levelStart.back());
+  m_levelCells.reset(m_levels, m_levelStart, m_shiftPerLevel);
   std::vector<CellOccupancy::Level> occupancyLevels;
   for (std::size_t l = 0; l < m_levels.size(); ++l)
     occupancyLevels.push_back({m_levelStart[l], m_levels[l].resolution()});
@@ -263,16 +264,13 @@ void WrappedGrid::walk(const Ray& ray, TestObject&& test, Done&& done, Traversal
   // Test the objects of the level-l cell above a leaf that may meet the ray
   // there; true when test() asked to stop.
   const auto visitLevelCell = [&](int l, const glm::ivec3& leaf) {
-    const GridLattice& lattice = m_levels[std::size_t(l)];
-    const glm::ivec3 logical = leaf >> (m_shiftPerLevel * l);
-    const bool insidePhysical = lattice.physicalRange().contains(logical);
-    const std::uint32_t cell = m_levelStart[std::size_t(l)] + lattice.linearIndex(lattice.wrap(logical));
+    const LevelCellIndex::Cell cell = m_levelCells.at(l, leaf);
     if constexpr (kCount) ++counters->cellsVisited;
-    if (!m_occupied.test(cell)) return false;
-    for (const CellEntry& entry : m_cells.cell(cell)) {
+    if (!m_occupied.test(cell.index)) return false;
+    for (const CellEntry& entry : m_cells.cell(cell.index)) {
       // Fig. 1: an outside object only where its logical cells are; an
       // inside one only inside the physical box.
-      if (entry.outside ? !m_homeRange[entry.id].contains(logical) : !insidePhysical) continue;
+      if (entry.outside ? !m_homeRange[entry.id].contains(cell.logical) : !cell.insidePhysical) continue;
       if (mailbox.testedBefore(entry.id)) continue;
       if (test(entry.id)) return true;
     }
@@ -309,10 +307,7 @@ void WrappedGrid::walk(const Ray& ray, TestObject&& test, Done&& done, Traversal
     int skipLevel = 0;
     if (m_config.skipEmptySpace && m_occupied.hasCountsAbove())
       for (int l = 1; l < int(m_levels.size()); ++l) {
-        const GridLattice& lattice = m_levels[std::size_t(l)];
-        const std::uint32_t cell =
-            m_levelStart[std::size_t(l)] + lattice.linearIndex(lattice.wrap(c.cell >> (m_shiftPerLevel * l)));
-        if (m_occupied.occupiedBelow(cell) != 0) break;
+        if (m_occupied.occupiedBelow(m_levelCells.at(l, c.cell).index) != 0) break;
         skipLevel = l;
       }
     return skipLevel > 0 ? DdaAction::skip(m_shiftPerLevel * skipLevel) : DdaAction::next();

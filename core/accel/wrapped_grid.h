@@ -41,6 +41,7 @@
 #include "accel/cell_occupancy.h"
 #include "accel/grid_homing.h"
 #include "accel/grid_lattice.h"
+#include "accel/level_cell_index.h"
 
 namespace hgrid {
 
@@ -138,6 +139,7 @@ class WrappedGrid {
 
   std::vector<GridLattice> m_levels;        // [0] = leaves
   std::vector<std::uint32_t> m_levelStart;  // first cell of each level in m_cells
+  LevelCellIndex m_levelCells;              // a leaf's ancestor cells, for the traversal
   HomingRule m_homing;                      // the level stack's shape and where objects live in it
   double m_physicalDiagonal = 1.0;
   bool m_hasLattice = false;                // false until the first object arrives
