@@ -41,6 +41,8 @@ constexpr OptionSpec kOptions[] = {
     {"--resolution", "R", "grid cells along the longest axis (default automatic)"},
     {"--branching", "2|4", "hierarchical grid children per axis (default 2)"},
     {"--threads", "N", "worker threads (default all cores)"},
+    {"--batches", "single|incoherent|coherent",
+     "how the structures answer: one call per ray (default), or batch calls with that hint"},
     {"--as-instance", "", "load a mesh file as one mesh instance, not one object per triangle"},
     {"--help", "", "this text"},
 };
@@ -56,6 +58,7 @@ struct CheckOptions {
   AccelSettings settings;
   std::optional<std::uint64_t> threads;
   bool asInstance = false;
+  std::optional<RayCoherence> batches;  // nullopt: single-ray calls
 };
 
 AccelKind parseKind(const std::string& name, std::string_view option) {
@@ -105,6 +108,13 @@ CheckOptions parseCheckOptions(const ParsedArgs& args) {
   if (!isValidBranching(o.settings.branching)) throw InputError("--branching: must be 2 or 4, got 3");
   if (args.has("--threads")) o.threads = args.unsignedOr("--threads", 0, 1, 4096);
   o.asInstance = args.has("--as-instance");
+  const std::string batches = args.valueOr("--batches", "single");
+  if (batches == "coherent")
+    o.batches = RayCoherence::Coherent;
+  else if (batches == "incoherent")
+    o.batches = RayCoherence::Incoherent;
+  else if (batches != "single")
+    throw InputError("--batches: must be single, incoherent or coherent, got '" + batches + "'");
   return o;
 }
 
@@ -260,7 +270,8 @@ int check(const CheckOptions& o) {
     }
     const auto start = std::chrono::steady_clock::now();
     const Tolerance tolerance = toleranceBetween(o.oracle, c.kind);
-    const CheckReport r = checkAgainstAnswers(scene.geometry, expected, *c.accel, rays, tolerance);
+    const CheckReport r =
+        checkAgainstAnswers(scene.geometry, expected, *c.accel, rays, tolerance, true, o.batches);
     totalMismatches += r.mismatches + r.occlusionMismatches;
     printReport(c, r, tolerance, millisecondsSince(start));
   }

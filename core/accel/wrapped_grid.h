@@ -33,12 +33,14 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "accel/accelerator.h"
 #include "accel/cell_lists.h"
 #include "accel/cell_occupancy.h"
 #include "accel/grid_lattice.h"
+#include "accel/grid_packet.h"
 
 namespace hgrid {
 
@@ -72,6 +74,10 @@ class WrappedGrid {
 
   bool intersect(const Ray& ray, Hit& hit, TraversalCounters* counters) const;
   bool occluded(const Ray& ray) const;
+  // The batch queries for coherent rays, in packets (wrapped_grid_packets.cpp);
+  // each answer is intersect()'s / occluded()'s for that ray.
+  void intersectPackets(std::span<const Ray> rays, std::span<Hit> hits) const;
+  void occludedPackets(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const;
   AccelStats stats() const;  // O(cells): counts the lists afresh
   std::vector<LevelStats> levelStats() const;  // O(levels): from the counts kept per level
   std::uint64_t lastInsertCellCount() const { return m_lastInsertCells; }
@@ -124,6 +130,13 @@ class WrappedGrid {
   template <bool kCount>
   bool closestHit(const Ray& ray, Hit& hit, TraversalCounters* counters) const;
 
+  // Packets (wrapped_grid_packets.cpp): the rays members of a batch as
+  // lanes, clipped to the logical box, and the walk of one packet.
+  void preparePacket(std::span<const Ray> rays, std::span<const std::uint32_t> members,
+                     std::span<PacketLane> lanes, RayMask& active) const;
+  template <class Query>
+  void walkPacket(std::span<const PacketLane> lanes, Query& query) const;
+
   WrappedGridConfig m_config;
   int m_shiftPerLevel = 0;  // log2(branching): bits of a leaf index per level
   const SceneGeometry* m_geometry = nullptr;
@@ -167,6 +180,20 @@ class WrappedGridAccelerator : public Accelerator {
     return m_grid.intersect(ray, hit, counters);
   }
   bool occluded(const Ray& ray) const override { return m_grid.occluded(ray); }
+  // Coherent batches go through packets, incoherent ones ray by ray.
+  void intersectBatch(std::span<const Ray> rays, std::span<Hit> hits, RayCoherence coherence) const override {
+    if (coherence == RayCoherence::Coherent)
+      m_grid.intersectPackets(rays, hits);
+    else
+      Accelerator::intersectBatch(rays, hits, coherence);
+  }
+  void occludedBatch(std::span<const Ray> rays, std::span<std::uint8_t> blocked,
+                     RayCoherence coherence) const override {
+    if (coherence == RayCoherence::Coherent)
+      m_grid.occludedPackets(rays, blocked);
+    else
+      Accelerator::occludedBatch(rays, blocked, coherence);
+  }
   AccelStats stats() const override { return m_grid.stats(); }
   std::vector<LevelStats> levelStats() const override { return m_grid.levelStats(); }
   std::uint64_t lastInsertCellCount() const override { return m_grid.lastInsertCellCount(); }

@@ -1,0 +1,359 @@
+// Coherent packets through the wrapped grids (grid_packet.h for the paper
+// and the packet rules): the batch queries of WrappedGrid for coherent rays.
+//
+// A packet is walked level by level, from the highest level holding objects
+// down (coarse levels are a few slices and give the early hits that shorten
+// every finer walk), each level over its own cells and its own objects only.
+// Along the packet's dominant axis k, slice by slice in LOGICAL cell
+// coordinates: each ray's segment in the slice (its entry and exit t, clipped
+// to its interval and to its best hit so far) gives a rectangle of cells on
+// the two other axes, padded by 1e-6 of a cell; a cell is visited when some
+// ray's rectangle covers it, its occupancy bit is set, and then its entries
+// are filtered by the outside tags exactly as the single-ray walk does,
+// against that logical cell. An object is tested against the rays whose
+// rectangles cover the cell and that have not tested it (PacketMailbox). A
+// ray leaves the level once its slice entry lies beyond its best hit; the
+// packet leaves it when no ray is left.
+//
+// The answer is the single ray's. Both walks test every object a ray can hit
+// before its closest hit, with the same kernels over (tMin, bound); the
+// closest hit is then the same object unless two objects hit within a few
+// ulps of each other, where the order of the tests decides (and where the
+// triangle kernel's scaled interval test rounds): a packet watches for a
+// second hit up to 2^-17 relative beyond its best, and such a ray is answered
+// by the single-ray walk instead. Any-hit answers are a disjunction over the
+// same tests with the same interval, so they agree as they are.
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "accel/grid_packet.h"
+#include "accel/wrapped_grid.h"
+#include "geometry/sphere_packet.h"
+
+namespace hgrid {
+
+namespace {
+
+// Thread-local scratch of a packet walk, so a query allocates nothing once
+// warm: the rays ready for the kernels (as TraceRays for the scalar ones,
+// as components for the sphere kernel, and their tMin), and the rays over
+// each column and row of a slice's cells.
+struct PacketScratch {
+  std::vector<TraceRay> rays;
+  SpherePacketRays sphereRays;
+  float tMin[kMaxPacketRays];
+  std::vector<RayMask> overU, overV;
+};
+
+PacketScratch& packetScratch() {
+  thread_local PacketScratch scratch;
+  return scratch;
+}
+
+// The rays of `rays` against one sphere (its HotShape), four at a time, each
+// over (tMin[r], tMax[r]); hit(r, t) for each that hits.
+template <class OnHit>
+void testSphereLanes(const PacketScratch& scratch, const float* sphere, RayMask rays, const float* tMax,
+                     OnHit&& hit) {
+  while (rays != 0) {
+    int lanes[4];
+    int n = 0;
+    for (; n < 4 && rays != 0; ++n) {
+      lanes[n] = std::countr_zero(rays);
+      rays &= rays - 1;
+    }
+    for (int j = n; j < 4; ++j) lanes[j] = lanes[0];  // repeats: the same answer again, ignored
+    float lo[4], hi[4], t[4];
+    for (int j = 0; j < 4; ++j) {
+      lo[j] = scratch.tMin[lanes[j]];
+      hi[j] = tMax[lanes[j]];
+    }
+    const int hits = intersectSphereRays4(scratch.sphereRays, lanes, sphere, lo, hi, t);
+    for (int j = 0; j < n; ++j)
+      if (hits >> j & 1) hit(lanes[j], t[j]);
+  }
+}
+
+// The closest-hit state of a packet's rays. bound[r] is the kernel's tMax:
+// the ray's tMax until it hits, then its best t plus the near-tie margin.
+class ClosestPacket {
+ public:
+  ClosestPacket(const SceneGeometry& geometry, const PacketScratch& scratch, RayMask active)
+      : m_geometry(geometry), m_scratch(scratch), m_active(active) {
+    for (std::size_t r = 0; r < scratch.rays.size(); ++r) {
+      m_best[r] = scratch.rays[r].ray.tMax;
+      m_bound[r] = scratch.rays[r].ray.tMax;
+      m_runnerUp[r] = kInfinity;
+      m_hits[r] = Hit{};
+    }
+  }
+
+  RayMask active() const { return m_active; }
+  double tEnd(int r, double tExit) const {
+    return m_found >> r & 1 ? std::min(tExit, double(m_bound[r]) * (1.0 + 1e-9)) : tExit;
+  }
+  void test(ObjectId id, RayMask rays) {
+    const HotShape& shape = m_geometry.hot(id);
+    if (shape.kind == ShapeKind::Sphere) {
+      testSphereLanes(m_scratch, &shape.p0.x, rays, m_bound,
+                      [&](int r, float t) { offer(r, Hit{t, id, 0, 0.0f, 0.0f}); });
+      return;
+    }
+    forEachRay(rays, [&](int r) {
+      const TraceRay& ray = m_scratch.rays[std::size_t(r)];
+      Hit h;
+      if (m_geometry.intersect(id, ray, ray.ray.tMin, m_bound[r], h)) offer(r, h);
+    });
+  }
+
+  bool found(int r) const { return m_found >> r & 1; }
+  const Hit& hit(int r) const { return m_hits[r]; }
+  // Another object hit within the margin of the best: the order of tests
+  // may decide, so the single-ray walk answers this ray.
+  bool nearTie(int r) const { return found(r) && m_runnerUp[r] < m_bound[r]; }
+
+ private:
+  static constexpr float kTieMargin = 0x1p-17f;
+
+  void offer(int r, const Hit& h) {
+    if (found(r) && h.object == m_hits[r].object) return;  // tested again after an eviction
+    if (h.t < m_best[r]) {
+      if (found(r)) m_runnerUp[r] = std::min(m_runnerUp[r], m_best[r]);
+      m_best[r] = h.t;
+      m_hits[r] = h;
+      m_found |= RayMask(1) << r;
+      const float tMax = m_scratch.rays[std::size_t(r)].ray.tMax;
+      m_bound[r] = std::min(tMax, std::max(h.t + std::fabs(h.t) * kTieMargin, nextFloatUp(h.t)));
+    } else {
+      m_runnerUp[r] = std::min(m_runnerUp[r], h.t);
+    }
+  }
+
+  const SceneGeometry& m_geometry;
+  const PacketScratch& m_scratch;
+  RayMask m_active;
+  RayMask m_found = 0;
+  float m_best[kMaxPacketRays];
+  float m_bound[kMaxPacketRays];
+  float m_runnerUp[kMaxPacketRays];
+  Hit m_hits[kMaxPacketRays];
+};
+
+// The any-hit state: a ray drops out of the packet once blocked.
+class OccludedPacket {
+ public:
+  OccludedPacket(const SceneGeometry& geometry, const PacketScratch& scratch, RayMask active)
+      : m_geometry(geometry), m_scratch(scratch), m_active(active) {
+    for (std::size_t r = 0; r < scratch.rays.size(); ++r) m_tMax[r] = scratch.rays[r].ray.tMax;
+  }
+
+  RayMask active() const { return m_active; }
+  double tEnd(int, double tExit) const { return tExit; }
+  void test(ObjectId id, RayMask rays) {
+    const HotShape& shape = m_geometry.hot(id);
+    if (shape.kind == ShapeKind::Sphere) {
+      testSphereLanes(m_scratch, &shape.p0.x, rays, m_tMax, [&](int r, float) { block(r); });
+      return;
+    }
+    forEachRay(rays, [&](int r) {
+      const TraceRay& ray = m_scratch.rays[std::size_t(r)];
+      if (m_geometry.occluded(id, ray, ray.ray.tMin, ray.ray.tMax)) block(r);
+    });
+  }
+  bool blocked(int r) const { return m_blocked >> r & 1; }
+
+ private:
+  void block(int r) {
+    m_active &= ~(RayMask(1) << r);
+    m_blocked |= RayMask(1) << r;
+  }
+
+  const SceneGeometry& m_geometry;
+  const PacketScratch& m_scratch;
+  RayMask m_active;
+  RayMask m_blocked = 0;
+  float m_tMax[kMaxPacketRays];
+};
+
+// A ray's cells in one slice along the two other axes.
+struct SliceRect {
+  int u0, u1, v0, v1;
+};
+
+}  // namespace
+
+void WrappedGrid::preparePacket(std::span<const Ray> rays, std::span<const std::uint32_t> members,
+                                std::span<PacketLane> lanes, RayMask& active) const {
+  // The logical box, by the boundary expression the 3D-DDA clips with.
+  double lo[3], hi[3];
+  for (int a = 0; a < 3; ++a) {
+    lo[a] = m_levels[0].boundary(a, m_logical.lo[a]);
+    hi[a] = m_levels[0].boundary(a, m_logical.hi[a] + 1);
+  }
+  PacketScratch& scratch = packetScratch();
+  scratch.rays.clear();
+  active = 0;
+  for (std::size_t r = 0; r < members.size(); ++r) {
+    const Ray& ray = rays[members[r]];
+    scratch.rays.emplace_back(ray);
+    scratch.sphereRays.set(int(r), ray);
+    scratch.tMin[r] = ray.tMin;
+    lanes[r] = makePacketLane(ray, lo, hi);
+    if (lanes[r].tEnter <= lanes[r].tExit) active |= RayMask(1) << r;
+  }
+}
+
+template <class Query>
+void WrappedGrid::walkPacket(std::span<const PacketLane> lanes, Query& query) const {
+  const int k = dominantAxis(lanes);
+  const int u = k == 0 ? 1 : 0, v = k == 2 ? 1 : 2;
+  const int step = lanes[0].d[k] > 0.0 ? 1 : -1;
+  PacketScratch& scratch = packetScratch();
+  PacketMailbox mailbox;
+  SliceRect rects[kMaxPacketRays];
+
+  for (int l = m_topOccupied; l >= 0; --l) {
+    if (m_levelObjects[std::size_t(l)] == 0) continue;
+    RayMask levelLive = query.active();
+    if (levelLive == 0) return;
+    const GridLattice& lattice = m_levels[std::size_t(l)];
+    const CellRange range = m_logical.shifted(m_shiftPerLevel * l);
+    const CellRange physical = lattice.physicalRange();
+    const std::uint32_t base = m_levelStart[std::size_t(l)];
+    const glm::dvec3& origin = lattice.origin();
+    const glm::dvec3 invCell = 1.0 / lattice.cellSize();
+    // The cell of coordinate x along axis a, moved by a pad of 1e-6 of a
+    // cell (plus double rounding of far coordinates) in direction `side`:
+    // GridLattice::cellCoordinate's floor and clamp, inline.
+    const auto padded = [&](int a, double x, double side) {
+      double q = (x - origin[a]) * invCell[a];
+      q += side * (1e-6 + 1e-12 * std::fabs(q));
+      q = std::clamp(q, double(-kMaxLogicalCell), double(kMaxLogicalCell));
+      const int i = int(q);
+      return double(i) > q ? i - 1 : i;
+    };
+
+    // The first slice: the earliest of the rays' entry cells.
+    int first = step > 0 ? range.hi[k] : range.lo[k];
+    forEachRay(levelLive, [&](int r) {
+      const PacketLane& lane = lanes[std::size_t(r)];
+      const int c = padded(k, lane.o[k] + lane.tEnter * lane.d[k], -double(step));
+      first = step > 0 ? std::min(first, c) : std::max(first, c);
+    });
+    first = std::clamp(first, range.lo[k], range.hi[k]);
+
+    for (int i = first; step > 0 ? i <= range.hi[k] : i >= range.lo[k]; i += step) {
+      levelLive &= query.active();
+      if (levelLive == 0) break;
+      const double entryX = lattice.boundary(k, step > 0 ? i : i + 1);
+      const double exitX = lattice.boundary(k, step > 0 ? i + 1 : i);
+
+      // Each ray's segment in the slice, and the cells it covers.
+      RayMask inSlice = 0;
+      int uLo = range.hi[u] + 1, uHi = range.lo[u] - 1, vLo = range.hi[v] + 1, vHi = range.lo[v] - 1;
+      forEachRay(levelLive, [&](int r) {
+        const PacketLane& lane = lanes[std::size_t(r)];
+        const double tIn = (entryX - lane.o[k]) * lane.inv[k];
+        const double tEnd = query.tEnd(r, lane.tExit);
+        if (tIn > tEnd) {  // past its end: done with this level
+          levelLive &= ~(RayMask(1) << r);
+          return;
+        }
+        const double ta = std::max(tIn, lane.tEnter);
+        const double tb = std::min((exitX - lane.o[k]) * lane.inv[k], tEnd);
+        if (ta > tb) return;  // not there yet
+        SliceRect rect;
+        const auto span = [&](int a, int& c0, int& c1) {
+          const double pa = lane.o[a] + ta * lane.d[a], pb = lane.o[a] + tb * lane.d[a];
+          c0 = std::max(padded(a, std::min(pa, pb), -1.0), range.lo[a]);
+          c1 = std::min(padded(a, std::max(pa, pb), +1.0), range.hi[a]);
+          return c0 <= c1;
+        };
+        if (!span(u, rect.u0, rect.u1) || !span(v, rect.v0, rect.v1)) return;
+        rects[r] = rect;
+        inSlice |= RayMask(1) << r;
+        uLo = std::min(uLo, rect.u0);
+        uHi = std::max(uHi, rect.u1);
+        vLo = std::min(vLo, rect.v0);
+        vHi = std::max(vHi, rect.v1);
+      });
+      if (inSlice == 0) continue;
+
+      // The rays over each column and row: a cell's rays are those over
+      // both, as each ray's cells form a rectangle.
+      scratch.overU.assign(std::size_t(uHi - uLo + 1), 0);
+      scratch.overV.assign(std::size_t(vHi - vLo + 1), 0);
+      forEachRay(inSlice, [&](int r) {
+        const RayMask bit = RayMask(1) << r;
+        for (int c = rects[r].u0; c <= rects[r].u1; ++c) scratch.overU[std::size_t(c - uLo)] |= bit;
+        for (int c = rects[r].v0; c <= rects[r].v1; ++c) scratch.overV[std::size_t(c - vLo)] |= bit;
+      });
+
+      glm::ivec3 logical;
+      logical[k] = i;
+      for (int cv = vLo; cv <= vHi; ++cv) {
+        const RayMask rowRays = scratch.overV[std::size_t(cv - vLo)];
+        if (rowRays == 0) continue;
+        logical[v] = cv;
+        for (int cu = uLo; cu <= uHi; ++cu) {
+          const RayMask cellRays = rowRays & scratch.overU[std::size_t(cu - uLo)];
+          if (cellRays == 0) continue;
+          logical[u] = cu;
+          const std::uint32_t cell = base + lattice.linearIndex(lattice.wrap(logical));
+          if (!m_occupied.test(cell)) continue;
+          const bool insidePhysical = physical.contains(logical);
+          for (const CellEntry& entry : m_cells.cell(cell)) {
+            // Fig. 1, as in walk(): against the logical cell visited.
+            if (entry.outside ? !m_homeRange[entry.id].contains(logical) : !insidePhysical) continue;
+            const RayMask todo = mailbox.untested(entry.id, cellRays & query.active());
+            if (todo != 0) query.test(entry.id, todo);
+          }
+        }
+      }
+    }
+  }
+}
+
+void WrappedGrid::intersectPackets(std::span<const Ray> rays, std::span<Hit> hits) const {
+  if (m_objectCount == 0) {
+    std::fill(hits.begin(), hits.end(), Hit{});
+    return;
+  }
+  const auto single = [&](std::uint32_t i) {
+    Hit hit;
+    if (!intersect(rays[i], hit, nullptr)) hit = Hit{};
+    hits[i] = hit;
+  };
+  formPackets(rays, single, [&](std::span<const std::uint32_t> members) {
+    PacketLane lanes[kMaxPacketRays];
+    RayMask active;
+    preparePacket(rays, members, std::span(lanes, members.size()), active);
+    ClosestPacket packet(*m_geometry, packetScratch(), active);
+    walkPacket(std::span<const PacketLane>(lanes, members.size()), packet);
+    for (std::size_t r = 0; r < members.size(); ++r) {
+      if (packet.nearTie(int(r)))
+        single(members[r]);
+      else
+        hits[members[r]] = packet.found(int(r)) ? packet.hit(int(r)) : Hit{};
+    }
+  });
+}
+
+void WrappedGrid::occludedPackets(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const {
+  if (m_objectCount == 0) {
+    std::fill(blocked.begin(), blocked.end(), std::uint8_t(0));
+    return;
+  }
+  const auto single = [&](std::uint32_t i) { blocked[i] = std::uint8_t(occluded(rays[i])); };
+  formPackets(rays, single, [&](std::span<const std::uint32_t> members) {
+    PacketLane lanes[kMaxPacketRays];
+    RayMask active;
+    preparePacket(rays, members, std::span(lanes, members.size()), active);
+    OccludedPacket packet(*m_geometry, packetScratch(), active);
+    walkPacket(std::span<const PacketLane>(lanes, members.size()), packet);
+    for (std::size_t r = 0; r < members.size(); ++r) blocked[members[r]] = std::uint8_t(packet.blocked(int(r)));
+  });
+}
+
+}  // namespace hgrid

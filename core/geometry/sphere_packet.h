@@ -1,0 +1,92 @@
+// One sphere against four rays at once in SSE, for the grids' packets
+// (wrapped_grid_packets.cpp): the transpose of sphere_batch.h, whose lanes
+// are four spheres and one ray. Each lane computes exactly what
+// intersectSphere (sphere.h) computes for its ray, operation for operation
+// and in the same order, so every lane's answer is bit for bit the scalar
+// one (the tests compare lane by lane); the build keeps floating-point
+// contraction off, so no multiply and add is fused in one and not the other.
+//
+// The rays of a packet are kept as arrays of components (SpherePacketRays),
+// and a call gathers the four lanes it needs by index, with their own
+// (tMin, tMax) intervals.
+#pragma once
+
+#include <cstdint>
+
+#include <emmintrin.h>
+#include <glm/geometric.hpp>
+
+#include "math/ray.h"
+
+namespace hgrid {
+
+// The components of up to 64 rays, and each ray's dot(d, d).
+struct SpherePacketRays {
+  static constexpr int kCapacity = 64;
+  float ox[kCapacity], oy[kCapacity], oz[kCapacity];
+  float dx[kCapacity], dy[kCapacity], dz[kCapacity];
+  float a[kCapacity];
+
+  void set(int i, const Ray& ray) {
+    ox[i] = ray.origin.x;
+    oy[i] = ray.origin.y;
+    oz[i] = ray.origin.z;
+    dx[i] = ray.direction.x;
+    dy[i] = ray.direction.y;
+    dz[i] = ray.direction.z;
+    a[i] = glm::dot(ray.direction, ray.direction);
+  }
+};
+
+namespace sphere_packet_detail {
+inline __m128 gather(const float* v, const int lanes[4]) {
+  return _mm_setr_ps(v[lanes[0]], v[lanes[1]], v[lanes[2]], v[lanes[3]]);
+}
+// x*x' + y*y' + z*z', summed left to right as glm::dot does.
+inline __m128 laneDot3(__m128 x, __m128 y, __m128 z, __m128 x2, __m128 y2, __m128 z2) {
+  return _mm_add_ps(_mm_add_ps(_mm_mul_ps(x, x2), _mm_mul_ps(y, y2)), _mm_mul_ps(z, z2));
+}
+}  // namespace sphere_packet_detail
+
+// Lane i: the nearest root of the sphere (centre, radius: 16 bytes, aligned,
+// as a HotShape starts) along ray lanes[i] in (tMin[i], tMax[i]), as
+// intersectSphere gives it. Returns a 4-bit mask of the lanes that hit; t[i]
+// is set for those.
+inline int intersectSphereRays4(const SpherePacketRays& rays, const int lanes[4], const float* sphere,
+                                const float tMin[4], const float tMax[4], float t[4]) {
+  using namespace sphere_packet_detail;
+  const __m128 s = _mm_load_ps(sphere);
+  const __m128 cx = _mm_shuffle_ps(s, s, _MM_SHUFFLE(0, 0, 0, 0)), cy = _mm_shuffle_ps(s, s, _MM_SHUFFLE(1, 1, 1, 1)),
+               cz = _mm_shuffle_ps(s, s, _MM_SHUFFLE(2, 2, 2, 2)), r = _mm_shuffle_ps(s, s, _MM_SHUFFLE(3, 3, 3, 3));
+  const __m128 dx = gather(rays.dx, lanes), dy = gather(rays.dy, lanes), dz = gather(rays.dz, lanes);
+  const __m128 a = gather(rays.a, lanes);
+  const __m128 signBit = _mm_set1_ps(-0.0f);
+  const __m128 fx = _mm_sub_ps(gather(rays.ox, lanes), cx), fy = _mm_sub_ps(gather(rays.oy, lanes), cy),
+               fz = _mm_sub_ps(gather(rays.oz, lanes), cz);
+  const __m128 bHalf = _mm_xor_ps(laneDot3(fx, fy, fz, dx, dy, dz), signBit);  // -b/2
+  const __m128 k = _mm_div_ps(bHalf, a);
+  const __m128 px = _mm_add_ps(fx, _mm_mul_ps(k, dx)), py = _mm_add_ps(fy, _mm_mul_ps(k, dy)),
+               pz = _mm_add_ps(fz, _mm_mul_ps(k, dz));
+  const __m128 r2 = _mm_mul_ps(r, r);
+  const __m128 disc = _mm_mul_ps(a, _mm_sub_ps(r2, laneDot3(px, py, pz, px, py, pz)));
+  const __m128 reaches = _mm_cmpnlt_ps(disc, _mm_setzero_ps());  // !(disc < 0), as the scalar test
+  if (_mm_movemask_ps(reaches) == 0) return 0;
+  const __m128 c = _mm_sub_ps(laneDot3(fx, fy, fz, fx, fy, fz), r2);
+  const __m128 q =
+      _mm_add_ps(bHalf, _mm_or_ps(_mm_andnot_ps(signBit, _mm_sqrt_ps(disc)), _mm_and_ps(bHalf, signBit)));  // copysign
+  const __m128 qZero = _mm_cmpeq_ps(q, _mm_setzero_ps());
+  const __m128 t0 = _mm_andnot_ps(qZero, _mm_div_ps(c, q));
+  const __m128 t1 = _mm_andnot_ps(qZero, _mm_div_ps(q, a));
+  // if (t0 > t1) swap, as a select, so signed zeros and order match.
+  const __m128 swap = _mm_cmpgt_ps(t0, t1);
+  const __m128 lo = _mm_or_ps(_mm_and_ps(swap, t1), _mm_andnot_ps(swap, t0));
+  const __m128 hi = _mm_or_ps(_mm_and_ps(swap, t0), _mm_andnot_ps(swap, t1));
+  const __m128 vMin = _mm_loadu_ps(tMin), vMax = _mm_loadu_ps(tMax);
+  const __m128 loIn = _mm_and_ps(_mm_cmpgt_ps(lo, vMin), _mm_cmplt_ps(lo, vMax));
+  const __m128 hiIn = _mm_and_ps(_mm_cmpgt_ps(hi, vMin), _mm_cmplt_ps(hi, vMax));
+  const __m128 hit = _mm_and_ps(reaches, _mm_or_ps(loIn, hiIn));
+  _mm_storeu_ps(t, _mm_or_ps(_mm_and_ps(loIn, lo), _mm_andnot_ps(loIn, hi)));
+  return _mm_movemask_ps(hit);
+}
+
+}  // namespace hgrid
