@@ -7,6 +7,7 @@ add_executable(hgrid_core_tests
   math/test_aabb.cpp
   geometry/test_sphere.cpp
   geometry/test_sphere_batch.cpp
+  geometry/test_sphere_packet.cpp
   geometry/test_triangle.cpp
   geometry/test_triangle_packet.cpp
   geometry/test_mesh_asset.cpp
@@ -28,6 +29,7 @@ add_executable(hgrid_core_tests
   accel/test_wide_bvh.cpp
   accel/test_embree.cpp
   accel/test_batch_queries.cpp
+  accel/test_grid_packets.cpp
   accel/test_real_meshes.cpp
   accel/test_scene_geometry.cpp
   scene/test_builtin_scenes.cpp
