@@ -1,19 +1,23 @@
 // Coherent packets through the wrapped grids (grid_packet.h for the paper
 // and the packet rules): the batch queries of WrappedGrid for coherent rays.
 //
-// A packet is walked level by level, from the highest level holding objects
-// down (coarse levels are a few slices and give the early hits that shorten
-// every finer walk), each level over its own cells and its own objects only.
-// Along the packet's dominant axis k, slice by slice in LOGICAL cell
-// coordinates: each ray's segment in the slice (its entry and exit t, clipped
-// to its interval and to its best hit so far) gives a rectangle of cells on
-// the two other axes, padded by 1e-6 of a cell; a cell is visited when some
-// ray's rectangle covers it, its occupancy bit is set, and then its entries
-// are filtered by the outside tags exactly as the single-ray walk does,
-// against that logical cell. An object is tested against the rays whose
-// rectangles cover the cell and that have not tested it (PacketMailbox). A
-// ray leaves the level once its slice entry lies beyond its best hit; the
-// packet leaves it when no ray is left.
+// A packet is walked down the levels as the single ray's Fig. 2 walk is, but
+// a slice at a time: along the packet's dominant axis k, in LOGICAL cell
+// coordinates, a slice of the top level, then its children at the level
+// below, depth first in the packet's direction, so slices are met in the
+// order the rays cross their entry planes whatever their level. In a slice,
+// each ray's segment (its entry and exit t, clipped to its interval and to
+// its best hit so far) gives a rectangle of cells on the two other axes,
+// padded by 1e-6 of a cell. A cell some ray's rectangle covers is visited:
+// if its occupancy bit is set its entries are filtered by the outside tags
+// exactly as the single-ray walk does, against that logical cell, and each
+// object is tested against the rays whose rectangles cover the cell and
+// that have not tested it (PacketMailbox). The slice's children are visited
+// only if some visited cell has occupied cells below it (the occupancy
+// counts), which is the empty-space skip of the packet; levels holding no
+// object only lead to their children. A ray leaves the packet once a
+// slice's entry lies beyond its end (its best hit, for closest hits); the
+// packet ends when no ray is left.
 //
 // The answer is the single ray's. Both walks test every object a ray can hit
 // before its closest hit, with the same kernels over (tMin, bound); the
@@ -209,110 +213,132 @@ void WrappedGrid::walkPacket(std::span<const PacketLane> lanes, Query& query) co
   const int k = dominantAxis(lanes);
   const int u = k == 0 ? 1 : 0, v = k == 2 ? 1 : 2;
   const int step = lanes[0].d[k] > 0.0 ? 1 : -1;
+  const int top = int(m_levels.size()) - 1;
+  const int branching = 1 << m_shiftPerLevel;
   PacketScratch& scratch = packetScratch();
   PacketMailbox mailbox;
   SliceRect rects[kMaxPacketRays];
+  // Rays not yet past their end. Slices are visited in the order their
+  // entry planes are crossed, whatever their level, so a ray past its end
+  // at one slice is past it at every later one.
+  RayMask live = query.active();
 
-  for (int l = m_topOccupied; l >= 0; --l) {
-    if (m_levelObjects[std::size_t(l)] == 0) continue;
-    RayMask levelLive = query.active();
-    if (levelLive == 0) return;
+  // The cell along axis a of coordinate x at a level (origin, 1 / cell
+  // size), moved by a pad of 1e-6 of a cell (plus double rounding of far
+  // coordinates) in direction `side`: GridLattice::cellCoordinate's floor
+  // and clamp, inline.
+  const auto paddedCell = [](double x, double origin, double invCell, double side) {
+    double q = (x - origin) * invCell;
+    q += side * (1e-6 + 1e-12 * std::fabs(q));
+    q = std::clamp(q, double(-kMaxLogicalCell), double(kMaxLogicalCell));
+    const int i = int(q);
+    return double(i) > q ? i - 1 : i;
+  };
+
+  // Slice i of level l for the rays of `candidates`: the objects of its
+  // cells the rays cover, then, where anything lies below those cells, its
+  // children at level l - 1 in the packet's order. False once no ray is left.
+  const auto visit = [&](auto&& self, int l, int i, RayMask candidates) -> bool {
+    live &= query.active();
+    if (live == 0) return false;
     const GridLattice& lattice = m_levels[std::size_t(l)];
     const CellRange range = m_logical.shifted(m_shiftPerLevel * l);
-    const CellRange physical = lattice.physicalRange();
-    const std::uint32_t base = m_levelStart[std::size_t(l)];
     const glm::dvec3& origin = lattice.origin();
     const glm::dvec3 invCell = 1.0 / lattice.cellSize();
-    // The cell of coordinate x along axis a, moved by a pad of 1e-6 of a
-    // cell (plus double rounding of far coordinates) in direction `side`:
-    // GridLattice::cellCoordinate's floor and clamp, inline.
-    const auto padded = [&](int a, double x, double side) {
-      double q = (x - origin[a]) * invCell[a];
-      q += side * (1e-6 + 1e-12 * std::fabs(q));
-      q = std::clamp(q, double(-kMaxLogicalCell), double(kMaxLogicalCell));
-      const int i = int(q);
-      return double(i) > q ? i - 1 : i;
-    };
+    const double entryX = lattice.boundary(k, step > 0 ? i : i + 1);
+    const double exitX = lattice.boundary(k, step > 0 ? i + 1 : i);
 
-    // The first slice: the earliest of the rays' entry cells.
-    int first = step > 0 ? range.hi[k] : range.lo[k];
-    forEachRay(levelLive, [&](int r) {
+    // Each ray's segment in the slice, and the cells it covers.
+    RayMask inSlice = 0;
+    int uLo = range.hi[u] + 1, uHi = range.lo[u] - 1, vLo = range.hi[v] + 1, vHi = range.lo[v] - 1;
+    forEachRay(candidates & live, [&](int r) {
       const PacketLane& lane = lanes[std::size_t(r)];
-      const int c = padded(k, lane.o[k] + lane.tEnter * lane.d[k], -double(step));
-      first = step > 0 ? std::min(first, c) : std::max(first, c);
+      const double tIn = (entryX - lane.o[k]) * lane.inv[k];
+      const double tEnd = query.tEnd(r, lane.tExit);
+      if (tIn > tEnd) {  // past its end
+        live &= ~(RayMask(1) << r);
+        return;
+      }
+      const double ta = std::max(tIn, lane.tEnter);
+      const double tb = std::min((exitX - lane.o[k]) * lane.inv[k], tEnd);
+      if (ta > tb) return;  // not there yet
+      SliceRect rect;
+      const auto span = [&](int a, int& c0, int& c1) {
+        const double pa = lane.o[a] + ta * lane.d[a], pb = lane.o[a] + tb * lane.d[a];
+        c0 = std::max(paddedCell(std::min(pa, pb), origin[a], invCell[a], -1.0), range.lo[a]);
+        c1 = std::min(paddedCell(std::max(pa, pb), origin[a], invCell[a], +1.0), range.hi[a]);
+        return c0 <= c1;
+      };
+      if (!span(u, rect.u0, rect.u1) || !span(v, rect.v0, rect.v1)) return;
+      rects[r] = rect;
+      inSlice |= RayMask(1) << r;
+      uLo = std::min(uLo, rect.u0);
+      uHi = std::max(uHi, rect.u1);
+      vLo = std::min(vLo, rect.v0);
+      vHi = std::max(vHi, rect.v1);
     });
-    first = std::clamp(first, range.lo[k], range.hi[k]);
+    if (inSlice == 0) return live != 0;
 
-    for (int i = first; step > 0 ? i <= range.hi[k] : i >= range.lo[k]; i += step) {
-      levelLive &= query.active();
-      if (levelLive == 0) break;
-      const double entryX = lattice.boundary(k, step > 0 ? i : i + 1);
-      const double exitX = lattice.boundary(k, step > 0 ? i + 1 : i);
+    // The rays over each column and row: a cell's rays are those over
+    // both, as each ray's cells form a rectangle.
+    scratch.overU.assign(std::size_t(uHi - uLo + 1), 0);
+    scratch.overV.assign(std::size_t(vHi - vLo + 1), 0);
+    forEachRay(inSlice, [&](int r) {
+      const RayMask bit = RayMask(1) << r;
+      for (int c = rects[r].u0; c <= rects[r].u1; ++c) scratch.overU[std::size_t(c - uLo)] |= bit;
+      for (int c = rects[r].v0; c <= rects[r].v1; ++c) scratch.overV[std::size_t(c - vLo)] |= bit;
+    });
 
-      // Each ray's segment in the slice, and the cells it covers.
-      RayMask inSlice = 0;
-      int uLo = range.hi[u] + 1, uHi = range.lo[u] - 1, vLo = range.hi[v] + 1, vHi = range.lo[v] - 1;
-      forEachRay(levelLive, [&](int r) {
-        const PacketLane& lane = lanes[std::size_t(r)];
-        const double tIn = (entryX - lane.o[k]) * lane.inv[k];
-        const double tEnd = query.tEnd(r, lane.tExit);
-        if (tIn > tEnd) {  // past its end: done with this level
-          levelLive &= ~(RayMask(1) << r);
-          return;
-        }
-        const double ta = std::max(tIn, lane.tEnter);
-        const double tb = std::min((exitX - lane.o[k]) * lane.inv[k], tEnd);
-        if (ta > tb) return;  // not there yet
-        SliceRect rect;
-        const auto span = [&](int a, int& c0, int& c1) {
-          const double pa = lane.o[a] + ta * lane.d[a], pb = lane.o[a] + tb * lane.d[a];
-          c0 = std::max(padded(a, std::min(pa, pb), -1.0), range.lo[a]);
-          c1 = std::min(padded(a, std::max(pa, pb), +1.0), range.hi[a]);
-          return c0 <= c1;
-        };
-        if (!span(u, rect.u0, rect.u1) || !span(v, rect.v0, rect.v1)) return;
-        rects[r] = rect;
-        inSlice |= RayMask(1) << r;
-        uLo = std::min(uLo, rect.u0);
-        uHi = std::max(uHi, rect.u1);
-        vLo = std::min(vLo, rect.v0);
-        vHi = std::max(vHi, rect.v1);
-      });
-      if (inSlice == 0) continue;
-
-      // The rays over each column and row: a cell's rays are those over
-      // both, as each ray's cells form a rectangle.
-      scratch.overU.assign(std::size_t(uHi - uLo + 1), 0);
-      scratch.overV.assign(std::size_t(vHi - vLo + 1), 0);
-      forEachRay(inSlice, [&](int r) {
-        const RayMask bit = RayMask(1) << r;
-        for (int c = rects[r].u0; c <= rects[r].u1; ++c) scratch.overU[std::size_t(c - uLo)] |= bit;
-        for (int c = rects[r].v0; c <= rects[r].v1; ++c) scratch.overV[std::size_t(c - vLo)] |= bit;
-      });
-
-      glm::ivec3 logical;
-      logical[k] = i;
-      for (int cv = vLo; cv <= vHi; ++cv) {
-        const RayMask rowRays = scratch.overV[std::size_t(cv - vLo)];
-        if (rowRays == 0) continue;
-        logical[v] = cv;
-        for (int cu = uLo; cu <= uHi; ++cu) {
-          const RayMask cellRays = rowRays & scratch.overU[std::size_t(cu - uLo)];
-          if (cellRays == 0) continue;
-          logical[u] = cu;
-          const std::uint32_t cell = base + lattice.linearIndex(lattice.wrap(logical));
-          if (!m_occupied.test(cell)) continue;
-          const bool insidePhysical = physical.contains(logical);
-          for (const CellEntry& entry : m_cells.cell(cell)) {
-            // Fig. 1, as in walk(): against the logical cell visited.
-            if (entry.outside ? !m_homeRange[entry.id].contains(logical) : !insidePhysical) continue;
-            const RayMask todo = mailbox.untested(entry.id, cellRays & query.active());
-            if (todo != 0) query.test(entry.id, todo);
-          }
+    const bool hasObjects = m_levelObjects[std::size_t(l)] != 0;
+    const CellRange physical = lattice.physicalRange();
+    const std::uint32_t base = m_levelStart[std::size_t(l)];
+    bool anythingBelow = false;
+    glm::ivec3 logical;
+    logical[k] = i;
+    for (int cv = vLo; cv <= vHi; ++cv) {
+      const RayMask rowRays = scratch.overV[std::size_t(cv - vLo)];
+      if (rowRays == 0) continue;
+      logical[v] = cv;
+      for (int cu = uLo; cu <= uHi; ++cu) {
+        const RayMask cellRays = rowRays & scratch.overU[std::size_t(cu - uLo)];
+        if (cellRays == 0) continue;
+        logical[u] = cu;
+        const std::uint32_t cell = base + lattice.linearIndex(lattice.wrap(logical));
+        if (l > 0 && !anythingBelow) anythingBelow = m_occupied.occupiedBelow(cell) != 0;
+        if (!hasObjects || !m_occupied.test(cell)) continue;
+        const bool insidePhysical = physical.contains(logical);
+        for (const CellEntry& entry : m_cells.cell(cell)) {
+          // Fig. 1, as in walk(): against the logical cell visited.
+          if (entry.outside ? !m_homeRange[entry.id].contains(logical) : !insidePhysical) continue;
+          const RayMask todo = mailbox.untested(entry.id, cellRays & query.active());
+          if (todo != 0) query.test(entry.id, todo);
         }
       }
     }
-  }
+    if (!anythingBelow) return (live & query.active()) != 0;
+
+    // The children: the slices of level l - 1 within this one.
+    const CellRange below = m_logical.shifted(m_shiftPerLevel * (l - 1));
+    const int c0 = std::max(i * branching, below.lo[k]), c1 = std::min(i * branching + branching - 1, below.hi[k]);
+    for (int c = step > 0 ? c0 : c1; step > 0 ? c <= c1 : c >= c0; c += step)
+      if (!self(self, l - 1, c, inSlice)) return false;
+    return true;
+  };
+
+  // The top level's slices, from the earliest of the rays' entry cells.
+  const GridLattice& topLattice = m_levels[std::size_t(top)];
+  const CellRange topRange = m_logical.shifted(m_shiftPerLevel * top);
+  const double topInvCell = 1.0 / topLattice.cellSize()[k];
+  int first = step > 0 ? topRange.hi[k] : topRange.lo[k];
+  forEachRay(live, [&](int r) {
+    const PacketLane& lane = lanes[std::size_t(r)];
+    const int c =
+        paddedCell(lane.o[k] + lane.tEnter * lane.d[k], topLattice.origin()[k], topInvCell, -double(step));
+    first = step > 0 ? std::min(first, c) : std::max(first, c);
+  });
+  first = std::clamp(first, topRange.lo[k], topRange.hi[k]);
+  for (int i = first; step > 0 ? i <= topRange.hi[k] : i >= topRange.lo[k]; i += step)
+    if (!visit(visit, top, i, live)) return;
 }
 
 void WrappedGrid::intersectPackets(std::span<const Ray> rays, std::span<Hit> hits) const {
