@@ -13,9 +13,9 @@
 // exactly as the single-ray walk does, against that logical cell, and each
 // object is tested against the rays whose rectangles cover the cell and
 // that have not tested it (PacketMailbox). The slice's children are visited
-// only if some visited cell has occupied cells below it (the occupancy
-// counts), which is the empty-space skip of the packet; levels holding no
-// object only lead to their children. A ray leaves the packet once a
+// by the rays over a cell with occupied cells below it (the occupancy
+// counts), and only by those: the empty-space skip, per ray as in the
+// single-ray walk; levels holding no object only lead to their children. A ray leaves the packet once a
 // slice's entry lies beyond its end (its best hit, for closest hits); the
 // packet ends when no ray is left.
 //
@@ -236,8 +236,9 @@ void WrappedGrid::walkPacket(std::span<const PacketLane> lanes, Query& query) co
   };
 
   // Slice i of level l for the rays of `candidates`: the objects of its
-  // cells the rays cover, then, where anything lies below those cells, its
-  // children at level l - 1 in the packet's order. False once no ray is left.
+  // cells the rays cover, then its children at level l - 1 in the packet's
+  // order, for the rays over a cell with anything below it. False once no
+  // ray is left.
   const auto visit = [&](auto&& self, int l, int i, RayMask candidates) -> bool {
     live &= query.active();
     if (live == 0) return false;
@@ -292,7 +293,7 @@ void WrappedGrid::walkPacket(std::span<const PacketLane> lanes, Query& query) co
     const bool hasObjects = m_levelObjects[std::size_t(l)] != 0;
     const CellRange physical = lattice.physicalRange();
     const std::uint32_t base = m_levelStart[std::size_t(l)];
-    bool anythingBelow = false;
+    RayMask raysBelow = 0;  // rays over a cell with occupied cells below it
     glm::ivec3 logical;
     logical[k] = i;
     for (int cv = vLo; cv <= vHi; ++cv) {
@@ -304,7 +305,7 @@ void WrappedGrid::walkPacket(std::span<const PacketLane> lanes, Query& query) co
         if (cellRays == 0) continue;
         logical[u] = cu;
         const std::uint32_t cell = base + lattice.linearIndex(lattice.wrap(logical));
-        if (l > 0 && !anythingBelow) anythingBelow = m_occupied.occupiedBelow(cell) != 0;
+        if (l > 0 && (cellRays & ~raysBelow) != 0 && m_occupied.occupiedBelow(cell) != 0) raysBelow |= cellRays;
         if (!hasObjects || !m_occupied.test(cell)) continue;
         const bool insidePhysical = physical.contains(logical);
         for (const CellEntry& entry : m_cells.cell(cell)) {
@@ -315,13 +316,13 @@ void WrappedGrid::walkPacket(std::span<const PacketLane> lanes, Query& query) co
         }
       }
     }
-    if (!anythingBelow) return (live & query.active()) != 0;
+    if (raysBelow == 0) return (live & query.active()) != 0;
 
     // The children: the slices of level l - 1 within this one.
     const CellRange below = m_logical.shifted(m_shiftPerLevel * (l - 1));
     const int c0 = std::max(i * branching, below.lo[k]), c1 = std::min(i * branching + branching - 1, below.hi[k]);
     for (int c = step > 0 ? c0 : c1; step > 0 ? c <= c1 : c >= c0; c += step)
-      if (!self(self, l - 1, c, inSlice)) return false;
+      if (!self(self, l - 1, c, raysBelow)) return false;
     return true;
   };
 
