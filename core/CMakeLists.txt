@@ -35,6 +35,7 @@ add_library(hgrid_core STATIC
   scene/scene_edit.cpp
   render/film.cpp
   render/tracer.cpp
+  render/tile_wavefront.cpp
   render/ray_batch.cpp
   render/structure_comparison.cpp
   render/progressive_renderer.cpp

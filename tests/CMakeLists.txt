@@ -40,6 +40,7 @@ add_executable(hgrid_core_tests
   io/test_mesh_checks.cpp
   render/render_fixtures.cpp
   render/test_tracer.cpp
+  render/test_tile_wavefront.cpp
   render/test_progressive.cpp
   render/test_image_io.cpp
   render/test_structure_comparison.cpp

@@ -7,6 +7,7 @@
 #include <tbb/parallel_for.h>
 
 #include "render/heat_ramp.h"
+#include "render/tile_wavefront.h"
 
 namespace hgrid {
 
@@ -131,26 +132,30 @@ PassResult ProgressiveRenderer::renderPass(const std::atomic<bool>* cancel, cons
     const int x0 = int(t % std::size_t(tilesX)) * tile, y0 = int(t / std::size_t(tilesX)) * tile;
     const int x1 = std::min(x0 + tile, passW), y1 = std::min(y0 + tile, passH);
     const std::uint64_t raysBefore = raysTracedOnThisThread();
-    for (int y = y0; y < y1; ++y)
-      for (int x = x0; x < x1; ++x) {
-        if (block == 1) {
-          // Full pass: a jittered position in the pixel; the pixel's sample
-          // count is its sample index, whatever the tile order.
-          const std::size_t pixel = m_film.index(x, y);
-          Pcg32 rng = sampleRng(m_options.seed, pixel, m_film.samples(pixel));
-          const float jx = rng.uniform(), jy = rng.uniform();
-          m_film.add(pixel, sample(*m_tracer, float(x) + jx, float(y) + jy, rng));
-        } else {
-          // Preview: one ray through the centre of the block, clipped to the image.
-          const int bx0 = x * block, by0 = y * block;
-          const int bx1 = std::min(bx0 + block, W), by1 = std::min(by0 + block, H);
-          Pcg32 rng = sampleRng(m_options.seed, std::size_t(y) * std::size_t(passW) + std::size_t(x), 0,
-                                std::uint64_t(block));
-          const glm::vec3 value = sample(*m_previewTracer, 0.5f * float(bx0 + bx1), 0.5f * float(by0 + by1), rng);
-          for (int py = by0; py < by1; ++py)
-            for (int px = bx0; px < bx1; ++px) m_preview.at(px, py) = value;
+    if (block == 1 && m_options.wavefront && m_options.mode != RenderMode::Cost)
+      traceTileWavefront(*m_tracer, m_camera, m_options.mode == RenderMode::Normals, m_options.seed, m_film,
+                         {x0, y0, x1, y1});
+    else
+      for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) {
+          if (block == 1) {
+            // Full pass: a jittered position in the pixel; the pixel's sample
+            // count is its sample index, whatever the tile order.
+            const std::size_t pixel = m_film.index(x, y);
+            Pcg32 rng = sampleRng(m_options.seed, pixel, m_film.samples(pixel));
+            const float jx = rng.uniform(), jy = rng.uniform();
+            m_film.add(pixel, sample(*m_tracer, float(x) + jx, float(y) + jy, rng));
+          } else {
+            // Preview: one ray through the centre of the block, clipped to the image.
+            const int bx0 = x * block, by0 = y * block;
+            const int bx1 = std::min(bx0 + block, W), by1 = std::min(by0 + block, H);
+            Pcg32 rng = sampleRng(m_options.seed, std::size_t(y) * std::size_t(passW) + std::size_t(x), 0,
+                                  std::uint64_t(block));
+            const glm::vec3 value = sample(*m_previewTracer, 0.5f * float(bx0 + bx1), 0.5f * float(by0 + by1), rng);
+            for (int py = by0; py < by1; ++py)
+              for (int px = bx0; px < bx1; ++px) m_preview.at(px, py) = value;
+          }
         }
-      }
     rays.fetch_add(raysTracedOnThisThread() - raysBefore, std::memory_order_relaxed);
     const std::size_t done = tilesDone.fetch_add(1, std::memory_order_relaxed) + 1;
     if (progress) progress(done, tileCount);

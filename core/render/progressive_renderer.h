@@ -48,6 +48,9 @@ struct RenderOptions {
   int previewMaxDepth = 1;  // mirror bounces in previews (at most trace.maxDepth): a drag's frames come sooner
   float costScale = 0.0f;  // cost mode: the cost at the top of the ramp; 0 = the image's largest
   int tileSize = 16;       // pixels of the pass per tile side
+  // Full passes in shaded and normals mode as a wavefront per tile
+  // (tile_wavefront.h), the same image as pixel by pixel (false), faster.
+  bool wavefront = true;
 
   bool operator==(const RenderOptions&) const = default;
 };

@@ -23,6 +23,9 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
@@ -53,6 +56,14 @@ struct TraceOptions {
   bool operator==(const TraceOptions&) const = default;
 };
 
+// One light point's share of a hit's direct light, before its shadow ray is
+// traced: the shadow ray, and the light it brings when not blocked.
+struct LightSample {
+  Ray shadowRay;
+  glm::vec3 radiance{0.0f};
+  std::uint32_t lightPoint = 0;  // which: point light i, then the area lights' samples in order
+};
+
 // A hit made ready for shading: position, unit geometric normal facing the
 // incoming ray, and the object's material.
 struct SurfacePoint {
@@ -81,13 +92,36 @@ class Tracer {
   // The shading frame of a hit of `ray` (exposed for tests).
   SurfacePoint surfaceAt(const Ray& ray, const Hit& hit) const;
 
+  // The steps of radiance(), for the renderer's wavefront (tile_wavefront.h),
+  // which traces each step's rays of a whole tile in one batch:
+  //  * the closest hits of camera rays (counted as traced rays), Hit{} for a miss;
+  void primaryHits(std::span<const Ray> rays, std::span<Hit> hits) const;
+  //  * normals mode's colour of a camera ray's hit (or miss);
+  glm::vec3 normalColor(const Ray& ray, const Hit& hit) const;
+  //  * the light samples of a hit (appended to `out`, drawing on rng as
+  //    radiance() does), the any-hits of their shadow rays (counted), and
+  //    the direct light they sum to, blocked[i] for sample i;
+  void lightSamples(const SurfacePoint& s, const glm::vec3& toEye, Pcg32& rng, std::vector<LightSample>& out) const;
+  void shadowRaysBlocked(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const;
+  static glm::vec3 directLight(std::span<const LightSample> samples, std::span<const std::uint8_t> blocked);
+  //  * the radiance of a camera ray from its hit (or miss) and that hit's
+  //    direct light, with any mirror bounces traced ray by ray.
+  glm::vec3 radiance(const Ray& ray, const Hit& hit, const glm::vec3& direct, Pcg32& rng) const;
+
  private:
+  // One bounce of radiance(): add a hit's emitted, ambient and direct light
+  // to `result`; false when no mirror ray follows, else the mirror ray and
+  // its throughput.
+  bool addBounce(const SurfacePoint& s, const glm::vec3& direct, int depth, Ray& ray, glm::vec3& result,
+                 glm::vec3& throughput) const;
+  // The bounces from `ray` on, depth `depth`, with what came before.
+  glm::vec3 radianceFrom(Ray ray, int depth, glm::vec3 result, glm::vec3 throughput, Pcg32& rng) const;
   glm::vec3 directLight(const SurfacePoint& s, const glm::vec3& toEye, Pcg32& rng) const;
-  // Diffuse + Phong radiance from a light point `target` whose irradiance is
-  // intensity * cos / d^2 (or intensity * cos without falloff), or zero when
-  // it is behind the surface or occluded.
-  glm::vec3 lightFrom(const SurfacePoint& s, const glm::vec3& origin, const glm::vec3& toEye, const glm::vec3& target,
-                      const glm::vec3& intensity, bool falloff) const;
+  // The sample of a light point `target` whose irradiance is intensity *
+  // cos / d^2 (or intensity * cos without falloff): its shadow ray and its
+  // diffuse + Phong radiance; none when the point is behind the surface.
+  std::optional<LightSample> lightFrom(const SurfacePoint& s, const glm::vec3& origin, const glm::vec3& toEye,
+                                       const glm::vec3& target, const glm::vec3& intensity, bool falloff) const;
 
   const Scene& m_scene;
   const SceneGeometryView& m_view;
