@@ -77,7 +77,7 @@ BenchReport runEmbreeSuite(const BenchContext& context) {
       for (bool shadow : {false, true}) {
         const std::vector<Ray>& rays = shadow ? batch.shadow : batch.primary;
         std::vector<std::function<void()>> jobs;
-        // Both sets are in pixel order: coherent (ray_batch.h).
+        // Both sets are in tile order: coherent (ray_batch.h).
         for (const auto& accel : accels)
           jobs.push_back([&, a = accel.get()] {
             shadow ? traceOccluded(*a, rays, threads, RayCoherence::Coherent)

@@ -45,8 +45,8 @@ namespace {
 // each column and row of a slice's cells.
 struct PacketScratch {
   std::vector<TraceRay> rays;
-  SpherePacketRays sphereRays;
-  float tMin[kMaxPacketRays];
+  SpherePacketRays sphereRays;  // padded to a multiple of 4 rays with copies of the first
+  alignas(16) float tMin[kMaxPacketRays];
   std::vector<RayMask> overU, overV;
 };
 
@@ -55,27 +55,21 @@ PacketScratch& packetScratch() {
   return scratch;
 }
 
-// The rays of `rays` against one sphere (its HotShape), four at a time, each
-// over (tMin[r], tMax[r]); hit(r, t) for each that hits.
+// The rays of `rays` against one sphere (its HotShape), in the packet's
+// groups of four consecutive rays (8x8 camera rays give half rows), each over
+// (tMin[r], tMax[r]); hit(r, t) for each that hits. A group's rays not in
+// `rays` are computed and ignored.
 template <class OnHit>
 void testSphereLanes(const PacketScratch& scratch, const float* sphere, RayMask rays, const float* tMax,
                      OnHit&& hit) {
   while (rays != 0) {
-    int lanes[4];
-    int n = 0;
-    for (; n < 4 && rays != 0; ++n) {
-      lanes[n] = std::countr_zero(rays);
-      rays &= rays - 1;
-    }
-    for (int j = n; j < 4; ++j) lanes[j] = lanes[0];  // repeats: the same answer again, ignored
-    float lo[4], hi[4], t[4];
-    for (int j = 0; j < 4; ++j) {
-      lo[j] = scratch.tMin[lanes[j]];
-      hi[j] = tMax[lanes[j]];
-    }
-    const int hits = intersectSphereRays4(scratch.sphereRays, lanes, sphere, lo, hi, t);
-    for (int j = 0; j < n; ++j)
-      if (hits >> j & 1) hit(lanes[j], t[j]);
+    const int first = std::countr_zero(rays) & ~3;
+    const int group = int(rays >> first & 0xFu);
+    rays &= ~(RayMask(0xF) << first);
+    float t[4];
+    const int hits = intersectSphereRayGroup(scratch.sphereRays, first, sphere, scratch.tMin, tMax, t) & group;
+    for (int j = 0; j < 4; ++j)
+      if (hits >> j & 1) hit(first + j, t[j]);
   }
 }
 
@@ -85,6 +79,7 @@ class ClosestPacket {
  public:
   ClosestPacket(const SceneGeometry& geometry, const PacketScratch& scratch, RayMask active)
       : m_geometry(geometry), m_scratch(scratch), m_active(active) {
+    std::fill(std::begin(m_bound), std::end(m_bound), 0.0f);  // the padding lanes
     for (std::size_t r = 0; r < scratch.rays.size(); ++r) {
       m_best[r] = scratch.rays[r].ray.tMax;
       m_bound[r] = scratch.rays[r].ray.tMax;
@@ -139,7 +134,7 @@ class ClosestPacket {
   RayMask m_active;
   RayMask m_found = 0;
   float m_best[kMaxPacketRays];
-  float m_bound[kMaxPacketRays];
+  alignas(16) float m_bound[kMaxPacketRays];
   float m_runnerUp[kMaxPacketRays];
   Hit m_hits[kMaxPacketRays];
 };
@@ -149,6 +144,7 @@ class OccludedPacket {
  public:
   OccludedPacket(const SceneGeometry& geometry, const PacketScratch& scratch, RayMask active)
       : m_geometry(geometry), m_scratch(scratch), m_active(active) {
+    std::fill(std::begin(m_tMax), std::end(m_tMax), 0.0f);  // the padding lanes
     for (std::size_t r = 0; r < scratch.rays.size(); ++r) m_tMax[r] = scratch.rays[r].ray.tMax;
   }
 
@@ -177,7 +173,7 @@ class OccludedPacket {
   const PacketScratch& m_scratch;
   RayMask m_active;
   RayMask m_blocked = 0;
-  float m_tMax[kMaxPacketRays];
+  alignas(16) float m_tMax[kMaxPacketRays];
 };
 
 // A ray's cells in one slice along the two other axes.
@@ -205,6 +201,10 @@ void WrappedGrid::preparePacket(std::span<const Ray> rays, std::span<const std::
     scratch.tMin[r] = ray.tMin;
     lanes[r] = makePacketLane(ray, lo, hi);
     if (lanes[r].tEnter <= lanes[r].tExit) active |= RayMask(1) << r;
+  }
+  for (std::size_t r = members.size(); r % 4 != 0; ++r) {
+    scratch.sphereRays.set(int(r), rays[members[0]]);
+    scratch.tMin[r] = rays[members[0]].tMin;
   }
 }
 

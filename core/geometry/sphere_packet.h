@@ -6,9 +6,9 @@
 // one (the tests compare lane by lane); the build keeps floating-point
 // contraction off, so no multiply and add is fused in one and not the other.
 //
-// The rays of a packet are kept as arrays of components (SpherePacketRays),
-// and a call gathers the four lanes it needs by index, with their own
-// (tMin, tMax) intervals.
+// The rays of a packet are kept as arrays of components (SpherePacketRays);
+// a call takes four consecutive rays, or gathers any four by index, each
+// with its own (tMin, tMax) interval.
 #pragma once
 
 #include <cstdint>
@@ -23,9 +23,13 @@ namespace hgrid {
 // The components of up to 64 rays, and each ray's dot(d, d).
 struct SpherePacketRays {
   static constexpr int kCapacity = 64;
-  float ox[kCapacity], oy[kCapacity], oz[kCapacity];
-  float dx[kCapacity], dy[kCapacity], dz[kCapacity];
-  float a[kCapacity];
+  alignas(16) float ox[kCapacity];
+  alignas(16) float oy[kCapacity];
+  alignas(16) float oz[kCapacity];
+  alignas(16) float dx[kCapacity];
+  alignas(16) float dy[kCapacity];
+  alignas(16) float dz[kCapacity];
+  alignas(16) float a[kCapacity];
 
   void set(int i, const Ray& ray) {
     ox[i] = ray.origin.x;
@@ -48,21 +52,15 @@ inline __m128 laneDot3(__m128 x, __m128 y, __m128 z, __m128 x2, __m128 y2, __m12
 }
 }  // namespace sphere_packet_detail
 
-// Lane i: the nearest root of the sphere (centre, radius: 16 bytes, aligned,
-// as a HotShape starts) along ray lanes[i] in (tMin[i], tMax[i]), as
-// intersectSphere gives it. Returns a 4-bit mask of the lanes that hit; t[i]
-// is set for those.
-inline int intersectSphereRays4(const SpherePacketRays& rays, const int lanes[4], const float* sphere,
-                                const float tMin[4], const float tMax[4], float t[4]) {
-  using namespace sphere_packet_detail;
+namespace sphere_packet_detail {
+// The kernel on four rays given as registers; see intersectSphereRays4.
+inline int intersect4(const float* sphere, __m128 ox, __m128 oy, __m128 oz, __m128 dx, __m128 dy, __m128 dz,
+                      __m128 a, __m128 vMin, __m128 vMax, float t[4]) {
   const __m128 s = _mm_load_ps(sphere);
   const __m128 cx = _mm_shuffle_ps(s, s, _MM_SHUFFLE(0, 0, 0, 0)), cy = _mm_shuffle_ps(s, s, _MM_SHUFFLE(1, 1, 1, 1)),
                cz = _mm_shuffle_ps(s, s, _MM_SHUFFLE(2, 2, 2, 2)), r = _mm_shuffle_ps(s, s, _MM_SHUFFLE(3, 3, 3, 3));
-  const __m128 dx = gather(rays.dx, lanes), dy = gather(rays.dy, lanes), dz = gather(rays.dz, lanes);
-  const __m128 a = gather(rays.a, lanes);
   const __m128 signBit = _mm_set1_ps(-0.0f);
-  const __m128 fx = _mm_sub_ps(gather(rays.ox, lanes), cx), fy = _mm_sub_ps(gather(rays.oy, lanes), cy),
-               fz = _mm_sub_ps(gather(rays.oz, lanes), cz);
+  const __m128 fx = _mm_sub_ps(ox, cx), fy = _mm_sub_ps(oy, cy), fz = _mm_sub_ps(oz, cz);
   const __m128 bHalf = _mm_xor_ps(laneDot3(fx, fy, fz, dx, dy, dz), signBit);  // -b/2
   const __m128 k = _mm_div_ps(bHalf, a);
   const __m128 px = _mm_add_ps(fx, _mm_mul_ps(k, dx)), py = _mm_add_ps(fy, _mm_mul_ps(k, dy)),
@@ -81,12 +79,35 @@ inline int intersectSphereRays4(const SpherePacketRays& rays, const int lanes[4]
   const __m128 swap = _mm_cmpgt_ps(t0, t1);
   const __m128 lo = _mm_or_ps(_mm_and_ps(swap, t1), _mm_andnot_ps(swap, t0));
   const __m128 hi = _mm_or_ps(_mm_and_ps(swap, t0), _mm_andnot_ps(swap, t1));
-  const __m128 vMin = _mm_loadu_ps(tMin), vMax = _mm_loadu_ps(tMax);
   const __m128 loIn = _mm_and_ps(_mm_cmpgt_ps(lo, vMin), _mm_cmplt_ps(lo, vMax));
   const __m128 hiIn = _mm_and_ps(_mm_cmpgt_ps(hi, vMin), _mm_cmplt_ps(hi, vMax));
   const __m128 hit = _mm_and_ps(reaches, _mm_or_ps(loIn, hiIn));
   _mm_storeu_ps(t, _mm_or_ps(_mm_and_ps(loIn, lo), _mm_andnot_ps(loIn, hi)));
   return _mm_movemask_ps(hit);
+}
+}  // namespace sphere_packet_detail
+
+// Lane i: the nearest root of the sphere (centre, radius: 16 bytes, aligned,
+// as a HotShape starts) along ray lanes[i] in (tMin[i], tMax[i]), as
+// intersectSphere gives it. Returns a 4-bit mask of the lanes that hit; t[i]
+// is set for those.
+inline int intersectSphereRays4(const SpherePacketRays& rays, const int lanes[4], const float* sphere,
+                                const float tMin[4], const float tMax[4], float t[4]) {
+  using namespace sphere_packet_detail;
+  return intersect4(sphere, gather(rays.ox, lanes), gather(rays.oy, lanes), gather(rays.oz, lanes),
+                    gather(rays.dx, lanes), gather(rays.dy, lanes), gather(rays.dz, lanes), gather(rays.a, lanes),
+                    _mm_loadu_ps(tMin), _mm_loadu_ps(tMax), t);
+}
+
+// The same for the four rays first .. first + 3 (first a multiple of 4),
+// each over (tMin[first + i], tMax[first + i]) of arrays aligned as the
+// rays' are: no gathering, for packets whose rays come four by four.
+inline int intersectSphereRayGroup(const SpherePacketRays& rays, int first, const float* sphere, const float* tMin,
+                                   const float* tMax, float t[4]) {
+  using namespace sphere_packet_detail;
+  return intersect4(sphere, _mm_load_ps(rays.ox + first), _mm_load_ps(rays.oy + first), _mm_load_ps(rays.oz + first),
+                    _mm_load_ps(rays.dx + first), _mm_load_ps(rays.dy + first), _mm_load_ps(rays.dz + first),
+                    _mm_load_ps(rays.a + first), _mm_load_ps(tMin + first), _mm_load_ps(tMax + first), t);
 }
 
 }  // namespace hgrid

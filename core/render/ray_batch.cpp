@@ -46,20 +46,36 @@ std::size_t countInParallel(std::span<const Ray> rays, int threads, PerBatch&& p
 RayBatch makeRayBatch(const Scene& scene, const SceneGeometryView& view, const Accelerator& reference,
                       const Camera& camera, int width, int height) {
   RayBatch batch;
-  batch.primary = cameraRays(camera.from, camera.at, camera.up, camera.fovDegrees, width, height);
+  batch.primary =
+      inTileOrder(cameraRays(camera.from, camera.at, camera.up, camera.fovDegrees, width, height), width, height);
   const Tracer tracer(scene, view, reference);
+  std::vector<SurfacePoint> surfaces;
+  std::vector<glm::vec3> origins;
   for (const Ray& ray : batch.primary) {
     Hit hit;
     if (!reference.intersect(ray, hit)) continue;
-    const SurfacePoint surface = tracer.surfaceAt(ray, hit);
-    const glm::vec3 origin = offsetRayOrigin(surface.position, surface.normal);
-    for (const PointLight& light : scene.pointLights) {
-      const glm::vec3 toLight = light.position - origin;
-      if (!(glm::length(toLight) > 0.0f) || glm::dot(toLight, surface.normal) <= 0.0f) continue;
-      batch.shadow.push_back(shadowRayTo(origin, light.position));
-    }
+    surfaces.push_back(tracer.surfaceAt(ray, hit));
+    origins.push_back(offsetRayOrigin(surfaces.back().position, surfaces.back().normal));
   }
+  // Light by light, each light's rays in the primaries' order.
+  for (const PointLight& light : scene.pointLights)
+    for (std::size_t i = 0; i < surfaces.size(); ++i) {
+      const glm::vec3 toLight = light.position - origins[i];
+      if (!(glm::length(toLight) > 0.0f) || glm::dot(toLight, surfaces[i].normal) <= 0.0f) continue;
+      batch.shadow.push_back(shadowRayTo(origins[i], light.position));
+    }
   return batch;
+}
+
+std::vector<Ray> inTileOrder(std::span<const Ray> scanlines, int width, int height, int tile) {
+  std::vector<Ray> rays;
+  rays.reserve(scanlines.size());
+  for (int ty = 0; ty < height; ty += tile)
+    for (int tx = 0; tx < width; tx += tile)
+      for (int y = ty; y < std::min(ty + tile, height); ++y)
+        for (int x = tx; x < std::min(tx + tile, width); ++x)
+          rays.push_back(scanlines[std::size_t(y) * std::size_t(width) + std::size_t(x)]);
+  return rays;
 }
 
 int resolveThreads(int threads) {

@@ -4,7 +4,10 @@
 // starts them), with the tracing loops that time them on a chosen number of
 // threads. `hgrid bench embree` and the studio's structure comparison
 // (structure_comparison.h) both fire these, so their Mrays/s can agree.
-// Both sets are in pixel order, so coherent (RayCoherence).
+// The primary rays come in 8x8 pixel tiles, tile by tile, and the shadow
+// rays light by light in the same order, as the renderer's wavefront hands
+// them over (tile_wavefront.h): coherent (RayCoherence) for every structure
+// alike.
 #pragma once
 
 #include <span>
@@ -24,9 +27,13 @@ struct RayBatch {
 
 // The camera's width x height primary rays, and shadow rays from the hits of
 // `reference` (any correct structure over `view`'s geometry) to the scene's
-// point lights, in pixel order. Area lights get none.
+// point lights, in the order above. Area lights get none.
 RayBatch makeRayBatch(const Scene& scene, const SceneGeometryView& view, const Accelerator& reference,
                       const Camera& camera, int width, int height);
+
+// Rays of a width x height image in scanline order regrouped tile by tile
+// (tile x tile pixels, scanline order within each and among the tiles).
+std::vector<Ray> inTileOrder(std::span<const Ray> scanlines, int width, int height, int tile = 8);
 
 // The threads `threads` asks for: itself, or every core for 0.
 int resolveThreads(int threads);

@@ -17,6 +17,7 @@
 #include "accel/interactive_grid.h"
 #include "accel/scene_fixtures.h"
 #include "io/mesh_import.h"
+#include "render/ray_batch.h"
 #include "render/tracer.h"
 #include "scene/builtin_scenes.h"
 #include "scene/scene_shapes.h"
@@ -42,22 +43,11 @@ std::vector<GridConfig> wrappedGrids() {
 
 bool sameBits(float a, float b) { return std::memcmp(&a, &b, sizeof(float)) == 0; }
 
-// The rays of a width x height image regrouped tile by tile (8x8), as the
-// renderer hands them to the structure.
-std::vector<Ray> inTiles(const std::vector<Ray>& scanlines, int width, int height) {
-  std::vector<Ray> rays;
-  for (int ty = 0; ty < height; ty += 8)
-    for (int tx = 0; tx < width; tx += 8)
-      for (int y = ty; y < std::min(ty + 8, height); ++y)
-        for (int x = tx; x < std::min(tx + 8, width); ++x) rays.push_back(scanlines[std::size_t(y * width + x)]);
-  return rays;
-}
-
 // The camera's rays in tiles, then shadow rays from the hits to each point
 // light (as the renderer starts them), grouped by light.
 std::vector<Ray> cameraAndShadowRays(const Scene& scene, const SceneGeometryView& view, int side) {
   const Camera& c = scene.camera;
-  std::vector<Ray> rays = inTiles(cameraRays(c.from, c.at, c.up, c.fovDegrees, side, side), side, side);
+  std::vector<Ray> rays = inTileOrder(cameraRays(c.from, c.at, c.up, c.fovDegrees, side, side), side, side);
   BruteForce brute;
   brute.build(view.geometry);
   const Tracer tracer(scene, view, brute);
@@ -249,7 +239,7 @@ TEST_CASE("Grid packets: a real mesh as triangle objects", "[accel][packets][dat
   const glm::vec3 centre = 0.5f * (b.lo + b.hi);
   const std::vector<Ray> scanlines =
       cameraRays(centre + glm::vec3(0.3f, 0.4f, 2.2f) * glm::length(b.extent()), centre, {0, 1, 0}, 35.0f, 96, 96);
-  std::vector<Ray> rays = inTiles(scanlines, 96, 96);
+  std::vector<Ray> rays = inTileOrder(scanlines, 96, 96);
   const std::vector<Ray> hard = hardCaseRays(view.geometry, 9);
   rays.insert(rays.end(), hard.begin(), hard.end());
   requirePacketsMatch(view.geometry, rays);

@@ -23,8 +23,9 @@ struct alignas(16) PackedSphere {
 };
 
 // Every sphere against the rays, four rays at a time (lanes gathered from a
-// packet in a scrambled order, some repeated), each with its own interval
-// from `intervals`; each lane compared with the scalar test. Returns the hits.
+// packet in a scrambled order, some repeated, then groups of consecutive
+// rays), each with its own interval from `intervals`; each lane compared
+// with the scalar test. Returns the hits.
 std::size_t compareLanes(const std::vector<PackedSphere>& spheres, const std::vector<Ray>& rays,
                          const std::vector<std::pair<float, float>>& intervals) {
   std::size_t hits = 0;
@@ -50,6 +51,27 @@ std::size_t compareLanes(const std::vector<PackedSphere>& spheres, const std::ve
                           << ", " << ray.origin.y << ", " << ray.origin.z << ") along (" << ray.direction.x << ", "
                           << ray.direction.y << ", " << ray.direction.z << ") in (" << tMin[i] << ", " << tMax[i]
                           << ")");
+          REQUIRE(bool(mask >> i & 1) == scalarHit);
+          if (!scalarHit) continue;
+          ++hits;
+          CHECK(std::bit_cast<std::uint32_t>(t[i]) == std::bit_cast<std::uint32_t>(scalarT));
+        }
+      }
+    // The groups of four consecutive rays, each over its own interval.
+    alignas(16) float tMin[SpherePacketRays::kCapacity], tMax[SpherePacketRays::kCapacity];
+    for (int i = 0; i < SpherePacketRays::kCapacity; ++i) {
+      const auto& interval = intervals[(first + std::size_t(i)) % intervals.size()];
+      tMin[i] = interval.first;
+      tMax[i] = interval.second;
+    }
+    for (const PackedSphere& s : spheres)
+      for (int g = 0; g + 4 <= count; g += 4) {
+        float t[4];
+        const int mask = intersectSphereRayGroup(packet, g, &s.x, tMin, tMax, t);
+        for (int i = 0; i < 4; ++i) {
+          float scalarT = 0.0f;
+          const bool scalarHit = intersectSphere(glm::vec3(s.x, s.y, s.z), s.r, rays[first + std::size_t(g + i)],
+                                                 tMin[g + i], tMax[g + i], scalarT);
           REQUIRE(bool(mask >> i & 1) == scalarHit);
           if (!scalarHit) continue;
           ++hits;
