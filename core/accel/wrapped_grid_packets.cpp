@@ -31,6 +31,8 @@
 #include <cmath>
 #include <vector>
 
+#include <emmintrin.h>
+
 #include "accel/grid_packet.h"
 #include "accel/wrapped_grid.h"
 #include "geometry/sphere_packet.h"
@@ -176,6 +178,25 @@ class OccludedPacket {
   alignas(16) float m_tMax[kMaxPacketRays];
 };
 
+// The cells of two coordinates along one axis of a level (origin, 1 / cell
+// size): the lower moved down and the upper up by a pad of 1e-6 of a cell
+// plus double rounding of far coordinates, floored and clamped as
+// GridLattice::cellCoordinate does. Both at once in SSE2, which converts two
+// doubles to integers in one instruction: the traversal's hottest step.
+inline void paddedCells(__m128d p, double origin, double invCell, int& lo, int& hi) {
+  __m128d q = _mm_mul_pd(_mm_sub_pd(p, _mm_set1_pd(origin)), _mm_set1_pd(invCell));
+  const __m128d magnitude = _mm_andnot_pd(_mm_set1_pd(-0.0), q);
+  const __m128d pad = _mm_add_pd(_mm_set1_pd(1e-6), _mm_mul_pd(_mm_set1_pd(1e-12), magnitude));
+  q = _mm_add_pd(q, _mm_mul_pd(_mm_setr_pd(-1.0, 1.0), pad));
+  q = _mm_min_pd(_mm_max_pd(q, _mm_set1_pd(-double(kMaxLogicalCell))), _mm_set1_pd(double(kMaxLogicalCell)));
+  const __m128i truncated = _mm_cvttpd_epi32(q);
+  // Floor: one less where truncation rounded up (negative non-integers).
+  const __m128i up = _mm_castpd_si128(_mm_cmpgt_pd(_mm_cvtepi32_pd(truncated), q));
+  const __m128i cells = _mm_add_epi32(truncated, _mm_shuffle_epi32(up, _MM_SHUFFLE(3, 1, 2, 0)));
+  lo = _mm_cvtsi128_si32(cells);
+  hi = _mm_cvtsi128_si32(_mm_shuffle_epi32(cells, _MM_SHUFFLE(1, 1, 1, 1)));
+}
+
 // A ray's cells in one slice along the two other axes.
 struct SliceRect {
   int u0, u1, v0, v1;
@@ -264,10 +285,15 @@ void WrappedGrid::walkPacket(std::span<const PacketLane> lanes, Query& query) co
       const double tb = std::min((exitX - lane.o[k]) * lane.inv[k], tEnd);
       if (ta > tb) return;  // not there yet
       SliceRect rect;
+      const __m128d t = _mm_setr_pd(ta, tb);
       const auto span = [&](int a, int& c0, int& c1) {
-        const double pa = lane.o[a] + ta * lane.d[a], pb = lane.o[a] + tb * lane.d[a];
-        c0 = std::max(paddedCell(std::min(pa, pb), origin[a], invCell[a], -1.0), range.lo[a]);
-        c1 = std::min(paddedCell(std::max(pa, pb), origin[a], invCell[a], +1.0), range.hi[a]);
+        // The segment's ends along a, lower first (the packet shares the
+        // direction's sign), to cells padded outward.
+        __m128d p = _mm_add_pd(_mm_set1_pd(lane.o[a]), _mm_mul_pd(t, _mm_set1_pd(lane.d[a])));
+        if (lane.d[a] < 0.0) p = _mm_shuffle_pd(p, p, 1);
+        paddedCells(p, origin[a], invCell[a], c0, c1);
+        c0 = std::max(c0, range.lo[a]);
+        c1 = std::min(c1, range.hi[a]);
         return c0 <= c1;
       };
       if (!span(u, rect.u0, rect.u1) || !span(v, rect.v0, rect.v1)) return;
