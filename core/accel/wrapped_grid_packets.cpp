@@ -244,18 +244,6 @@ void WrappedGrid::walkPacket(std::span<const PacketLane> lanes, Query& query) co
   // at one slice is past it at every later one.
   RayMask live = query.active();
 
-  // The cell along axis a of coordinate x at a level (origin, 1 / cell
-  // size), moved by a pad of 1e-6 of a cell (plus double rounding of far
-  // coordinates) in direction `side`: GridLattice::cellCoordinate's floor
-  // and clamp, inline.
-  const auto paddedCell = [](double x, double origin, double invCell, double side) {
-    double q = (x - origin) * invCell;
-    q += side * (1e-6 + 1e-12 * std::fabs(q));
-    q = std::clamp(q, double(-kMaxLogicalCell), double(kMaxLogicalCell));
-    const int i = int(q);
-    return double(i) > q ? i - 1 : i;
-  };
-
   // Slice i of level l for the rays of `candidates`: the objects of its
   // cells the rays cover, then its children at level l - 1 in the packet's
   // order, for the rays over a cell with anything below it. False once no
@@ -359,9 +347,10 @@ void WrappedGrid::walkPacket(std::span<const PacketLane> lanes, Query& query) co
   int first = step > 0 ? topRange.hi[k] : topRange.lo[k];
   forEachRay(live, [&](int r) {
     const PacketLane& lane = lanes[std::size_t(r)];
-    const int c =
-        paddedCell(lane.o[k] + lane.tEnter * lane.d[k], topLattice.origin()[k], topInvCell, -double(step));
-    first = step > 0 ? std::min(first, c) : std::max(first, c);
+    // The entry point's cell, padded back towards where the ray comes from.
+    int below, above;
+    paddedCells(_mm_set1_pd(lane.o[k] + lane.tEnter * lane.d[k]), topLattice.origin()[k], topInvCell, below, above);
+    first = step > 0 ? std::min(first, below) : std::max(first, above);
   });
   first = std::clamp(first, topRange.lo[k], topRange.hi[k]);
   for (int i = first; step > 0 ? i <= topRange.hi[k] : i >= topRange.lo[k]; i += step)
