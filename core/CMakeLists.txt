@@ -22,6 +22,7 @@ add_library(hgrid_core STATIC
   accel/cell_occupancy.cpp
   accel/grid_overlay.cpp
   accel/wrapped_grid.cpp
+  accel/wrapped_grid_packets.cpp
   accel/static_grid.cpp
   accel/interactive_grid.cpp
   accel/hierarchical_grid.cpp
@@ -36,6 +37,7 @@ add_library(hgrid_core STATIC
   scene/scene_edit.cpp
   render/film.cpp
   render/tracer.cpp
+  render/tile_wavefront.cpp
   render/ray_batch.cpp
   render/structure_comparison.cpp
   render/progressive_renderer.cpp

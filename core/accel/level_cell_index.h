@@ -48,8 +48,11 @@ class LevelCellIndex {
 
   // The ancestor at `level` of logical leaf cell `leaf`.
   Cell at(int level, const glm::ivec3& leaf) const {
+    return ofLogical(level, leaf >> m_levels[std::size_t(level)].shift);
+  }
+  // The cell of logical coordinates `logical` at `level`.
+  Cell ofLogical(int level, const glm::ivec3& logical) const {
     const Level& t = m_levels[std::size_t(level)];
-    const glm::ivec3 logical = leaf >> t.shift;
     if (m_powerOfTwo) {
       const glm::ivec3 beyond = logical & ~t.mask;  // a bit set: below 0 or at n and above
       const glm::ivec3 p = logical & t.mask;
