@@ -14,6 +14,7 @@
 #include "check_command.h"
 #include "cli_args.h"
 #include "info_command.h"
+#include "accel/simd_path.h"
 #include "render_command.h"
 
 namespace {
@@ -51,6 +52,12 @@ int main(int argc, char** argv) {
   if (args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     printUsage(std::cout);
     return kExitOk;
+  }
+  try {
+    hgrid::activeSimdPath();  // a bad HGRID_SIMD is refused before any work
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "hgrid: " << e.what() << "\n";
+    return kExitBadInput;
   }
   for (const Command& command : kCommands) {
     if (args[0] != command.name) continue;

@@ -9,6 +9,10 @@ add_library(hgrid_core STATIC
   accel/bvh_tree.cpp
   accel/wide_bvh.cpp
   accel/scene_geometry.cpp
+  accel/simd_path.cpp
+  accel/hot_batch.cpp
+  accel/hot_batch_avx2.cpp
+  accel/hot_batch_avx512.cpp
   accel/mesh_blas.cpp
   accel/accelerator.cpp
   accel/brute_force.cpp

@@ -36,6 +36,7 @@ void runSuite(const Suite& suite, const BenchContext& context, const std::filesy
   // Which instruction sets traced: ours as compiled, Embree's as it chose.
   const EmbreeDeviceInfo& embree = embreeDeviceInfo();
   report.setMachineInfo("isa", compiledIsa());
+  report.setMachineInfo("kernel_isa", kernelIsa());
   report.setMachineInfo("embree",
                         {{"version", embree.version}, {"isa", embree.isa}, {"intersector", embree.intersector}});
   for (const auto& path : report.write(out, context.log)) std::cout << "wrote " << path.string() << "\n";

@@ -35,9 +35,10 @@ bool BruteForce::intersect(const Ray& r, Hit& hit, TraversalCounters* counters) 
 
 bool BruteForce::occluded(const Ray& r) const {
   const TraceRay ray(r);
+  AnyHitSearch search(*m_geometry, ray);
   for (ObjectId id : m_ids)
-    if (m_geometry->occluded(id, ray, r.tMin, r.tMax)) return true;
-  return false;
+    if (search.test(id)) return true;
+  return search.blocked();
 }
 
 AccelStats BruteForce::stats() const {

@@ -7,9 +7,10 @@
 // mesh instance's matrices included): a 48-byte hot record per id holding the
 // kind and a sphere's centre and radius or a triangle's vertices, written by
 // the same store() that writes the shape, so it is in step in O(1) per edit.
-// The tests are inline, dispatched on the record's kind: a grid's innermost
-// loop makes no call and reads no variant; only a mesh instance goes on to
-// its cold out-of-line path.
+// The searches below batch spheres and triangles by kind for the SIMD batch
+// kernels (hot_batch.h): a grid's innermost loop reads no variant and makes
+// one call per batch; only a mesh instance goes on to its cold out-of-line
+// path.
 #pragma once
 
 #include <cstddef>
@@ -22,12 +23,13 @@
 #include <glm/mat4x4.hpp>
 
 #include "accel/bvh_tree.h"
+#include "accel/hot_batch.h"
+#include "accel/hot_shape.h"
 #include "accel/mesh_blas.h"
 #include "accel/traversal_counters.h"
 #include "geometry/hit.h"
 #include "geometry/shape_kind.h"
 #include "geometry/sphere.h"
-#include "geometry/sphere_batch.h"
 #include "geometry/triangle.h"
 
 namespace hgrid {
@@ -45,16 +47,6 @@ MeshInstance makeMeshInstance(MeshBlasPtr blas, const glm::mat4& objectToWorld);
 using Shape = std::variant<Sphere, Triangle, MeshInstance>;  // in ShapeKind order
 static_assert(std::is_same_v<std::variant_alternative_t<std::size_t(ShapeKind::Mesh), Shape>, MeshInstance>);
 
-// One object as the ray tests see it (see the file comment).
-struct alignas(16) HotShape {
-  glm::vec3 p0{0.0f};  // sphere: centre; triangle: v0
-  float radius = 0.0f;  // sphere only
-  glm::vec3 p1{0.0f};  // triangle: v1
-  ShapeKind kind = ShapeKind::Sphere;
-  glm::vec3 p2{0.0f};  // triangle: v2
-};
-static_assert(sizeof(HotShape) == 48);
-
 class SceneGeometry {
  public:
   // Both throw InvalidGeometry, changing nothing, for bounds past the float range.
@@ -71,6 +63,7 @@ class SceneGeometry {
   ShapeKind kind(ObjectId id) const { return ShapeKind(m_shapes[id].index()); }
   const Shape& shape(ObjectId id) const { return m_shapes[id]; }
   const HotShape& hot(ObjectId id) const { return m_hot[id]; }
+  const HotShape* hotShapes() const { return m_hot.data(); }  // indexed by id
   const Aabb& bounds(ObjectId id) const { return m_bounds[id]; }
   Aabb sceneBounds() const;  // of all live objects
   std::size_t triangleCount() const;  // triangles + mesh triangles of live objects
@@ -126,27 +119,40 @@ Aabb checkedBounds(const Shape& shape);
 // over (tMin, best so far): the inner step every structure shares. kCount
 // says whether tests are counted (traversal_counters.h).
 //
-// Spheres are tested four at a time (sphere_batch.h): a sphere waits until
-// three more have come or the answer is asked for. Each batch's lanes are
-// tested over (tMin, best before the batch) and the closest of them wins,
-// the first on equal t, which is what testing them one after the other
-// gives. Other kinds are tested at once, so two different objects at
-// exactly the same t may come out in the other order: a tie.
+// Spheres and triangles wait, each kind in its own batch, until
+// kMaxHotBatch of it have come or the answer is asked for, and then go to
+// the batch kernels of the SIMD path chosen for this query (hot_batch.h):
+// one call per batch, lanes as wide as the CPU allows, the answer that one
+// scalar test after another gives. Mesh instances are tested at once, so two
+// objects of different kinds at exactly the same t may come out in another
+// order than they came: a tie.
 template <bool kCount = false>
 class ClosestHitSearch {
  public:
   ClosestHitSearch(const SceneGeometry& geometry, const TraceRay& ray, TraversalCounters* counters)
-      : m_geometry(geometry), m_ray(ray), m_batchRay(ray.ray), m_best(ray.ray.tMax), m_counters(counters) {}
+      : m_geometry(geometry),
+        m_hot(geometry.hotShapes()),
+        m_kernels(activeHotBatchKernels()),
+        m_ray(ray),
+        m_best(ray.ray.tMax),
+        m_counters(counters) {}
 
   void test(ObjectId id) {
     if constexpr (kCount) ++m_counters->objectsTested;
-    if (m_geometry.hot(id).kind == ShapeKind::Sphere) {
-      m_pending[m_pendingCount++] = id;
-      if (m_pendingCount == 4) testPendingSpheres();
-      return;
+    switch (m_hot[id].kind) {
+      case ShapeKind::Sphere:
+        m_spheres[m_sphereCount++] = id;
+        if (m_sphereCount == kMaxHotBatch) testSpheres();
+        return;
+      case ShapeKind::Triangle:
+        m_triangles[m_triangleCount++] = id;
+        if (m_triangleCount == kMaxHotBatch) testTriangles();
+        return;
+      default: {
+        Hit h;
+        if (m_geometry.intersect(id, m_ray, m_ray.ray.tMin, m_best, h, kCount ? m_counters : nullptr)) take(h);
+      }
     }
-    Hit h;
-    if (m_geometry.intersect(id, m_ray, m_ray.ray.tMin, m_best, h, kCount ? m_counters : nullptr)) take(h);
   }
   bool found() {
     flush();
@@ -168,30 +174,84 @@ class ClosestHitSearch {
     m_found = true;
   }
   void flush() {
-    if (m_pendingCount == 0) return;
-    // Fill the batch with repeats of its first sphere: the same answer again.
-    while (m_pendingCount < 4) m_pending[m_pendingCount++] = m_pending[0];
-    testPendingSpheres();
+    if (m_sphereCount != 0) testSpheres();
+    if (m_triangleCount != 0) testTriangles();
   }
-  void testPendingSpheres() {
-    const float* spheres[4];
-    for (int i = 0; i < 4; ++i) spheres[i] = &m_geometry.hot(m_pending[i]).p0.x;
-    float t[4];
-    const int hits = intersectSpheres4(m_batchRay, spheres, m_ray.ray.tMin, m_best, t);
-    for (int i = 0; i < 4; ++i)
-      if ((hits >> i & 1) && t[i] < m_best) take(Hit{t[i], m_pending[i], 0, 0.0f, 0.0f});
-    m_pendingCount = 0;
+  void testSpheres() {
+    const int i = m_kernels.closestSphere(m_hot, m_spheres, m_sphereCount, m_ray.ray, m_ray.ray.tMin, m_best);
+    if (i >= 0) take(Hit{m_best, m_spheres[i], 0, 0.0f, 0.0f});
+    m_sphereCount = 0;
+  }
+  void testTriangles() {
+    TriangleHit th;
+    const int i = m_kernels.closestTriangle(m_hot, m_triangles, m_triangleCount, m_ray, m_ray.ray.tMin, m_best, th);
+    if (i >= 0) take(Hit{th.t, m_triangles[i], 0, th.u, th.v});
+    m_triangleCount = 0;
   }
 
   const SceneGeometry& m_geometry;
+  const HotShape* m_hot;
+  const HotBatchKernels& m_kernels;
   const TraceRay& m_ray;
-  SphereBatchRay m_batchRay;
   float m_best;
   TraversalCounters* m_counters;
   Hit m_hit;
   bool m_found = false;
-  ObjectId m_pending[4];
-  int m_pendingCount = 0;
+  int m_sphereCount = 0, m_triangleCount = 0;
+  ObjectId m_spheres[kMaxHotBatch];
+  ObjectId m_triangles[kMaxHotBatch];
+};
+
+// Whether anything blocks one ray in (tMin, tMax), over candidate objects:
+// the any-hit step of the structures' occluded(). Spheres and triangles wait
+// in batches as in ClosestHitSearch, and a batch stops at its first hit.
+// test() says whether the ray is blocked so far; blocked() also tests what
+// still waits, and is the answer once every candidate has been given.
+class AnyHitSearch {
+ public:
+  AnyHitSearch(const SceneGeometry& geometry, const TraceRay& ray)
+      : m_geometry(geometry), m_hot(geometry.hotShapes()), m_kernels(activeHotBatchKernels()), m_ray(ray) {}
+
+  bool test(ObjectId id) {
+    if (m_blocked) return true;
+    switch (m_hot[id].kind) {
+      case ShapeKind::Sphere:
+        m_spheres[m_sphereCount++] = id;
+        if (m_sphereCount == kMaxHotBatch) testSpheres();
+        break;
+      case ShapeKind::Triangle:
+        m_triangles[m_triangleCount++] = id;
+        if (m_triangleCount == kMaxHotBatch) testTriangles();
+        break;
+      default:
+        m_blocked = m_geometry.occluded(id, m_ray, m_ray.ray.tMin, m_ray.ray.tMax);
+    }
+    return m_blocked;
+  }
+  bool blocked() {
+    if (!m_blocked && m_sphereCount != 0) testSpheres();
+    if (!m_blocked && m_triangleCount != 0) testTriangles();
+    return m_blocked;
+  }
+
+ private:
+  void testSpheres() {
+    m_blocked = m_kernels.anySphere(m_hot, m_spheres, m_sphereCount, m_ray.ray, m_ray.ray.tMin, m_ray.ray.tMax);
+    m_sphereCount = 0;
+  }
+  void testTriangles() {
+    m_blocked = m_kernels.anyTriangle(m_hot, m_triangles, m_triangleCount, m_ray, m_ray.ray.tMin, m_ray.ray.tMax);
+    m_triangleCount = 0;
+  }
+
+  const SceneGeometry& m_geometry;
+  const HotShape* m_hot;
+  const HotBatchKernels& m_kernels;
+  const TraceRay& m_ray;
+  bool m_blocked = false;
+  int m_sphereCount = 0, m_triangleCount = 0;
+  ObjectId m_spheres[kMaxHotBatch];
+  ObjectId m_triangles[kMaxHotBatch];
 };
 
 }  // namespace hgrid

@@ -135,17 +135,17 @@ bool StaticGrid::closestHit(const Ray& r, Hit& hit, TraversalCounters* counters)
 bool StaticGrid::occluded(const Ray& r) const {
   if (m_objectIds.empty()) return false;
   const TraceRay ray(r);
-  bool blocked = false;
+  AnyHitSearch search(*m_geometry, ray);
   RayMailbox<> mailbox;
   walkGridCells(m_lattice, m_lattice.physicalRange(), r, [&](const DdaCell& c) {
     const std::uint32_t cell = m_lattice.linearIndex(c.cell);
-    for (std::uint32_t i = m_cellStart[cell], end = m_cellStart[cell + 1]; i < end && !blocked; ++i) {
+    for (std::uint32_t i = m_cellStart[cell], end = m_cellStart[cell + 1]; i < end; ++i) {
       const ObjectId id = m_objectIds[i];
-      if (!mailbox.testedBefore(id)) blocked = m_geometry->occluded(id, ray, r.tMin, r.tMax);
+      if (!mailbox.testedBefore(id) && search.test(id)) return true;
     }
-    return blocked;
+    return search.blocked();
   });
-  return blocked;
+  return search.blocked();
 }
 
 AccelStats StaticGrid::stats() const {

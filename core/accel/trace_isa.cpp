@@ -5,6 +5,8 @@
 
 #include <embree3/rtcore.h>
 
+#include "accel/simd_path.h"
+
 namespace hgrid {
 
 namespace {
@@ -96,5 +98,7 @@ std::string compiledIsa() {
     if (feature) isa += std::string(" ") + feature;
   return isa;
 }
+
+std::string kernelIsa() { return describeActiveSimdPath(); }
 
 }  // namespace hgrid

@@ -2,9 +2,10 @@
 // `machine`: those our core was compiled for, and Embree's version and the
 // ISA of the kernels it selects on this machine.
 //
-// Ours come from the compiler's macros (__AVX2__, ...) in this library's
-// own translation unit, so they are what the core's build flags let every
-// kernel use without run-time dispatch.
+// Ours are two things: what the core's build flags let every file use
+// (compiledIsa, from the compiler's macros: baseline x86-64 SSE2), and the
+// SIMD path its batch kernels were chosen to run with at start-up
+// (kernelIsa: accel/simd_path.h, forced with HGRID_SIMD).
 //
 // Embree: Embree 3 has no device
 // property for the ISA (rtcGetDeviceProperty answers version, native packet
@@ -32,5 +33,8 @@ const EmbreeDeviceInfo& embreeDeviceInfo();
 
 // "x86-64 SSE2" for a build without -march, "x86-64 SSE2 SSE4.2 AVX AVX2 FMA" ...
 std::string compiledIsa();
+
+// The batch kernels' path in use: "avx512 (16 lanes, widest on this CPU)".
+std::string kernelIsa();
 
 }  // namespace hgrid

@@ -371,15 +371,10 @@ bool WrappedGrid::closestHit(const Ray& r, Hit& hit, TraversalCounters* counters
 bool WrappedGrid::occluded(const Ray& r) const {
   if (m_objectCount == 0) return false;
   const TraceRay ray(r);
-  bool blocked = false;
+  AnyHitSearch search(*m_geometry, ray);
   walk<false>(
-      r,
-      [&](ObjectId id) {
-        blocked = m_geometry->occluded(id, ray, r.tMin, r.tMax);
-        return blocked;
-      },
-      [&](double) { return blocked; }, nullptr);
-  return blocked;
+      r, [&](ObjectId id) { return search.test(id); }, [&](double) { return search.blocked(); }, nullptr);
+  return search.blocked();
 }
 
 AccelStats WrappedGrid::stats() const {

@@ -1,0 +1,25 @@
+// The AVX2 table of hot_batch.h: the lane kernels at eight lanes, compiled
+// for AVX2 (without FMA) by the pragma below and called only on a CPU that
+// has it (simd_path.h). Everything not written for this set is included
+// before the pragma (see hot_batch_lanes.h).
+#include <algorithm>
+#include <bit>
+
+#include <immintrin.h>
+
+#include "accel/hot_batch.h"
+
+#pragma GCC push_options
+#pragma GCC target("avx2")
+#define HGRID_TARGET_AVX2
+
+#include "accel/hot_batch_lanes.h"
+#include "geometry/lanes_avx2.h"
+
+namespace hgrid {
+
+extern const HotBatchKernels kHotBatchAvx2 = hot_batch_detail::kernelsFor<lanes_avx2::Lanes>(SimdPath::Avx2);
+
+}  // namespace hgrid
+
+#pragma GCC pop_options

@@ -1,0 +1,65 @@
+// Eight float lanes in AVX2, the interface of lanes_sse2.h (read it first).
+// Include this only where `#pragma GCC target("avx2")` is in force (the
+// kernel files of accel/hot_batch_avx2.cpp): the baseline build has no AVX,
+// and code from here runs only after the CPU check of accel/simd_path.h.
+// No "fma" in the target: the compiler cannot contract a product and a sum.
+#pragma once
+
+// GCC does not define __AVX2__ under the pragma in C++: the file says so itself.
+#if !defined(HGRID_TARGET_AVX2)
+#error "lanes_avx2.h needs #pragma GCC target(\"avx2\") (see the file comment)"
+#endif
+
+#include <immintrin.h>
+
+namespace hgrid::lanes_avx2 {
+
+struct Lanes {
+  static constexpr int kWidth = 8;
+  using F = __m256;
+  using M = __m256;
+
+  static F set1(float x) { return _mm256_set1_ps(x); }
+  static F zero() { return _mm256_setzero_ps(); }
+  static void store(float* p, F x) { _mm256_storeu_ps(p, x); }
+  static F add(F a, F b) { return _mm256_add_ps(a, b); }
+  static F sub(F a, F b) { return _mm256_sub_ps(a, b); }
+  static F mul(F a, F b) { return _mm256_mul_ps(a, b); }
+  static F div(F a, F b) { return _mm256_div_ps(a, b); }
+  static F sqrt(F a) { return _mm256_sqrt_ps(a); }
+  static F signBits(F a) { return _mm256_and_ps(a, _mm256_set1_ps(-0.0f)); }
+  static F abs(F a) { return _mm256_andnot_ps(_mm256_set1_ps(-0.0f), a); }
+  static F xorBits(F a, F b) { return _mm256_xor_ps(a, b); }
+  static F orBits(F a, F b) { return _mm256_or_ps(a, b); }
+  // The predicates of the SSE2 comparisons: _CMP_LT_OS is CMPLTPS, _CMP_NLT_US is CMPNLTPS, ...
+  static M lt(F a, F b) { return _mm256_cmp_ps(a, b, _CMP_LT_OS); }
+  static M gt(F a, F b) { return _mm256_cmp_ps(a, b, _CMP_GT_OS); }
+  static M eq(F a, F b) { return _mm256_cmp_ps(a, b, _CMP_EQ_OQ); }
+  static M neq(F a, F b) { return _mm256_cmp_ps(a, b, _CMP_NEQ_UQ); }
+  static M nlt(F a, F b) { return _mm256_cmp_ps(a, b, _CMP_NLT_US); }
+  static M nle(F a, F b) { return _mm256_cmp_ps(a, b, _CMP_NLE_US); }
+  static M nge(F a, F b) { return _mm256_cmp_ps(a, b, _CMP_NGE_US); }
+  static M andMask(M a, M b) { return _mm256_and_ps(a, b); }
+  static M orMask(M a, M b) { return _mm256_or_ps(a, b); }
+  static M andNotMask(M a, M b) { return _mm256_andnot_ps(a, b); }
+  static F select(M m, F a, F b) { return _mm256_blendv_ps(b, a, m); }
+  static F zeroWhere(M m, F a) { return _mm256_andnot_ps(m, a); }
+  static int bits(M m) { return _mm256_movemask_ps(m); }
+
+  // Rows i and i + 4 share a register, one per 128-bit half; the 4x4
+  // transpose of each half then leaves lane i holding row i.
+  static void transpose(const float* const rows[kWidth], F& x, F& y, F& z, F& w) {
+    const auto pair = [&](int i) {
+      return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_load_ps(rows[i])), _mm_load_ps(rows[i + 4]), 1);
+    };
+    const F r0 = pair(0), r1 = pair(1), r2 = pair(2), r3 = pair(3);
+    const F t0 = _mm256_unpacklo_ps(r0, r1), t1 = _mm256_unpacklo_ps(r2, r3);
+    const F t2 = _mm256_unpackhi_ps(r0, r1), t3 = _mm256_unpackhi_ps(r2, r3);
+    x = _mm256_shuffle_ps(t0, t1, _MM_SHUFFLE(1, 0, 1, 0));
+    y = _mm256_shuffle_ps(t0, t1, _MM_SHUFFLE(3, 2, 3, 2));
+    z = _mm256_shuffle_ps(t2, t3, _MM_SHUFFLE(1, 0, 1, 0));
+    w = _mm256_shuffle_ps(t2, t3, _MM_SHUFFLE(3, 2, 3, 2));
+  }
+};
+
+}  // namespace hgrid::lanes_avx2

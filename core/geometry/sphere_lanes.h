@@ -1,0 +1,74 @@
+// One ray against one sphere per lane, written once for any lane width (the
+// Lanes types of lanes_sse2.h, lanes_avx2.h, lanes_avx512.h). Each lane
+// performs intersectSphere's (sphere.h) float operations in its order, with
+// its comparisons' NaN rules, so every lane's answer is bit for bit the
+// scalar one; the tests compare lane by lane at every width.
+//
+// Only templates here, and no include of a Lanes header: a file compiled for
+// AVX2 includes this after its `#pragma GCC target`, so the instantiations
+// it makes carry that target and inline the wide operations.
+#pragma once
+
+#include "math/ray.h"
+
+namespace hgrid {
+
+// The ray's components, broadcast once per ray.
+template <class L>
+struct SphereLanesRay {
+  typename L::F ox, oy, oz, dx, dy, dz, a;
+
+  explicit SphereLanesRay(const Ray& ray)
+      : ox(L::set1(ray.origin.x)),
+        oy(L::set1(ray.origin.y)),
+        oz(L::set1(ray.origin.z)),
+        dx(L::set1(ray.direction.x)),
+        dy(L::set1(ray.direction.y)),
+        dz(L::set1(ray.direction.z)),
+        // glm::dot's order: (x*x + y*y) + z*z.
+        a(L::set1(ray.direction.x * ray.direction.x + ray.direction.y * ray.direction.y +
+                  ray.direction.z * ray.direction.z)) {}
+};
+
+// x*x' + y*y' + z*z', summed left to right as glm::dot does.
+template <class L>
+typename L::F dot3Lanes(typename L::F x, typename L::F y, typename L::F z, typename L::F x2, typename L::F y2,
+                        typename L::F z2) {
+  return L::add(L::add(L::mul(x, x2), L::mul(y, y2)), L::mul(z, z2));
+}
+
+// Lane i: the nearest root of the sphere (cx, cy, cz, r)[i] in (tMin, tMax),
+// as intersectSphere gives it. Returns the bit mask of the lanes that hit;
+// t[i] is set for those (t holds L::kWidth floats).
+template <class L>
+int intersectSphereLanes(const SphereLanesRay<L>& ray, typename L::F cx, typename L::F cy, typename L::F cz,
+                         typename L::F r, float tMin, float tMax, float* t) {
+  using F = typename L::F;
+  using M = typename L::M;
+  const F signBit = L::set1(-0.0f);
+  const F fx = L::sub(ray.ox, cx), fy = L::sub(ray.oy, cy), fz = L::sub(ray.oz, cz);
+  const F bHalf = L::xorBits(dot3Lanes<L>(fx, fy, fz, ray.dx, ray.dy, ray.dz), signBit);  // -b/2
+  const F k = L::div(bHalf, ray.a);
+  const F px = L::add(fx, L::mul(k, ray.dx)), py = L::add(fy, L::mul(k, ray.dy)), pz = L::add(fz, L::mul(k, ray.dz));
+  const F r2 = L::mul(r, r);
+  const F disc = L::mul(ray.a, L::sub(r2, dot3Lanes<L>(px, py, pz, px, py, pz)));
+  const M reaches = L::nlt(disc, L::zero());  // !(disc < 0), as the scalar test
+  if (L::bits(reaches) == 0) return 0;
+  const F c = L::sub(dot3Lanes<L>(fx, fy, fz, fx, fy, fz), r2);
+  const F q = L::add(bHalf, L::orBits(L::abs(L::sqrt(disc)), L::signBits(bHalf)));  // copysign
+  const M qZero = L::eq(q, L::zero());
+  const F t0 = L::zeroWhere(qZero, L::div(c, q));
+  const F t1 = L::zeroWhere(qZero, L::div(q, ray.a));
+  // if (t0 > t1) swap, as a select, so signed zeros and order match.
+  const M swap = L::gt(t0, t1);
+  const F lo = L::select(swap, t1, t0);
+  const F hi = L::select(swap, t0, t1);
+  const F vMin = L::set1(tMin), vMax = L::set1(tMax);
+  const M loIn = L::andMask(L::gt(lo, vMin), L::lt(lo, vMax));
+  const M hiIn = L::andMask(L::gt(hi, vMin), L::lt(hi, vMax));
+  const M hit = L::andMask(reaches, L::orMask(loIn, hiIn));
+  L::store(t, L::select(loIn, lo, hi));
+  return L::bits(hit);
+}
+
+}  // namespace hgrid
