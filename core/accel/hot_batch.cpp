@@ -63,7 +63,8 @@ bool anyTriangleScalar(const HotShape* hot, const ObjectId* ids, int n, const Tr
 
 constexpr HotBatchKernels kScalar{SimdPath::Scalar, closestSphereScalar, closestTriangleScalar, anySphereScalar,
                                   anyTriangleScalar};
-constexpr HotBatchKernels kSse2 = hot_batch_detail::kernelsFor<lanes_sse2::Lanes>(SimdPath::Sse2);
+struct Lanes4 : lanes_sse2::Lanes {};
+constexpr HotBatchKernels kSse2 = hot_batch_detail::kernelsFor<Lanes4>(SimdPath::Sse2);
 
 }  // namespace
 

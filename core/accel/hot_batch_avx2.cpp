@@ -1,4 +1,4 @@
-// The AVX2 table of hot_batch.h: the lane kernels at eight lanes, compiled
+// The AVX2 table of hot_batch.h: the lane kernels at eight lanes (four for the last few objects of a batch), compiled
 // for AVX2 (without FMA) by the pragma below and called only on a CPU that
 // has it (simd_path.h). Everything not written for this set is included
 // before the pragma (see hot_batch_lanes.h).
@@ -15,10 +15,17 @@
 
 #include "accel/hot_batch_lanes.h"
 #include "geometry/lanes_avx2.h"
+#include "geometry/lanes_sse2.h"
 
 namespace hgrid {
 
-extern const HotBatchKernels kHotBatchAvx2 = hot_batch_detail::kernelsFor<lanes_avx2::Lanes>(SimdPath::Avx2);
+namespace {
+struct Lanes8 : lanes_avx2::Lanes {};
+struct Lanes4 : lanes_sse2::Lanes {};
+}  // namespace
+
+extern const HotBatchKernels kHotBatchAvx2 =
+    hot_batch_detail::kernelsFor<Lanes8, Lanes4>(SimdPath::Avx2);
 
 }  // namespace hgrid
 

@@ -1,4 +1,4 @@
-// The AVX-512 table of hot_batch.h: the lane kernels at sixteen lanes (AVX-512F), compiled
+// The AVX-512 table of hot_batch.h: the lane kernels at sixteen lanes (AVX-512F; eight and four for the last few objects of a batch), compiled
 // for AVX-512F (without FMA) by the pragma below and called only on a CPU that
 // has it (simd_path.h). Everything not written for this set is included
 // before the pragma (see hot_batch_lanes.h).
@@ -17,13 +17,23 @@
 #pragma GCC push_options
 #pragma GCC target("avx512f")
 #define HGRID_TARGET_AVX512
+#define HGRID_TARGET_AVX2  // AVX-512F includes AVX2 (for the 8-lane chunks)
 
 #include "accel/hot_batch_lanes.h"
 #include "geometry/lanes_avx512.h"
+#include "geometry/lanes_avx2.h"
+#include "geometry/lanes_sse2.h"
 
 namespace hgrid {
 
-extern const HotBatchKernels kHotBatchAvx512 = hot_batch_detail::kernelsFor<lanes_avx512::Lanes>(SimdPath::Avx512);
+namespace {
+struct Lanes16 : lanes_avx512::Lanes {};
+struct Lanes8 : lanes_avx2::Lanes {};
+struct Lanes4 : lanes_sse2::Lanes {};
+}  // namespace
+
+extern const HotBatchKernels kHotBatchAvx512 =
+    hot_batch_detail::kernelsFor<Lanes16, Lanes8, Lanes4>(SimdPath::Avx512);
 
 }  // namespace hgrid
 

@@ -1,6 +1,6 @@
 // The batch kernels of hot_batch.h for one lane width L (geometry/lanes_*.h):
 // objects gathered from their hot records by id, transposed into lanes, a
-// chunk of L::kWidth tested at once, and the lanes that hit taken in order
+// chunk tested at once, and the lanes that hit taken in order
 // against the best so far, as one scalar test after another would take them.
 // A triangle lane whose edge function is exactly 0 gets the scalar test.
 //
@@ -21,8 +21,8 @@
 
 namespace hgrid::hot_batch_detail {
 
-// Every function here is a template on L, the one type that differs per
-// instruction set, so no two files' instantiations share a name.
+// Every function here is a template on the lane types, which differ per
+// file (see kernelsFor), so no two files' instantiations share a name.
 
 // The lanes of a chunk that hold objects, `left` of them still to test.
 template <class L>
@@ -33,7 +33,7 @@ int chunkMask(int left) {
 // Row `row` of each object of the chunk starting at `first`, the last object
 // repeated into lanes past n (masked out).
 template <class L>
-void gatherRows(const HotShape* hot, const ObjectId* ids, int first, int n, int row, typename L::F& x,
+[[gnu::always_inline]] inline void gatherRows(const HotShape* hot, const ObjectId* ids, int first, int n, int row, typename L::F& x,
                 typename L::F& y, typename L::F& z, typename L::F& w) {
   const float* rows[L::kWidth];
   for (int i = 0; i < L::kWidth; ++i) rows[i] = hot[ids[std::min(first + i, n - 1)]].row(row);
@@ -43,7 +43,7 @@ void gatherRows(const HotShape* hot, const ObjectId* ids, int first, int n, int 
 // Every sphere of the chunk at `first`: the bit mask of the lanes that hit
 // in (tMin, tMax), with their distances in t.
 template <class L>
-int sphereChunk(const HotShape* hot, const ObjectId* ids, int first, int n, const SphereLanesRay<L>& ray,
+[[gnu::always_inline]] inline int sphereChunk(const HotShape* hot, const ObjectId* ids, int first, int n, const SphereLanesRay<L>& ray,
                 float tMin, float tMax, float* t) {
   typename L::F cx, cy, cz, r;
   gatherRows<L>(hot, ids, first, n, 0, cx, cy, cz, r);
@@ -51,7 +51,7 @@ int sphereChunk(const HotShape* hot, const ObjectId* ids, int first, int n, cons
 }
 
 template <class L>
-void triangleChunk(const HotShape* hot, const ObjectId* ids, int first, int n, const TriangleLanesRay<L>& ray,
+[[gnu::always_inline]] inline void triangleChunk(const HotShape* hot, const ObjectId* ids, int first, int n, const TriangleLanesRay<L>& ray,
                    float tMin, float tMax, TriangleLanesHits<L>& hits) {
   typename L::F v[3][3], unused;
   for (int k = 0; k < 3; ++k) gatherRows<L>(hot, ids, first, n, k, v[k][0], v[k][1], v[k][2], unused);
@@ -63,41 +63,55 @@ bool scalarTriangle(const HotShape& h, const TraceRay& ray, float tMin, float tM
   return intersectTriangle(h.p0, h.p1, h.p2, ray, tMin, tMax, hit);
 }
 
-template <class L>
+// Calls chunk.template operator()<L>(first) over [first, n) in chunks of the
+// lane types Ls, widest first: a chunk of a type while it fills more than
+// half of it, the narrower types for the rest (a batch of three spheres
+// costs a 4-lane test, not a 16-lane one). Stops when a call returns true.
+template <class L, class... Narrower, class Chunk>
+[[gnu::always_inline]] inline bool forEachChunk(int first, int n, Chunk& chunk) {
+  for (; first < n; first += L::kWidth) {
+    if constexpr (sizeof...(Narrower) > 0)
+      if (n - first <= L::kWidth / 2) return forEachChunk<Narrower...>(first, n, chunk);
+    if (chunk.template operator()<L>(first)) return true;
+  }
+  return false;
+}
+
+template <class... Ls>
 int closestSphere(const HotShape* hot, const ObjectId* ids, int n, const Ray& ray, float tMin, float& best) {
-  const SphereLanesRay<L> lanesRay(ray);
   int winner = -1;
-  for (int first = 0; first < n; first += L::kWidth) {
+  auto chunk = [&]<class L>(int first) {
     alignas(64) float t[L::kWidth];
-    for (int todo = sphereChunk<L>(hot, ids, first, n, lanesRay, tMin, best, t); todo != 0; todo &= todo - 1) {
+    for (int todo = sphereChunk<L>(hot, ids, first, n, SphereLanesRay<L>(ray), tMin, best, t); todo != 0;
+         todo &= todo - 1) {
       const int lane = std::countr_zero(unsigned(todo));
       if (t[lane] < best) {
         best = t[lane];
         winner = first + lane;
       }
     }
-  }
+    return false;
+  };
+  forEachChunk<Ls...>(0, n, chunk);
   return winner;
 }
 
-template <class L>
+template <class... Ls>
 bool anySphere(const HotShape* hot, const ObjectId* ids, int n, const Ray& ray, float tMin, float tMax) {
-  const SphereLanesRay<L> lanesRay(ray);
-  for (int first = 0; first < n; first += L::kWidth) {
+  auto chunk = [&]<class L>(int first) {
     alignas(64) float t[L::kWidth];
-    if (sphereChunk<L>(hot, ids, first, n, lanesRay, tMin, tMax, t) != 0) return true;
-  }
-  return false;
+    return sphereChunk<L>(hot, ids, first, n, SphereLanesRay<L>(ray), tMin, tMax, t) != 0;
+  };
+  return forEachChunk<Ls...>(0, n, chunk);
 }
 
-template <class L>
+template <class... Ls>
 int closestTriangle(const HotShape* hot, const ObjectId* ids, int n, const TraceRay& ray, float tMin, float& best,
                     TriangleHit& hit) {
-  const TriangleLanesRay<L> lanesRay(ray);
   int winner = -1;
-  for (int first = 0; first < n; first += L::kWidth) {
+  auto chunk = [&]<class L>(int first) {
     TriangleLanesHits<L> h;
-    triangleChunk<L>(hot, ids, first, n, lanesRay, tMin, best, h);
+    triangleChunk<L>(hot, ids, first, n, TriangleLanesRay<L>(ray), tMin, best, h);
     // Lanes in order, each against the best hit so far.
     for (int todo = h.hit | h.fallback; todo != 0; todo &= todo - 1) {
       const int lane = std::countr_zero(unsigned(todo));
@@ -112,29 +126,34 @@ int closestTriangle(const HotShape* hot, const ObjectId* ids, int n, const Trace
       hit = th;
       winner = first + lane;
     }
-  }
+    return false;
+  };
+  forEachChunk<Ls...>(0, n, chunk);
   return winner;
 }
 
-template <class L>
+template <class... Ls>
 bool anyTriangle(const HotShape* hot, const ObjectId* ids, int n, const TraceRay& ray, float tMin, float tMax) {
-  const TriangleLanesRay<L> lanesRay(ray);
-  for (int first = 0; first < n; first += L::kWidth) {
+  auto chunk = [&]<class L>(int first) {
     TriangleLanesHits<L> h;
-    triangleChunk<L>(hot, ids, first, n, lanesRay, tMin, tMax, h);
+    triangleChunk<L>(hot, ids, first, n, TriangleLanesRay<L>(ray), tMin, tMax, h);
     if (h.hit != 0) return true;
     for (int todo = h.fallback; todo != 0; todo &= todo - 1) {
       TriangleHit th;
       if (scalarTriangle<L>(hot[ids[first + std::countr_zero(unsigned(todo))]], ray, tMin, tMax, th)) return true;
     }
-  }
-  return false;
+    return false;
+  };
+  return forEachChunk<Ls...>(0, n, chunk);
 }
 
-// The table for L, for a hot_batch_<isa>.cpp to define its path's with.
-template <class L>
+// The table of a path whose lane types are Ls, widest first. Each
+// hot_batch_<isa>.cpp passes types of its own (empty structs deriving from
+// the Lanes of lanes_*.h, in an unnamed namespace), so every instantiation
+// is local to the file that compiled it for its instruction set.
+template <class... Ls>
 constexpr HotBatchKernels kernelsFor(SimdPath path) {
-  return {path, closestSphere<L>, closestTriangle<L>, anySphere<L>, anyTriangle<L>};
+  return {path, closestSphere<Ls...>, closestTriangle<Ls...>, anySphere<Ls...>, anyTriangle<Ls...>};
 }
 
 }  // namespace hgrid::hot_batch_detail

@@ -30,6 +30,7 @@
 #include "geometry/hit.h"
 #include "geometry/shape_kind.h"
 #include "geometry/sphere.h"
+#include "geometry/sphere_batch.h"
 #include "geometry/triangle.h"
 
 namespace hgrid {
@@ -115,6 +116,46 @@ Aabb shapeBounds(const Shape& shape);
 // never see those.
 Aabb checkedBounds(const Shape& shape);
 
+// Small batches skip the call through the batch table, whose gathering
+// costs more than it saves below these counts (measured on the sphereflake
+// and the triangles scene): up to four spheres take the inline SSE2 kernel
+// (sphere_batch.h; not on the scalar path, which stays scalar throughout),
+// up to two triangles the scalar test. The answers are the same either way.
+inline constexpr int kInlineSpheres = 4;
+inline constexpr int kInlineTriangles = 2;
+
+// As HotBatchKernels::closestSphere, n <= 4, in one inline SSE2 test.
+inline int closestSphereInline(const HotShape* hot, const ObjectId* ids, int n, const SphereBatchRay& ray, float tMin,
+                               float& best) {
+  const float* rows[4];
+  for (int i = 0; i < 4; ++i) rows[i] = hot[ids[i < n ? i : n - 1]].row(0);
+  float t[4];
+  const int hits = intersectSpheres4(ray, rows, tMin, best, t) & ((1 << n) - 1);
+  int winner = -1;
+  for (int i = 0; i < n; ++i)
+    if ((hits >> i & 1) && t[i] < best) {
+      best = t[i];
+      winner = i;
+    }
+  return winner;
+}
+
+// As HotBatchKernels::closestTriangle, one scalar test after another.
+inline int closestTriangleInline(const HotShape* hot, const ObjectId* ids, int n, const TraceRay& ray, float tMin,
+                                 float& best, TriangleHit& hit) {
+  int winner = -1;
+  for (int i = 0; i < n; ++i) {
+    const HotShape& h = hot[ids[i]];
+    TriangleHit th;  // written on some misses too
+    if (intersectTriangle(h.p0, h.p1, h.p2, ray, tMin, best, th)) {
+      best = th.t;
+      hit = th;
+      winner = i;
+    }
+  }
+  return winner;
+}
+
 // The running closest hit of one ray over candidate objects, each tested
 // over (tMin, best so far): the inner step every structure shares. kCount
 // says whether tests are counted (traversal_counters.h).
@@ -134,6 +175,7 @@ class ClosestHitSearch {
         m_hot(geometry.hotShapes()),
         m_kernels(activeHotBatchKernels()),
         m_ray(ray),
+        m_sphereRay(ray.ray),
         m_best(ray.ray.tMax),
         m_counters(counters) {}
 
@@ -178,13 +220,18 @@ class ClosestHitSearch {
     if (m_triangleCount != 0) testTriangles();
   }
   void testSpheres() {
-    const int i = m_kernels.closestSphere(m_hot, m_spheres, m_sphereCount, m_ray.ray, m_ray.ray.tMin, m_best);
+    const int i = m_sphereCount <= kInlineSpheres && m_kernels.path != SimdPath::Scalar
+                      ? closestSphereInline(m_hot, m_spheres, m_sphereCount, m_sphereRay, m_ray.ray.tMin, m_best)
+                      : m_kernels.closestSphere(m_hot, m_spheres, m_sphereCount, m_ray.ray, m_ray.ray.tMin, m_best);
     if (i >= 0) take(Hit{m_best, m_spheres[i], 0, 0.0f, 0.0f});
     m_sphereCount = 0;
   }
   void testTriangles() {
     TriangleHit th;
-    const int i = m_kernels.closestTriangle(m_hot, m_triangles, m_triangleCount, m_ray, m_ray.ray.tMin, m_best, th);
+    const int i =
+        m_triangleCount <= kInlineTriangles
+            ? closestTriangleInline(m_hot, m_triangles, m_triangleCount, m_ray, m_ray.ray.tMin, m_best, th)
+            : m_kernels.closestTriangle(m_hot, m_triangles, m_triangleCount, m_ray, m_ray.ray.tMin, m_best, th);
     if (i >= 0) take(Hit{th.t, m_triangles[i], 0, th.u, th.v});
     m_triangleCount = 0;
   }
@@ -193,6 +240,7 @@ class ClosestHitSearch {
   const HotShape* m_hot;
   const HotBatchKernels& m_kernels;
   const TraceRay& m_ray;
+  SphereBatchRay m_sphereRay;
   float m_best;
   TraversalCounters* m_counters;
   Hit m_hit;
@@ -236,11 +284,24 @@ class AnyHitSearch {
 
  private:
   void testSpheres() {
-    m_blocked = m_kernels.anySphere(m_hot, m_spheres, m_sphereCount, m_ray.ray, m_ray.ray.tMin, m_ray.ray.tMax);
+    const float tMin = m_ray.ray.tMin, tMax = m_ray.ray.tMax;
+    if (m_sphereCount <= kInlineSpheres && m_kernels.path != SimdPath::Scalar) {
+      float best = tMax;
+      m_blocked = closestSphereInline(m_hot, m_spheres, m_sphereCount, SphereBatchRay(m_ray.ray), tMin, best) >= 0;
+    } else {
+      m_blocked = m_kernels.anySphere(m_hot, m_spheres, m_sphereCount, m_ray.ray, tMin, tMax);
+    }
     m_sphereCount = 0;
   }
   void testTriangles() {
-    m_blocked = m_kernels.anyTriangle(m_hot, m_triangles, m_triangleCount, m_ray, m_ray.ray.tMin, m_ray.ray.tMax);
+    const float tMin = m_ray.ray.tMin, tMax = m_ray.ray.tMax;
+    if (m_triangleCount <= kInlineTriangles) {
+      float best = tMax;
+      TriangleHit unused;
+      m_blocked = closestTriangleInline(m_hot, m_triangles, m_triangleCount, m_ray, tMin, best, unused) >= 0;
+    } else {
+      m_blocked = m_kernels.anyTriangle(m_hot, m_triangles, m_triangleCount, m_ray, tMin, tMax);
+    }
     m_triangleCount = 0;
   }
 
