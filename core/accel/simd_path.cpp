@@ -14,13 +14,18 @@ std::atomic<int> g_path{kUnset};
 std::atomic<bool> g_fromEnvironment{false};
 std::mutex g_initMutex;
 
-// The path without HGRID_SIMD: SSE2, which every x86-64 CPU has. The wider
-// ones are slower on the built-in scenes on the AMD EPYC (Zen 4) this was
-// measured on (README, Performance): a grid cell's batch is too small to
-// fill them, gathering hot records into 8 or 16 lanes costs more than the
-// narrower test it saves, and Zen 4 runs a 512-bit operation as two 256-bit
-// halves. They stay one environment variable away, tested like the default.
-constexpr SimdPath kDefaultSimdPath = SimdPath::Sse2;
+// The path without HGRID_SIMD: the widest the CPU has. On the AMD EPYC
+// (Zen 4) this was measured on, the wide paths are level with SSE2 on the
+// built-in scenes, not faster (README, Performance): a grid cell's batch
+// rarely fills 8 or 16 lanes, gathering hot records into lanes costs about
+// what the wider test saves, and Zen 4 runs a 512-bit operation as two
+// 256-bit halves.
+SimdPath widestAvailable() {
+  SimdPath widest = SimdPath::Scalar;
+  for (SimdPath p : kAllSimdPaths)
+    if (cpuHasSimdPath(p)) widest = p;
+  return widest;
+}
 
 std::string allNames() {
   std::string names;
@@ -36,10 +41,10 @@ void requireCpuHas(SimdPath path, std::string_view source) {
                               " kernels (it has: " + have + ")");
 }
 
-// HGRID_SIMD's choice, or the default; throws for a bad value.
+// HGRID_SIMD's choice, or the widest path; throws for a bad value.
 SimdPath initialPath() {
   const char* env = std::getenv("HGRID_SIMD");
-  if (env == nullptr || *env == '\0') return kDefaultSimdPath;
+  if (env == nullptr || *env == '\0') return widestAvailable();
   const std::optional<SimdPath> path = parseSimdPath(env);
   if (!path)
     throw std::invalid_argument("HGRID_SIMD: unknown value '" + std::string(env) + "' (expected " + allNames() + ")");
@@ -123,7 +128,7 @@ std::string describeActiveSimdPath() {
   const SimdPath path = activeSimdPath();
   const int width = simdPathWidth(path);
   return std::string(simdPathName(path)) + " (" + std::to_string(width) + (width == 1 ? " lane, " : " lanes, ") +
-         (g_fromEnvironment ? "forced by HGRID_SIMD" : path == kDefaultSimdPath ? "the default" : "set") +
+         (g_fromEnvironment ? "forced by HGRID_SIMD" : path == widestAvailable() ? "widest on this CPU" : "set") +
          ")";
 }
 

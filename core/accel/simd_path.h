@@ -1,6 +1,6 @@
 // Which instruction set the batch kernels (accel/hot_batch.h) run with,
-// chosen once at start-up: SSE2 (the fastest here, see simd_path.cpp), or
-// the one the environment variable HGRID_SIMD names (scalar, sse2, avx2, avx512), which
+// chosen once at start-up: the widest the CPU has, or the one the
+// environment variable HGRID_SIMD names (scalar, sse2, avx2, avx512), which
 // is refused with a clear error when the value is unknown or the CPU lacks
 // it. The build itself stays baseline x86-64 (SSE2): only the files of the
 // AVX2 and AVX-512 kernels are compiled for those sets, and they are called
@@ -31,13 +31,14 @@ bool cpuHasSimdPath(SimdPath path);
 // The paths this CPU can run, narrowest first.
 std::vector<SimdPath> availableSimdPaths();
 
-// The path in use: HGRID_SIMD's on the first call, else SSE2. Throws std::invalid_argument naming the bad value or the missing
+// The path in use: HGRID_SIMD's on the first call, else the widest the CPU
+// has. Throws std::invalid_argument naming the bad value or the missing
 // instruction set (the command line calls it at start-up to report that).
 SimdPath activeSimdPath();
 // Throws std::invalid_argument when the CPU lacks the path.
 void setSimdPath(SimdPath path);
 
-// "avx2 (8 lanes, forced by HGRID_SIMD)" or "sse2 (4 lanes, the default)".
+// "avx2 (8 lanes, forced by HGRID_SIMD)" or "avx512 (16 lanes, widest on this CPU)".
 std::string describeActiveSimdPath();
 
 }  // namespace hgrid

@@ -34,7 +34,7 @@ const EmbreeDeviceInfo& embreeDeviceInfo();
 // "x86-64 SSE2" for a build without -march, "x86-64 SSE2 SSE4.2 AVX AVX2 FMA" ...
 std::string compiledIsa();
 
-// The batch kernels' path in use: "sse2 (4 lanes, the default)".
+// The batch kernels' path in use: "avx512 (16 lanes, widest on this CPU)".
 std::string kernelIsa();
 
 }  // namespace hgrid

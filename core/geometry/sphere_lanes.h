@@ -4,7 +4,8 @@
 // its comparisons' NaN rules, so every lane's answer is bit for bit the
 // scalar one; the tests compare lane by lane at every width.
 //
-// Only templates here, and no include of a Lanes header: a file compiled for
+// Only templates here (always inlined: a call per chunk passing vectors
+// through memory costs more than the chunk), and no include of a Lanes header: a file compiled for
 // AVX2 includes this after its `#pragma GCC target`, so the instantiations
 // it makes carry that target and inline the wide operations.
 #pragma once
@@ -41,7 +42,7 @@ typename L::F dot3Lanes(typename L::F x, typename L::F y, typename L::F z, typen
 // as intersectSphere gives it. Returns the bit mask of the lanes that hit;
 // t[i] is set for those (t holds L::kWidth floats).
 template <class L>
-int intersectSphereLanes(const SphereLanesRay<L>& ray, typename L::F cx, typename L::F cy, typename L::F cz,
+[[gnu::always_inline]] inline int intersectSphereLanes(const SphereLanesRay<L>& ray, typename L::F cx, typename L::F cy, typename L::F cz,
                          typename L::F r, float tMin, float tMax, float* t) {
   using F = typename L::F;
   using M = typename L::M;

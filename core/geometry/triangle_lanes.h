@@ -47,7 +47,7 @@ struct TriangleLanesHits {
 // v[vertex][axis]: the triangles' coordinates, one triangle per lane.
 // lanes: the bit mask of lanes holding real triangles.
 template <class L>
-void intersectTriangleLanes(const typename L::F (&v)[3][3], const TriangleLanesRay<L>& r, float tMin, float tMax,
+[[gnu::always_inline]] inline void intersectTriangleLanes(const typename L::F (&v)[3][3], const TriangleLanesRay<L>& r, float tMin, float tMax,
                             int lanes, TriangleLanesHits<L>& out) {
   using F = typename L::F;
   using M = typename L::M;
