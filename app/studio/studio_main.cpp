@@ -21,7 +21,9 @@
 #include <csignal>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 
+#include "accel/simd_path.h"
 #include "document_commands.h"
 #include "autosaver.h"
 #include "main_window.h"
@@ -120,6 +122,12 @@ int main(int argc, char** argv) {
   parser.addOption(testMoves);
   parser.process(app);
 
+  try {
+    hgrid::activeSimdPath();  // a bad HGRID_SIMD is refused before any window opens
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "hgrid-studio: " << e.what() << "\n";
+    return 1;
+  }
   const QString spec = parser.positionalArguments().value(0, kDefaultScene);
   bool sppOk = false;
   const int spp = parser.value(sppOption).toInt(&sppOk);
