@@ -172,11 +172,15 @@ const std::vector<EmbreeBuild>& allEmbreeBuilds() {
 }
 
 std::string embreeConfigLabel(const AccelSettings& settings) {
+  // Appended part by part: GCC 12 warns (-Wrestrict, falsely) on the
+  // temporaries of "-" + std::string(...).
   std::string label = "embree";
-  if (settings.embreeMode != EmbreeMode::Rebuild) label += "-" + std::string(embreeModeName(settings.embreeMode));
-  if (settings.embreeBuild != EmbreeBuild::Dynamic || settings.embreeRays != EmbreeRays::Single)
-    label += "-" + std::string(embreeBuildName(settings.embreeBuild)) + "-" +
-             std::string(embreeRaysName(settings.embreeRays));
+  const auto add = [&](std::string_view part) { label.append("-").append(part); };
+  if (settings.embreeMode != EmbreeMode::Rebuild) add(embreeModeName(settings.embreeMode));
+  if (settings.embreeBuild != EmbreeBuild::Dynamic || settings.embreeRays != EmbreeRays::Single) {
+    add(embreeBuildName(settings.embreeBuild));
+    add(embreeRaysName(settings.embreeRays));
+  }
   return label;
 }
 
