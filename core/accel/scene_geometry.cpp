@@ -61,18 +61,22 @@ ObjectId SceneGeometry::add(Shape shape) {
   m_alive.push_back(1);
   ++m_liveCount;
   store(id, std::move(shape), bounds);
+  m_liveSpheres += kind(id) == ShapeKind::Sphere;
   return id;
 }
 
 void SceneGeometry::set(ObjectId id, Shape shape) {
   if (!alive(id)) throw std::out_of_range("no live object " + std::to_string(id));
   const Aabb bounds = checkedBounds(shape);
+  m_liveSpheres -= kind(id) == ShapeKind::Sphere;
   store(id, std::move(shape), bounds);
+  m_liveSpheres += kind(id) == ShapeKind::Sphere;
 }
 
 void SceneGeometry::remove(ObjectId id) {
   if (!alive(id)) throw std::out_of_range("no live object " + std::to_string(id));
   m_alive[id] = 0;
+  m_liveSpheres -= kind(id) == ShapeKind::Sphere;
   m_shapes[id] = Sphere{};
   m_hot[id] = HotShape{};
   m_bounds[id] = Aabb{};

@@ -59,6 +59,7 @@ class SceneGeometry {
   // One past the largest id ever handed out: per-object tables size to this.
   std::size_t idCapacity() const { return m_alive.size(); }
   std::size_t liveCount() const { return m_liveCount; }
+  std::size_t liveSphereCount() const { return m_liveSpheres; }
   std::vector<ObjectId> liveIds() const;
 
   ShapeKind kind(ObjectId id) const { return ShapeKind(m_shapes[id].index()); }
@@ -108,6 +109,7 @@ class SceneGeometry {
   std::vector<glm::mat4> m_worldToObject;  // used by mesh instances only
   std::vector<std::uint8_t> m_alive;
   std::size_t m_liveCount = 0;
+  std::size_t m_liveSpheres = 0;
 };
 
 Aabb shapeBounds(const Shape& shape);

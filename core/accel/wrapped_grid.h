@@ -83,6 +83,9 @@ class WrappedGrid {
   // each answer is intersect()'s / occluded()'s for that ray.
   void intersectPackets(std::span<const Ray> rays, std::span<Hit> hits) const;
   void occludedPackets(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const;
+  // Whether coherent batches are faster in packets than ray by ray here
+  // (wrapped_grid_packets.cpp says when, and why).
+  bool packetsPay() const;
   AccelStats stats() const;  // O(cells): counts the lists afresh
   std::vector<LevelStats> levelStats() const;  // O(levels): from the counts kept per level
   std::uint64_t lastInsertCellCount() const { return m_lastInsertCells; }
@@ -189,16 +192,16 @@ class WrappedGridAccelerator : public Accelerator {
     return m_grid.intersect(ray, hit, counters);
   }
   bool occluded(const Ray& ray) const override { return m_grid.occluded(ray); }
-  // Coherent batches go through packets, incoherent ones ray by ray.
+  // Coherent batches go through packets where they pay, the others ray by ray.
   void intersectBatch(std::span<const Ray> rays, std::span<Hit> hits, RayCoherence coherence) const override {
-    if (coherence == RayCoherence::Coherent)
+    if (coherence == RayCoherence::Coherent && m_grid.packetsPay())
       m_grid.intersectPackets(rays, hits);
     else
       Accelerator::intersectBatch(rays, hits, coherence);
   }
   void occludedBatch(std::span<const Ray> rays, std::span<std::uint8_t> blocked,
                      RayCoherence coherence) const override {
-    if (coherence == RayCoherence::Coherent)
+    if (coherence == RayCoherence::Coherent && m_grid.packetsPay())
       m_grid.occludedPackets(rays, blocked);
     else
       Accelerator::occludedBatch(rays, blocked, coherence);

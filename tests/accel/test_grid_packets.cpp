@@ -79,8 +79,10 @@ void requirePacketsMatch(const SceneGeometry& g, std::span<const Ray> rays, std:
       std::vector<std::uint8_t> blocked(rays.size(), 2);
       for (std::size_t first = 0; first < rays.size(); first += batchSize) {
         const std::size_t n = std::min(batchSize, rays.size() - first);
-        accel->intersectBatch(rays.subspan(first, n), std::span(hits).subspan(first, n), RayCoherence::Coherent);
-        accel->occludedBatch(rays.subspan(first, n), std::span(blocked).subspan(first, n), RayCoherence::Coherent);
+        // The packet walk itself, whatever packetsPay() would choose.
+        const WrappedGrid& grid = dynamic_cast<const WrappedGridAccelerator&>(*accel).grid();
+        grid.intersectPackets(rays.subspan(first, n), std::span(hits).subspan(first, n));
+        grid.occludedPackets(rays.subspan(first, n), std::span(blocked).subspan(first, n));
       }
       std::size_t differences = 0, occlusionDifferences = 0, hitCount = 0;
       std::string example;
@@ -191,8 +193,9 @@ TEST_CASE("Grid packets: random scenes after random edits, objects wrapped outsi
     const Accelerator& grid = *grids[k];
     std::vector<Hit> hits(rays.size());
     std::vector<std::uint8_t> blocked(rays.size());
-    grid.intersectBatch(rays, hits, RayCoherence::Coherent);
-    grid.occludedBatch(rays, blocked, RayCoherence::Coherent);
+    const WrappedGrid& packets = dynamic_cast<const WrappedGridAccelerator&>(grid).grid();
+    packets.intersectPackets(rays, hits);
+    packets.occludedPackets(rays, blocked);
     std::size_t differences = 0;
     for (std::size_t i = 0; i < rays.size(); ++i) {
       Hit single;
