@@ -4,7 +4,6 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 
 #include "accel/grid_homing.h"
 #include "accel/grid_lattice.h"
@@ -50,7 +49,6 @@ class LevelBits {
     const std::size_t i = index(x, y, z);
     return (m_words[i >> 6] >> (i & 63)) & 1u;
   }
-  const glm::ivec3& resolution() const { return m_n; }
   // f(x, y, z) for each set bit, word by word: the cost is the set bits'.
   template <class F>
   void forEachSet(F&& f) const {
