@@ -15,9 +15,9 @@
 // that have not tested it (PacketMailbox). The slice's children are visited
 // by the rays over a cell with occupied cells below it (the occupancy
 // counts), and only by those: the empty-space skip, per ray as in the
-// single-ray walk; levels holding no object only lead to their children. A ray leaves the packet once a
-// slice's entry lies beyond its end (its best hit, for closest hits); the
-// packet ends when no ray is left.
+// single-ray walk; levels holding no object only lead to their children. A
+// ray leaves the packet once a slice's entry lies beyond its end (its best
+// hit, for closest hits); the packet ends when no ray is left.
 //
 // The answer is the single ray's. Both walks test every object a ray can hit
 // before its closest hit, with the same kernels over (tMin, bound); the

@@ -1,7 +1,8 @@
 // The renderer's full passes as a wavefront per tile (issue 12, item 6):
 // instead of one pixel's sample to the end after another, each step's rays
-// of the whole tile go to the structure in one batch, so the grids trace
-// them as coherent packets (wrapped_grid_packets.cpp): the camera rays (in
+// of the whole tile go to the structure in one batch, so a grid can trace
+// them as coherent packets where those pay (wrapped_grid_packets.cpp,
+// packetsPay) and Embree as a coherent stream: the camera rays (in
 // 8x8 blocks, a packet each), then the shadow rays of every hit grouped by
 // light point, then the shading; mirror bounces stay ray by ray.
 //
