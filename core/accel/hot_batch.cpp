@@ -29,21 +29,6 @@ int closestSphereScalar(const HotShape* hot, const ObjectId* ids, int n, const R
   return winner;
 }
 
-int closestTriangleScalar(const HotShape* hot, const ObjectId* ids, int n, const TraceRay& ray, float tMin,
-                          float& best, TriangleHit& hit) {
-  int winner = -1;
-  for (int i = 0; i < n; ++i) {
-    const HotShape& h = hot[ids[i]];
-    TriangleHit th;  // written on some misses too
-    if (intersectTriangle(h.p0, h.p1, h.p2, ray, tMin, best, th)) {
-      best = th.t;
-      hit = th;
-      winner = i;
-    }
-  }
-  return winner;
-}
-
 bool anySphereScalar(const HotShape* hot, const ObjectId* ids, int n, const Ray& ray, float tMin, float tMax) {
   float t;
   for (int i = 0; i < n; ++i)
@@ -61,7 +46,7 @@ bool anyTriangleScalar(const HotShape* hot, const ObjectId* ids, int n, const Tr
   return false;
 }
 
-constexpr HotBatchKernels kScalar{SimdPath::Scalar, closestSphereScalar, closestTriangleScalar, anySphereScalar,
+constexpr HotBatchKernels kScalar{SimdPath::Scalar, closestSphereScalar, closestTriangleOneByOne, anySphereScalar,
                                   anyTriangleScalar};
 struct Lanes4 : lanes_sse2::Lanes {};
 constexpr HotBatchKernels kSse2 = hot_batch_detail::kernelsFor<Lanes4>(SimdPath::Sse2);

@@ -36,6 +36,24 @@ struct HotBatchKernels {
   bool (*anyTriangle)(const HotShape* hot, const ObjectId* ids, int n, const TraceRay& ray, float tMin, float tMax);
 };
 
+// The scalar path's closest triangle, one test after another: the table's
+// entry for SimdPath::Scalar, and inline for the small batches every path
+// tests without the table call (scene_geometry.h).
+inline int closestTriangleOneByOne(const HotShape* hot, const ObjectId* ids, int n, const TraceRay& ray, float tMin,
+                                   float& best, TriangleHit& hit) {
+  int winner = -1;
+  for (int i = 0; i < n; ++i) {
+    const HotShape& h = hot[ids[i]];
+    TriangleHit th;  // written on some misses too
+    if (intersectTriangle(h.p0, h.p1, h.p2, ray, tMin, best, th)) {
+      best = th.t;
+      hit = th;
+      winner = i;
+    }
+  }
+  return winner;
+}
+
 // The table of a path, whether or not this CPU can run it (see cpuHasSimdPath).
 const HotBatchKernels& hotBatchKernels(SimdPath path);
 // The table of activeSimdPath().

@@ -142,22 +142,6 @@ inline int closestSphereInline(const HotShape* hot, const ObjectId* ids, int n, 
   return winner;
 }
 
-// As HotBatchKernels::closestTriangle, one scalar test after another.
-inline int closestTriangleInline(const HotShape* hot, const ObjectId* ids, int n, const TraceRay& ray, float tMin,
-                                 float& best, TriangleHit& hit) {
-  int winner = -1;
-  for (int i = 0; i < n; ++i) {
-    const HotShape& h = hot[ids[i]];
-    TriangleHit th;  // written on some misses too
-    if (intersectTriangle(h.p0, h.p1, h.p2, ray, tMin, best, th)) {
-      best = th.t;
-      hit = th;
-      winner = i;
-    }
-  }
-  return winner;
-}
-
 // The running closest hit of one ray over candidate objects, each tested
 // over (tMin, best so far): the inner step every structure shares. kCount
 // says whether tests are counted (traversal_counters.h).
@@ -232,7 +216,7 @@ class ClosestHitSearch {
     TriangleHit th;
     const int i =
         m_triangleCount <= kInlineTriangles
-            ? closestTriangleInline(m_hot, m_triangles, m_triangleCount, m_ray, m_ray.ray.tMin, m_best, th)
+            ? closestTriangleOneByOne(m_hot, m_triangles, m_triangleCount, m_ray, m_ray.ray.tMin, m_best, th)
             : m_kernels.closestTriangle(m_hot, m_triangles, m_triangleCount, m_ray, m_ray.ray.tMin, m_best, th);
     if (i >= 0) take(Hit{th.t, m_triangles[i], 0, th.u, th.v});
     m_triangleCount = 0;
@@ -300,7 +284,7 @@ class AnyHitSearch {
     if (m_triangleCount <= kInlineTriangles) {
       float best = tMax;
       TriangleHit unused;
-      m_blocked = closestTriangleInline(m_hot, m_triangles, m_triangleCount, m_ray, tMin, best, unused) >= 0;
+      m_blocked = closestTriangleOneByOne(m_hot, m_triangles, m_triangleCount, m_ray, tMin, best, unused) >= 0;
     } else {
       m_blocked = m_kernels.anyTriangle(m_hot, m_triangles, m_triangleCount, m_ray, tMin, tMax);
     }

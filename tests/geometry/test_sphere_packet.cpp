@@ -5,22 +5,17 @@
 // a sphere, tiny spheres far away, huge ones, intervals cutting a sphere).
 #include <catch2/catch.hpp>
 
-#include <bit>
-#include <random>
+#include <algorithm>
+#include <utility>
 #include <vector>
 
-#include <glm/geometric.hpp>
-
-#include "geometry/sphere.h"
 #include "geometry/sphere_packet.h"
+#include "sphere_lane_cases.h"
 
 using namespace hgrid;
+using namespace hgrid::spheretest;
 
 namespace {
-
-struct alignas(16) PackedSphere {
-  float x, y, z, r;
-};
 
 // Every sphere against the rays, four rays at a time (lanes gathered from a
 // packet in a scrambled order, some repeated, then groups of consecutive
@@ -43,19 +38,8 @@ std::size_t compareLanes(const std::vector<PackedSphere>& spheres, const std::ve
           tMax[i] = interval.second;
         }
         const int mask = intersectSphereRays4(packet, lanes, &s.x, tMin, tMax, t);
-        for (int i = 0; i < 4; ++i) {
-          const Ray& ray = rays[first + std::size_t(lanes[i])];
-          float scalarT = 0.0f;
-          const bool scalarHit = intersectSphere(glm::vec3(s.x, s.y, s.z), s.r, ray, tMin[i], tMax[i], scalarT);
-          INFO("sphere (" << s.x << ", " << s.y << ", " << s.z << ") r " << s.r << ", ray from (" << ray.origin.x
-                          << ", " << ray.origin.y << ", " << ray.origin.z << ") along (" << ray.direction.x << ", "
-                          << ray.direction.y << ", " << ray.direction.z << ") in (" << tMin[i] << ", " << tMax[i]
-                          << ")");
-          REQUIRE(bool(mask >> i & 1) == scalarHit);
-          if (!scalarHit) continue;
-          ++hits;
-          CHECK(std::bit_cast<std::uint32_t>(t[i]) == std::bit_cast<std::uint32_t>(scalarT));
-        }
+        for (int i = 0; i < 4; ++i)
+          hits += checkLane(s, rays[first + std::size_t(lanes[i])], tMin[i], tMax[i], mask >> i & 1, t[i]);
       }
     // The groups of four consecutive rays, each over its own interval.
     alignas(16) float tMin[SpherePacketRays::kCapacity], tMax[SpherePacketRays::kCapacity];
@@ -68,26 +52,11 @@ std::size_t compareLanes(const std::vector<PackedSphere>& spheres, const std::ve
       for (int g = 0; g + 4 <= count; g += 4) {
         float t[4];
         const int mask = intersectSphereRayGroup(packet, g, &s.x, tMin, tMax, t);
-        for (int i = 0; i < 4; ++i) {
-          float scalarT = 0.0f;
-          const bool scalarHit = intersectSphere(glm::vec3(s.x, s.y, s.z), s.r, rays[first + std::size_t(g + i)],
-                                                 tMin[g + i], tMax[g + i], scalarT);
-          REQUIRE(bool(mask >> i & 1) == scalarHit);
-          if (!scalarHit) continue;
-          ++hits;
-          CHECK(std::bit_cast<std::uint32_t>(t[i]) == std::bit_cast<std::uint32_t>(scalarT));
-        }
+        for (int i = 0; i < 4; ++i)
+          hits += checkLane(s, rays[first + std::size_t(g + i)], tMin[g + i], tMax[g + i], mask >> i & 1, t[i]);
       }
   }
   return hits;
-}
-
-glm::vec3 randomUnit(std::mt19937_64& rng) {
-  std::normal_distribution<float> n(0.0f, 1.0f);
-  for (;;) {
-    const glm::vec3 v(n(rng), n(rng), n(rng));
-    if (glm::dot(v, v) > 1e-6f) return glm::normalize(v);
-  }
 }
 
 const std::vector<std::pair<float, float>> kIntervals{
@@ -96,33 +65,11 @@ const std::vector<std::pair<float, float>> kIntervals{
 }  // namespace
 
 TEST_CASE("sphere packet: random spheres and rays, lane for lane as the scalar test", "[geometry][sphere][simd]") {
-  std::mt19937_64 rng(401);
-  std::uniform_real_distribution<float> u(-10.0f, 10.0f), radius(0.01f, 3.0f);
-  std::vector<PackedSphere> spheres;
-  for (int i = 0; i < 48; ++i) spheres.push_back({u(rng), u(rng), u(rng), radius(rng)});
-  std::vector<Ray> rays;
-  for (int i = 0; i < 300; ++i) {
-    // Half the rays aimed at a sphere (its centre nudged), half anywhere;
-    // some with unnormalised directions.
-    const glm::vec3 origin(u(rng), u(rng), u(rng));
-    const PackedSphere& s = spheres[std::size_t(i) % spheres.size()];
-    glm::vec3 d = i % 2 ? randomUnit(rng) : glm::vec3(s.x, s.y, s.z) + 0.5f * s.r * randomUnit(rng) - origin;
-    if (i % 3 == 0) d *= 7.5f;
-    rays.push_back({origin, d});
-  }
-  CHECK(compareLanes(spheres, rays, kIntervals) > 300);
+  const SphereRayCase c = randomSphereCase(401, 48, 300);
+  CHECK(compareLanes(c.spheres, c.rays, kIntervals) > 300);
 }
 
 TEST_CASE("sphere packet: hard cases, lane for lane as the scalar test", "[geometry][sphere][simd][numerics]") {
-  const std::vector<PackedSphere> spheres{
-      {0, 1, 5, 1},        {0, 1.0000001f, 5, 1}, {0, 0.9999999f, 5, 1}, {0, 0, 0, 1},
-      {0, 0, -1, 1},       {0.2f, 0.1f, 0, 3},    {1e5f, 0, 0, 1e-2f},   {0, 0.009f, 1e5f, 1e-2f},
-      {0, 0, 1e6f, 5e5f},  {0, 0, -5, 1},         {3e-3f, 0, 4, 1e-3f},  {0, 0, 2, 1e-30f},
-  };
-  std::vector<Ray> rays{{{0, 0, 0}, {0, 0, 1}},      {{0, 0, 0}, {1, 0, 0}},      {{0, 0, 0}, {0, 0, -1}},
-                        {{0, 0, 0}, {0, 1, 0}},      {{0, 0, -1e-7f}, {0, 0, 1}}, {{0, 0.009f, 0}, {1, 0, 0}},
-                        {{0, 0, 0}, {1e-20f, 0, 1}}, {{0, 0, 0}, {0, 1e-3f, 1}},  {{0, 2, 0}, {0, 0, 1}}};
-  std::mt19937_64 rng(402);
-  for (int i = 0; i < 150; ++i) rays.push_back({{0, 0, 0}, randomUnit(rng)});
-  CHECK(compareLanes(spheres, rays, kIntervals) > 20);
+  const SphereRayCase c = hardSphereCase(402, 150);
+  CHECK(compareLanes(c.spheres, c.rays, kIntervals) > 20);
 }
