@@ -16,15 +16,21 @@ add_compile_options(-ffp-contract=off)
 
 option(HGRID_BUILD_TESTS "Build the Catch2 tests" ON)
 option(HGRID_WERROR "Treat warnings as errors" OFF)
-# A sanitizer for every target: empty, or "thread" (ThreadSanitizer, run by
-# .ci/bootstrap test on the session tests; suppressions in .ci/tsan.supp).
-set(HGRID_SANITIZE "" CACHE STRING "Sanitizer for every target: empty or thread")
-set_property(CACHE HGRID_SANITIZE PROPERTY STRINGS "" thread)
+# A sanitizer for every target: empty; "address" (AddressSanitizer with
+# UndefinedBehaviorSanitizer, any report fatal), which .ci/bootstrap test runs
+# the whole suite under; or "thread" (ThreadSanitizer, run by .ci/bootstrap
+# test on the session tests; suppressions in .ci/tsan.supp). Both turn
+# HGRID_DCHECK on (core/base/check.h).
+set(HGRID_SANITIZE "" CACHE STRING "Sanitizer for every target: empty, address or thread")
+set_property(CACHE HGRID_SANITIZE PROPERTY STRINGS "" address thread)
 if(HGRID_SANITIZE STREQUAL "thread")
   add_compile_options(-fsanitize=thread -g -O2)
   add_link_options(-fsanitize=thread)
+elseif(HGRID_SANITIZE STREQUAL "address")
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g -O1)
+  add_link_options(-fsanitize=address,undefined)
 elseif(NOT HGRID_SANITIZE STREQUAL "")
-  message(FATAL_ERROR "HGRID_SANITIZE: expected empty or thread, got '${HGRID_SANITIZE}'")
+  message(FATAL_ERROR "HGRID_SANITIZE: expected empty, address or thread, got '${HGRID_SANITIZE}'")
 endif()
 
 # Warnings live in one INTERFACE target that every target links privately.

@@ -15,6 +15,7 @@
 #include "accel/hit_check.h"
 #include "accel/random_edits.h"
 #include "accel/ray_families.h"
+#include "base/check.h"
 #include "cli_args.h"
 #include "geometry/input_check.h"
 #include "rays_file.h"
@@ -268,6 +269,16 @@ int check(const CheckOptions& o) {
                 << " rays count as mismatches\n";
       continue;
     }
+    // The structure's own promises (its lists, counts and bounds) first: a
+    // broken one fails the structure whatever its hits.
+    try {
+      c.accel->verify();
+    } catch (const CheckFailure& broken) {
+      totalMismatches += rays.size();
+      std::cout << accelName(c.kind) << ": BROKEN (" << broken.what() << "): all " << rays.size()
+                << " rays count as mismatches\n";
+      continue;
+    }
     const auto start = std::chrono::steady_clock::now();
     const Tolerance tolerance = toleranceBetween(o.oracle, c.kind);
     const CheckReport r =
@@ -301,7 +312,9 @@ void printCheckUsage(std::ostream& out) {
          "  Fires random, camera (" << kCameraRaysPerAxis << "x" << kCameraRaysPerAxis
       << ") and hard-case rays, optionally after random\n"
          "  edits, and compares each structure's hits with the oracle's. The last line is\n"
-         "  'checked R rays on A: M mismatches', R and M summed over the structures;\n"
+         "  'checked R rays on A: M mismatches', R and M summed over the structures\n"
+         "  (a structure that fails to build or whose invariants are broken counts\n"
+         "  every ray);\n"
          "  exit 0 when M = 0, 1 when not, 2 on bad arguments or input.\n"
          "options:\n";
   printOptions(out, kOptions);

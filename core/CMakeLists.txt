@@ -1,6 +1,7 @@
 # hgrid_core: the engine, C++20 and no Qt. Layers point one way:
-# math <- geometry <- accel <- scene <- io.
+# base <- math <- geometry <- accel <- scene <- io.
 add_library(hgrid_core STATIC
+  base/check.cpp
   math/aabb.cpp
   geometry/sphere.cpp
   geometry/triangle.cpp
@@ -61,6 +62,12 @@ add_library(hgrid_core STATIC
 find_package(OpenMesh REQUIRED)
 find_package(PNG REQUIRED)
 target_include_directories(hgrid_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# HGRID_DCHECK (base/check.h) is on by default in Debug and sanitizer builds.
+if(NOT HGRID_SANITIZE STREQUAL "")
+  target_compile_definitions(hgrid_core PRIVATE HGRID_DCHECKS_DEFAULT_ON)
+else()
+  target_compile_definitions(hgrid_core PRIVATE $<$<CONFIG:Debug>:HGRID_DCHECKS_DEFAULT_ON>)
+endif()
 target_link_libraries(hgrid_core
   PUBLIC glm::glm TBB::tbb
   PRIVATE embree assimp::assimp nlohmann_json::nlohmann_json OpenMeshCore PNG::PNG hgrid_warnings)

@@ -16,6 +16,7 @@ add_executable(hgrid_core_tests
   accel/test_dynamic.cpp
   accel/test_cell_lists.cpp
   accel/test_cell_occupancy.cpp
+  accel/test_invariants.cpp
   accel/test_hard_cases.cpp
   accel/test_grid_lattice.cpp
   accel/test_static_grid.cpp

@@ -1,7 +1,6 @@
 #include "accel/accelerator.h"
 
 #include <array>
-#include <cassert>
 #include <stdexcept>
 
 #include "accel/brute_force.h"
@@ -10,6 +9,7 @@
 #include "accel/hierarchical_grid.h"
 #include "accel/interactive_grid.h"
 #include "accel/static_grid.h"
+#include "base/check.h"
 
 namespace hgrid {
 
@@ -25,7 +25,7 @@ constexpr std::array<std::pair<AccelKind, std::string_view>, 6> kNames{{
 }  // namespace
 
 void Accelerator::intersectBatch(std::span<const Ray> rays, std::span<Hit> hits, RayCoherence) const {
-  assert(hits.size() == rays.size());
+  HGRID_CHECK(hits.size() == rays.size(), hits.size() << " hits for " << rays.size() << " rays");
   for (std::size_t i = 0; i < rays.size(); ++i) {
     Hit hit;
     if (!intersect(rays[i], hit)) hit = Hit{};
@@ -34,7 +34,7 @@ void Accelerator::intersectBatch(std::span<const Ray> rays, std::span<Hit> hits,
 }
 
 void Accelerator::occludedBatch(std::span<const Ray> rays, std::span<std::uint8_t> blocked, RayCoherence) const {
-  assert(blocked.size() == rays.size());
+  HGRID_CHECK(blocked.size() == rays.size(), blocked.size() << " answers for " << rays.size() << " rays");
   for (std::size_t i = 0; i < rays.size(); ++i) blocked[i] = std::uint8_t(occluded(rays[i]));
 }
 

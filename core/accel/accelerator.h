@@ -120,6 +120,11 @@ class Accelerator {
     (void)selected;
     return std::nullopt;
   }
+  // Recount what the structure promises after commit() (its lists, counts
+  // and bounds against the geometry it was given) and throw CheckFailure
+  // (base/check.h) naming the first broken promise. O(size): for tests,
+  // `hgrid check` after each edit, and HGRID_DCHECK at commit.
+  virtual void verify() const {}
 };
 
 std::unique_ptr<Accelerator> makeAccelerator(AccelKind kind, const AccelSettings& settings = {});

@@ -1,6 +1,6 @@
 #include "accel/bvh.h"
 
-#include <cassert>
+#include "base/check.h"
 
 namespace hgrid {
 
@@ -24,14 +24,14 @@ void Bvh::ensureId(ObjectId id) {
 
 void Bvh::insert(ObjectId id) {
   ensureId(id);
-  assert(m_slotOf[id] == kNoSlot && "insert of an object already in the BVH");
+  HGRID_CHECK(m_slotOf[id] == kNoSlot, "insert of object " << id << ", already in the BVH");
   m_slotOf[id] = kPendingSlot;
   m_pending.push_back(id);
   ++m_pendingCount;
 }
 
 void Bvh::remove(ObjectId id) {
-  assert(id < m_slotOf.size() && m_slotOf[id] != kNoSlot && "remove of an object not in the BVH");
+  HGRID_CHECK(id < m_slotOf.size() && m_slotOf[id] != kNoSlot, "remove of object " << id << ", not in the BVH");
   const std::uint32_t slot = m_slotOf[id];
   m_slotOf[id] = kNoSlot;
   if (slot == kPendingSlot) {
@@ -48,7 +48,7 @@ void Bvh::remove(ObjectId id) {
 }
 
 void Bvh::update(ObjectId id) {
-  assert(id < m_slotOf.size() && m_slotOf[id] != kNoSlot && "update of an object not in the BVH");
+  HGRID_CHECK(id < m_slotOf.size() && m_slotOf[id] != kNoSlot, "update of object " << id << ", not in the BVH");
   const std::uint32_t slot = m_slotOf[id];
   if (slot == kPendingSlot) return;  // the rebuild reads its box then
   m_slotBox[slot] = m_geometry->bounds(id);
@@ -56,6 +56,12 @@ void Bvh::update(ObjectId id) {
 }
 
 void Bvh::commit() {
+  commitEdits();
+  // With HGRID_DCHECK on (tests, Debug, sanitizers), check the result.
+  if (debugChecksEnabled()) verify();
+}
+
+void Bvh::commitEdits() {
   const bool tooManyDead = 4 * (m_slotObject.size() - m_liveSlots) > m_slotObject.size();
   if (m_pendingCount > 0 || tooManyDead) {
     rebuild();
@@ -137,6 +143,23 @@ AccelStats Bvh::stats() const {
                   m_pending.capacity() * sizeof(ObjectId);
   s.rebuilds = m_rebuilds;
   return s;
+}
+
+void Bvh::verify() const {
+  if (m_geometry == nullptr) return;
+  HGRID_CHECK(m_pendingCount == 0, m_pendingCount << " inserts wait for commit()");
+  std::size_t live = 0;
+  for (std::uint32_t slot = 0; slot < m_slotObject.size(); ++slot) {
+    const ObjectId id = m_slotObject[slot];
+    if (id == kInvalidObject) continue;
+    ++live;
+    HGRID_CHECK(id < m_slotOf.size() && m_slotOf[id] == slot, "slot " << slot << " holds object " << id << ", which points elsewhere");
+    HGRID_CHECK(m_geometry->alive(id), "slot " << slot << " holds removed object " << id);
+    HGRID_CHECK(m_slotBox[slot].contains(m_geometry->bounds(id)), "slot " << slot << "'s box is stale for object " << id);
+  }
+  HGRID_CHECK(live == m_liveSlots && live == m_geometry->liveCount(),
+              live << " objects in slots, " << m_liveSlots << " counted, " << m_geometry->liveCount() << " live");
+  if (!m_needRefit) m_tree.verify(m_slotBox);
 }
 
 }  // namespace hgrid

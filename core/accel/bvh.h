@@ -33,12 +33,16 @@ class Bvh final : public Accelerator {
   bool intersect(const Ray& ray, Hit& hit, TraversalCounters* counters = nullptr) const override;
   bool occluded(const Ray& ray) const override;
   AccelStats stats() const override;
+  // The tree's boxes contain the live objects' current bounds; the slots
+  // and the id table agree.
+  void verify() const override;
 
  private:
   // m_slotOf values other than a slot index.
   static constexpr std::uint32_t kNoSlot = ~0u;           // not in the structure
   static constexpr std::uint32_t kPendingSlot = ~0u - 1;  // inserted, waits for the next rebuild
 
+  void commitEdits();  // commit() but the check
   void rebuild();
   void ensureId(ObjectId id);
 

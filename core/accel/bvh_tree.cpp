@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <array>
-#include <cassert>
 #include <numeric>
+#include <vector>
+
+#include "base/check.h"
 
 namespace hgrid {
 
@@ -135,6 +137,30 @@ float BvhTree::sahCost() const {
     cost += double(node.bounds.surfaceArea()) * (node.isLeaf() ? double(node.count) : double(kTraversalCost));
   }
   return float(cost);
+}
+
+void BvhTree::verify(std::span<const Aabb> boxes) const {
+  const auto within = [](const Aabb& inner, const Aabb& outer) { return inner.isEmpty() || outer.contains(inner); };
+  std::vector<std::uint8_t> seen(boxes.size(), 0);
+  for (std::size_t n = 0; n < m_nodes.size(); ++n) {
+    const BvhNode& node = m_nodes[n];
+    if (node.isLeaf()) {
+      HGRID_CHECK(std::size_t(node.first) + node.count <= m_primIndices.size(), "leaf " << n << " runs past the primitives");
+      for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
+        const std::uint32_t prim = m_primIndices[i];
+        HGRID_CHECK(prim < boxes.size() && !seen[prim], "primitive " << prim << " of leaf " << n << " unknown or in two leaves");
+        seen[prim] = 1;
+        HGRID_CHECK(within(boxes[prim], node.bounds), "leaf " << n << "'s box does not contain primitive " << prim);
+      }
+      continue;
+    }
+    HGRID_CHECK(n + 1 < m_nodes.size() && node.first > n + 1 && node.first < m_nodes.size(),
+                "inner node " << n << " has children out of order");
+    for (const std::size_t child : {n + 1, std::size_t(node.first)})
+      HGRID_CHECK(within(m_nodes[child].bounds, node.bounds), "node " << n << "'s box does not contain child " << child);
+  }
+  for (std::size_t prim = 0; prim < boxes.size(); ++prim)
+    HGRID_CHECK(seen[prim] || m_nodes.empty(), "primitive " << prim << " is in no leaf");
 }
 
 }  // namespace hgrid

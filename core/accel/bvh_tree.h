@@ -42,6 +42,11 @@ class BvhTree {
   // every node on its path and the root too, shows as a jump. Refitting after
   // many moves makes it grow; the world BVH rebuilds when it has.
   float sahCost() const;
+  // Throws CheckFailure (base/check.h) unless every node's box contains its
+  // children's boxes and every leaf's box the boxes of its primitives, and
+  // every primitive is in exactly one leaf. O(nodes). An empty box is
+  // contained anywhere.
+  void verify(std::span<const Aabb> boxes) const;
 
   bool empty() const { return m_nodes.empty(); }
   const Aabb& bounds() const { return m_nodes.front().bounds; }

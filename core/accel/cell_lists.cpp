@@ -74,4 +74,38 @@ void CellLists::setOutside(ObjectId id, bool outside) {
   for (const CellRef& ref : m_refs[id]) m_cells.data(ref.cell)[ref.slot].outside = outside ? 1u : 0u;
 }
 
+void CellLists::verify() const {
+  std::uint64_t entries = 0;
+  for (std::uint32_t c = 0; c < m_cells.arrayCount(); ++c) {
+    const std::span<const CellEntry> cell = m_cells[c];
+    entries += cell.size();
+    for (std::uint32_t slot = 0; slot < cell.size(); ++slot) {
+      const CellEntry& entry = cell[slot];
+      HGRID_CHECK(entry.id < m_refs.arrayCount() && entry.refIndex < m_refs.size(entry.id),
+                  "cell " << c << " slot " << slot << ": object " << entry.id << " has no back-reference "
+                          << entry.refIndex);
+      const CellRef ref = m_refs[entry.id][entry.refIndex];
+      HGRID_CHECK(ref.cell == c && ref.slot == slot, "cell " << c << " slot " << slot << ": object " << entry.id
+                                                              << "'s back-reference says cell " << ref.cell
+                                                              << " slot " << ref.slot);
+    }
+  }
+  std::uint64_t refs = 0;
+  for (ObjectId id = 0; id < m_refs.arrayCount(); ++id) {
+    const std::span<const CellRef> places = m_refs[id];
+    refs += places.size();
+    for (std::size_t k = 0; k < places.size(); ++k) {
+      const CellRef ref = places[k];
+      HGRID_CHECK(ref.cell < m_cells.arrayCount() && ref.slot < m_cells.size(ref.cell) &&
+                      m_cells[ref.cell][ref.slot].id == id && m_cells[ref.cell][ref.slot].refIndex == k,
+                  "object " << id << "'s back-reference " << k << " (cell " << ref.cell << " slot " << ref.slot
+                            << ") does not point at its entry");
+      for (std::size_t j = 0; j < k; ++j)
+        HGRID_CHECK(places[j].cell != ref.cell, "object " << id << " is twice in cell " << ref.cell);
+    }
+  }
+  HGRID_CHECK(entries == refs && refs == m_references,
+              entries << " entries, " << refs << " back-references, " << m_references << " counted");
+}
+
 }  // namespace hgrid

@@ -16,12 +16,12 @@
 #pragma once
 
 #include <array>
-#include <cassert>
 #include <cstdint>
 #include <span>
 #include <type_traits>
 #include <vector>
 
+#include "base/check.h"
 #include "geometry/hit.h"
 
 namespace hgrid {
@@ -75,7 +75,7 @@ class PooledArrays {
     return index;
   }
   void popBack(std::uint32_t a) {
-    assert(m_spans[a].count > 0);
+    HGRID_DCHECK(m_spans[a].count > 0, "pop from empty array " << a);
     --m_spans[a].count;
   }
   void clear(std::uint32_t a) { m_spans[a].count = 0; }
@@ -147,6 +147,10 @@ class CellLists {
   std::size_t cellsOf(ObjectId id) const { return id < m_refs.arrayCount() ? m_refs.size(id) : 0; }
   std::uint64_t references() const { return m_references; }
   std::uint64_t memoryBytes() const { return m_cells.memoryBytes() + m_refs.memoryBytes(); }
+  // Throws CheckFailure unless every entry and its object's back-reference
+  // point at each other, no object is twice in a cell, and the reference
+  // count is the number of entries. O(entries).
+  void verify() const;
 
  private:
   PooledArrays<CellEntry> m_cells;  // per cell
@@ -161,7 +165,8 @@ void CellLists::removeAll(ObjectId id, Emptied&& emptied) {
   for (const CellRef& ref : refs) {
     CellEntry* entries = m_cells.data(ref.cell);
     const std::uint32_t last = m_cells.size(ref.cell) - 1;
-    assert(ref.slot <= last && entries[ref.slot].id == id);
+    HGRID_DCHECK(ref.slot <= last && entries[ref.slot].id == id,
+                 "object " << id << "'s back-reference to cell " << ref.cell << " slot " << ref.slot << " is stale");
     // Swap-remove, and point the moved entry's object at its new slot (when
     // the moved entry is id's own, that rewrites the slot it already has).
     const CellEntry moved = entries[last];

@@ -1,7 +1,8 @@
 #include "accel/cell_occupancy.h"
 
 #include <bit>
-#include <cassert>
+
+#include "base/check.h"
 
 namespace hgrid {
 
@@ -42,8 +43,9 @@ void CellOccupancy::countAncestors(std::uint32_t cell, std::int32_t delta) {
     y >>= shift;
     z >>= shift;
     const Packing& parent = m_packing[up];
-    assert(x < std::uint32_t(m_levels[up].resolution.x) && y < std::uint32_t(m_levels[up].resolution.y) &&
-           z < std::uint32_t(m_levels[up].resolution.z));
+    HGRID_DCHECK(x < std::uint32_t(m_levels[up].resolution.x) && y < std::uint32_t(m_levels[up].resolution.y) &&
+                   z < std::uint32_t(m_levels[up].resolution.z),
+               "parent cell (" << x << ", " << y << ", " << z << ") outside level " << up);
     m_below[parent.belowStart + ((z << parent.bitsXY) | (y << parent.bitsX) | x)] += std::uint32_t(delta);
   }
 }

@@ -25,6 +25,8 @@
 
 #include <glm/vec3.hpp>
 
+#include "base/check.h"
+
 namespace hgrid {
 
 class CellOccupancy {
@@ -69,6 +71,12 @@ class CellOccupancy {
   std::uint32_t occupiedBelow(std::uint32_t cell) const { return m_below[cell - m_levels[1].start]; }
   bool hasCountsAbove() const { return m_levels.size() > 1; }
 
+  // Throws CheckFailure unless, once flushed, a cell's bit is set exactly
+  // when !isEmpty(cell), and each count above the leaves equals a recount of
+  // the set bits below it. O(cells x levels).
+  template <class IsEmpty>
+  void verify(IsEmpty&& isEmpty) const;
+
   std::uint64_t memoryBytes() const {
     return m_words.capacity() * sizeof(std::uint64_t) + m_below.capacity() * sizeof(std::uint32_t) +
            m_emptied.capacity() * sizeof(std::uint32_t);
@@ -93,5 +101,35 @@ class CellOccupancy {
   std::vector<std::uint32_t> m_below;  // cells of levels >= 1
   std::vector<std::uint32_t> m_emptied;  // cells to clear at the next flush, if still empty
 };
+
+template <class IsEmpty>
+void CellOccupancy::verify(IsEmpty&& isEmpty) const {
+  HGRID_CHECK(m_emptied.empty(), m_emptied.size() << " emptied cells wait for a flush");
+  const std::uint32_t cells = m_levels.empty() ? 0 : std::uint32_t(m_words.size() * 64);
+  std::vector<std::uint32_t> below(m_below.size(), 0);
+  for (std::size_t l = 0; l < m_levels.size(); ++l) {
+    const glm::ivec3& n = m_levels[l].resolution;
+    const std::uint32_t count = std::uint32_t(n.x) * std::uint32_t(n.y) * std::uint32_t(n.z);
+    for (std::uint32_t i = 0; i < count; ++i) {
+      const std::uint32_t cell = m_levels[l].start + i;
+      HGRID_CHECK(cell < cells, "cell " << cell << " of level " << l << " has no bit");
+      HGRID_CHECK(test(cell) == !isEmpty(cell), "cell " << cell << " of level " << l << ": bit " << test(cell)
+                                                           << " but the list is " << (isEmpty(cell) ? "empty" : "not empty"));
+      if (!test(cell) || !hasCountsAbove()) continue;
+      // Every ancestor, as countAncestors counts it.
+      std::uint32_t x = i % std::uint32_t(n.x), y = i / std::uint32_t(n.x) % std::uint32_t(n.y),
+                    z = i / (std::uint32_t(n.x) * std::uint32_t(n.y));
+      for (std::size_t up = l + 1; up < m_levels.size(); ++up) {
+        x >>= m_shift;
+        y >>= m_shift;
+        z >>= m_shift;
+        const Packing& parent = m_packing[up];
+        ++below[parent.belowStart + ((z << parent.bitsXY) | (y << parent.bitsX) | x)];
+      }
+    }
+  }
+  for (std::size_t k = 0; k < below.size(); ++k)
+    HGRID_CHECK(below[k] == m_below[k], "occupied count " << k << " is " << m_below[k] << ", a recount gives " << below[k]);
+}
 
 }  // namespace hgrid

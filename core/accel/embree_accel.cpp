@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cassert>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -12,6 +11,8 @@
 #include <embree3/rtcore.h>
 #include <glm/common.hpp>
 #include <tbb/parallel_for.h>
+
+#include "base/check.h"
 
 namespace hgrid {
 
@@ -270,19 +271,19 @@ void EmbreeAccel::build(const SceneGeometry& geometry) {
 
 void EmbreeAccel::insert(ObjectId id) {
   if (id >= m_entries.size()) m_entries.resize(std::size_t(id) + 1);
-  assert(!m_entries[id].present && "insert of an object already in the Embree scene");
+  HGRID_CHECK(!m_entries[id].present, "insert of object " << id << ", already in the Embree scene");
   addEntry(id);
   ++m_liveCount;
 }
 
 void EmbreeAccel::remove(ObjectId id) {
-  assert(id < m_entries.size() && m_entries[id].present && "remove of an object not in the Embree scene");
+  HGRID_CHECK(id < m_entries.size() && m_entries[id].present, "remove of object " << id << ", not in the Embree scene");
   removeEntry(id);
   --m_liveCount;
 }
 
 void EmbreeAccel::update(ObjectId id) {
-  assert(id < m_entries.size() && m_entries[id].present && "update of an object not in the Embree scene");
+  HGRID_CHECK(id < m_entries.size() && m_entries[id].present, "update of object " << id << ", not in the Embree scene");
   Entry& e = m_entries[id];
   const Shape& shape = m_geometry->shape(id);
   if (ShapeKind(shape.index()) != e.kind) {
@@ -372,7 +373,7 @@ RTCScene EmbreeAccel::acquireBlas(const MeshBlasPtr& mesh) {
 
 void EmbreeAccel::releaseBlas(const MeshBlas* mesh) {
   const auto it = m_blas.find(mesh);
-  assert(it != m_blas.end() && it->second.users > 0);
+  HGRID_CHECK(it != m_blas.end() && it->second.users > 0, "release of a mesh BLAS nobody holds");
   if (--it->second.users > 0) return;
   rtcReleaseScene(it->second.scene);  // instances referencing it are already detached
   m_blas.erase(it);
@@ -587,7 +588,7 @@ bool EmbreeAccel::occluded(const Ray& r) const {
 }
 
 void EmbreeAccel::intersectBatch(std::span<const Ray> rays, std::span<Hit> hits, RayCoherence coherence) const {
-  assert(hits.size() == rays.size());
+  HGRID_CHECK(hits.size() == rays.size(), hits.size() << " hits for " << rays.size() << " rays");
   if (!tracesStreams()) {
     Accelerator::intersectBatch(rays, hits, coherence);
     return;
@@ -623,7 +624,7 @@ void EmbreeAccel::intersectBatch(std::span<const Ray> rays, std::span<Hit> hits,
 
 void EmbreeAccel::occludedBatch(std::span<const Ray> rays, std::span<std::uint8_t> blocked,
                                 RayCoherence coherence) const {
-  assert(blocked.size() == rays.size());
+  HGRID_CHECK(blocked.size() == rays.size(), blocked.size() << " answers for " << rays.size() << " rays");
   if (!tracesStreams()) {
     Accelerator::occludedBatch(rays, blocked, coherence);
     return;
@@ -661,6 +662,23 @@ AccelStats EmbreeAccel::stats() const {
   const std::int64_t embreeBytes = m_embreeBytes.load(std::memory_order_relaxed);
   s.memoryBytes = std::uint64_t(embreeBytes > 0 ? embreeBytes : 0) + hostBytes();
   return s;
+}
+
+void EmbreeAccel::verify() const {
+  if (m_geometry == nullptr) return;
+  std::size_t present = 0;
+  for (ObjectId id = 0; id < m_entries.size(); ++id) {
+    const Entry& entry = m_entries[id];
+    if (!entry.present) continue;
+    ++present;
+    HGRID_CHECK(m_geometry->alive(id), "the Embree scene holds removed object " << id);
+    HGRID_CHECK(entry.kind == m_geometry->kind(id), "object " << id << "'s entry has a stale kind");
+    if (instanced(entry.kind))
+      HGRID_CHECK(entry.slot < m_instances.size() && m_instances[entry.slot].object == id,
+                  "object " << id << "'s instance slot " << entry.slot << " names another object");
+  }
+  HGRID_CHECK(present == m_liveCount && present == m_geometry->liveCount(),
+              present << " objects present, " << m_liveCount << " counted, " << m_geometry->liveCount() << " live");
 }
 
 }  // namespace hgrid

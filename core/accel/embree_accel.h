@@ -111,6 +111,8 @@ class EmbreeAccel final : public Accelerator {
   void occludedBatch(std::span<const Ray> rays, std::span<std::uint8_t> blocked,
                      RayCoherence coherence) const override;
   AccelStats stats() const override;
+  // Every live object present once, each instance naming its object.
+  void verify() const override;
 
   EmbreeMode mode() const { return m_mode; }
   EmbreeBuild buildKind() const { return m_build; }

@@ -1,6 +1,5 @@
 #include "accel/scene_geometry.h"
 
-#include <cassert>
 #include <cmath>
 #include <stdexcept>
 #include <string>

@@ -1,7 +1,8 @@
 #include "accel/wide_bvh.h"
 
 #include <algorithm>
-#include <cassert>
+
+#include "base/check.h"
 
 namespace hgrid {
 
@@ -87,7 +88,7 @@ int WideBvh::depth() const {
     deepest = std::max(deepest, d[k]);
     for (int i = 0; i < m_nodes[k].childCount; ++i)
       if (!m_nodes[k].isLeaf(i)) {
-        assert(m_nodes[k].child[i] > k);
+        HGRID_DCHECK(m_nodes[k].child[i] > k, "node " << k << " points back at node " << m_nodes[k].child[i]);
         d[m_nodes[k].child[i]] = d[k] + 1;
       }
   }

@@ -12,6 +12,7 @@
 #include "accel/grid_dda.h"
 #include "accel/grid_overlay.h"
 #include "accel/ray_mailbox.h"
+#include "base/check.h"
 
 namespace hgrid {
 
@@ -217,6 +218,62 @@ void WrappedGrid::unplace(ObjectId id) {
   m_homeRange[id] = {};
   m_outside[id] = 0;
   --m_objectCount;
+}
+
+void WrappedGrid::verify() const {
+  m_cells.verify();
+  if (!m_hasLattice) {
+    HGRID_CHECK(m_objectCount == 0, m_objectCount << " objects and no lattice");
+    return;
+  }
+  m_occupied.verify([&](std::uint32_t cell) { return m_cells.cell(cell).empty(); });
+  const std::size_t levels = m_levels.size();
+  std::vector<std::uint64_t> objects(levels, 0), occupied(levels, 0), references(levels, 0);
+  std::size_t held = 0;
+  std::vector<std::uint32_t> expected, actual;
+  for (ObjectId id = 0; id < m_home.size(); ++id) {
+    if (m_home[id] < 0) {
+      HGRID_CHECK(m_cells.cellsOf(id) == 0, "object " << id << " is not held but has " << m_cells.cellsOf(id) << " entries");
+      continue;
+    }
+    ++held;
+    HGRID_CHECK(m_geometry->alive(id), "the grid holds removed object " << id);
+    const Placement at = locate(id);
+    HGRID_CHECK(at.level == m_home[id] && sameRange(at.range, m_homeRange[id]) && at.outside == bool(m_outside[id]),
+                "object " << id << " is at level " << int(m_home[id]) << ", its bounds say level " << at.level
+                          << (at.outside == bool(m_outside[id]) ? "" : ", and its outside tag is stale"));
+    HGRID_CHECK(at.leafRange.isEmpty() || m_logical.contains(at.leafRange),
+                "the logical box does not contain object " << id);
+    ++objects[std::size_t(at.level)];
+    expected.clear();
+    forEachPhysicalCell(at.level, at.range, [&](std::uint32_t cell) { expected.push_back(cell); });
+    actual.clear();
+    for (const CellRef& ref : m_cells.refsOf(id)) {
+      actual.push_back(ref.cell);
+      HGRID_CHECK(m_cells.cell(ref.cell)[ref.slot].outside == m_outside[id],
+                  "object " << id << "'s entry in cell " << ref.cell << " has a stale outside tag");
+    }
+    std::ranges::sort(expected);
+    std::ranges::sort(actual);
+    HGRID_CHECK(expected == actual, "object " << id << " is in " << actual.size() << " cells, its range has "
+                                              << expected.size() << " (or other ones)");
+  }
+  HGRID_CHECK(held == m_objectCount && held == m_geometry->liveCount(),
+              held << " objects held, " << m_objectCount << " counted, " << m_geometry->liveCount() << " live");
+  int top = -1;
+  for (std::size_t l = 0; l < levels; ++l) {
+    for (std::uint32_t c = m_levelStart[l]; c < m_levelStart[l + 1]; ++c) {
+      occupied[l] += !m_cells.cell(c).empty();
+      references[l] += m_cells.cell(c).size();
+    }
+    HGRID_CHECK(objects[l] == m_levelObjects[l] && occupied[l] == m_levelOccupied[l] &&
+                    references[l] == m_levelReferences[l],
+                "level " << l << " counts " << m_levelObjects[l] << " objects, " << m_levelOccupied[l]
+                         << " occupied cells, " << m_levelReferences[l] << " entries; a recount gives " << objects[l]
+                         << ", " << occupied[l] << ", " << references[l]);
+    if (objects[l] != 0) top = int(l);
+  }
+  HGRID_CHECK(top == m_topOccupied, "the top occupied level is " << m_topOccupied << ", a recount gives " << top);
 }
 
 double WrappedGrid::logicalOverPhysicalDiagonal() const {

@@ -43,6 +43,7 @@
 #include "accel/grid_lattice.h"
 #include "accel/grid_packet.h"
 #include "accel/level_cell_index.h"
+#include "base/check.h"
 
 namespace hgrid {
 
@@ -75,7 +76,11 @@ class WrappedGrid {
   void insert(ObjectId id);
   void remove(ObjectId id);
   void update(ObjectId id);
-  void commit() { flushEmptied(); }
+  // With HGRID_DCHECK on (tests, Debug, sanitizers), also verify().
+  void commit() {
+    flushEmptied();
+    if (debugChecksEnabled()) verify();
+  }
 
   bool intersect(const Ray& ray, Hit& hit, TraversalCounters* counters) const;
   bool occluded(const Ray& ray) const;
@@ -87,6 +92,10 @@ class WrappedGrid {
   // (wrapped_grid_packets.cpp says when, and why).
   bool packetsPay() const;
   AccelStats stats() const;  // O(cells): counts the lists afresh
+  // Accelerator::verify: the lists and their back-references, the occupancy
+  // bits and counts, the per-level counts, and every object at the level
+  // and in exactly the cells its current bounds give it.
+  void verify() const;
   std::vector<LevelStats> levelStats() const;  // O(levels): from the counts kept per level
   std::uint64_t lastInsertCellCount() const { return m_lastInsertCells; }
   // Accelerator::overlay: the occupied cells of every level and the physical
@@ -207,6 +216,7 @@ class WrappedGridAccelerator : public Accelerator {
       Accelerator::occludedBatch(rays, blocked, coherence);
   }
   AccelStats stats() const override { return m_grid.stats(); }
+  void verify() const override { m_grid.verify(); }
   std::vector<LevelStats> levelStats() const override { return m_grid.levelStats(); }
   std::uint64_t lastInsertCellCount() const override { return m_grid.lastInsertCellCount(); }
   float logicalOverPhysicalDiagonal() const override { return float(m_grid.logicalOverPhysicalDiagonal()); }

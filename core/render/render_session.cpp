@@ -13,6 +13,7 @@
 
 #include <tbb/task_arena.h>
 
+#include "base/check.h"
 #include "render/background_rebuild.h"
 #include "render/pinhole_camera.h"
 #include "render/session_world.h"
@@ -203,7 +204,15 @@ void RenderSession::Worker::run() {
       std::unique_lock lock(m_mutex);
       while (!m_stop && m_queue.empty() && m_quickPicks.empty() && !hasWork()) {
         m_isIdle = !m_rebuild.running();  // a running rebuild wakes the worker when built
-        if (m_isIdle) m_idle.notify_all();
+        if (m_isIdle) {
+          // Every edit posted has been taken and counted once.
+          const SessionStats& n = m_stats;
+          HGRID_DCHECK(m_lastSeq == n.editsApplied + n.editsCoalesced + n.editsDropped + n.editsRejected + n.editsCommands,
+                       m_lastSeq << " edits posted, " << n.editsApplied << " applied, " << n.editsCoalesced
+                                 << " coalesced, " << n.editsDropped << " dropped, " << n.editsRejected
+                                 << " rejected, " << n.editsCommands << " commands");
+          m_idle.notify_all();
+        }
         m_wake.wait(lock);
       }
       if (m_stop) return;
@@ -303,6 +312,7 @@ void RenderSession::Worker::applyBatch(std::vector<Posted>& batch) {
 }
 
 void RenderSession::Worker::applyOne(Edit& edit, BatchEffects& effects) {
+  bool command = true;  // counted here; a scene edit counts itself, a refused one is counted rejected
   std::visit(Overloaded{
                  [&](edit::Pick& e) {
                    m_world.flush();  // a barrier: the pick sees every edit before it
@@ -326,9 +336,13 @@ void RenderSession::Worker::applyOne(Edit& edit, BatchEffects& effects) {
                    m_overlayCap = e.cellCapPerLevel;
                    effects.overlayChanged = true;
                  },
-                 [&](auto&) { applyWorldEdit(edit, effects); },  // a scene edit or a load
+                 [&](auto&) {  // a scene edit or a load
+                   command = false;
+                   applyWorldEdit(edit, effects);
+                 },
              },
              edit);
+  if (command) ++m_stats.editsCommands;
 }
 
 void RenderSession::Worker::applyWorldEdit(const Edit& edit, BatchEffects& effects) {
@@ -342,7 +356,7 @@ void RenderSession::Worker::applyWorldEdit(const Edit& edit, BatchEffects& effec
     case EditOutcome::Applied: ++m_stats.editsApplied; break;
     case EditOutcome::Coalesced: ++m_stats.editsCoalesced; break;
     case EditOutcome::Dropped: ++m_stats.editsDropped; break;
-    case EditOutcome::Ignored: break;
+    case EditOutcome::Ignored: ++m_stats.editsCommands; break;
   }
   if (std::holds_alternative<edit::SetCamera>(edit)) effects.cameraChanged = true;
   if (replaces) effects.structureReplaced = true;
@@ -378,6 +392,7 @@ void RenderSession::Worker::answerQuickPicks() {
     std::lock_guard lock(m_mutex);
     picks.swap(m_quickPicks);
   }
+  m_stats.editsCommands += picks.size();
   for (edit::Pick& pick : picks)
     if (pick.done) pick.done(pickAt(pick));
 }

@@ -86,6 +86,10 @@ struct SessionStats {
   bool rebuildRunning = false;
   float logicalOverPhysicalDiagonal = 1.0f;
   std::uint64_t editsPosted = 0, editsApplied = 0, editsCoalesced = 0, editsDropped = 0, editsRejected = 0;
+  // Posted items that are no scene edit but a command to the session (render
+  // options, play, select, overlay, pick, snapshot). Once the session is
+  // idle, posted = applied + coalesced + dropped + rejected + commands.
+  std::uint64_t editsCommands = 0;
   std::size_t objects = 0;
 
   bool operator==(const SessionStats&) const = default;

@@ -42,6 +42,7 @@ void runEditsAndCompare(float rebuildThreshold) {
       for (std::size_t batch = 0; batch < kCheckpoints; ++batch) {
         editor.run(kEdits / kCheckpoints);
         accel->commit();
+        REQUIRE_NOTHROW(accel->verify());  // its lists, counts and bounds (core/base/check.h)
         const auto rays = randomRays(geometry.sceneBounds(), kCheckpointRays, 300 + batch);
         const CheckReport r = checkAgainstOracle(geometry, oracle, *accel, rays, toleranceFor(config.kind));
         reportExamples(r);

@@ -87,7 +87,7 @@ add_executable(hgrid_bench_tests
   test_bench_report.cpp
   test_bench_timing.cpp
 )
-target_link_libraries(hgrid_bench_tests PRIVATE hgrid_bench Catch2::Catch2 hgrid_warnings)
+target_link_libraries(hgrid_bench_tests PRIVATE hgrid_bench hgrid_core Catch2::Catch2 hgrid_warnings)
 catch_discover_tests(hgrid_bench_tests TEST_PREFIX "bench.")
 
 # Real meshes, when the data folder is there (HGRID_DATA_DIR at configure

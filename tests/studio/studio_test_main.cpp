@@ -3,7 +3,8 @@
 // Each run keeps its QSettings and its application data (the autosave's
 // recovery files) in a folder of its own, empty at the start: CTest runs
 // test cases as parallel processes, and a user's settings or files (or
-// another case's) must not change what a case sees.
+// another case's) must not change what a case sees. HGRID_DCHECK is on
+// (core/base/check.h), as in every test binary.
 #define CATCH_CONFIG_RUNNER
 #include <catch2/catch.hpp>
 
@@ -12,7 +13,10 @@
 #include <QSettings>
 #include <QTemporaryDir>
 
+#include "base/check.h"
+
 int main(int argc, char** argv) {
+  hgrid::setDebugChecksEnabled(true);
   if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
   const QTemporaryDir settingsDir;
   qputenv("XDG_DATA_HOME", QDir(settingsDir.path()).filePath("data").toLocal8Bit());
