@@ -3,6 +3,8 @@
 // 1e3 of the scene's extent, with random rays and every hard-case family.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include "accel/brute_force.h"
 #include "accel/hit_check.h"
 #include "accel/random_edits.h"
@@ -16,6 +18,12 @@ namespace {
 
 constexpr std::size_t kRandomRays = 12000;
 
+// Agreement on rays that miss everything proves nothing: at least a tenth
+// of each scene's rays must hit something (the scenes here: 19 to 59 %),
+// and some must miss, or a structure that hits everywhere would pass.
+constexpr double kMinHitFraction = 0.1;
+constexpr double kMaxHitFraction = 0.98;
+
 void requireAllAgreeWithBrute(const SceneGeometry& geometry, std::uint64_t seed) {
   BruteForce oracle;
   oracle.build(geometry);
@@ -23,6 +31,11 @@ void requireAllAgreeWithBrute(const SceneGeometry& geometry, std::uint64_t seed)
   const std::vector<Ray> hard = hardCaseRays(geometry, seed + 1);
   rays.insert(rays.end(), hard.begin(), hard.end());
   const std::vector<Answer> expected = closestHits(oracle, rays);
+  const auto hits = std::count_if(expected.begin(), expected.end(), [](const Answer& a) { return a.hit; });
+  const double hitFraction = double(hits) / double(rays.size());
+  INFO("brute force hits " << hits << " of " << rays.size() << " rays");
+  REQUIRE(hitFraction >= kMinHitFraction);
+  REQUIRE(hitFraction <= kMaxHitFraction);
   // A plain loop rather than sections: Catch2 re-runs the test case per
   // section, which would trace the oracle once per structure.
   for (const AccelConfig& config : structuresUnderTest()) {

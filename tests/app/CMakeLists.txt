@@ -20,12 +20,16 @@ function(hgrid_cli_test name exit_code)
            COMMAND ${CMAKE_COMMAND} ${defines} ${ARG_EXTRA} -P ${run_cli} -- $<TARGET_FILE:hgrid> ${ARG_COMMAND})
 endfunction()
 
-hgrid_cli_test(check_sphereflake 0 LAST_LINE "^checked [0-9]+ rays on brute: 0 mismatches$"
-  COMMAND check builtin:sphereflake:2 --accel brute --rays 2000)
-hgrid_cli_test(check_triangles_after_edits 0 LAST_LINE "${checked_line}"
-  COMMAND check builtin:triangles --accel brute --rays 1000 --edits 300 --seed 7)
-hgrid_cli_test(check_rays_file 0 LAST_LINE "^checked 5 rays on brute: 0 mismatches$"
-  COMMAND check builtin:sphereflake:1 --accel brute --rays-file ${cli_data}/rays.txt
+# The check tests run real structures against the brute-force oracle (the
+# oracle against itself would prove nothing); the rays file's hits, dumped
+# from the first structure named, are compared with answers exact in floats.
+set(grids_and_bvh grid,igrid,hgrid,bvh)
+hgrid_cli_test(check_sphereflake 0 LAST_LINE "^checked [0-9]+ rays on ${grids_and_bvh}: 0 mismatches$"
+  COMMAND check builtin:sphereflake:2 --accel ${grids_and_bvh} --rays 2000)
+hgrid_cli_test(check_triangles_after_edits 0 LAST_LINE "^checked [0-9]+ rays on ${grids_and_bvh}: 0 mismatches$"
+  COMMAND check builtin:triangles --accel ${grids_and_bvh} --rays 1000 --edits 300 --seed 7)
+hgrid_cli_test(check_rays_file 0 LAST_LINE "^checked 10 rays on hgrid,grid: 0 mismatches$"
+  COMMAND check builtin:sphereflake:1 --accel hgrid,grid --rays-file ${cli_data}/rays.txt
           --dump-hits ${CMAKE_CURRENT_BINARY_DIR}/rays_hits.txt
   EXTRA -DEXPECT_FILE=${CMAKE_CURRENT_BINARY_DIR}/rays_hits.txt
         -DEXPECT_FILE_CONTENT=${cli_data}/rays_expected_hits.txt)
@@ -99,9 +103,9 @@ else()
 endif()
 if(EXISTS "${data_dir}/suzanne.obj")
   hgrid_cli_test(check_mesh_triangles 0 LAST_LINE "${checked_line}"
-    COMMAND check ${data_dir}/suzanne.obj --accel brute --rays 2000)
+    COMMAND check ${data_dir}/suzanne.obj --accel hgrid,bvh --rays 2000)
   hgrid_cli_test(check_mesh_instance 0 LAST_LINE "${checked_line}"
-    COMMAND check ${data_dir}/stanford-bunny.obj --as-instance --accel brute --rays 2000 --edits 50)
+    COMMAND check ${data_dir}/stanford-bunny.obj --as-instance --accel hgrid,bvh --rays 2000 --edits 50)
 else()
   message(STATUS "hgrid CLI tests: ${data_dir} not found, the mesh tests are skipped")
 endif()
