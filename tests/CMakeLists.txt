@@ -10,6 +10,7 @@ add_executable(hgrid_core_tests
   geometry/test_sphere_packet.cpp
   geometry/test_triangle.cpp
   geometry/test_triangle_packet.cpp
+  geometry/test_triangle_ray_packet.cpp
   geometry/test_mesh_asset.cpp
   accel/scene_fixtures.cpp
   accel/test_differential.cpp

@@ -34,6 +34,7 @@
 #include <emmintrin.h>
 
 #include "accel/grid_packet.h"
+#include "accel/grid_packet_triangles.h"
 #include "accel/wrapped_grid.h"
 #include "geometry/sphere_packet.h"
 
@@ -43,11 +44,13 @@ namespace {
 
 // Thread-local scratch of a packet walk, so a query allocates nothing once
 // warm: the rays ready for the kernels (as TraceRays for the scalar ones,
-// as components for the sphere kernel, and their tMin), and the rays over
-// each column and row of a slice's cells.
+// as components for the sphere kernel, as shear constants for the triangle
+// kernel, and their tMin), and the rays over each column and row of a
+// slice's cells.
 struct PacketScratch {
   std::vector<TraceRay> rays;
   SpherePacketRays sphereRays;  // padded to a multiple of 4 rays with copies of the first
+  TrianglePacketRays triangleRays;
   alignas(16) float tMin[kMaxPacketRays];
   std::vector<RayMask> overU, overV;
 };
@@ -99,6 +102,11 @@ class ClosestPacket {
     if (shape.kind == ShapeKind::Sphere) {
       testSphereLanes(m_scratch, &shape.p0.x, rays, m_bound,
                       [&](int r, float t) { offer(r, Hit{t, id, 0, 0.0f, 0.0f}); });
+      return;
+    }
+    if (shape.kind == ShapeKind::Triangle) {
+      testTriangleRays(m_scratch.triangleRays, m_scratch.rays, shape, rays, m_scratch.tMin, m_bound,
+                       [&](int r, const TriangleHit& h) { offer(r, Hit{h.t, id, 0, h.u, h.v}); });
       return;
     }
     forEachRay(rays, [&](int r) {
@@ -156,6 +164,11 @@ class OccludedPacket {
     const HotShape& shape = m_geometry.hot(id);
     if (shape.kind == ShapeKind::Sphere) {
       testSphereLanes(m_scratch, &shape.p0.x, rays, m_tMax, [&](int r, float) { block(r); });
+      return;
+    }
+    if (shape.kind == ShapeKind::Triangle) {
+      testTriangleRays(m_scratch.triangleRays, m_scratch.rays, shape, rays, m_scratch.tMin, m_tMax,
+                       [&](int r, const TriangleHit&) { block(r); });
       return;
     }
     forEachRay(rays, [&](int r) {
@@ -219,6 +232,7 @@ void WrappedGrid::preparePacket(std::span<const Ray> rays, std::span<const std::
     const Ray& ray = rays[members[r]];
     scratch.rays.emplace_back(ray);
     scratch.sphereRays.set(int(r), ray);
+    scratch.triangleRays.set(int(r), scratch.rays.back());
     scratch.tMin[r] = ray.tMin;
     lanes[r] = makePacketLane(ray, lo, hi);
     if (lanes[r].tEnter <= lanes[r].tExit) active |= RayMask(1) << r;
@@ -227,6 +241,7 @@ void WrappedGrid::preparePacket(std::span<const Ray> rays, std::span<const std::
     scratch.sphereRays.set(int(r), rays[members[0]]);
     scratch.tMin[r] = rays[members[0]].tMin;
   }
+  scratch.triangleRays.finish(int(members.size()));
 }
 
 template <class Query>

@@ -44,14 +44,69 @@ struct TriangleLanesHits {
   int fallback = 0;  // lanes with an edge function exactly 0: run the scalar test
 };
 
+// The steps after the shear, shared by the lanes over triangles below and
+// the lanes over rays of triangle_ray_packet.h: the scaled barycentrics
+// (2D edge functions) of sheared coordinates, and which lanes have an edge
+// function exactly 0 (onEdge: the scalar test decides those in double).
+template <class L>
+struct TriangleLaneEdges {
+  typename L::F U, V, W, det;
+  typename L::M inside;  // all edge functions of one sign, and det != 0
+  typename L::M onEdge;
+};
+
+template <class L>
+[[gnu::always_inline]] inline TriangleLaneEdges<L> triangleLaneEdges(typename L::F ax, typename L::F ay,
+                                                                     typename L::F bx, typename L::F by,
+                                                                     typename L::F cx, typename L::F cy) {
+  using F = typename L::F;
+  const F zero = L::zero();
+  TriangleLaneEdges<L> e;
+  e.U = L::sub(L::mul(cx, by), L::mul(cy, bx));
+  e.V = L::sub(L::mul(ax, cy), L::mul(ay, cx));
+  e.W = L::sub(L::mul(bx, ay), L::mul(by, ax));
+  e.onEdge = L::orMask(L::orMask(L::eq(e.U, zero), L::eq(e.V, zero)), L::eq(e.W, zero));
+  const auto anyNeg = L::orMask(L::orMask(L::lt(e.U, zero), L::lt(e.V, zero)), L::lt(e.W, zero));
+  const auto anyPos = L::orMask(L::orMask(L::gt(e.U, zero), L::gt(e.V, zero)), L::gt(e.W, zero));
+  e.det = L::add(L::add(e.U, e.V), e.W);
+  e.inside = L::andNotMask(L::andMask(anyNeg, anyPos), L::neq(e.det, zero));
+  return e;
+}
+
+// The hit distance of lanes `edges` found inside, from the vertices' kz
+// components relative to the origin (unscaled), within (tMin, tMax) per
+// lane: the scaled comparison before the division, then the quotient's.
+template <class L>
+struct TriangleLaneDistance {
+  typename L::F t, invDet, signedT, absDet;
+  typename L::M ok;
+};
+
+template <class L>
+[[gnu::always_inline]] inline TriangleLaneDistance<L> triangleLaneDistance(const TriangleLaneEdges<L>& e,
+                                                                           typename L::F aKz, typename L::F bKz,
+                                                                           typename L::F cKz, typename L::F sz,
+                                                                           typename L::F tMin, typename L::F tMax) {
+  using F = typename L::F;
+  TriangleLaneDistance<L> d;
+  const F az = L::mul(sz, aKz), bz = L::mul(sz, bKz), cz = L::mul(sz, cKz);
+  const F T = L::add(L::add(L::mul(e.U, az), L::mul(e.V, bz)), L::mul(e.W, cz));
+  d.absDet = L::abs(e.det);
+  d.signedT = L::xorBits(T, L::signBits(e.det));
+  auto ok = L::andMask(e.inside, L::nle(d.signedT, L::mul(tMin, d.absDet)));
+  ok = L::andMask(ok, L::nge(d.signedT, L::mul(tMax, d.absDet)));
+  d.invDet = L::div(L::set1(1.0f), e.det);
+  d.t = L::mul(T, d.invDet);
+  d.ok = L::andMask(ok, L::andMask(L::gt(d.t, tMin), L::lt(d.t, tMax)));
+  return d;
+}
+
 // v[vertex][axis]: the triangles' coordinates, one triangle per lane.
 // lanes: the bit mask of lanes holding real triangles.
 template <class L>
 [[gnu::always_inline]] inline void intersectTriangleLanes(const typename L::F (&v)[3][3], const TriangleLanesRay<L>& r, float tMin, float tMax,
                             int lanes, TriangleLanesHits<L>& out) {
   using F = typename L::F;
-  using M = typename L::M;
-  const F zero = L::zero();
   // Vertices relative to the origin, in the ray's permuted axes.
   const auto rel = [&](int vertex, int axis) { return L::sub(v[vertex][axis], r.origin[axis]); };
   const F aKz = rel(0, r.kz), bKz = rel(1, r.kz), cKz = rel(2, r.kz);
@@ -63,36 +118,16 @@ template <class L>
   const F cx = L::sub(rel(2, r.kx), L::mul(r.sx, cKz));
   const F cy = L::sub(rel(2, r.ky), L::mul(r.sy, cKz));
 
-  // Scaled barycentrics as 2D edge functions.
-  const F U = L::sub(L::mul(cx, by), L::mul(cy, bx));
-  const F V = L::sub(L::mul(ax, cy), L::mul(ay, cx));
-  const F W = L::sub(L::mul(bx, ay), L::mul(by, ax));
-  const M onEdge = L::orMask(L::orMask(L::eq(U, zero), L::eq(V, zero)), L::eq(W, zero));
-  out.fallback = L::bits(onEdge) & lanes;
-
-  const M anyNeg = L::orMask(L::orMask(L::lt(U, zero), L::lt(V, zero)), L::lt(W, zero));
-  const M anyPos = L::orMask(L::orMask(L::gt(U, zero), L::gt(V, zero)), L::gt(W, zero));
-  const F det = L::add(L::add(U, V), W);
-  M ok = L::andNotMask(L::andMask(anyNeg, anyPos), L::neq(det, zero));
-
-  // Scaled hit distance, compared before the division.
-  const F az = L::mul(r.sz, aKz), bz = L::mul(r.sz, bKz), cz = L::mul(r.sz, cKz);
-  const F T = L::add(L::add(L::mul(U, az), L::mul(V, bz)), L::mul(W, cz));
-  const F absDet = L::abs(det);
-  const F signedT = L::xorBits(T, L::signBits(det));
-  ok = L::andMask(ok, L::nle(signedT, L::mul(L::set1(tMin), absDet)));
-  ok = L::andMask(ok, L::nge(signedT, L::mul(L::set1(tMax), absDet)));
-
-  const F invDet = L::div(L::set1(1.0f), det);
-  const F t = L::mul(T, invDet);
-  ok = L::andMask(ok, L::andMask(L::gt(t, L::set1(tMin)), L::lt(t, L::set1(tMax))));
-  out.hit = L::bits(ok) & lanes & ~out.fallback;
+  const TriangleLaneEdges<L> e = triangleLaneEdges<L>(ax, ay, bx, by, cx, cy);
+  out.fallback = L::bits(e.onEdge) & lanes;
+  const TriangleLaneDistance<L> d = triangleLaneDistance<L>(e, aKz, bKz, cKz, r.sz, L::set1(tMin), L::set1(tMax));
+  out.hit = L::bits(d.ok) & lanes & ~out.fallback;
   if (out.hit == 0) return;
-  L::store(out.t, t);
-  L::store(out.u, L::mul(V, invDet));
-  L::store(out.v, L::mul(W, invDet));
-  L::store(out.signedT, signedT);
-  L::store(out.absDet, absDet);
+  L::store(out.t, d.t);
+  L::store(out.u, L::mul(e.V, d.invDet));
+  L::store(out.v, L::mul(e.W, d.invDet));
+  L::store(out.signedT, d.signedT);
+  L::store(out.absDet, d.absDet);
 }
 
 // Whether a lane that hit within (tMin, tMax) still hits within (tMin,
