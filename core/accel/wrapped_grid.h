@@ -83,9 +83,10 @@ class WrappedGrid {
   // each answer is intersect()'s / occluded()'s for that ray.
   void intersectPackets(std::span<const Ray> rays, std::span<Hit> hits) const;
   void occludedPackets(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const;
-  // Whether coherent batches are faster in packets than ray by ray here
-  // (wrapped_grid_packets.cpp says when, and why).
-  bool packetsPay() const;
+  // Whether coherent batches of closest-hit / any-hit queries are faster in
+  // packets than ray by ray here (wrapped_grid_packets.cpp says when, and why).
+  bool closestPacketsPay() const;
+  bool occludedPacketsPay() const;
   AccelStats stats() const;  // O(cells): counts the lists afresh
   std::vector<LevelStats> levelStats() const;  // O(levels): from the counts kept per level
   std::uint64_t lastInsertCellCount() const { return m_lastInsertCells; }
@@ -194,14 +195,14 @@ class WrappedGridAccelerator : public Accelerator {
   bool occluded(const Ray& ray) const override { return m_grid.occluded(ray); }
   // Coherent batches go through packets where they pay, the others ray by ray.
   void intersectBatch(std::span<const Ray> rays, std::span<Hit> hits, RayCoherence coherence) const override {
-    if (coherence == RayCoherence::Coherent && m_grid.packetsPay())
+    if (coherence == RayCoherence::Coherent && m_grid.closestPacketsPay())
       m_grid.intersectPackets(rays, hits);
     else
       Accelerator::intersectBatch(rays, hits, coherence);
   }
   void occludedBatch(std::span<const Ray> rays, std::span<std::uint8_t> blocked,
                      RayCoherence coherence) const override {
-    if (coherence == RayCoherence::Coherent && m_grid.packetsPay())
+    if (coherence == RayCoherence::Coherent && m_grid.occludedPacketsPay())
       m_grid.occludedPackets(rays, blocked);
     else
       Accelerator::occludedBatch(rays, blocked, coherence);

@@ -369,15 +369,24 @@ void WrappedGrid::walkPacket(std::span<const PacketLane> lanes, Query& query) co
     if (!visit(visit, top, i, live)) return;
 }
 
-// Packets test an object against their rays with a four-ray kernel for
-// spheres only; triangles and mesh instances are tested ray by ray there,
-// while a single ray batches its triangle candidates through the SIMD
-// kernels (hot_batch.h). Measured at 1 thread on the bench's tiled camera
-// and shadow rays (Mrays/s, packets / single rays): sphereflake 2.50 / 1.71
-// and 3.20 / 2.76, the triangles scene 3.24 / 3.48 and 3.42 / 5.04, the
-// teapot as triangles 5.87 / 6.81 and 1.82 / 3.24. So packets are taken
-// when spheres are at least half the objects.
-bool WrappedGrid::packetsPay() const {
+// Packets test a sphere or a triangle against four rays at once
+// (sphere_packet.h, triangle_ray_packet.h) and a mesh instance ray by ray;
+// single rays batch their candidates through the SIMD kernels (hot_batch.h).
+// Measured at 1 thread on the bench's tiled rays (Mrays/s of thread CPU
+// time, best of 6 alternating runs, packets / single rays), camera rays:
+// sphereflake 2.54 / 1.62, triangles 3.25 / 2.51, Cornell 6.17 / 4.65, the
+// teapot and the bunny as triangles 6.60 / 5.14 and 2.97 / 2.52, each as
+// one instance 10.23 / 9.88 and 6.57 / 6.10; shadow rays: sphereflake
+// 3.24 / 2.64, triangles 3.59 / 3.64, teapot 2.28 / 2.48, bunny 1.01 / 1.11
+// (before the triangle kernel, triangles' packets were 2.46, 4.74, 2.21,
+// 3.64 and 2.62, 1.33, 0.63). Shadow rays leave a surface spread over the
+// packet's pixels for one light, and there the walk costs more than the
+// kernel saves (the triangle tests are a fifth to a third of their time).
+// So closest hits always take packets, any hits when spheres are at least
+// half the objects.
+bool WrappedGrid::closestPacketsPay() const { return m_geometry != nullptr; }
+
+bool WrappedGrid::occludedPacketsPay() const {
   return m_geometry != nullptr && 2 * m_geometry->liveSphereCount() >= m_geometry->liveCount();
 }
 

@@ -7,7 +7,8 @@
 // intersectTriangle's; the build keeps contraction off (-ffp-contract=off)
 // and no target here includes FMA. A lane whose edge function is exactly 0
 // needs the double-precision decision; it is reported in `fallback` and the
-// caller runs the scalar test on it.
+// caller runs the scalar test on it. The steps after the shear are shared
+// with the lanes over rays of triangle_ray_packet.h.
 //
 // Only templates here, and no include of a Lanes header (see sphere_lanes.h).
 #pragma once
@@ -51,7 +52,7 @@ struct TriangleLanesHits {
 template <class L>
 struct TriangleLaneEdges {
   typename L::F U, V, W, det;
-  typename L::M inside;  // all edge functions of one sign, and det != 0
+  typename L::M inside;  // no two edge functions of opposite signs, and det != 0
   typename L::M onEdge;
 };
 

@@ -10,11 +10,11 @@
 // The shear permutes each ray's axes by its dominant direction component
 // (kz), and the rays of one packet share the direction's signs but not
 // always kz. The rays' origins are kept already permuted; a group of four
-// rays with the same permutation (nearly every group of coherent rays: a
-// camera's 8x8 tile changes kz only where the view crosses a diagonal)
-// takes each vertex component once for all four lanes, any other gathers it
-// lane by lane. Either way a lane reads the components its ray's scalar
-// test reads.
+// rays with the same permutation takes each vertex component once for all
+// four lanes, any other gathers it lane by lane. Either way a lane reads the
+// components its ray's scalar test reads. Mixed groups are rare (1-5 % of
+// the bench's camera and shadow ray groups: a view crossing a diagonal), and
+// gathering them measured level with sending their rays to the scalar test.
 //
 // The triangle is three rows of four floats, each row's first three a
 // vertex: the layout of the grids' hot record (accel/hot_shape.h).

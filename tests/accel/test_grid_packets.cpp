@@ -3,7 +3,9 @@
 // miss, distance, object, primitive, barycentrics, and the occluded flag),
 // and brute force by `hgrid check`'s rule through the batch calls. Over the
 // built-in scenes' camera rays in 8x8 tiles (the renderer's packets) and
-// their shadow rays, random scenes after random edits (far moves wrap
+// their shadow rays, closed meshes and the teapot as triangle objects with
+// rays through their vertices and edges (the triangle kernel's exact-zero
+// edge functions), random scenes after random edits (far moves wrap
 // objects outside the physical box), every hard-case family, packets mixing
 // directions, rays with tMin/tMax limits and zero, negative-zero and
 // denormal direction components mixed into the same batches.
@@ -16,6 +18,7 @@
 #include "accel/hierarchical_grid.h"
 #include "accel/interactive_grid.h"
 #include "accel/scene_fixtures.h"
+#include "geometry/mesh_asset.h"
 #include "io/mesh_import.h"
 #include "render/ray_batch.h"
 #include "render/tracer.h"
@@ -79,7 +82,7 @@ void requirePacketsMatch(const SceneGeometry& g, std::span<const Ray> rays, std:
       std::vector<std::uint8_t> blocked(rays.size(), 2);
       for (std::size_t first = 0; first < rays.size(); first += batchSize) {
         const std::size_t n = std::min(batchSize, rays.size() - first);
-        // The packet walk itself, whatever packetsPay() would choose.
+        // The packet walk itself, whatever closestPacketsPay() / occludedPacketsPay() would choose.
         const WrappedGrid& grid = dynamic_cast<const WrappedGridAccelerator&>(*accel).grid();
         grid.intersectPackets(rays.subspan(first, n), std::span(hits).subspan(first, n));
         grid.occludedPackets(rays.subspan(first, n), std::span(blocked).subspan(first, n));
@@ -231,6 +234,55 @@ TEST_CASE("Grid packets: mixed directions, interval limits and zero components i
   }
   requirePacketsMatch(g, rays, 200);
   requirePacketsMatch(g, rays, 7);  // short batches: packets of a few rays
+}
+
+// Rays from one eye at every vertex and edge midpoint of the scene's
+// triangles, in object order, so neighbouring triangles' shared vertices
+// and edges come in the same packets (their edge functions are exactly 0
+// there, and the packets' triangle kernel hands those lanes to the scalar
+// test).
+std::vector<Ray> raysAtVertices(const SceneGeometry& g, const glm::vec3& eye) {
+  std::vector<Ray> rays;
+  for (ObjectId id : g.liveIds()) {
+    const Triangle* t = std::get_if<Triangle>(&g.shape(id));
+    if (t == nullptr) continue;
+    for (const glm::vec3& p : {t->v0, 0.5f * (t->v0 + t->v1), t->v1 + 0.25f * (t->v2 - t->v1)})
+      if (p != eye) rays.push_back(Ray{eye, p - eye});
+  }
+  return rays;
+}
+
+TEST_CASE("Grid packets: closed meshes as triangle objects, rays through their vertices and edges",
+          "[accel][packets]") {
+  Scene scene;
+  addTriangleObjects(scene, makeUvSphereMesh(glm::vec3(0.0f), 1.0f, 16, 24));
+  addTriangleObjects(scene, makeBoxMesh({glm::vec3(1.5f, -0.5f, -0.5f), glm::vec3(2.5f, 0.5f, 0.5f)}));
+  scene.camera = Camera{{0.4f, -5.0f, 0.7f}, {0.8f, 0.0f, 0.0f}, {0.0f, 0.0f, 1.0f}, 40.0f};
+  scene.pointLights.push_back(PointLight{{3.0f, -4.0f, 5.0f}});
+  const SceneGeometryView view = buildGeometry(scene);
+  std::vector<Ray> rays = cameraAndShadowRays(scene, view, 64);
+  for (const glm::vec3& eye : {scene.camera.from, glm::vec3(-3.0f, 2.0f, -2.5f)}) {
+    const std::vector<Ray> atVertices = raysAtVertices(view.geometry, eye);
+    rays.insert(rays.end(), atVertices.begin(), atVertices.end());
+  }
+  requirePacketsMatch(view.geometry, rays);
+}
+
+TEST_CASE("Grid packets: the teapot as triangle objects, camera and shadow rays", "[accel][packets][data]") {
+  HGRID_REQUIRE_DATA_DIR(data);
+  Scene scene;
+  addTriangleObjects(scene, importMesh(data / "teapot.obj"));
+  const SceneGeometryView bare = buildGeometry(scene);
+  const Aabb b = bare.geometry.sceneBounds();
+  const glm::vec3 centre = 0.5f * (b.lo + b.hi);
+  const float size = glm::length(b.extent());
+  scene.camera = Camera{centre + glm::vec3(0.4f, 0.5f, 1.6f) * size, centre, {0.0f, 1.0f, 0.0f}, 35.0f};
+  scene.pointLights.push_back(PointLight{centre + glm::vec3(-1.0f, 1.5f, 0.8f) * size});
+  const SceneGeometryView view = buildGeometry(scene);
+  std::vector<Ray> rays = cameraAndShadowRays(scene, view, 80);
+  const std::vector<Ray> atVertices = raysAtVertices(view.geometry, scene.camera.from);
+  rays.insert(rays.end(), atVertices.begin(), atVertices.end());
+  requirePacketsMatch(view.geometry, rays);
 }
 
 TEST_CASE("Grid packets: a real mesh as triangle objects", "[accel][packets][data]") {
