@@ -378,12 +378,12 @@ void WrappedGrid::walkPacket(std::span<const PacketLane> lanes, Query& query) co
 // teapot and the bunny as triangles 6.60 / 5.14 and 2.97 / 2.52, each as
 // one instance 10.23 / 9.88 and 6.57 / 6.10; shadow rays: sphereflake
 // 3.24 / 2.64, triangles 3.59 / 3.64, teapot 2.28 / 2.48, bunny 1.01 / 1.11
-// (before the triangle kernel, triangles' packets were 2.46, 4.74, 2.21,
-// 3.64 and 2.62, 1.33, 0.63). Shadow rays leave a surface spread over the
-// packet's pixels for one light, and there the walk costs more than the
-// kernel saves (the triangle tests are a fifth to a third of their time).
-// So closest hits always take packets, any hits when spheres are at least
-// half the objects.
+// (before the triangle kernel, triangles' packets were 2.46, 3.64, 4.74,
+// 2.21 and 2.62, 1.33, 0.63). The triangle scenes' shadow packets stay
+// behind although they now test four rays at once: there the packet walk
+// is two thirds to four fifths of their time (a profile), the triangle
+// tests the rest. So closest hits always take packets, any hits when
+// spheres are at least half the objects.
 bool WrappedGrid::closestPacketsPay() const { return m_geometry != nullptr; }
 
 bool WrappedGrid::occludedPacketsPay() const {
