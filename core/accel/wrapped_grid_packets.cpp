@@ -34,6 +34,7 @@
 #include <emmintrin.h>
 
 #include "accel/grid_packet.h"
+#include "accel/grid_packet_triangles.h"
 #include "accel/wrapped_grid.h"
 #include "geometry/sphere_packet.h"
 
@@ -43,11 +44,13 @@ namespace {
 
 // Thread-local scratch of a packet walk, so a query allocates nothing once
 // warm: the rays ready for the kernels (as TraceRays for the scalar ones,
-// as components for the sphere kernel, and their tMin), and the rays over
-// each column and row of a slice's cells.
+// as components for the sphere kernel, as shear constants for the triangle
+// kernel, and their tMin), and the rays over each column and row of a
+// slice's cells.
 struct PacketScratch {
   std::vector<TraceRay> rays;
   SpherePacketRays sphereRays;  // padded to a multiple of 4 rays with copies of the first
+  TrianglePacketRays triangleRays;
   alignas(16) float tMin[kMaxPacketRays];
   std::vector<RayMask> overU, overV;
 };
@@ -99,6 +102,11 @@ class ClosestPacket {
     if (shape.kind == ShapeKind::Sphere) {
       testSphereLanes(m_scratch, &shape.p0.x, rays, m_bound,
                       [&](int r, float t) { offer(r, Hit{t, id, 0, 0.0f, 0.0f}); });
+      return;
+    }
+    if (shape.kind == ShapeKind::Triangle) {
+      testTriangleRays(m_scratch.triangleRays, m_scratch.rays, shape, rays, m_scratch.tMin, m_bound,
+                       [&](int r, const TriangleHit& h) { offer(r, Hit{h.t, id, 0, h.u, h.v}); });
       return;
     }
     forEachRay(rays, [&](int r) {
@@ -156,6 +164,11 @@ class OccludedPacket {
     const HotShape& shape = m_geometry.hot(id);
     if (shape.kind == ShapeKind::Sphere) {
       testSphereLanes(m_scratch, &shape.p0.x, rays, m_tMax, [&](int r, float) { block(r); });
+      return;
+    }
+    if (shape.kind == ShapeKind::Triangle) {
+      testTriangleRays(m_scratch.triangleRays, m_scratch.rays, shape, rays, m_scratch.tMin, m_tMax,
+                       [&](int r, const TriangleHit&) { block(r); });
       return;
     }
     forEachRay(rays, [&](int r) {
@@ -219,6 +232,7 @@ void WrappedGrid::preparePacket(std::span<const Ray> rays, std::span<const std::
     const Ray& ray = rays[members[r]];
     scratch.rays.emplace_back(ray);
     scratch.sphereRays.set(int(r), ray);
+    scratch.triangleRays.set(int(r), scratch.rays.back());
     scratch.tMin[r] = ray.tMin;
     lanes[r] = makePacketLane(ray, lo, hi);
     if (lanes[r].tEnter <= lanes[r].tExit) active |= RayMask(1) << r;
@@ -227,6 +241,7 @@ void WrappedGrid::preparePacket(std::span<const Ray> rays, std::span<const std::
     scratch.sphereRays.set(int(r), rays[members[0]]);
     scratch.tMin[r] = rays[members[0]].tMin;
   }
+  scratch.triangleRays.finish(int(members.size()));
 }
 
 template <class Query>
@@ -354,15 +369,24 @@ void WrappedGrid::walkPacket(std::span<const PacketLane> lanes, Query& query) co
     if (!visit(visit, top, i, live)) return;
 }
 
-// Packets test an object against their rays with a four-ray kernel for
-// spheres only; triangles and mesh instances are tested ray by ray there,
-// while a single ray batches its triangle candidates through the SIMD
-// kernels (hot_batch.h). Measured at 1 thread on the bench's tiled camera
-// and shadow rays (Mrays/s, packets / single rays): sphereflake 2.50 / 1.71
-// and 3.20 / 2.76, the triangles scene 3.24 / 3.48 and 3.42 / 5.04, the
-// teapot as triangles 5.87 / 6.81 and 1.82 / 3.24. So packets are taken
-// when spheres are at least half the objects.
-bool WrappedGrid::packetsPay() const {
+// Packets test a sphere or a triangle against four rays at once
+// (sphere_packet.h, triangle_ray_packet.h) and a mesh instance ray by ray;
+// single rays batch their candidates through the SIMD kernels (hot_batch.h).
+// Measured at 1 thread on the bench's tiled rays (Mrays/s of thread CPU
+// time, best of 6 alternating runs, packets / single rays), camera rays:
+// sphereflake 2.54 / 1.62, triangles 3.25 / 2.51, Cornell 6.17 / 4.65, the
+// teapot and the bunny as triangles 6.60 / 5.14 and 2.97 / 2.52, each as
+// one instance 10.23 / 9.88 and 6.57 / 6.10; shadow rays: sphereflake
+// 3.24 / 2.64, triangles 3.59 / 3.64, teapot 2.28 / 2.48, bunny 1.01 / 1.11
+// (before the triangle kernel, triangles' packets were 2.46, 3.64, 4.74,
+// 2.21 and 2.62, 1.33, 0.63). The triangle scenes' shadow packets stay
+// behind although they now test four rays at once: there the packet walk
+// is two thirds to four fifths of their time (a profile), the triangle
+// tests the rest. So closest hits always take packets, any hits when
+// spheres are at least half the objects.
+bool WrappedGrid::closestPacketsPay() const { return m_geometry != nullptr; }
+
+bool WrappedGrid::occludedPacketsPay() const {
   return m_geometry != nullptr && 2 * m_geometry->liveSphereCount() >= m_geometry->liveCount();
 }
 
