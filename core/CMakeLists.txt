@@ -15,6 +15,7 @@ add_library(hgrid_core STATIC
   accel/hot_batch_avx2.cpp
   accel/hot_batch_avx512.cpp
   accel/mesh_blas.cpp
+  accel/mesh_blas_packet.cpp
   accel/accelerator.cpp
   accel/brute_force.cpp
   accel/hit_check.cpp

@@ -47,6 +47,15 @@ inline int packetOctant(const Ray& ray) {
   return octant;
 }
 
+// The near-tie rule of the packets: a packet searches past its best hit t
+// up to this bound (but no further than the ray's tMax), and a second hit
+// below it means the order of tests may decide the answer, so the
+// single-ray walk answers that ray. 2^-17 relative, at least one float.
+inline float nearTieBound(float t, float tMax) {
+  constexpr float kTieMargin = 0x1p-17f;
+  return std::min(tMax, std::max(t + std::fabs(t) * kTieMargin, nextFloatUp(t)));
+}
+
 // f(int r) for each set bit r of a mask, lowest first.
 template <class F>
 inline void forEachRay(RayMask mask, F&& f) {

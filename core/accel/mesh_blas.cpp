@@ -11,12 +11,6 @@ namespace {
 
 constexpr auto kLanes = std::uint32_t(TrianglePacket::kLanes);
 
-// The lanes of a leaf's packet k that hold its triangles.
-int laneMask(std::uint32_t count, std::uint32_t packet) {
-  const std::uint32_t left = count - packet * kLanes;
-  return left >= kLanes ? (1 << kLanes) - 1 : (1 << left) - 1;
-}
-
 }  // namespace
 
 MeshBlas::MeshBlas(MeshAsset mesh) : m_mesh(std::move(mesh)) {
@@ -62,7 +56,7 @@ bool MeshBlas::intersect(const TraceRay& ray, float tMin, float tMax, Hit& hit,
         for (std::uint32_t k = 0; k * kLanes < count; ++k) {
           const TrianglePacket& p = m_packets[first + k];
           PacketHits h;
-          intersectTrianglePacket(p, packetRay, tMin, tBest, laneMask(count, k), h);
+          intersectTrianglePacket(p, packetRay, tMin, tBest, leafPacketLanes(count, k), h);
           // Lanes in leaf order, each against the best hit so far: what one
           // scalar test after another would accept.
           for (int todo = h.hit | h.fallback; todo != 0; todo &= todo - 1) {
@@ -93,7 +87,7 @@ bool MeshBlas::occluded(const TraceRay& ray, float tMin, float tMax) const {
     for (std::uint32_t k = 0; k * kLanes < count; ++k) {
       const TrianglePacket& p = m_packets[first + k];
       PacketHits h;
-      intersectTrianglePacket(p, packetRay, tMin, tMax, laneMask(count, k), h);
+      intersectTrianglePacket(p, packetRay, tMin, tMax, leafPacketLanes(count, k), h);
       if (h.hit != 0) return true;
       for (int todo = h.fallback; todo != 0; todo &= todo - 1) {
         TriangleHit th;

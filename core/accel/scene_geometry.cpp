@@ -60,22 +60,22 @@ ObjectId SceneGeometry::add(Shape shape) {
   m_alive.push_back(1);
   ++m_liveCount;
   store(id, std::move(shape), bounds);
-  m_liveSpheres += kind(id) == ShapeKind::Sphere;
+  ++m_liveByKind[std::size_t(kind(id))];
   return id;
 }
 
 void SceneGeometry::set(ObjectId id, Shape shape) {
   if (!alive(id)) throw std::out_of_range("no live object " + std::to_string(id));
   const Aabb bounds = checkedBounds(shape);
-  m_liveSpheres -= kind(id) == ShapeKind::Sphere;
+  --m_liveByKind[std::size_t(kind(id))];
   store(id, std::move(shape), bounds);
-  m_liveSpheres += kind(id) == ShapeKind::Sphere;
+  ++m_liveByKind[std::size_t(kind(id))];
 }
 
 void SceneGeometry::remove(ObjectId id) {
   if (!alive(id)) throw std::out_of_range("no live object " + std::to_string(id));
   m_alive[id] = 0;
-  m_liveSpheres -= kind(id) == ShapeKind::Sphere;
+  --m_liveByKind[std::size_t(kind(id))];
   m_shapes[id] = Sphere{};
   m_hot[id] = HotShape{};
   m_bounds[id] = Aabb{};
@@ -125,15 +125,16 @@ std::size_t SceneGeometry::triangleCount() const {
   return n;
 }
 
+Ray SceneGeometry::toObjectSpace(ObjectId id, const Ray& ray) const {
+  const glm::mat4& toObject = m_worldToObject[id];
+  return {transformPoint(toObject, ray.origin), transformVector(toObject, ray.direction), ray.tMin, ray.tMax};
+}
+
 bool SceneGeometry::intersectMesh(ObjectId id, const TraceRay& ray, float tMin, float tMax, Hit& hit,
                                   TraversalCounters* counters) const {
   const auto& inst = *std::get_if<MeshInstance>(&m_shapes[id]);
-  const glm::mat4& toObject = m_worldToObject[id];
-  // Not normalised, so t is the same in both spaces.
-  const Ray local{transformPoint(toObject, ray.ray.origin), transformVector(toObject, ray.ray.direction),
-                  ray.ray.tMin, ray.ray.tMax};
   Hit h;
-  if (!inst.blas->intersect(TraceRay(local), tMin, tMax, h, counters)) return false;
+  if (!inst.blas->intersect(TraceRay(toObjectSpace(id, ray.ray)), tMin, tMax, h, counters)) return false;
   h.object = id;
   hit = h;
   return true;
@@ -141,10 +142,35 @@ bool SceneGeometry::intersectMesh(ObjectId id, const TraceRay& ray, float tMin, 
 
 bool SceneGeometry::occludedMesh(ObjectId id, const TraceRay& ray, float tMin, float tMax) const {
   const auto& inst = *std::get_if<MeshInstance>(&m_shapes[id]);
-  const glm::mat4& toObject = m_worldToObject[id];
-  const Ray local{transformPoint(toObject, ray.ray.origin), transformVector(toObject, ray.ray.direction),
-                  ray.ray.tMin, ray.ray.tMax};
-  return inst.blas->occluded(TraceRay(local), tMin, tMax);
+  return inst.blas->occluded(TraceRay(toObjectSpace(id, ray.ray)), tMin, tMax);
+}
+
+std::span<BlasPacketRay> SceneGeometry::meshPacketRays(ObjectId id, std::span<const TraceRay> rays, RayMask which,
+                                                       const float* tMax) const {
+  thread_local std::vector<BlasPacketRay> objectRays;
+  objectRays.clear();
+  forEachRay(which, [&](int r) {
+    const Ray& ray = rays[std::size_t(r)].ray;
+    objectRays.emplace_back(toObjectSpace(id, ray), ray.tMin, tMax != nullptr ? tMax[r] : ray.tMax);
+  });
+  return objectRays;
+}
+
+std::span<const BlasPacketRay> SceneGeometry::intersectMeshPacket(ObjectId id, std::span<const TraceRay> rays,
+                                                                  RayMask which, const float* tMax) const {
+  const std::span<BlasPacketRay> objectRays = meshPacketRays(id, rays, which, tMax);
+  std::get_if<MeshInstance>(&m_shapes[id])->blas->intersectPacket(objectRays);
+  return objectRays;
+}
+
+RayMask SceneGeometry::occludedMeshPacket(ObjectId id, std::span<const TraceRay> rays, RayMask which) const {
+  const std::span<BlasPacketRay> objectRays = meshPacketRays(id, rays, which, nullptr);
+  const RayMask blocked = std::get_if<MeshInstance>(&m_shapes[id])->blas->occludedPacket(objectRays);
+  // From the answers' order back to the packet's rays.
+  RayMask out = 0;
+  int i = 0;
+  forEachRay(which, [&](int r) { out |= (blocked >> i++ & 1) << r; });
+  return out;
 }
 
 }  // namespace hgrid

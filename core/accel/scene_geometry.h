@@ -13,8 +13,10 @@
 // path.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <type_traits>
 #include <variant>
 #include <vector>
@@ -23,6 +25,7 @@
 #include <glm/mat4x4.hpp>
 
 #include "accel/bvh_tree.h"
+#include "accel/grid_packet.h"
 #include "accel/hot_batch.h"
 #include "accel/hot_shape.h"
 #include "accel/mesh_blas.h"
@@ -59,7 +62,8 @@ class SceneGeometry {
   // One past the largest id ever handed out: per-object tables size to this.
   std::size_t idCapacity() const { return m_alive.size(); }
   std::size_t liveCount() const { return m_liveCount; }
-  std::size_t liveSphereCount() const { return m_liveSpheres; }
+  std::size_t liveCount(ShapeKind kind) const { return m_liveByKind[std::size_t(kind)]; }
+  std::size_t liveSphereCount() const { return liveCount(ShapeKind::Sphere); }
   std::vector<ObjectId> liveIds() const;
 
   ShapeKind kind(ObjectId id) const { return ShapeKind(m_shapes[id].index()); }
@@ -97,11 +101,28 @@ class SceneGeometry {
     return intersect(id, ray, tMin, tMax, unused);
   }
 
+  // A mesh instance against several rays of a packet at once, through its
+  // BVH together (MeshBlas::intersectPacket): the rays `which` of `rays`,
+  // moved to object space as intersect() moves one, ray r over (its tMin,
+  // tMax[r]). The answers are in the order of the bits of `which` (thread-
+  // local storage, valid until the next call on this thread); the closest
+  // hit of a ray is intersect()'s unless it has a near tie.
+  std::span<const BlasPacketRay> intersectMeshPacket(ObjectId id, std::span<const TraceRay> rays, RayMask which,
+                                                     const float* tMax) const;
+  // The rays of `which` that occluded(id, ray, its tMin, its tMax) says are blocked.
+  RayMask occludedMeshPacket(ObjectId id, std::span<const TraceRay> rays, RayMask which) const;
+
  private:
   void store(ObjectId id, Shape&& shape, const Aabb& bounds);
   bool intersectMesh(ObjectId id, const TraceRay& ray, float tMin, float tMax, Hit& hit,
                      TraversalCounters* counters) const;
   bool occludedMesh(ObjectId id, const TraceRay& ray, float tMin, float tMax) const;
+  // A world ray in a mesh instance's object space. Not normalised, so t is
+  // the same in both spaces.
+  Ray toObjectSpace(ObjectId id, const Ray& ray) const;
+  // The rays `which` of `rays` in mesh instance id's object space.
+  std::span<BlasPacketRay> meshPacketRays(ObjectId id, std::span<const TraceRay> rays, RayMask which,
+                                          const float* tMax) const;
 
   std::vector<HotShape> m_hot;  // per id, in step with m_shapes
   std::vector<Shape> m_shapes;
@@ -109,7 +130,7 @@ class SceneGeometry {
   std::vector<glm::mat4> m_worldToObject;  // used by mesh instances only
   std::vector<std::uint8_t> m_alive;
   std::size_t m_liveCount = 0;
-  std::size_t m_liveSpheres = 0;
+  std::array<std::size_t, 3> m_liveByKind{};  // live objects per ShapeKind
 };
 
 Aabb shapeBounds(const Shape& shape);

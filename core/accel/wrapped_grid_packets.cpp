@@ -101,6 +101,19 @@ class ClosestPacket {
                       [&](int r, float t) { offer(r, Hit{t, id, 0, 0.0f, 0.0f}); });
       return;
     }
+    if (shape.kind == ShapeKind::Mesh) {
+      // The instance's BVH walked by these rays together; a second hit of
+      // the mesh within the margin is a near tie as another object's is.
+      const std::span<const BlasPacketRay> answers = m_geometry.intersectMeshPacket(id, m_scratch.rays, rays, m_bound);
+      const BlasPacketRay* answer = answers.data();
+      forEachRay(rays, [&](int r) {
+        const BlasPacketRay& a = *answer++;
+        if (!a.found) return;
+        offer(r, Hit{a.hit.t, id, a.primitive, a.hit.u, a.hit.v});
+        m_runnerUp[r] = std::min(m_runnerUp[r], a.runnerUp);
+      });
+      return;
+    }
     forEachRay(rays, [&](int r) {
       const TraceRay& ray = m_scratch.rays[std::size_t(r)];
       Hit h;
@@ -115,8 +128,6 @@ class ClosestPacket {
   bool nearTie(int r) const { return found(r) && m_runnerUp[r] < m_bound[r]; }
 
  private:
-  static constexpr float kTieMargin = 0x1p-17f;
-
   void offer(int r, const Hit& h) {
     if (found(r) && h.object == m_hits[r].object) return;  // tested again after an eviction
     if (h.t < m_best[r]) {
@@ -124,8 +135,7 @@ class ClosestPacket {
       m_best[r] = h.t;
       m_hits[r] = h;
       m_found |= RayMask(1) << r;
-      const float tMax = m_scratch.rays[std::size_t(r)].ray.tMax;
-      m_bound[r] = std::min(tMax, std::max(h.t + std::fabs(h.t) * kTieMargin, nextFloatUp(h.t)));
+      m_bound[r] = nearTieBound(h.t, m_scratch.rays[std::size_t(r)].ray.tMax);
     } else {
       m_runnerUp[r] = std::min(m_runnerUp[r], h.t);
     }
@@ -156,6 +166,10 @@ class OccludedPacket {
     const HotShape& shape = m_geometry.hot(id);
     if (shape.kind == ShapeKind::Sphere) {
       testSphereLanes(m_scratch, &shape.p0.x, rays, m_tMax, [&](int r, float) { block(r); });
+      return;
+    }
+    if (shape.kind == ShapeKind::Mesh) {
+      forEachRay(m_geometry.occludedMeshPacket(id, m_scratch.rays, rays), [&](int r) { block(r); });
       return;
     }
     forEachRay(rays, [&](int r) {
@@ -355,15 +369,22 @@ void WrappedGrid::walkPacket(std::span<const PacketLane> lanes, Query& query) co
 }
 
 // Packets test an object against their rays with a four-ray kernel for
-// spheres only; triangles and mesh instances are tested ray by ray there,
-// while a single ray batches its triangle candidates through the SIMD
-// kernels (hot_batch.h). Measured at 1 thread on the bench's tiled camera
-// and shadow rays (Mrays/s, packets / single rays): sphereflake 2.50 / 1.71
-// and 3.20 / 2.76, the triangles scene 3.24 / 3.48 and 3.42 / 5.04, the
-// teapot as triangles 5.87 / 6.81 and 1.82 / 3.24. So packets are taken
-// when spheres are at least half the objects.
+// spheres, and walk a mesh instance's BVH with the rays together
+// (wide_bvh_packet.h); triangles are tested ray by ray there, while a single
+// ray batches its triangle candidates through the SIMD kernels
+// (hot_batch.h). Measured at 1 thread on the bench's tiled camera and shadow
+// rays (Mrays/s, packets / single rays): sphereflake 2.50 / 1.71 and 3.20 /
+// 2.76, the triangles scene 3.24 / 3.48 and 3.42 / 5.04, the teapot as
+// triangles 5.87 / 6.81 and 1.82 / 3.24; the bunny as one instance 1.36-1.70
+// times the single rays' speed (primary) and 1.5-2.8 (shadow), the teapot as
+// one 1.23-1.49 and 1.26-1.79, nine teapot instances 1.08-1.12 and
+// 1.13-1.52, and the bunny instance on a ground of two triangles 1.05-1.07
+// and 1.09-1.14 (three runs each). So packets are taken when spheres and
+// mesh instances are at least half the objects.
 bool WrappedGrid::packetsPay() const {
-  return m_geometry != nullptr && 2 * m_geometry->liveSphereCount() >= m_geometry->liveCount();
+  return m_geometry != nullptr &&
+         2 * (m_geometry->liveCount(ShapeKind::Sphere) + m_geometry->liveCount(ShapeKind::Mesh)) >=
+             m_geometry->liveCount();
 }
 
 void WrappedGrid::intersectPackets(std::span<const Ray> rays, std::span<Hit> hits) const {
