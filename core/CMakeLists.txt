@@ -29,6 +29,7 @@ add_library(hgrid_core STATIC
   accel/grid_overlay.cpp
   accel/wrapped_grid.cpp
   accel/wrapped_grid_packets.cpp
+  accel/wrapped_grid_lone.cpp
   accel/static_grid.cpp
   accel/interactive_grid.cpp
   accel/hierarchical_grid.cpp

@@ -30,6 +30,7 @@ add_executable(hgrid_core_tests
   accel/test_bvh.cpp
   accel/test_wide_bvh.cpp
   accel/test_bvh_packets.cpp
+  accel/test_lone_object.cpp
   accel/test_embree.cpp
   accel/test_batch_queries.cpp
   accel/test_grid_packets.cpp

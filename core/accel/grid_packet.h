@@ -56,6 +56,9 @@ inline float nearTieBound(float t, float tMax) {
   return std::min(tMax, std::max(t + std::fabs(t) * kTieMargin, nextFloatUp(t)));
 }
 
+// The bits of rays 0 .. n - 1 (n <= kMaxPacketRays).
+inline RayMask firstRays(std::size_t n) { return n >= kMaxPacketRays ? ~RayMask(0) : (RayMask(1) << n) - 1; }
+
 // f(int r) for each set bit r of a mask, lowest first.
 template <class F>
 inline void forEachRay(RayMask mask, F&& f) {

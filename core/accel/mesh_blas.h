@@ -57,6 +57,8 @@ struct BlasPacketRay {
   }
   // Another hit within the margin of the best: the order of tests decides.
   bool nearTie() const { return found && runnerUp < bound; }
+  // The best hit as a hit of object id.
+  Hit hitOf(ObjectId id) const { return {hit.t, id, primitive, hit.u, hit.v}; }
 
   TraceRay ray;
   WideRay wide;

@@ -18,8 +18,6 @@ namespace {
 using Lanes = lanes_sse2::Lanes;
 constexpr auto kLanes = std::uint32_t(TrianglePacket::kLanes);
 
-// The bits of rays 0 .. n - 1.
-RayMask firstRays(std::size_t n) { return n == kMaxPacketRays ? ~RayMask(0) : (RayMask(1) << n) - 1; }
 
 // A triangle packet's coordinates in registers, loaded once for all rays.
 struct LoadedPacket {

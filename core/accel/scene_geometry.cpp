@@ -145,32 +145,64 @@ bool SceneGeometry::occludedMesh(ObjectId id, const TraceRay& ray, float tMin, f
   return inst.blas->occluded(TraceRay(toObjectSpace(id, ray.ray)), tMin, tMax);
 }
 
-std::span<BlasPacketRay> SceneGeometry::meshPacketRays(ObjectId id, std::span<const TraceRay> rays, RayMask which,
-                                                       const float* tMax) const {
+namespace {
+
+const Ray& worldRay(const Ray& ray) { return ray; }
+const Ray& worldRay(const TraceRay& ray) { return ray.ray; }
+
+// The rays `which` of `rays` in a mesh instance's object space, in the order
+// of the bits: thread-local storage, refilled by every call.
+template <class WorldRay, class ToObject>
+std::span<BlasPacketRay> objectSpaceRays(std::span<const WorldRay> rays, RayMask which, const float* tMax,
+                                         ToObject&& toObject) {
   thread_local std::vector<BlasPacketRay> objectRays;
   objectRays.clear();
   forEachRay(which, [&](int r) {
-    const Ray& ray = rays[std::size_t(r)].ray;
-    objectRays.emplace_back(toObjectSpace(id, ray), ray.tMin, tMax != nullptr ? tMax[r] : ray.tMax);
+    const Ray& ray = worldRay(rays[std::size_t(r)]);
+    objectRays.emplace_back(toObject(ray), ray.tMin, tMax != nullptr ? tMax[r] : ray.tMax);
   });
   return objectRays;
 }
 
-std::span<const BlasPacketRay> SceneGeometry::intersectMeshPacket(ObjectId id, std::span<const TraceRay> rays,
-                                                                  RayMask which, const float* tMax) const {
-  const std::span<BlasPacketRay> objectRays = meshPacketRays(id, rays, which, tMax);
+}  // namespace
+
+template <class WorldRay>
+std::span<const BlasPacketRay> SceneGeometry::intersectMeshPacketOf(ObjectId id, std::span<const WorldRay> rays,
+                                                                    RayMask which, const float* tMax) const {
+  const std::span<BlasPacketRay> objectRays =
+      objectSpaceRays(rays, which, tMax, [&](const Ray& ray) { return toObjectSpace(id, ray); });
   std::get_if<MeshInstance>(&m_shapes[id])->blas->intersectPacket(objectRays);
   return objectRays;
 }
 
-RayMask SceneGeometry::occludedMeshPacket(ObjectId id, std::span<const TraceRay> rays, RayMask which) const {
-  const std::span<BlasPacketRay> objectRays = meshPacketRays(id, rays, which, nullptr);
+template <class WorldRay>
+RayMask SceneGeometry::occludedMeshPacketOf(ObjectId id, std::span<const WorldRay> rays, RayMask which) const {
+  const std::span<BlasPacketRay> objectRays =
+      objectSpaceRays(rays, which, nullptr, [&](const Ray& ray) { return toObjectSpace(id, ray); });
   const RayMask blocked = std::get_if<MeshInstance>(&m_shapes[id])->blas->occludedPacket(objectRays);
   // From the answers' order back to the packet's rays.
   RayMask out = 0;
   int i = 0;
   forEachRay(which, [&](int r) { out |= (blocked >> i++ & 1) << r; });
   return out;
+}
+
+std::span<const BlasPacketRay> SceneGeometry::intersectMeshPacket(ObjectId id, std::span<const TraceRay> rays,
+                                                                  RayMask which, const float* tMax) const {
+  return intersectMeshPacketOf(id, rays, which, tMax);
+}
+
+std::span<const BlasPacketRay> SceneGeometry::intersectMeshPacket(ObjectId id, std::span<const Ray> rays,
+                                                                  RayMask which, const float* tMax) const {
+  return intersectMeshPacketOf(id, rays, which, tMax);
+}
+
+RayMask SceneGeometry::occludedMeshPacket(ObjectId id, std::span<const TraceRay> rays, RayMask which) const {
+  return occludedMeshPacketOf(id, rays, which);
+}
+
+RayMask SceneGeometry::occludedMeshPacket(ObjectId id, std::span<const Ray> rays, RayMask which) const {
+  return occludedMeshPacketOf(id, rays, which);
 }
 
 }  // namespace hgrid

@@ -107,10 +107,14 @@ class SceneGeometry {
   // tMax[r]). The answers are in the order of the bits of `which` (thread-
   // local storage, valid until the next call on this thread); the closest
   // hit of a ray is intersect()'s unless it has a near tie.
+  // tMax may be null: each ray's own tMax.
   std::span<const BlasPacketRay> intersectMeshPacket(ObjectId id, std::span<const TraceRay> rays, RayMask which,
+                                                     const float* tMax) const;
+  std::span<const BlasPacketRay> intersectMeshPacket(ObjectId id, std::span<const Ray> rays, RayMask which,
                                                      const float* tMax) const;
   // The rays of `which` that occluded(id, ray, its tMin, its tMax) says are blocked.
   RayMask occludedMeshPacket(ObjectId id, std::span<const TraceRay> rays, RayMask which) const;
+  RayMask occludedMeshPacket(ObjectId id, std::span<const Ray> rays, RayMask which) const;
 
  private:
   void store(ObjectId id, Shape&& shape, const Aabb& bounds);
@@ -120,9 +124,12 @@ class SceneGeometry {
   // A world ray in a mesh instance's object space. Not normalised, so t is
   // the same in both spaces.
   Ray toObjectSpace(ObjectId id, const Ray& ray) const;
-  // The rays `which` of `rays` in mesh instance id's object space.
-  std::span<BlasPacketRay> meshPacketRays(ObjectId id, std::span<const TraceRay> rays, RayMask which,
-                                          const float* tMax) const;
+  // The packet queries for world rays given as Ray or TraceRay.
+  template <class WorldRay>
+  std::span<const BlasPacketRay> intersectMeshPacketOf(ObjectId id, std::span<const WorldRay> rays, RayMask which,
+                                                       const float* tMax) const;
+  template <class WorldRay>
+  RayMask occludedMeshPacketOf(ObjectId id, std::span<const WorldRay> rays, RayMask which) const;
 
   std::vector<HotShape> m_hot;  // per id, in step with m_shapes
   std::vector<Shape> m_shapes;

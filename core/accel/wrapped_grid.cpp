@@ -107,6 +107,7 @@ void WrappedGrid::build(const SceneGeometry& geometry) {
   m_homeRange.assign(geometry.idCapacity(), CellRange{});
   m_outside.assign(geometry.idCapacity(), 0);
   m_objectCount = 0;
+  m_heldIdsXor = 0;
   m_rebuilds = 0;
   const std::vector<ObjectId> ids = geometry.liveIds();
   setUpLevels(geometry.sceneBounds(), ids);
@@ -173,6 +174,7 @@ bool WrappedGrid::place(ObjectId id, const Placement& at) {
   m_homeRange[id] = at.range;
   m_outside[id] = at.outside;
   ++m_objectCount;
+  m_heldIdsXor ^= id;
   countHome(at.level, +1);
 
   std::uint64_t& occupied = m_levelOccupied[std::size_t(at.level)];
@@ -218,6 +220,7 @@ void WrappedGrid::unplace(ObjectId id) {
   m_homeRange[id] = {};
   m_outside[id] = 0;
   --m_objectCount;
+  m_heldIdsXor ^= id;
 }
 
 void WrappedGrid::verify() const {
@@ -305,6 +308,7 @@ void WrappedGrid::rebuild() {
     m_home[id] = -1;
   }
   m_objectCount = 0;
+  m_heldIdsXor = 0;
   setUpLevels(bounds, ids);
   for (ObjectId id : ids) place(id, locate(id));
 }
@@ -373,6 +377,8 @@ void WrappedGrid::walk(const Ray& ray, TestObject&& test, Done&& done, Traversal
 
 bool WrappedGrid::intersect(const Ray& r, Hit& hit, TraversalCounters* counters) const {
   if (m_objectCount == 0) return false;
+  if (const ObjectId lone = loneObject(); lone != kInvalidObject && counters == nullptr)
+    return intersectLone(lone, r, hit);
   return dispatchCounting(counters, [&]<bool kCount>() { return closestHit<kCount>(r, hit, counters); });
 }
 
@@ -395,6 +401,7 @@ bool WrappedGrid::closestHit(const Ray& r, Hit& hit, TraversalCounters* counters
 
 bool WrappedGrid::occluded(const Ray& r) const {
   if (m_objectCount == 0) return false;
+  if (const ObjectId lone = loneObject(); lone != kInvalidObject) return occludedLone(lone, r);
   const TraceRay ray(r);
   AnyHitSearch search(*m_geometry, ray);
   walk<false>(

@@ -27,7 +27,8 @@
 // bitmask walk of Fig. 2), up to the highest level holding any object.
 // Beyond the paper, the walk jumps over any cell with nothing below it
 // (skipEmptySpace), so empty space costs one step per empty ancestor rather
-// than one per leaf.
+// than one per leaf; and an object alone in the grid (a mesh imported as one
+// instance) is tested directly, without the walk (wrapped_grid_lone.cpp).
 #pragma once
 
 #include <cstddef>
@@ -150,6 +151,14 @@ class WrappedGrid {
   template <bool kCount>
   bool closestHit(const Ray& ray, Hit& hit, TraversalCounters* counters) const;
 
+  // The object held when it is the only one, else kInvalidObject, and its
+  // queries without the walk (wrapped_grid_lone.cpp).
+  ObjectId loneObject() const { return m_objectCount == 1 ? m_heldIdsXor : kInvalidObject; }
+  bool intersectLone(ObjectId lone, const Ray& ray, Hit& hit) const;
+  bool occludedLone(ObjectId lone, const Ray& ray) const;
+  void intersectLone(ObjectId lone, std::span<const Ray> rays, std::span<Hit> hits) const;
+  void occludedLone(ObjectId lone, std::span<const Ray> rays, std::span<std::uint8_t> blocked) const;
+
   // Packets (wrapped_grid_packets.cpp): the rays members of a batch as
   // lanes, clipped to the logical box, and the walk of one packet.
   void preparePacket(std::span<const Ray> rays, std::span<const std::uint32_t> members,
@@ -181,6 +190,7 @@ class WrappedGrid {
   std::vector<std::uint64_t> m_levelReferences;
   int m_topOccupied = -1;                 // highest level holding an object
   std::size_t m_objectCount = 0;
+  ObjectId m_heldIdsXor = 0;  // the ids held, xor-ed: the lone one's id when there is one
 
   std::uint64_t m_rebuilds = 0;
   std::uint64_t m_lastInsertCells = 0;

@@ -109,7 +109,7 @@ class ClosestPacket {
       forEachRay(rays, [&](int r) {
         const BlasPacketRay& a = *answer++;
         if (!a.found) return;
-        offer(r, Hit{a.hit.t, id, a.primitive, a.hit.u, a.hit.v});
+        offer(r, a.hitOf(id));
         m_runnerUp[r] = std::min(m_runnerUp[r], a.runnerUp);
       });
       return;
@@ -392,6 +392,7 @@ void WrappedGrid::intersectPackets(std::span<const Ray> rays, std::span<Hit> hit
     std::fill(hits.begin(), hits.end(), Hit{});
     return;
   }
+  if (const ObjectId lone = loneObject(); lone != kInvalidObject) return intersectLone(lone, rays, hits);
   const auto single = [&](std::uint32_t i) {
     Hit hit;
     if (!intersect(rays[i], hit, nullptr)) hit = Hit{};
@@ -417,6 +418,7 @@ void WrappedGrid::occludedPackets(std::span<const Ray> rays, std::span<std::uint
     std::fill(blocked.begin(), blocked.end(), std::uint8_t(0));
     return;
   }
+  if (const ObjectId lone = loneObject(); lone != kInvalidObject) return occludedLone(lone, rays, blocked);
   const auto single = [&](std::uint32_t i) { blocked[i] = std::uint8_t(occluded(rays[i])); };
   formPackets(rays, single, [&](std::span<const std::uint32_t> members) {
     PacketLane lanes[kMaxPacketRays];

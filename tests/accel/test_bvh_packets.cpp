@@ -255,7 +255,6 @@ void requireGridPacketsMatch(const SceneGeometry& g, std::span<const Ray> rays) 
     accel->build(g);
     accel->commit();
     const WrappedGrid& grid = dynamic_cast<const WrappedGridAccelerator&>(*accel).grid();
-    CHECK(grid.packetsPay());  // mostly instances: the batch calls take packets
     std::vector<Hit> hits(rays.size());
     std::vector<std::uint8_t> blocked(rays.size());
     for (std::size_t first = 0; first < rays.size(); first += 256) {
@@ -282,7 +281,7 @@ void requireGridPacketsMatch(const SceneGeometry& g, std::span<const Ray> rays) 
     INFO(example);
     CHECK(differences == 0);
     CHECK(occlusionDifferences == 0);
-    CHECK(meshHits > rays.size() / 10);
+    CHECK(meshHits > rays.size() / 20);  // the instances are really hit
     const CheckReport report =
         checkAgainstAnswers(g, bruteAnswers, *accel, rays, kBruteTolerance, true, RayCoherence::Coherent);
     for (const std::string& e : report.examples) UNSCOPED_INFO(e);
@@ -302,7 +301,14 @@ TEST_CASE("BVH packets: transformed instances through the grids' packets", "[acc
     const SceneGeometry g = instanceWorld(assets, 12, 3);
     requireGridPacketsMatch(g, worldRays(g, 96));
   }
-  SECTION("one instance alone") {
+  SECTION("an instance on a ground of two triangles") {
+    SceneGeometry g;
+    g.add(makeMeshInstance(assets[0], glm::scale(glm::mat4(1.0f), glm::vec3(1.0f, 1.3f, 0.9f))));
+    g.add(makeTriangle({-4, -2.5f, -4}, {4, -2.5f, -4}, {4, -2.5f, 4}));
+    g.add(makeTriangle({-4, -2.5f, -4}, {4, -2.5f, 4}, {-4, -2.5f, 4}));
+    requireGridPacketsMatch(g, worldRays(g, 96));
+  }
+  SECTION("one instance alone (wrapped_grid_lone.cpp: the BVH without the walk)") {
     SceneGeometry g;
     g.add(makeMeshInstance(assets[0], glm::rotate(glm::mat4(1.0f), 0.7f, glm::vec3(0.3f, 1.0f, 0.2f))));
     requireGridPacketsMatch(g, worldRays(g, 96));
