@@ -25,7 +25,6 @@
 
 #include <emmintrin.h>
 
-#include <cassert>
 #include <vector>
 
 #include "accel/grid_packet.h"
@@ -53,7 +52,8 @@ struct alignas(16) Frame {
 };
 
 inline std::vector<Frame>& frames() {
-  // One frame per node on the current path: at most the tree's depth.
+  // One frame per node on the current path: at most the tree's depth, and
+  // a collapsed tree is no deeper than its binary tree (test_wide_bvh.cpp).
   thread_local std::vector<Frame> storage(BvhTree::kMaxDepth + 1);
   return storage;
 }
@@ -89,7 +89,6 @@ void widePacketClosestHit(const WideBvh& bvh, RayMask rays, Query& q) {
   for (;;) {
     if (cur.count == 0) {
       const WideBvhNode& node = nodes[cur.index];
-      assert(frameTop < int(frames.size()));
       const int f = frameTop;
       detail::Frame& frame = frames[std::size_t(f)];
       RayMask children[4] = {0, 0, 0, 0};

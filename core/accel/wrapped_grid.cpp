@@ -233,6 +233,7 @@ void WrappedGrid::verify() const {
   const std::size_t levels = m_levels.size();
   std::vector<std::uint64_t> objects(levels, 0), occupied(levels, 0), references(levels, 0);
   std::size_t held = 0;
+  ObjectId heldXor = 0;
   std::vector<std::uint32_t> expected, actual;
   for (ObjectId id = 0; id < m_home.size(); ++id) {
     if (m_home[id] < 0) {
@@ -240,6 +241,7 @@ void WrappedGrid::verify() const {
       continue;
     }
     ++held;
+    heldXor ^= id;
     HGRID_CHECK(m_geometry->alive(id), "the grid holds removed object " << id);
     const Placement at = locate(id);
     HGRID_CHECK(at.level == m_home[id] && sameRange(at.range, m_homeRange[id]) && at.outside == bool(m_outside[id]),
@@ -263,6 +265,7 @@ void WrappedGrid::verify() const {
   }
   HGRID_CHECK(held == m_objectCount && held == m_geometry->liveCount(),
               held << " objects held, " << m_objectCount << " counted, " << m_geometry->liveCount() << " live");
+  HGRID_CHECK(heldXor == m_heldIdsXor, "the held ids xor to " << heldXor << ", the grid keeps " << m_heldIdsXor);
   int top = -1;
   for (std::size_t l = 0; l < levels; ++l) {
     for (std::uint32_t c = m_levelStart[l]; c < m_levelStart[l + 1]; ++c) {
