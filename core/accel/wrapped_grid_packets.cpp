@@ -25,8 +25,10 @@
 // ulps of each other, where the order of the tests decides (and where the
 // triangle kernel's scaled interval test rounds): a packet watches for a
 // second hit up to 2^-17 relative beyond its best, and such a ray is answered
-// by the single-ray walk instead. Any-hit answers are a disjunction over the
-// same tests with the same interval, so they agree as they are.
+// by the single-ray walk instead; a mesh instance, whose BVH the rays walk
+// together (mesh_blas.h), reports a second hit of its own within the margin
+// the same way. Any-hit answers are a disjunction over the same tests with
+// the same interval, so they agree as they are.
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -375,12 +377,14 @@ void WrappedGrid::walkPacket(std::span<const PacketLane> lanes, Query& query) co
 // (hot_batch.h). Measured at 1 thread on the bench's tiled camera and shadow
 // rays (Mrays/s, packets / single rays): sphereflake 2.50 / 1.71 and 3.20 /
 // 2.76, the triangles scene 3.24 / 3.48 and 3.42 / 5.04, the teapot as
-// triangles 5.87 / 6.81 and 1.82 / 3.24; the bunny as one instance 1.36-1.70
-// times the single rays' speed (primary) and 1.5-2.8 (shadow), the teapot as
-// one 1.23-1.49 and 1.26-1.79, nine teapot instances 1.08-1.12 and
-// 1.13-1.52, and the bunny instance on a ground of two triangles 1.05-1.07
-// and 1.09-1.14 (three runs each). So packets are taken when spheres and
-// mesh instances are at least half the objects.
+// triangles 5.87 / 6.81 and 1.82 / 3.24. With mesh instances, packets over
+// single rays (three runs): nine teapot instances 1.08-1.12x primary and
+// 1.13-1.52x shadow, the bunny instance on a ground of two triangles
+// 1.05-1.07x and 1.08-1.14x; an instance alone skips the walk
+// (wrapped_grid_lone.cpp) and its BVH packets take the bunny's rays at
+// 2.03-2.16x and 2.30-2.46x, the teapot's at 2.05-2.29x and 2.49-2.68x. So
+// packets are taken when spheres and mesh instances are at least half the
+// objects.
 bool WrappedGrid::packetsPay() const {
   return m_geometry != nullptr &&
          2 * (m_geometry->liveCount(ShapeKind::Sphere) + m_geometry->liveCount(ShapeKind::Mesh)) >=
