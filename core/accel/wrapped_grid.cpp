@@ -107,6 +107,7 @@ void WrappedGrid::build(const SceneGeometry& geometry) {
   m_homeRange.assign(geometry.idCapacity(), CellRange{});
   m_outside.assign(geometry.idCapacity(), 0);
   m_objectCount = 0;
+  m_heldIdsXor = 0;
   m_rebuilds = 0;
   const std::vector<ObjectId> ids = geometry.liveIds();
   setUpLevels(geometry.sceneBounds(), ids);
@@ -173,6 +174,7 @@ bool WrappedGrid::place(ObjectId id, const Placement& at) {
   m_homeRange[id] = at.range;
   m_outside[id] = at.outside;
   ++m_objectCount;
+  m_heldIdsXor ^= id;
   countHome(at.level, +1);
 
   std::uint64_t& occupied = m_levelOccupied[std::size_t(at.level)];
@@ -218,6 +220,7 @@ void WrappedGrid::unplace(ObjectId id) {
   m_homeRange[id] = {};
   m_outside[id] = 0;
   --m_objectCount;
+  m_heldIdsXor ^= id;
 }
 
 void WrappedGrid::verify() const {
@@ -230,6 +233,7 @@ void WrappedGrid::verify() const {
   const std::size_t levels = m_levels.size();
   std::vector<std::uint64_t> objects(levels, 0), occupied(levels, 0), references(levels, 0);
   std::size_t held = 0;
+  ObjectId heldXor = 0;
   std::vector<std::uint32_t> expected, actual;
   for (ObjectId id = 0; id < m_home.size(); ++id) {
     if (m_home[id] < 0) {
@@ -237,6 +241,7 @@ void WrappedGrid::verify() const {
       continue;
     }
     ++held;
+    heldXor ^= id;
     HGRID_CHECK(m_geometry->alive(id), "the grid holds removed object " << id);
     const Placement at = locate(id);
     HGRID_CHECK(at.level == m_home[id] && sameRange(at.range, m_homeRange[id]) && at.outside == bool(m_outside[id]),
@@ -260,6 +265,7 @@ void WrappedGrid::verify() const {
   }
   HGRID_CHECK(held == m_objectCount && held == m_geometry->liveCount(),
               held << " objects held, " << m_objectCount << " counted, " << m_geometry->liveCount() << " live");
+  HGRID_CHECK(heldXor == m_heldIdsXor, "the held ids xor to " << heldXor << ", the grid keeps " << m_heldIdsXor);
   int top = -1;
   for (std::size_t l = 0; l < levels; ++l) {
     for (std::uint32_t c = m_levelStart[l]; c < m_levelStart[l + 1]; ++c) {
@@ -305,6 +311,7 @@ void WrappedGrid::rebuild() {
     m_home[id] = -1;
   }
   m_objectCount = 0;
+  m_heldIdsXor = 0;
   setUpLevels(bounds, ids);
   for (ObjectId id : ids) place(id, locate(id));
 }
@@ -373,6 +380,8 @@ void WrappedGrid::walk(const Ray& ray, TestObject&& test, Done&& done, Traversal
 
 bool WrappedGrid::intersect(const Ray& r, Hit& hit, TraversalCounters* counters) const {
   if (m_objectCount == 0) return false;
+  if (const ObjectId lone = loneObject(); lone != kInvalidObject && counters == nullptr)
+    return intersectLone(lone, r, hit);
   return dispatchCounting(counters, [&]<bool kCount>() { return closestHit<kCount>(r, hit, counters); });
 }
 
@@ -395,6 +404,7 @@ bool WrappedGrid::closestHit(const Ray& r, Hit& hit, TraversalCounters* counters
 
 bool WrappedGrid::occluded(const Ray& r) const {
   if (m_objectCount == 0) return false;
+  if (const ObjectId lone = loneObject(); lone != kInvalidObject) return occludedLone(lone, r);
   const TraceRay ray(r);
   AnyHitSearch search(*m_geometry, ray);
   walk<false>(

@@ -25,8 +25,10 @@
 // ulps of each other, where the order of the tests decides (and where the
 // triangle kernel's scaled interval test rounds): a packet watches for a
 // second hit up to 2^-17 relative beyond its best, and such a ray is answered
-// by the single-ray walk instead. Any-hit answers are a disjunction over the
-// same tests with the same interval, so they agree as they are.
+// by the single-ray walk instead; a mesh instance, whose BVH the rays walk
+// together (mesh_blas.h), reports a second hit of its own within the margin
+// the same way. Any-hit answers are a disjunction over the same tests with
+// the same interval, so they agree as they are.
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -109,6 +111,19 @@ class ClosestPacket {
                        [&](int r, const TriangleHit& h) { offer(r, Hit{h.t, id, 0, h.u, h.v}); });
       return;
     }
+    if (shape.kind == ShapeKind::Mesh) {
+      // The instance's BVH walked by these rays together; a second hit of
+      // the mesh within the margin is a near tie as another object's is.
+      const std::span<const BlasPacketRay> answers = m_geometry.intersectMeshPacket(id, m_scratch.rays, rays, m_bound);
+      const BlasPacketRay* answer = answers.data();
+      forEachRay(rays, [&](int r) {
+        const BlasPacketRay& a = *answer++;
+        if (!a.found) return;
+        offer(r, a.hitOf(id));
+        m_runnerUp[r] = std::min(m_runnerUp[r], a.runnerUp);
+      });
+      return;
+    }
     forEachRay(rays, [&](int r) {
       const TraceRay& ray = m_scratch.rays[std::size_t(r)];
       Hit h;
@@ -123,8 +138,6 @@ class ClosestPacket {
   bool nearTie(int r) const { return found(r) && m_runnerUp[r] < m_bound[r]; }
 
  private:
-  static constexpr float kTieMargin = 0x1p-17f;
-
   void offer(int r, const Hit& h) {
     if (found(r) && h.object == m_hits[r].object) return;  // tested again after an eviction
     if (h.t < m_best[r]) {
@@ -132,8 +145,7 @@ class ClosestPacket {
       m_best[r] = h.t;
       m_hits[r] = h;
       m_found |= RayMask(1) << r;
-      const float tMax = m_scratch.rays[std::size_t(r)].ray.tMax;
-      m_bound[r] = std::min(tMax, std::max(h.t + std::fabs(h.t) * kTieMargin, nextFloatUp(h.t)));
+      m_bound[r] = nearTieBound(h.t, m_scratch.rays[std::size_t(r)].ray.tMax);
     } else {
       m_runnerUp[r] = std::min(m_runnerUp[r], h.t);
     }
@@ -169,6 +181,10 @@ class OccludedPacket {
     if (shape.kind == ShapeKind::Triangle) {
       testTriangleRays(m_scratch.triangleRays, m_scratch.rays, shape, rays, m_scratch.tMin, m_tMax,
                        [&](int r, const TriangleHit&) { block(r); });
+      return;
+    }
+    if (shape.kind == ShapeKind::Mesh) {
+      forEachRay(m_geometry.occludedMeshPacket(id, m_scratch.rays, rays), [&](int r) { block(r); });
       return;
     }
     forEachRay(rays, [&](int r) {
@@ -370,24 +386,31 @@ void WrappedGrid::walkPacket(std::span<const PacketLane> lanes, Query& query) co
 }
 
 // Packets test a sphere or a triangle against four rays at once
-// (sphere_packet.h, triangle_ray_packet.h) and a mesh instance ray by ray;
-// single rays batch their candidates through the SIMD kernels (hot_batch.h).
-// Measured at 1 thread on the bench's tiled rays (Mrays/s of thread CPU
-// time, best of 6 alternating runs, packets / single rays), camera rays:
-// sphereflake 2.54 / 1.62, triangles 3.25 / 2.51, Cornell 6.17 / 4.65, the
-// teapot and the bunny as triangles 6.60 / 5.14 and 2.97 / 2.52, each as
-// one instance 10.23 / 9.88 and 6.57 / 6.10; shadow rays: sphereflake
-// 3.24 / 2.64, triangles 3.59 / 3.64, teapot 2.28 / 2.48, bunny 1.01 / 1.11
-// (before the triangle kernel, triangles' packets were 2.46, 3.64, 4.74,
-// 2.21 and 2.62, 1.33, 0.63). The triangle scenes' shadow packets stay
-// behind although they now test four rays at once: there the packet walk
-// is two thirds to four fifths of their time (a profile), the triangle
-// tests the rest. So closest hits always take packets, any hits when
-// spheres are at least half the objects.
+// (sphere_packet.h, triangle_ray_packet.h) and walk a mesh instance's BVH
+// with their rays together (wide_bvh_packet.h); single rays batch their
+// candidates through the SIMD kernels (hot_batch.h). Measured at 1 thread
+// on the bench's tiled rays (Mrays/s of thread CPU time, best of 6
+// alternating runs, packets / single rays), camera rays: sphereflake 2.54 /
+// 1.62, triangles 3.25 / 2.51, Cornell 6.17 / 4.65, the teapot and the bunny
+// as triangles 6.60 / 5.14 and 2.97 / 2.52; shadow rays: sphereflake 3.24 /
+// 2.64, triangles 3.59 / 3.64, teapot 2.28 / 2.48, bunny 1.01 / 1.11 (before
+// the triangle kernel, triangles' packets were 2.46, 3.64, 4.74, 2.21 and
+// 2.62, 1.33, 0.63). The triangle scenes' shadow packets stay behind
+// although they test four rays at once: there the packet walk is two thirds
+// to four fifths of their time (a profile), the triangle tests the rest.
+// With mesh instances (three runs, packets over single rays): nine teapot
+// instances 1.08-1.12x primary and 1.13-1.52x shadow, the bunny instance on
+// a ground of two triangles 1.05-1.07x and 1.08-1.14x; an instance alone
+// skips the walk (wrapped_grid_lone.cpp) and its BVH packets take the
+// bunny's rays at 2.03-2.16x and 2.30-2.46x, the teapot's at 2.05-2.29x and
+// 2.49-2.68x. So closest hits always take packets, any hits when spheres
+// and mesh instances are at least half the objects.
 bool WrappedGrid::closestPacketsPay() const { return m_geometry != nullptr; }
 
 bool WrappedGrid::occludedPacketsPay() const {
-  return m_geometry != nullptr && 2 * m_geometry->liveSphereCount() >= m_geometry->liveCount();
+  return m_geometry != nullptr &&
+         2 * (m_geometry->liveCount(ShapeKind::Sphere) + m_geometry->liveCount(ShapeKind::Mesh)) >=
+             m_geometry->liveCount();
 }
 
 void WrappedGrid::intersectPackets(std::span<const Ray> rays, std::span<Hit> hits) const {
@@ -395,6 +418,7 @@ void WrappedGrid::intersectPackets(std::span<const Ray> rays, std::span<Hit> hit
     std::fill(hits.begin(), hits.end(), Hit{});
     return;
   }
+  if (const ObjectId lone = loneObject(); lone != kInvalidObject) return intersectLone(lone, rays, hits);
   const auto single = [&](std::uint32_t i) {
     Hit hit;
     if (!intersect(rays[i], hit, nullptr)) hit = Hit{};
@@ -420,6 +444,7 @@ void WrappedGrid::occludedPackets(std::span<const Ray> rays, std::span<std::uint
     std::fill(blocked.begin(), blocked.end(), std::uint8_t(0));
     return;
   }
+  if (const ObjectId lone = loneObject(); lone != kInvalidObject) return occludedLone(lone, rays, blocked);
   const auto single = [&](std::uint32_t i) { blocked[i] = std::uint8_t(occluded(rays[i])); };
   formPackets(rays, single, [&](std::span<const std::uint32_t> members) {
     PacketLane lanes[kMaxPacketRays];
