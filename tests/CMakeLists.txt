@@ -1,9 +1,13 @@
 find_package(Catch2 REQUIRED)
 include(Catch)
 
+# Catch2's runner with HGRID_DCHECK on, compiled once for every engine test
+# binary (Catch2's implementation is the costliest file of the suite to build).
+add_library(hgrid_test_main OBJECT test_main.cpp)
+target_link_libraries(hgrid_test_main PUBLIC Catch2::Catch2 PRIVATE hgrid_core hgrid_warnings)
+
 # Tests of core link only core. One executable mirrors core/.
 add_executable(hgrid_core_tests
-  test_main.cpp
   math/test_aabb.cpp
   geometry/test_sphere.cpp
   geometry/test_sphere_batch.cpp
@@ -51,7 +55,7 @@ add_executable(hgrid_core_tests
   render/test_image_io.cpp
   render/test_structure_comparison.cpp
 )
-target_link_libraries(hgrid_core_tests PRIVATE hgrid_core Catch2::Catch2 hgrid_warnings)
+target_link_libraries(hgrid_core_tests PRIVATE hgrid_test_main hgrid_core Catch2::Catch2 hgrid_warnings)
 target_include_directories(hgrid_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The real meshes live beside the checkout; tests skip visibly without them.
 target_compile_definitions(hgrid_core_tests PRIVATE
@@ -65,12 +69,11 @@ catch_discover_tests(hgrid_core_tests EXTRA_ARGS -w NoTests PROPERTIES SKIP_REGU
 # The render session (worker thread and edit queue) in an executable of its
 # own, so the ThreadSanitizer build of .ci/bootstrap builds just core and this.
 add_executable(hgrid_session_tests
-  test_main.cpp
   render/render_fixtures.cpp
   render/test_session_world.cpp
   render/test_render_session.cpp
 )
-target_link_libraries(hgrid_session_tests PRIVATE hgrid_core Catch2::Catch2 hgrid_warnings)
+target_link_libraries(hgrid_session_tests PRIVATE hgrid_test_main hgrid_core Catch2::Catch2 hgrid_warnings)
 target_include_directories(hgrid_session_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 catch_discover_tests(hgrid_session_tests EXTRA_ARGS -w NoTests)
 

@@ -87,11 +87,10 @@ hgrid_cli_test(bench_help 0 STDOUT "^usage: hgrid bench SUITE\\|all .*\nsuites:\
 # Unit tests of the benchmarks' report and timing (app/bench, the hgrid_bench
 # library): pure code, no suite is run.
 add_executable(hgrid_bench_tests
-  ${PROJECT_SOURCE_DIR}/tests/test_main.cpp
   test_bench_report.cpp
   test_bench_timing.cpp
 )
-target_link_libraries(hgrid_bench_tests PRIVATE hgrid_bench hgrid_core Catch2::Catch2 hgrid_warnings)
+target_link_libraries(hgrid_bench_tests PRIVATE hgrid_test_main hgrid_bench hgrid_core Catch2::Catch2 hgrid_warnings)
 catch_discover_tests(hgrid_bench_tests TEST_PREFIX "bench.")
 
 # Real meshes, when the data folder is there (HGRID_DATA_DIR at configure
