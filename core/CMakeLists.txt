@@ -53,6 +53,8 @@ add_library(hgrid_core STATIC
   render/background_rebuild.cpp
   render/render_session.cpp
   io/scene_import.cpp
+  io/imported_scene_codec.cpp
+  io/import_worker.cpp
   io/mesh_import.cpp
   io/project_file.cpp
   io/image_io.cpp

@@ -47,6 +47,7 @@ add_executable(hgrid_core_tests
   io/test_mesh_import.cpp
   io/test_project_file.cpp
   io/test_scene_import.cpp
+  io/test_import_worker.cpp
   io/test_mesh_checks.cpp
   render/render_fixtures.cpp
   render/test_tracer.cpp

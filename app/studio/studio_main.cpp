@@ -21,9 +21,11 @@
 #include <csignal>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "accel/simd_path.h"
+#include "io/import_worker.h"
 #include "document_commands.h"
 #include "autosaver.h"
 #include "main_window.h"
@@ -98,12 +100,16 @@ void moveFirstObjects(hgrid::studio::MainWindow& window, int count) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // The studio's own executable is its import worker (io/import_worker.h): a
+  // mesh file that crashes Assimp costs an error message, not the editor.
+  if (const std::optional<int> code = hgrid::runImportWorkerIfAsked(argc, argv)) return *code;
   // A file size limit makes a save fail with "File too large" (and the
   // document stay modified) instead of killing the studio.
   std::signal(SIGXFSZ, SIG_IGN);
   QApplication app(argc, argv);
   QApplication::setOrganizationName("HGrid");
   QApplication::setApplicationName("HGrid Studio");
+  hgrid::setImportWorker(hgrid::ImportWorker{QCoreApplication::applicationFilePath().toStdString(), {}});
 
   QCommandLineParser parser;
   parser.setApplicationDescription("HGrid Studio: a scene editor on a progressive ray tracer");

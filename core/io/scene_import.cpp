@@ -19,6 +19,7 @@
 #include <glm/mat3x3.hpp>
 
 #include "geometry/input_check.h"
+#include "io/import_worker.h"
 #include "io/mesh_checks.h"
 
 namespace hgrid {
@@ -271,6 +272,7 @@ ImportedScene importScene(const std::filesystem::path& file, const ImportOptions
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) fail(file, "no such file");
   if (!std::filesystem::is_regular_file(file, ec)) fail(file, "not a regular file");
+  if (const std::optional<ImportWorker>& worker = importWorker()) return importSceneInWorker(*worker, file, options);
 
   Assimp::Importer importer;
   ProgressBridge progress(options.progress);

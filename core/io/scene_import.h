@@ -63,6 +63,8 @@ struct ImportedScene {
 bool hasMeshImporter(const std::filesystem::path& file);
 
 // Throws ImportError (bad file) or ImportCancelled (the callback said stop).
+// Runs in a child process when an import worker is configured
+// (io/import_worker.h: the studio does), else in this one.
 ImportedScene importScene(const std::filesystem::path& file, const ImportOptions& options = {});
 
 // Appends the import to a scene: its materials and meshes after the scene's

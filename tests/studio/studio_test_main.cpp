@@ -4,7 +4,9 @@
 // recovery files) in a folder of its own, empty at the start: CTest runs
 // test cases as parallel processes, and a user's settings or files (or
 // another case's) must not change what a case sees. HGRID_DCHECK is on
-// (core/base/check.h), as in every test binary.
+// (core/base/check.h), as in every test binary. Imports run in a child
+// process, this binary, as the studio's do in the studio's own executable
+// (io/import_worker.h).
 #define CATCH_CONFIG_RUNNER
 #include <catch2/catch.hpp>
 
@@ -14,8 +16,10 @@
 #include <QTemporaryDir>
 
 #include "base/check.h"
+#include "io/import_worker.h"
 
 int main(int argc, char** argv) {
+  if (const auto code = hgrid::runImportWorkerIfAsked(argc, argv)) return *code;
   hgrid::setDebugChecksEnabled(true);
   if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
   const QTemporaryDir settingsDir;
@@ -23,6 +27,7 @@ int main(int argc, char** argv) {
   QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settingsDir.path());
   QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir.path());
   QApplication app(argc, argv);
+  hgrid::setImportWorker(hgrid::ImportWorker{QCoreApplication::applicationFilePath().toStdString(), {}});
   QApplication::setOrganizationName("HGridTests");
   QApplication::setApplicationName("hgrid_studio_tests");
   return Catch::Session().run(argc, argv);

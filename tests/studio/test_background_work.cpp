@@ -21,6 +21,7 @@
 #include <optional>
 
 #include "document_commands.h"
+#include "io/import_worker.h"
 #include "io/project_file.h"
 #include "io/scene_import.h"
 #include "render/pinhole_camera.h"
@@ -92,6 +93,32 @@ TEST_CASE("background import: Cancel leaves the document unchanged", "[studio][i
   CHECK(s.doc().undoStack()->count() == steps);
   CHECK_FALSE(s.doc().isModified());
   CHECK(s.window.findChild<QProgressDialog*>("backgroundJobDialog") == nullptr);  // gone with its job
+}
+
+TEST_CASE("background import: a crash inside the importer is an error message, not the editor's end",
+          "[studio][import]") {
+  const QTemporaryDir folder;
+  const std::string terrain = writeTerrain(folder, 20);
+  Studio s(makeBuiltinScene("sphereflake:1"));
+  const Scene before = s.doc().scene();
+  const int steps = s.doc().undoStack()->count();
+  const std::optional<ImportWorker> studiosWorker = importWorker();
+  REQUIRE(studiosWorker);  // the studio imports in a child process
+
+  // What a file that crashes Assimp does to the child.
+  setImportWorker(ImportWorker{"/bin/sh", {"-c", "kill -SEGV $$", "sh"}});
+  QString error;
+  const bool imported = s.window.importMesh(QString::fromStdString(terrain), &error);
+  setImportWorker(studiosWorker);
+  CHECK_FALSE(imported);
+  CHECK(error.contains("terrain.obj"));
+  CHECK(error.contains("the importer crashed reading this file (signal 11"));
+  CHECK(s.doc().scene() == before);
+  CHECK(s.doc().undoStack()->count() == steps);
+
+  // The editor goes on: the same file imports through the real worker.
+  REQUIRE(s.window.importMesh(QString::fromStdString(terrain), &error));
+  CHECK(s.doc().scene().objects.size() == before.objects.size() + 1);
 }
 
 TEST_CASE("background import: nothing else replaces or adds to the document while it runs", "[studio][import]") {
