@@ -53,6 +53,23 @@ find_package(assimp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Qt6 REQUIRED COMPONENTS Widgets Charts Test)
 
+# Precompiled headers: the Qt headers the studio's files include are most
+# of their compile time (3.4 s of 5 s for a dock), so each Qt target
+# precompiles the common ones once; the test binaries do the same with
+# Catch2's header (tests/CMakeLists.txt). With ccache, set
+# CCACHE_SLOPPINESS=pch_defines,time_macros so it caches these files too.
+option(HGRID_PCH "Precompile the Qt and Catch2 headers" ON)
+set(hgrid_qt_pch_headers
+  <QAction> <QApplication> <QComboBox> <QDir> <QDockWidget> <QFileInfo> <QFormLayout> <QHBoxLayout>
+  <QHeaderView> <QImage> <QLabel> <QLineEdit> <QMainWindow> <QMessageBox> <QObject> <QPainter> <QPointer>
+  <QPushButton> <QSettings> <QSpinBox> <QString> <QStringList> <QTimer> <QTreeView> <QUndoStack>
+  <QVBoxLayout> <QWidget>)
+function(hgrid_precompile_qt target)
+  if(HGRID_PCH)
+    target_precompile_headers(${target} PRIVATE ${hgrid_qt_pch_headers})
+  endif()
+endfunction()
+
 add_subdirectory(core)
 add_subdirectory(widgets)
 add_subdirectory(app)

@@ -67,6 +67,7 @@ add_library(hgrid_studio STATIC
 set_target_properties(hgrid_studio PROPERTIES AUTOMOC ON)
 target_include_directories(hgrid_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/studio)
 target_link_libraries(hgrid_studio PUBLIC hgrid_widgets hgrid_scene_loader hgrid_core Qt6::Widgets PRIVATE hgrid_warnings)
+hgrid_precompile_qt(hgrid_studio)
 
 add_executable(hgrid-studio studio/studio_main.cpp)
 target_link_libraries(hgrid-studio PRIVATE hgrid_studio hgrid_warnings)

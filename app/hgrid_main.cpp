@@ -16,6 +16,7 @@
 #include "info_command.h"
 #include "accel/simd_path.h"
 #include "render_command.h"
+#include "base/memory_policy.h"
 
 namespace {
 
@@ -44,6 +45,7 @@ void printUsage(std::ostream& out) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  hgrid::returnLargeBlocksToTheSystem();
   const std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) {
     printUsage(std::cerr);

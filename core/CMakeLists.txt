@@ -2,6 +2,7 @@
 # base <- math <- geometry <- accel <- scene <- io.
 add_library(hgrid_core STATIC
   base/check.cpp
+  base/memory_policy.cpp
   math/aabb.cpp
   geometry/sphere.cpp
   geometry/triangle.cpp

@@ -6,6 +6,15 @@ include(Catch)
 add_library(hgrid_test_main OBJECT test_main.cpp)
 target_link_libraries(hgrid_test_main PUBLIC Catch2::Catch2 PRIVATE hgrid_core hgrid_warnings)
 
+# Catch2's header is most of the compile time of a small test file: each test
+# binary precompiles it once (HGRID_PCH, CMakeLists.txt); the runners, which
+# define CATCH_CONFIG_RUNNER before including it, are left out.
+function(hgrid_precompile_catch target)
+  if(HGRID_PCH)
+    target_precompile_headers(${target} PRIVATE <catch2/catch.hpp>)
+  endif()
+endfunction()
+
 # Tests of core link only core. One executable mirrors core/.
 add_executable(hgrid_core_tests
   math/test_aabb.cpp
@@ -57,6 +66,7 @@ add_executable(hgrid_core_tests
   render/test_structure_comparison.cpp
 )
 target_link_libraries(hgrid_core_tests PRIVATE hgrid_test_main hgrid_core Catch2::Catch2 hgrid_warnings)
+hgrid_precompile_catch(hgrid_core_tests)
 target_include_directories(hgrid_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The real meshes live beside the checkout; tests skip visibly without them.
 target_compile_definitions(hgrid_core_tests PRIVATE
@@ -75,6 +85,7 @@ add_executable(hgrid_session_tests
   render/test_render_session.cpp
 )
 target_link_libraries(hgrid_session_tests PRIVATE hgrid_test_main hgrid_core Catch2::Catch2 hgrid_warnings)
+hgrid_precompile_catch(hgrid_session_tests)
 target_include_directories(hgrid_session_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 catch_discover_tests(hgrid_session_tests EXTRA_ARGS -w NoTests)
 
@@ -100,6 +111,9 @@ add_executable(hgrid_studio_tests
 )
 set_target_properties(hgrid_studio_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(hgrid_studio_tests PRIVATE hgrid_studio Qt6::Test Catch2::Catch2 hgrid_warnings)
+hgrid_precompile_catch(hgrid_studio_tests)
+hgrid_precompile_qt(hgrid_studio_tests)
+set_source_files_properties(studio/studio_test_main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 target_include_directories(hgrid_studio_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(hgrid_studio_tests PRIVATE HGRID_STUDIO_EXECUTABLE="$<TARGET_FILE:hgrid-studio>"
   HGRID_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")

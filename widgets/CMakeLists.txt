@@ -22,3 +22,4 @@ target_include_directories(hgrid_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # TBB's headers use `emit` as a name: Qt's keywords stay off (Q_EMIT, Q_SLOTS).
 target_compile_definitions(hgrid_widgets PUBLIC QT_NO_KEYWORDS)
 target_link_libraries(hgrid_widgets PUBLIC hgrid_core Qt6::Widgets Qt6::Charts PRIVATE hgrid_warnings)
+hgrid_precompile_qt(hgrid_widgets)

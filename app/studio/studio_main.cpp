@@ -25,6 +25,7 @@
 #include <stdexcept>
 
 #include "accel/simd_path.h"
+#include "base/memory_policy.h"
 #include "io/import_worker.h"
 #include "document_commands.h"
 #include "autosaver.h"
@@ -103,6 +104,7 @@ int main(int argc, char** argv) {
   // The studio's own executable is its import worker (io/import_worker.h): a
   // mesh file that crashes Assimp costs an error message, not the editor.
   if (const std::optional<int> code = hgrid::runImportWorkerIfAsked(argc, argv)) return *code;
+  hgrid::returnLargeBlocksToTheSystem();
   // A file size limit makes a save fail with "File too large" (and the
   // document stay modified) instead of killing the studio.
   std::signal(SIGXFSZ, SIG_IGN);

@@ -32,7 +32,7 @@ class Writer {
   void putArray(const std::vector<T>& values) {
     static_assert(std::is_trivially_copyable_v<T>);
     put(std::uint64_t(values.size()));
-    m_bytes.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
+    if (!values.empty()) m_bytes.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
   }
   void putMagic() { m_bytes.append(kMagic); }
   std::string take() { return std::move(m_bytes); }
@@ -66,7 +66,7 @@ class Reader {
     const std::uint64_t count = get<std::uint64_t>();
     if (count > m_rest.size() / sizeof(T)) fail("an array of " + std::to_string(count) + " elements is cut short");
     std::vector<T> values(count);
-    std::memcpy(values.data(), m_rest.data(), count * sizeof(T));
+    if (count > 0) std::memcpy(values.data(), m_rest.data(), count * sizeof(T));  // data() may be null
     m_rest.remove_prefix(count * sizeof(T));
     return values;
   }

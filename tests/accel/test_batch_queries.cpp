@@ -21,6 +21,7 @@
 #include "scene/builtin_scenes.h"
 #include "render/tracer.h"
 #include "scene/scene_shapes.h"
+#include "test_budget.h"
 
 using namespace hgrid;
 using namespace hgrid::test;
@@ -140,7 +141,7 @@ TEST_CASE("Batch queries match single rays: random scenes with random and hard-c
   INFO("mix " << int(mix) << ", coherent " << (coherence == RayCoherence::Coherent));
   SceneGeometry g;
   populate(g, {.mix = mix, .count = 300, .minRelativeSize = 1e-3f, .maxRelativeSize = 0.3f, .seed = 7});
-  constexpr std::size_t kRandomRays = 3000;
+  constexpr std::size_t kRandomRays = test::randomSamples(3000);
   const std::vector<Ray> rays = oracleRays(g, kRandomRays, 11);  // random first, then the hard cases
   requireEveryStructureMatches(g, rays, kRandomRays, coherence);
 }

@@ -25,6 +25,7 @@
 #include "scene/builtin_scenes.h"
 #include "scene/scene_shapes.h"
 #include "test_data.h"
+#include "test_budget.h"
 
 using namespace hgrid;
 using namespace hgrid::test;
@@ -189,7 +190,7 @@ TEST_CASE("Grid packets: random scenes after random edits, objects wrapped outsi
   for (ObjectId id : base.liveIds()) outside += dynamic_cast<const WrappedGridAccelerator&>(*grids[0]).grid().isOutside(id);
   if (threshold > 1e29f) CHECK(outside > 0);
 
-  const std::vector<Ray> rays = oracleRays(base, 4000, 29);  // random (mixed directions), then the hard cases
+  const std::vector<Ray> rays = oracleRays(base, test::randomSamples(4000), 29);  // random (mixed directions), then the hard cases
   const std::vector<Answer> bruteAnswers = closestHits(brute, rays);
   for (std::size_t k = 0; k < grids.size(); ++k) {
     INFO(wrappedGrids()[k].label);
@@ -279,7 +280,7 @@ TEST_CASE("Grid packets: the teapot as triangle objects, camera and shadow rays"
   scene.camera = Camera{centre + glm::vec3(0.4f, 0.5f, 1.6f) * size, centre, {0.0f, 1.0f, 0.0f}, 35.0f};
   scene.pointLights.push_back(PointLight{centre + glm::vec3(-1.0f, 1.5f, 0.8f) * size});
   const SceneGeometryView view = buildGeometry(scene);
-  std::vector<Ray> rays = cameraAndShadowRays(scene, view, 80);
+  std::vector<Ray> rays = cameraAndShadowRays(scene, view, test::imageSide(80));
   const std::vector<Ray> atVertices = raysAtVertices(view.geometry, scene.camera.from);
   rays.insert(rays.end(), atVertices.begin(), atVertices.end());
   requirePacketsMatch(view.geometry, rays);
@@ -292,9 +293,10 @@ TEST_CASE("Grid packets: a real mesh as triangle objects", "[accel][packets][dat
   const SceneGeometryView view = buildGeometry(scene);
   const Aabb b = view.geometry.sceneBounds();
   const glm::vec3 centre = 0.5f * (b.lo + b.hi);
+  constexpr int kSide = test::imageSide(96);
   const std::vector<Ray> scanlines =
-      cameraRays(centre + glm::vec3(0.3f, 0.4f, 2.2f) * glm::length(b.extent()), centre, {0, 1, 0}, 35.0f, 96, 96);
-  std::vector<Ray> rays = inTileOrder(scanlines, 96, 96);
+      cameraRays(centre + glm::vec3(0.3f, 0.4f, 2.2f) * glm::length(b.extent()), centre, {0, 1, 0}, 35.0f, kSide, kSide);
+  std::vector<Ray> rays = inTileOrder(scanlines, kSide, kSide);
   const std::vector<Ray> hard = hardCaseRays(view.geometry, 9);
   rays.insert(rays.end(), hard.begin(), hard.end());
   requirePacketsMatch(view.geometry, rays);

@@ -11,6 +11,7 @@
 #include "accel/scene_fixtures.h"
 #include "io/mesh_import.h"
 #include "test_data.h"
+#include "test_budget.h"
 
 using namespace hgrid;
 using namespace hgrid::test;
@@ -29,10 +30,10 @@ SceneGeometry trianglesOf(const MeshAsset& mesh) {
 }
 
 std::vector<Ray> raysFor(const SceneGeometry& g, std::uint64_t seed) {
-  std::vector<Ray> rays = randomRays(g.sceneBounds(), 10000, seed);
+  std::vector<Ray> rays = randomRays(g.sceneBounds(), test::randomSamples(10000), seed);
   const Aabb b = g.sceneBounds();
   const glm::vec3 eye = b.center() + glm::vec3(0.9f, 0.6f, 1.2f) * b.diagonal();
-  const auto camera = cameraRays(eye, b.center(), {0, 1, 0}, 40.0f, 64, 64);
+  const auto camera = cameraRays(eye, b.center(), {0, 1, 0}, 40.0f, test::imageSide(64), test::imageSide(64));
   const auto hard = hardCaseRays(g, seed + 1);
   rays.insert(rays.end(), camera.begin(), camera.end());
   rays.insert(rays.end(), hard.begin(), hard.end());

@@ -29,6 +29,7 @@
 #include "geometry/sphere.h"
 #include "scene/builtin_scenes.h"
 #include "scene/scene_shapes.h"
+#include "test_budget.h"
 
 using namespace hgrid;
 using namespace hgrid::test;
@@ -164,7 +165,7 @@ TEST_CASE("SIMD paths: the paths parse, and the CPU check refuses what it lacks"
 
 TEST_CASE("SIMD paths: each lane of every width answers as the scalar kernels, to the bit", "[accel][simd][numerics]") {
   const HardObjects o = makeHardObjects();
-  const std::vector<Ray> rays = hardRays(o, 1000);
+  const std::vector<Ray> rays = hardRays(o, test::randomSamples(1000));
   const HotShape* hot = o.geometry.hotShapes();
   for (SimdPath path : vectorPathsOfThisCpu()) {
     INFO("path: " << simdPathName(path));
@@ -302,7 +303,7 @@ TEST_CASE("SIMD paths: every structure on every path agrees with scalar brute fo
   for (ShapeMix mix : {ShapeMix::Spheres, ShapeMix::Triangles, ShapeMix::Mixed}) {
     SceneGeometry geometry;
     populate(geometry, {.mix = mix, .count = 400, .minRelativeSize = 1e-3f, .maxRelativeSize = 0.3f, .seed = 41});
-    requireEveryPathAgreesWithScalarBrute(geometry, randomAndHardRays(geometry, 4000, 42));
+    requireEveryPathAgreesWithScalarBrute(geometry, randomAndHardRays(geometry, test::randomSamples(4000), 42));
   }
 }
 
@@ -311,6 +312,6 @@ TEST_CASE("SIMD paths: every structure on every path agrees with scalar brute fo
   for (const char* name : {"sphereflake", "triangles"}) {
     INFO("scene " << name);
     const SceneGeometryView view = buildGeometry(makeBuiltinScene(name));
-    requireEveryPathAgreesWithScalarBrute(view.geometry, randomAndHardRays(view.geometry, 4000, 43));
+    requireEveryPathAgreesWithScalarBrute(view.geometry, randomAndHardRays(view.geometry, test::randomSamples(4000), 43));
   }
 }

@@ -91,6 +91,7 @@ add_executable(hgrid_bench_tests
   test_bench_timing.cpp
 )
 target_link_libraries(hgrid_bench_tests PRIVATE hgrid_test_main hgrid_bench hgrid_core Catch2::Catch2 hgrid_warnings)
+hgrid_precompile_catch(hgrid_bench_tests)
 catch_discover_tests(hgrid_bench_tests TEST_PREFIX "bench.")
 
 # Real meshes, when the data folder is there (HGRID_DATA_DIR at configure

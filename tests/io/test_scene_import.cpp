@@ -1,8 +1,10 @@
 #include <catch2/catch.hpp>
 
+#include <cstdint>
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <tuple>
 
 #include "io/mesh_import.h"
 #include "io/scene_import.h"
@@ -167,10 +169,17 @@ TEST_CASE("Bad mesh files are ImportErrors naming the file", "[io][import][input
     REQUIRE(glb.size() > 28);
     // GLB: 12-byte header, then chunks of (length, type, data); the JSON
     // chunk's length is at byte 12 and the next chunk's type follows it.
-    for (const auto& [label, offset] : {std::pair{"JSON chunk length", 12}, std::pair{"JSON chunk type", 16}}) {
+    // The length is set past the end of the file, not to 2^31 - 1: Assimp
+    // allocates and clears whatever length a chunk claims (2 GiB took a
+    // minute and 2 GiB of memory, for the same refusal).
+    const auto pastTheEnd = std::uint32_t(glb.size());
+    std::string length(4, '\0');
+    for (int b = 0; b < 4; ++b) length[std::size_t(b)] = char((pastTheEnd >> (8 * b)) & 0xff);
+    for (const auto& [label, offset, bytes] : {std::tuple{"JSON chunk length", 12, length},
+                                               std::tuple{"JSON chunk type", 16, std::string("\xff\xff\xff\x7f")}}) {
       INFO(label);
       std::string broken = glb;
-      broken.replace(std::size_t(offset), 4, "\xff\xff\xff\x7f");
+      broken.replace(std::size_t(offset), 4, bytes);
       TempFile tmp(std::string("hgrid-broken-") + std::to_string(offset) + ".glb");
       std::ofstream(tmp.path, std::ios::binary) << broken;
       requireImportError(tmp.path);

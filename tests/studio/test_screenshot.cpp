@@ -23,8 +23,10 @@ TEST_CASE("studio: --screenshot writes the window with a rendered viewport", "[s
   QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
   env.insert("QT_QPA_PLATFORM", "offscreen");
   studio.setProcessEnvironment(env);
+  // 2 samples per pixel: a rendered viewport, and within the studio's minute
+  // in the address build too (8, the default, took longer there).
   studio.start(HGRID_STUDIO_EXECUTABLE,
-               {"builtin:sphereflake", "--screenshot", QString::fromStdString(shot.path.string())});
+               {"builtin:sphereflake", "--screenshot", QString::fromStdString(shot.path.string()), "--spp", "2"});
   REQUIRE(studio.waitForFinished(120'000));
   INFO(studio.readAllStandardError().toStdString());
   REQUIRE(studio.exitStatus() == QProcess::NormalExit);

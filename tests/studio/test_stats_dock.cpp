@@ -69,6 +69,12 @@ struct StatsStudio {
   std::vector<std::shared_ptr<const Frame>> received;
 };
 
+// Whether the frame is still in the history's window (30 s behind the newest;
+// a slow build, the address one, can take longer than that).
+bool inWindow(const StatsHistory& history, const Frame& frame) {
+  return !history.empty() && frame.number >= history.samples().front().number;
+}
+
 bool contains(const QLineSeries* series, QPointF point) {
   const QList<QPointF> points = series->points();
   return std::find(points.begin(), points.end(), point) != points.end();
@@ -96,6 +102,7 @@ TEST_CASE("studio: the stats dock charts the figures of every frame the window r
   const StatsHistory& history = s.dock()->history();
   int latencies = 0;
   for (const auto& frame : s.received) {
+    if (!inWindow(history, *frame)) continue;
     INFO("frame " << frame->number);
     const double t = history.secondsOf(frame->publishedAt);
     const FrameSample sample = sampleOf(*frame);
@@ -189,7 +196,8 @@ TEST_CASE("studio: the diagonal ratio follows the frames, the threshold the scen
   const StatsHistory& history = s.dock()->history();
   const QLineSeries* ratio = s.dock()->series(StatsQuantity::DiagonalRatio);
   for (const auto& frame : s.received)
-    CHECK(contains(ratio, {history.secondsOf(frame->publishedAt), frame->stats.logicalOverPhysicalDiagonal}));
+    if (inWindow(history, *frame))
+      CHECK(contains(ratio, {history.secondsOf(frame->publishedAt), frame->stats.logicalOverPhysicalDiagonal}));
   CHECK(ratio->points().back().y() == double(last->stats.logicalOverPhysicalDiagonal));
   // Frames traced before the rebuild swapped in show the stretch (the window may have missed them).
   const bool stretched = std::any_of(history.samples().begin(), history.samples().end(),
