@@ -2,12 +2,13 @@
 # One file pair per job: argument parsing, scene loading, the rays file, and
 # one per subcommand.
 
-# The benchmarks' report (JSON/CSV writer) and timing statistics depend on
+# The benchmarks' report (JSON/CSV writer), timing statistics and memory figure depend on
 # neither core nor the rest of the front end: they are a small library of
 # their own so that tests/app can unit-test them without linking hgrid.
 add_library(hgrid_bench STATIC
   bench/bench_report.cpp
   bench/bench_timing.cpp
+  bench/process_memory.cpp
 )
 target_link_libraries(hgrid_bench PUBLIC nlohmann_json::nlohmann_json PRIVATE hgrid_warnings)
 target_include_directories(hgrid_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -36,6 +37,7 @@ add_executable(hgrid
   bench/bench_command.cpp
   bench/bench_context.cpp
   bench/bench_suites.cpp
+  bench/soak_edits.cpp
 )
 # Every benchmark suite is one file that registers itself (bench/bench_suites.h).
 file(GLOB HGRID_BENCH_SUITES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/suite_*.cpp)

@@ -19,6 +19,7 @@ using Suite = bench::SuiteInfo;
 constexpr OptionSpec kOptions[] = {
     {"--out", "DIR", "where the JSON, CSV and PNG files go (default bench-results)"},
     {"--quick", "", "smaller sizes and fewer repeats: each suite in under a minute"},
+    {"--edits", "N", "soak only: edits posted (default 1000000, quick 100000)"},
     {"--help", "", "this text"},
 };
 
@@ -28,7 +29,11 @@ bool isSuite(std::string_view name) {
   return false;
 }
 
-void runSuite(const Suite& suite, const BenchContext& context, const std::filesystem::path& out) {
+// The soak is the one suite that takes --edits.
+constexpr std::string_view kEditsSuite = "soak";
+
+// Runs the suite and writes its results; returns whether it found nothing wrong.
+bool runSuite(const Suite& suite, const BenchContext& context, const std::filesystem::path& out) {
   context.log << "bench " << suite.name << (context.quick ? " (quick)" : "") << ": running\n";
   const auto start = std::chrono::steady_clock::now();
   BenchReport report = suite.run(context);
@@ -44,6 +49,8 @@ void runSuite(const Suite& suite, const BenchContext& context, const std::filesy
   for (const auto& [name, value] : report.headline().items())
     std::cout << " " << name << "=" << std::setprecision(4) << std::defaultfloat << value.get<double>();
   std::cout << "\n";
+  for (const std::string& failure : report.failures()) std::cerr << "bench " << suite.name << ": FAILED: " << failure << "\n";
+  return report.failures().empty();
 }
 
 }  // namespace
@@ -72,11 +79,19 @@ int runBenchCommand(std::span<const std::string> args) {
     for (const Suite& s : bench::registeredSuites()) known += std::string(known.empty() ? "" : ", ") + std::string(s.name);
     throw InputError("unknown suite '" + name + "' (known: " + known + ", all)");
   }
-  const BenchContext context{.quick = parsed.has("--quick"), .log = std::cerr, .dataDir = bench::findDataDir()};
+  if (parsed.has("--edits") && name != "all" && name != kEditsSuite)
+    throw InputError("--edits: only the " + std::string(kEditsSuite) + " suite takes it, not '" + name + "'");
+  const BenchContext context{.quick = parsed.has("--quick"),
+                             .log = std::cerr,
+                             .dataDir = bench::findDataDir(),
+                             .edits = parsed.has("--edits")
+                                          ? std::optional<std::uint64_t>(parsed.unsignedOr("--edits", 0, 1000, 100'000'000))
+                                          : std::nullopt};
   const std::filesystem::path out = parsed.valueOr("--out", "bench-results");
+  bool passed = true;
   for (const Suite& s : bench::registeredSuites())
-    if (name == "all" || name == s.name) runSuite(s, context, out);
-  return kExitOk;
+    if (name == "all" || name == s.name) passed = runSuite(s, context, out) && passed;
+  return passed ? kExitOk : kExitFailed;
 }
 
 }  // namespace hgrid::cli

@@ -5,6 +5,7 @@
 // from a context to a report (bench_suites.h).
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <initializer_list>
 #include <memory>
@@ -28,6 +29,7 @@ struct BenchContext {
   bool quick = false;  // the --quick sizes: every suite under a minute
   std::ostream& log;   // progress lines (stderr)
   std::optional<std::filesystem::path> dataDir;  // HGRID_DATA_DIR, if it exists
+  std::optional<std::uint64_t> edits;            // --edits: the soak's edit count instead of its default
 
   RepeatPolicy repeats() const { return quick ? RepeatPolicy{1, 3} : RepeatPolicy{2, 7}; }
   // The mesh file, or nullopt (and a line on the log saying it is skipped)

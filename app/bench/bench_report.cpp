@@ -13,10 +13,13 @@ namespace hgrid::bench {
 namespace {
 
 Json plotJson(const PlotSpec& p) {
+  Json stack = Json::array();
+  for (const StackPanel& panel : p.stack)
+    stack.push_back(Json{{"keys", panel.keys}, {"ylabel", panel.yLabel}, {"logy", panel.logY}});
   return Json{{"file", p.file},     {"title", p.title},   {"x", p.x},           {"y", p.y},
               {"xlabel", p.xLabel}, {"ylabel", p.yLabel}, {"series", p.series}, {"panel", p.panel},
               {"where", p.where},   {"logx", p.logX},     {"logy", p.logY},     {"kind", p.kind},
-              {"xmarks", p.xMarks}, {"xmarks_label", p.xMarksLabel}};
+              {"xmarks", p.xMarks}, {"xmarks_label", p.xMarksLabel}, {"stack", stack}};
 }
 
 std::string csvField(const Json& value) {
@@ -71,7 +74,8 @@ Json BenchReport::toJson() const {
   Json machine = machineDescription();
   for (const auto& [key, value] : m_machine.items()) machine[key] = value;
   return Json{{"suite", m_suite}, {"machine", machine}, {"headline", m_headline},
-              {"rows", m_rows},   {"plots", plots},     {"notes", m_notes}};
+              {"rows", m_rows},   {"plots", plots},     {"notes", m_notes},
+              {"failures", m_failures}};
 }
 
 void BenchReport::writeCsv(std::ostream& out) const {

@@ -1,7 +1,8 @@
 // What one benchmark suite produces (issue 4, DESIGN.md "hgrid bench"): a
 // headline of named numbers, rows of measurements, and the plots to draw
 // from those rows. write() puts DIR/SUITE.json
-// ({"suite", "machine": {cpu, cores, build, ...}, "headline", "rows", "plots"}),
+// ({"suite", "machine": {cpu, cores, build, ...}, "headline", "rows", "plots",
+// "notes", "failures"}),
 // DIR/SUITE.csv (one column per row key, in first-seen order) and, through
 // the project's plot script (matplotlib), the PNG plots the suite declared.
 #pragma once
@@ -17,9 +18,18 @@ namespace hgrid::bench {
 
 using Json = nlohmann::ordered_json;
 
+// One panel of a "stack" plot: a line per row key, against the plot's x.
+struct StackPanel {
+  std::vector<std::string> keys;
+  std::string yLabel;
+  bool logY = false;
+};
+
 // One figure, drawn by plot_bench.py from the suite's rows: a line (or bar)
 // per distinct value of the `series` keys, y against x, optionally only the
-// rows matching `where` and one panel per distinct value of `panel`.
+// rows matching `where` and one panel per distinct value of `panel`. Kind
+// "stack" instead draws the `stack` panels one above the other, sharing x
+// (a run's figures over time); y, series and panel are unused then.
 struct PlotSpec {
   std::string file;    // "fig3.png", written next to the JSON
   std::string title;
@@ -29,9 +39,10 @@ struct PlotSpec {
   std::string panel;                // row key: one subplot per value; empty for one plot
   Json where = Json::object();      // {key: value}: only matching rows
   bool logX = false, logY = false;
-  std::string kind = "line";        // "line", "bar" or "scatter"
+  std::string kind = "line";        // "line", "bar", "scatter" or "stack"
   std::vector<double> xMarks;       // vertical marker lines (e.g. rebuilds)
   std::string xMarksLabel;
+  std::vector<StackPanel> stack;  // kind "stack"
 };
 
 class BenchReport {
@@ -43,6 +54,11 @@ class BenchReport {
   void addRow(Json row) { m_rows.push_back(std::move(row)); }
   void addPlot(PlotSpec plot) { m_plots.push_back(std::move(plot)); }
   void addNote(std::string note) { m_notes.push_back(std::move(note)); }
+  // What the suite found wrong (a frame that differs, an edit unaccounted):
+  // the results are still written, under "failures", and `hgrid bench`
+  // exits non-zero after printing each.
+  void addFailure(std::string failure) { m_failures.push_back(std::move(failure)); }
+  const std::vector<std::string>& failures() const { return m_failures; }
   // A fact about the machine beyond machineDescription()'s, under "machine"
   // (the front end adds what only the engine knows: the ISAs that trace).
   void setMachineInfo(const std::string& key, Json value) { m_machine[key] = std::move(value); }
@@ -63,6 +79,7 @@ class BenchReport {
   std::vector<Json> m_rows;
   std::vector<PlotSpec> m_plots;
   std::vector<std::string> m_notes;
+  std::vector<std::string> m_failures;
   Json m_machine = Json::object();
 };
 

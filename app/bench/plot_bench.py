@@ -6,7 +6,8 @@ usage: plot_bench.py DIR/SUITE.json
 Each entry of the report's "plots" names a PNG file and how to draw it from
 the report's rows: y against x, one line (or bar group) per distinct value of
 the "series" keys, only the rows matching "where", and one panel per value
-of "panel". The C++ side decides what to plot; this script only draws it, in
+of "panel"; or, for kind "stack", the "stack" panels one above the other
+over a shared x (a run's figures over time, as the soak draws them). The C++ side decides what to plot; this script only draws it, in
 the plain style of the paper's figures.
 """
 import json
@@ -65,9 +66,7 @@ def draw_panel(ax, rows, plot):
             xs, ys = zip(*points)
             style = "o" if kind == "scatter" else "o-"
             ax.plot(xs, ys, style, markersize=3, linewidth=1.2, label=name or None)
-    for i, mark in enumerate(plot.get("xmarks") or []):
-        ax.axvline(mark, color="grey", linestyle="--", linewidth=1,
-                   label=(plot.get("xmarks_label") or None) if i == 0 else None)
+    draw_marks(ax, plot, labelled=True)
     if plot.get("logx"):
         ax.set_xscale("log")
     if plot.get("logy"):
@@ -79,8 +78,43 @@ def draw_panel(ax, rows, plot):
         ax.legend(fontsize=7)
 
 
+def draw_marks(ax, plot, labelled):
+    for i, mark in enumerate(plot.get("xmarks") or []):
+        ax.axvline(mark, color="grey", linestyle="--", linewidth=1,
+                   label=(plot.get("xmarks_label") or None) if i == 0 and labelled else None)
+
+
+def draw_stack(rows, plot, out_dir):
+    """One panel per entry of "stack", sharing x; a line per key of a panel."""
+    panels = plot.get("stack") or []
+    fig, axes = plt.subplots(len(panels), 1, figsize=(7.0, 2.4 * len(panels)), sharex=True, squeeze=False)
+    for i, panel in enumerate(panels):
+        ax = axes[i][0]
+        for key in panel["keys"]:
+            points = sorted((r[plot["x"]], r[key]) for r in rows
+                            if r.get(plot["x"]) is not None and r.get(key) is not None)
+            if points:
+                xs, ys = zip(*points)
+                ax.plot(xs, ys, "o-", markersize=2, linewidth=1.2, label=key)
+        draw_marks(ax, plot, labelled=i == 0)
+        if panel.get("logy"):
+            ax.set_yscale("log")
+        ax.set_ylabel(panel.get("ylabel") or ", ".join(panel["keys"]), fontsize=8)
+        ax.grid(True, which="both", linewidth=0.3)
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=7)
+    axes[-1][0].set_xlabel(plot.get("xlabel") or plot["x"])
+    fig.suptitle(plot.get("title", ""), fontsize=10)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, plot["file"]), dpi=110)
+    plt.close(fig)
+
+
 def draw(report, plot, out_dir):
     rows = [r for r in report["rows"] if matches(r, plot.get("where") or {})]
+    if plot.get("kind") == "stack":
+        draw_stack(rows, plot, out_dir)
+        return
     panel_key = plot.get("panel")
     panels = distinct(r.get(panel_key) for r in rows) if panel_key else [None]
     if not panels:

@@ -71,24 +71,34 @@ hgrid_cli_test(render_unknown_scene 2 STDERR "builtin scene 'nosuch': unknown sc
 hgrid_cli_test(unknown_command 2 STDERR "unknown command 'frobnicate'" COMMAND frobnicate)
 hgrid_cli_test(help 0 COMMAND --help)
 
-# `hgrid bench`: its argument errors and usage only; running a suite takes
-# too long for CI. The suites in the order the usage and the error list them
+# `hgrid bench`: its argument errors and usage; running a suite takes too
+# long for CI, but for the soak's quick run (below). The suites in the order the usage and the error list them
 # (their SuiteInfo::order): a suite added or dropped shows here.
-set(bench_suites fig3 fig4-update fig4-expand update-vs-rebuild branching scaling edit-frame embree convergence session)
+set(bench_suites fig3 fig4-update fig4-expand update-vs-rebuild branching scaling edit-frame embree convergence session soak)
 string(REPLACE ";" ", " bench_known "${bench_suites}")
 string(REPLACE ";" " [^\n]*\n  " bench_usage "${bench_suites}")
 hgrid_cli_test(bench_no_suite 2 STDERR "hgrid bench: expected one SUITE \\(or all\\), got 0 arguments"
   COMMAND bench)
 hgrid_cli_test(bench_unknown_suite 2 STDERR "unknown suite 'frobnicate' \\(known: ${bench_known}, all\\)"
   COMMAND bench frobnicate --quick)
+hgrid_cli_test(bench_edits_other_suite 2 STDERR "--edits: only the soak suite takes it, not 'fig3'"
+  COMMAND bench fig3 --edits 5000)
 hgrid_cli_test(bench_help 0 STDOUT "^usage: hgrid bench SUITE\\|all .*\nsuites:\n  ${bench_usage} [^\n]*\n  all "
   COMMAND bench --help)
+
+# The soak's quick run (issue 13): 100,000 edits from two threads into a
+# render session; it exits 1 when an edit is unaccounted or the converged
+# frame differs from a render from scratch. The address build runs it too.
+hgrid_cli_test(bench_soak_quick 0
+  LAST_LINE "^bench soak \\([0-9.]+ s\\): edits_per_second=[^ ]+ edits_unaccounted=0 .* frame_pixels_differing=0 "
+  COMMAND bench soak --quick --out ${CMAKE_CURRENT_BINARY_DIR}/soak-quick)
 
 # Unit tests of the benchmarks' report and timing (app/bench, the hgrid_bench
 # library): pure code, no suite is run.
 add_executable(hgrid_bench_tests
   test_bench_report.cpp
   test_bench_timing.cpp
+  test_process_memory.cpp
 )
 target_link_libraries(hgrid_bench_tests PRIVATE hgrid_test_main hgrid_bench hgrid_core Catch2::Catch2 hgrid_warnings)
 catch_discover_tests(hgrid_bench_tests TEST_PREFIX "bench.")
