@@ -10,7 +10,9 @@ void BackgroundRebuild::start(const SceneGeometry& geometry, const SceneSettings
                               std::function<void()> built, std::function<void()> wake) {
   abandon();
   m_view = std::make_unique<SceneGeometryView>();
-  m_view->geometry = geometry;
+  m_newIds.assign(geometry.idCapacity(), kInvalidObject);
+  for (ObjectId id = 0; id < ObjectId(geometry.idCapacity()); ++id)
+    if (geometry.alive(id)) m_newIds[id] = m_view->geometry.add(geometry.shape(id));
   m_accel = makeLiveAccelerator(settings);
   m_ready.store(false, std::memory_order_relaxed);
   m_error = nullptr;
@@ -35,34 +37,49 @@ BackgroundRebuild::Result BackgroundRebuild::finish() {
   m_log.clear();
   if (m_error) std::rethrow_exception(std::exchange(m_error, nullptr));
   SceneGeometry& geometry = m_view->geometry;
+  // The id in the copy of a live object's id.
+  const auto copied = [&](ObjectId id) {
+    if (id >= m_newIds.size() || m_newIds[id] == kInvalidObject)
+      throw std::logic_error("background rebuild: the log names object " + std::to_string(id) +
+                             ", which the copy does not hold");
+    return m_newIds[id];
+  };
   for (GeometryChange& change : log) {
     switch (change.kind) {
       case GeometryChange::Kind::Add: {
+        // The live geometry hands out its ids in order, one past the last.
+        if (change.id != m_newIds.size())
+          throw std::logic_error("background rebuild: a replayed add of id " + std::to_string(change.id) +
+                                 " where the next id is " + std::to_string(m_newIds.size()));
         const ObjectId id = geometry.add(std::move(change.shape));
-        if (id != change.id)
-          throw std::logic_error("background rebuild: replayed add got id " + std::to_string(id) + ", not " +
-                                 std::to_string(change.id));
+        m_newIds.push_back(id);
         m_accel->insert(id);
         break;
       }
-      case GeometryChange::Kind::Set:
-        geometry.set(change.id, std::move(change.shape));
-        m_accel->update(change.id);
+      case GeometryChange::Kind::Set: {
+        const ObjectId id = copied(change.id);
+        geometry.set(id, std::move(change.shape));
+        m_accel->update(id);
         break;
-      case GeometryChange::Kind::Remove:
-        m_accel->remove(change.id);
-        geometry.remove(change.id);
+      }
+      case GeometryChange::Kind::Remove: {
+        const ObjectId id = copied(change.id);
+        m_accel->remove(id);
+        geometry.remove(id);
+        m_newIds[change.id] = kInvalidObject;
         break;
+      }
     }
   }
   m_accel->commit();
-  return {std::move(m_view), std::move(m_accel)};
+  return {std::move(m_view), std::move(m_accel), std::exchange(m_newIds, {})};
 }
 
 void BackgroundRebuild::abandon() {
   if (m_thread.joinable()) m_thread.join();
   m_ready.store(false, std::memory_order_relaxed);
   m_log.clear();
+  m_newIds.clear();
   m_accel.reset();
   m_view.reset();
   m_error = nullptr;

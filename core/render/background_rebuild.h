@@ -3,7 +3,13 @@
 // a second structure on a thread of its own while the worker goes on
 // rendering and editing the first. The worker appends each geometry change
 // it makes meanwhile to log(); finish() replays the log on the copy and its
-// structure, after which both equal the live ones and can be swapped in.
+// structure, after which both hold the live objects and can be swapped in.
+//
+// The copy is compacted: it holds the live objects only, under new ids
+// 0..n-1 in id order, as geometry ids are never reused and every deleted
+// object would otherwise keep its row in each per-id table for good (the
+// soak's memory grew with every add). finish() returns the new id of each
+// old one, so the replay and the caller translate.
 #pragma once
 
 #include <atomic>
@@ -25,7 +31,7 @@ class BackgroundRebuild {
   BackgroundRebuild(const BackgroundRebuild&) = delete;
   BackgroundRebuild& operator=(const BackgroundRebuild&) = delete;
 
-  // Copies the geometry (on the caller's thread) and builds the structure of
+  // Copies the live objects (on the caller's thread) and builds the structure of
   // `settings` over the copy on a new thread. On that thread, when the build
   // is done: `built` (the session's test hook), then ready() turns true, then
   // `wake` (the worker's wake-up).
@@ -37,10 +43,13 @@ class BackgroundRebuild {
   std::vector<GeometryChange>& log() { return m_log; }
 
   struct Result {
-    std::unique_ptr<SceneGeometryView> view;  // geometry only; the caller moves objectIndex in
+    std::unique_ptr<SceneGeometryView> view;  // geometry only; the caller makes objectIndex
     std::unique_ptr<Accelerator> accel;
+    // The id in `view` of each id of the live geometry (by index), after the
+    // log; kInvalidObject for one not alive.
+    std::vector<ObjectId> newIds;
   };
-  // Waits for the build, replays the log, commits; the rebuild is over.
+  // Waits for the build, replays the log (old ids translated), commits; the rebuild is over.
   // A failed build rethrows its exception.
   Result finish();
   // Waits for the build and drops it.
@@ -53,6 +62,7 @@ class BackgroundRebuild {
   std::unique_ptr<SceneGeometryView> m_view;
   std::unique_ptr<Accelerator> m_accel;
   std::vector<GeometryChange> m_log;
+  std::vector<ObjectId> m_newIds;  // old id -> id in the copy
 };
 
 }  // namespace hgrid

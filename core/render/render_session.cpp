@@ -106,6 +106,7 @@ struct RenderSession::Worker {
   std::unique_ptr<ProgressiveRenderer> m_renderer;
   bool m_failed = false;  // the last pass threw; wait for an edit
   bool m_rebuildFailed = false;  // no background rebuild until the scene changes
+  bool m_rebuildCompacts = false;  // the running rebuild was started for dead ids, not for the box
   bool m_playing = false;
   float m_animationTime = 0.0f;  // seconds of animation played before m_playStart
   SessionClock::time_point m_playStart;
@@ -414,10 +415,13 @@ std::optional<SceneObjectId> RenderSession::Worker::pickAt(const edit::Pick& pic
 }
 
 void RenderSession::Worker::startRebuildIfDue() {
-  if (m_rebuildFailed || m_rebuild.running() || !m_world.rebuildDue()) return;
+  if (m_rebuildFailed || m_rebuild.running()) return;
+  const bool stretched = m_world.rebuildDue();
+  if (!stretched && !m_world.compactionDue()) return;
   m_rebuild.start(m_world.view().geometry, m_world.scene().settings, m_options.beforeRebuildSwap,
                   [this] { wake(); });
   m_world.setChangeLog(&m_rebuild.log());
+  m_rebuildCompacts = !stretched;
 }
 
 void RenderSession::Worker::swapInRebuild() {
@@ -425,7 +429,7 @@ void RenderSession::Worker::swapInRebuild() {
   m_world.setChangeLog(nullptr);
   try {
     BackgroundRebuild::Result rebuilt = m_rebuild.finish();
-    m_world.swapIn(std::move(rebuilt.view), std::move(rebuilt.accel));
+    m_world.swapIn(std::move(rebuilt.view), std::move(rebuilt.accel), rebuilt.newIds);
   } catch (const std::exception& error) {  // the live structure goes on; no retry until the next edit
     if (!m_errors.empty()) m_errors += "; ";
     m_errors += std::string("background rebuild: ") + error.what();
@@ -435,6 +439,7 @@ void RenderSession::Worker::swapInRebuild() {
   }
   m_renderer->rebind(m_world.view(), m_world.accel());
   ++m_stats.rebuilds;
+  if (m_rebuildCompacts) ++m_stats.compactions;
   refreshOverlay();
   publishIfConverged();
 }
@@ -557,6 +562,7 @@ void RenderSession::Worker::publish(const PassResult& pass, double traceMs, std:
   stats.rebuildRunning = m_rebuild.running();
   stats.logicalOverPhysicalDiagonal = m_world.accel().logicalOverPhysicalDiagonal();
   stats.objects = m_world.scene().objects.size();
+  stats.geometryIds = m_world.view().geometry.idCapacity();
   {
     std::lock_guard lock(m_mutex);
     stats.editsPosted = m_lastSeq;

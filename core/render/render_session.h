@@ -32,6 +32,9 @@
 //   to the first and logged; when the second is built the log is replayed on
 //   it, and the two swap between passes (no frame is traced against a
 //   half-built structure; the film stays, as the image does not change).
+//   The same rebuild runs when deleted objects' ids outnumber the live ones
+//   (session_world.h): its copy holds the live objects only, so the per-id
+//   tables stay in proportion to the scene however many adds and deletes.
 // * Playing advances the scene's motion paths: after each full-resolution
 //   pass the worker posts the moves for the current animation time to its
 //   own queue, so they take the same path as the user's edits (previews are
@@ -82,6 +85,7 @@ struct SessionStats {
   double mraysPerSecond = 0.0;
   std::uint64_t rays = 0;  // traced by the pass
   std::uint64_t rebuilds = 0;          // background rebuilds swapped in
+  std::uint64_t compactions = 0;       // of those, the ones started for dead ids, not for the box
   std::uint64_t passesCancelled = 0;   // cut short by a new edit
   bool rebuildRunning = false;
   float logicalOverPhysicalDiagonal = 1.0f;
@@ -91,6 +95,9 @@ struct SessionStats {
   // idle, posted = applied + coalesced + dropped + rejected + commands.
   std::uint64_t editsCommands = 0;
   std::size_t objects = 0;
+  // Ids in the live geometry's per-object tables: the live objects and the
+  // deleted ones whose ids are not reused (scene_geometry.h).
+  std::size_t geometryIds = 0;
 
   bool operator==(const SessionStats&) const = default;
 };

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "base/check.h"
 #include "scene/scene_checks.h"
 
 namespace hgrid {
@@ -159,8 +160,28 @@ bool SessionWorld::rebuildDue() const {
          m_accel->logicalOverPhysicalDiagonal() > m_scene.settings.accelSettings.rebuildThreshold;
 }
 
-void SessionWorld::swapIn(std::unique_ptr<SceneGeometryView> view, std::unique_ptr<Accelerator> accel) {
-  view->objectIndex = std::move(m_view->objectIndex);
+bool SessionWorld::compactionDue() const {
+  const SceneGeometry& geometry = m_view->geometry;
+  return geometry.idCapacity() - geometry.liveCount() > geometry.liveCount() + kCompactionSlack;
+}
+
+void SessionWorld::swapIn(std::unique_ptr<SceneGeometryView> view, std::unique_ptr<Accelerator> accel,
+                          const std::vector<ObjectId>& newIds) {
+  // The scene index of each object under its new id; allocated before
+  // anything changes, so the world stays as it was if it throws.
+  std::vector<std::uint32_t> objectIndex(view->geometry.idCapacity());
+  std::unordered_map<SceneObjectId, ObjectId> geometryIds;
+  geometryIds.reserve(m_geometryIds.size());
+  for (const auto& [object, old] : m_geometryIds) {
+    HGRID_CHECK(old < newIds.size() && newIds[old] != kInvalidObject && view->geometry.alive(newIds[old]),
+                "background rebuild: object " << object << " (geometry id " << old << ") is not in the rebuilt geometry");
+    objectIndex[newIds[old]] = m_view->objectIndex[old];
+    geometryIds.emplace(object, newIds[old]);
+  }
+  HGRID_CHECK(geometryIds.size() == view->geometry.liveCount(),
+              "background rebuild: " << view->geometry.liveCount() << " objects rebuilt for " << geometryIds.size());
+  view->objectIndex = std::move(objectIndex);
+  m_geometryIds = std::move(geometryIds);
   m_accel.reset();  // before the geometry it holds
   m_accel = std::move(accel);
   m_view = std::move(view);

@@ -22,7 +22,12 @@
 // rebuildDue() says when the logical box has outgrown the scene's threshold,
 // and the session rebuilds a second structure in the background
 // (background_rebuild.h). While one runs, every geometry change is also
-// appended to the log the rebuild replays before swapIn().
+// appended to the log the rebuild replays before swapIn(). Geometry ids are
+// never reused, so adds and deletes leave dead rows in every per-id table:
+// compactionDue() says when they outnumber the live objects (by
+// kCompactionSlack), and the same background rebuild, which copies only the
+// live objects under new ids, compacts them; swapIn() translates the world's
+// ids.
 #pragma once
 
 #include <cstdint>
@@ -46,6 +51,10 @@ struct GeometryChange {
   ObjectId id = 0;
   Shape shape;  // Add, Set
 };
+
+// Dead geometry ids (deleted objects' ids, never reused) may outnumber the
+// live ones by this many before a background rebuild compacts them.
+inline constexpr std::size_t kCompactionSlack = 1024;
 
 enum class EditOutcome {
   Applied,    // changed the scene
@@ -90,10 +99,14 @@ class SessionWorld {
 
   // The threshold of the scene's settings is passed by the live structure.
   bool rebuildDue() const;
+  // Deleted objects' ids outnumber the live ones by more than kCompactionSlack.
+  bool compactionDue() const;
   // While a rebuild runs: geometry changes are appended here (nullptr: not).
   void setChangeLog(std::vector<GeometryChange>* log) { m_log = log; }
-  // A rebuilt view and structure for the same geometry (the log replayed).
-  void swapIn(std::unique_ptr<SceneGeometryView> view, std::unique_ptr<Accelerator> accel);
+  // A rebuilt view and structure for the same objects (the log replayed),
+  // under new ids: newIds[old] (BackgroundRebuild::Result).
+  void swapIn(std::unique_ptr<SceneGeometryView> view, std::unique_ptr<Accelerator> accel,
+              const std::vector<ObjectId>& newIds);
 
  private:
   struct Marked {

@@ -17,6 +17,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "render/pinhole_camera.h"
 #include "render/render_fixtures.h"
 #include "render/render_session.h"
 #include "render/session_world.h"
@@ -145,6 +146,18 @@ void requireSameScene(const Scene& got, const Scene& want) {
   REQUIRE(got == want);
 }
 
+// The object seen through pixel (x, y), by brute force over a fresh geometry.
+std::optional<SceneObjectId> pickByBruteForce(const Scene& scene, const RenderOptions& options, int x, int y) {
+  const SceneGeometryView view = buildGeometry(scene);
+  const std::unique_ptr<Accelerator> brute = makeAccelerator(AccelKind::Brute);
+  brute->build(view.geometry);
+  brute->commit();
+  const PinholeCamera camera(scene.camera, options.width, options.height);
+  Hit hit;
+  if (!brute->intersect(camera.ray(float(x) + 0.5f, float(y) + 0.5f), hit)) return std::nullopt;
+  return scene.objects[view.objectIndex[hit.object]].id;
+}
+
 // The same objects, whatever their order (two posting threads interleave).
 void requireSameObjects(const Scene& got, const Scene& want) { CHECK(objectsById(got) == objectsById(want)); }
 
@@ -260,6 +273,65 @@ TEST_CASE("RenderSession rebuilds in the background and replays the edits that a
     requireSameScene(session.snapshot().get(), model);
     CHECK(largestDifference(frame->image, reference(model, smallOptions())) == 0.0f);
   }
+}
+
+TEST_CASE("RenderSession compacts the ids deleted objects leave: adds and deletes keep the geometry bounded",
+          "[session][rebuild]") {
+  // Geometry ids are never reused, so without compaction every add that
+  // reached the structure grows its per-object tables for good (the soak
+  // found this as resident memory growing with the edits).
+  Scene model = sceneWith(AccelKind::HierarchicalGrid);
+  const auto post = [&model](RenderSession& session, SceneEdit e) {
+    REQUIRE(applyEdit(model, e).applied());
+    return session.post(toEdit(std::move(e)));
+  };
+  // Once, while the first compacting structure is built and waits to be
+  // swapped in: edits the worker applies to the live one and logs, so the
+  // replay on the compacted copy must find each old id's new one.
+  RenderSession* live = nullptr;
+  std::atomic<bool> loggedOnce{false};
+  SceneObjectId nextId = 1000;
+  SessionOptions options;
+  options.beforeRebuildSwap = [&] {
+    if (loggedOnce.exchange(true)) return;
+    std::uint64_t seq = 0;
+    for (int i = 0; i < 5; ++i) seq = post(*live, edit::Add{test::sphereObject(nextId++, {0.3f * float(i), 0.5f, 1.0f}, 0.2f, 1)});
+    post(*live, edit::Delete{nextId - 3});
+    post(*live, edit::Move{model.objects[1].id, {0.2f, -0.4f, 1.1f}});
+    seq = post(*live, edit::Move{nextId - 1, {-0.5f, 0.2f, 0.9f}});
+    REQUIRE(waitFor([&] { return live->latestFrame()->editSeq >= seq; }));
+  };
+  RenderSession session(model, smallOptions(), options);
+  live = &session;
+  idle(session);
+  // Rounds of adds, applied, then their deletes: each add reaches the
+  // structure before its delete, so each round leaves 64 dead ids.
+  constexpr int kRounds = 40, kPerRound = 64;
+  for (int round = 0; round < kRounds; ++round) {
+    const SceneObjectId first = nextId;
+    for (int i = 0; i < kPerRound; ++i)
+      post(session, edit::Add{test::sphereObject(nextId++, {0.05f * float(i % 8), 0.05f * float(i / 8), 0.7f}, 0.1f)});
+    idle(session);
+    for (SceneObjectId id = first; id < first + kPerRound; ++id) post(session, edit::Delete{id});
+    idle(session);
+  }
+  // The objects that lived through the compactions still answer to their
+  // ids: each moves where the model says.
+  for (std::size_t i = 0; i < model.objects.size(); i += 2)
+    post(session, edit::Move{model.objects[i].id, model.objects[i].transform.translation + glm::vec3(0.1f, 0.0f, 0.0f)});
+  const auto frame = idle(session);
+  CHECK(loggedOnce);
+  CHECK(frame->stats.rebuilds >= 1);
+  CHECK(frame->error.empty());
+  // Dead ids never outnumber the live ones by more than the slack, where
+  // 2560 would be dead without compaction.
+  INFO(frame->stats.geometryIds << " geometry ids for " << frame->stats.objects << " objects");
+  CHECK(frame->stats.geometryIds <= 2 * frame->stats.objects + kCompactionSlack);
+  requireSameScene(session.snapshot().get(), model);
+  CHECK(largestDifference(frame->image, reference(model, smallOptions())) == 0.0f);
+  const RenderOptions o = smallOptions();
+  for (const auto& [x, y] : {std::pair{o.width / 2, o.height / 2}, std::pair{o.width / 3, o.height / 2}})
+    CHECK(session.pick(x, y).get() == pickByBruteForce(model, o, x, y));
 }
 
 TEST_CASE("RenderSession under two posting threads: 100,000 edits, none lost", "[session][stress]") {
