@@ -5,6 +5,10 @@
 #include <iterator>
 #include <string>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 namespace hgrid::bench {
 
 std::optional<std::uint64_t> parseResidentBytes(std::string_view status) {
@@ -31,6 +35,26 @@ std::optional<std::uint64_t> residentBytes() {
   if (!in) return std::nullopt;
   const std::string status{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   return parseResidentBytes(status);
+}
+
+}  // namespace hgrid::bench
+
+namespace hgrid::bench {
+
+std::optional<std::uint64_t> residentBytesInUse() {
+#if defined(__GLIBC__)
+  malloc_trim(0);
+#endif
+  return residentBytes();
+}
+
+std::optional<std::uint64_t> heapBytesInUse() {
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
+  const struct mallinfo2 info = mallinfo2();
+  return std::uint64_t(info.uordblks) + std::uint64_t(info.hblkhd);
+#else
+  return std::nullopt;
+#endif
 }
 
 }  // namespace hgrid::bench

@@ -95,8 +95,10 @@ Edit SoakEditStream::next() {
   if (m_far && (draw >= m_returnAt || done())) {
     const SceneObjectId id = *std::exchange(m_far, std::nullopt);
     ++m_counts.returns;
+    m_switchNext = true;
     return edit::Move{id, inRegion()};
   }
+  if (std::exchange(m_switchNext, false)) return switchAccel();
   double u = uniform(0, 1);
   const auto take = [&](double p) {
     if (u < p) return true;

@@ -26,10 +26,12 @@
 // the live grid's logical box outgrows its physical one and the session
 // rebuilds in the background. A rebuild's physical box holds the far object
 // (it is built over the geometry of the moment it starts), so the grid stays
-// large after it; a switch to the hierarchical grid with the other branching
-// factor (what the studio's structure settings post) now and then builds the
-// structure over the scene as it is, after which the next excursion triggers
-// a background rebuild again. The last edit of a stream brings its far object
+// large after it (and fine: the cost model gives a scene clustered in a
+// corner of its box up to 2^21 leaf cells, some 12 MB); a switch to the
+// hierarchical grid with the other branching factor (what the studio's
+// structure settings post), right after each return and now and then
+// besides, builds the structure over the scene as it is, after which the
+// next excursion triggers a background rebuild again. The last edit of a stream brings its far object
 // back, so the final scene lies in the region.
 #pragma once
 
@@ -109,6 +111,7 @@ class SoakEditStream {
   std::uint64_t m_newIds = 0;  // own ids handed out so far
   std::optional<SceneObjectId> m_far;  // the object far out
   std::uint64_t m_returnAt = 0;        // the draw that brings it back
+  bool m_switchNext = false;           // the draw after a return switches
   SoakEditCounts m_counts;
 };
 

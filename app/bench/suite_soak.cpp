@@ -31,12 +31,25 @@
 //   says so.
 // Any of these failing fails the suite (exit 1, the failures listed).
 //
-// Memory: VmRSS (process_memory.h) is sampled every 1 % of the edits. The
-// baseline is the sample after the first 10 % of the edits, 100,000 of the
-// full run (10,000 of the quick one, where the first 100,000 would be all of
-// it); rss_growth_after_100k_pct is the growth from it to the sample at the
-// last edit, and the goal is under 10 %. The scene stays between about 200
-// and 2000 objects, so growth is a leak, not a bigger scene.
+// Memory: VmRSS (process_memory.h) is sampled every 1 % of the edits, after
+// malloc_trim gives the free heap back. The
+// live grid's size legitimately swings with the excursions (from a few
+// thousand cells to the cost model's cap of 2^21 leaf cells, some 12 MB,
+// while a far object makes the scene a cluster in a corner of its box), so
+// the figure compares floors, which a leak raises and a passing grid does
+// not: the lowest sample of the second tenth of the edits (the tenth after
+// the first 100,000 of the full run; after the first 10,000 of the quick
+// one, where 100,000 would be all of it) against the lowest of the last
+// tenth. rss_growth_after_100k_pct is that growth, the goal under 10 %; the
+// peak over the same baseline is reported beside it, and the same floors of
+// malloc's bytes in use (heap_growth_after_100k_pct, glibc builds without
+// ASan), which a leak grows whatever the allocator keeps. That matters:
+// glibc's per-thread arenas keep the pages of a large grid freed on the
+// worker even through malloc_trim, so after a 2^21-cell grid RSS can stay
+// 10-25 MB up while the heap in use is back to a few MB; with one arena
+// (MALLOC_ARENA_MAX=1) RSS comes back down with it. The scene stays
+// between about 200 and 2000 objects, so growth is a leak, not a bigger
+// scene.
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -76,8 +89,11 @@ struct Sample {
   std::uint64_t edits = 0;  // posted by both threads when taken
   double seconds = 0.0;
   std::uint64_t rss = 0;
+  std::optional<std::uint64_t> heap;  // malloc's bytes in use, where known
   std::uint64_t frames = 0, rebuilds = 0, shownSeq = 0;
-  std::size_t objects = 0;
+  std::size_t objects = 0, geometryIds = 0;
+  std::uint64_t cells = 0;  // of the live grid, all levels
+  float stretch = 1.0f;     // its logical over physical diagonal
 };
 
 // Samples taken by whichever poster crosses a mark, into a buffer allocated
@@ -91,12 +107,16 @@ class Sampler {
     Sample s;
     s.edits = edits;
     s.seconds = std::chrono::duration<double>(SessionClock::now() - m_start).count();
-    s.rss = residentBytes().value_or(0);
+    s.rss = residentBytesInUse().value_or(0);
+    s.heap = heapBytesInUse();
     if (const std::shared_ptr<const Frame> frame = m_session.latestFrame()) {
       s.frames = frame->number;
       s.rebuilds = frame->stats.rebuilds;
       s.shownSeq = frame->editSeq;
       s.objects = frame->stats.objects;
+      s.geometryIds = frame->stats.geometryIds;
+      s.stretch = frame->stats.logicalOverPhysicalDiagonal;
+      for (const LevelStats& level : frame->levels) s.cells += level.cells;
     }
     std::lock_guard lock(m_mutex);
     if (m_samples.size() < m_samples.capacity()) m_samples.push_back(s);
@@ -374,25 +394,44 @@ BenchReport runSoakSuite(const BenchContext& context) {
                       " pixels (largest difference " + std::to_string(diff.maxAbs) + ")");
   const double checkSeconds = std::chrono::duration<double>(SessionClock::now() - replayStart).count();
 
-  // Memory: the baseline after the first tenth, the end at the last edit.
+  // Memory: the floor of the second tenth against the floor of the last.
   if (samples.empty() || samples.back().edits != edits) throw std::runtime_error("soak: no sample at the last edit");
-  const Sample& end = samples.back();
-  const auto baselineAt = std::find_if(samples.begin(), samples.end(),
-                                       [&](const Sample& x) { return x.edits >= edits / kBaselineShare; });
-  const Sample& baseline = *baselineAt;
+  const std::uint64_t tenth = edits / kBaselineShare;
+  const auto floorOf = [&](std::uint64_t from, std::uint64_t to) {
+    const Sample* lowest = nullptr;
+    for (const Sample& x : samples)
+      if (x.edits >= from && x.edits <= to && (!lowest || x.rss < lowest->rss)) lowest = &x;
+    if (!lowest) throw std::runtime_error("soak: no sample between edits " + std::to_string(from) + " and " + std::to_string(to));
+    return *lowest;
+  };
+  const Sample baseline = floorOf(tenth, 2 * tenth), end = floorOf(edits - tenth, edits);
   double peak = 0.0;
-  for (auto it = baselineAt; it != samples.end(); ++it) peak = std::max(peak, double(it->rss));
+  for (const Sample& x : samples)
+    if (x.edits >= tenth) peak = std::max(peak, double(x.rss));
   const double growthPct = 100.0 * (double(end.rss) - double(baseline.rss)) / double(baseline.rss);
+  // The same floors of malloc's bytes in use, where known: what a leak grows.
+  std::optional<double> heapGrowthPct;
+  {
+    std::optional<std::uint64_t> base, last;
+    for (const Sample& x : samples) {
+      if (!x.heap) continue;
+      if (x.edits >= tenth && x.edits <= 2 * tenth) base = std::min(base.value_or(*x.heap), *x.heap);
+      if (x.edits >= edits - tenth) last = std::min(last.value_or(*x.heap), *x.heap);
+    }
+    if (base && last && *base > 0) heapGrowthPct = 100.0 * (double(*last) - double(*base)) / double(*base);
+  }
   const double peakGrowthPct = 100.0 * (peak - double(baseline.rss)) / double(baseline.rss);
 
   const Sample* previous = nullptr;
   for (const Sample& x : samples) {
     Json row{{"edits", x.edits},        {"t_s", x.seconds},        {"rss_mb", megabytes(x.rss)},
+             {"heap_mb", x.heap ? Json(megabytes(*x.heap)) : Json()},
              {"frames", x.frames},      {"rebuilds", x.rebuilds},  {"objects", x.objects},
-             {"edits_shown", x.shownSeq}};
+             {"edits_shown", x.shownSeq}, {"geometry_ids", x.geometryIds}, {"grid_cells", x.cells},
+             {"logical_over_physical", x.stretch}};
     if (previous && x.seconds > previous->seconds)
       row["edits_per_s"] = double(x.edits - previous->edits) / (x.seconds - previous->seconds);
-    if (x.edits >= baseline.edits) row["rss_goal_mb"] = megabytes(baseline.rss) * (1.0 + kRssGoalPct / 100.0);
+    if (x.edits >= tenth) row["rss_goal_mb"] = megabytes(baseline.rss) * (1.0 + kRssGoalPct / 100.0);
     report.addRow(std::move(row));
     previous = &x;
   }
@@ -401,12 +440,16 @@ BenchReport runSoakSuite(const BenchContext& context) {
   report.setHeadline("edits_unaccounted", double(unaccounted));
   report.setHeadline("rss_growth_after_100k_pct", growthPct);
   report.setHeadline("rss_peak_growth_after_100k_pct", peakGrowthPct);
+  if (heapGrowthPct) report.setHeadline("heap_growth_after_100k_pct", *heapGrowthPct);
   report.setHeadline("rss_mb_at_baseline", megabytes(baseline.rss));
   report.setHeadline("rss_mb_at_end", megabytes(end.rss));
-  report.setHeadline("baseline_edits", double(baseline.edits));
+  report.setHeadline("rss_mb_at_last_edit", megabytes(samples.back().rss));
+  report.setHeadline("rss_mb_peak", megabytes(std::uint64_t(peak)));
+  report.setHeadline("baseline_edits", double(tenth));
   report.setHeadline("edits", double(edits));
   report.setHeadline("frames", double(last->number));
   report.setHeadline("rebuilds", double(s.rebuilds));
+  report.setHeadline("compactions", double(s.compactions));
   report.setHeadline("passes_cancelled", double(s.passesCancelled));
   report.setHeadline("edits_applied", double(s.editsApplied));
   report.setHeadline("edits_coalesced", double(s.editsCoalesced));
@@ -427,8 +470,9 @@ BenchReport runSoakSuite(const BenchContext& context) {
     drawn.unknownIds += c.unknownIds, drawn.otherThread += c.otherThread;
   }
   context.log << "  " << edits / appliedSeconds << " edits/s, " << last->number << " frames, " << s.rebuilds
-              << " rebuilds; RSS " << megabytes(baseline.rss) << " MB after " << baseline.edits << " edits, "
-              << megabytes(end.rss) << " MB at the end (" << growthPct << " %); frame vs scratch: " << diff.pixels
+              << " rebuilds (" << s.compactions << " compacting); RSS floor " << megabytes(baseline.rss)
+              << " MB after " << tenth << " edits, " << megabytes(end.rss) << " MB at the end (" << growthPct
+              << " %), peak " << megabytes(std::uint64_t(peak)) << " MB; frame vs scratch: " << diff.pixels
               << " pixels differ; replay and render " << checkSeconds << " s\n";
 
   report.addPlot({.file = "soak.png",
@@ -436,16 +480,17 @@ BenchReport runSoakSuite(const BenchContext& context) {
                   .x = "edits",
                   .xLabel = "edits posted",
                   .kind = "stack",
-                  .xMarks = {double(baseline.edits)},
-                  .xMarksLabel = "baseline",
-                  .stack = {{{"rss_mb", "rss_goal_mb"}, "resident MB"},
+                  .xMarks = {double(tenth), double(2 * tenth), double(edits - tenth)},
+                  .xMarksLabel = "baseline and end windows",
+                  .stack = {{{"rss_mb", "rss_goal_mb", "heap_mb"}, "MB"},
                             {{"edits_per_s"}, "edits / s"},
                             {{"frames", "rebuilds"}, "count", true},
-                            {{"objects"}, "objects"}}});
+                            {{"grid_cells", "geometry_ids", "objects"}, "live grid cells, ids, objects", true}}});
 
-  report.addNote("goal: rss_growth_after_100k_pct < 10 (from the sample after the first 10 % of the edits, " +
-                 std::to_string(baseline.edits) + " here, to the sample at the last edit); edits_unaccounted = 0; "
-                 "frame_pixels_differing = 0");
+  report.addNote("goal: rss_growth_after_100k_pct < 10: the lowest RSS sample of the last tenth of the edits against "
+                 "the lowest of the second tenth (edits " + std::to_string(tenth) + " to " + std::to_string(2 * tenth) +
+                 "); the live grid's size swings with the excursions (rss_mb_peak), a leak raises the floor; "
+                 "edits_unaccounted = 0; frame_pixels_differing = 0");
   report.addNote("edits drawn: " + std::to_string(drawn.adds) + " adds, " + std::to_string(drawn.deletes) +
                  " deletes, " + std::to_string(drawn.moves) + " moves, " + std::to_string(drawn.farMoves) +
                  " excursions far out (and as many back), " + std::to_string(drawn.scales) + " scales, " +
