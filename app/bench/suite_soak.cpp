@@ -100,8 +100,10 @@ struct Sample {
 // before the run.
 class Sampler {
  public:
-  Sampler(const RenderSession& session, SessionClock::time_point start) : m_session(session), m_start(start) {
-    m_samples.reserve(kSamples + 8);
+  // One every `every` edits of `edits`, the last edit and edit 0 included.
+  Sampler(const RenderSession& session, SessionClock::time_point start, std::uint64_t edits, std::uint64_t every)
+      : m_session(session), m_start(start) {
+    m_samples.reserve(edits / every + 2);
   }
   void take(std::uint64_t edits) {
     Sample s;
@@ -325,7 +327,7 @@ BenchReport runSoakSuite(const BenchContext& context) {
     RenderSession session(start, render);
     if (!session.waitUntilIdle(kStallLimit)) throw std::runtime_error("soak: the first render did not converge");
     const auto begin = SessionClock::now();
-    Sampler sampler(session, begin);
+    Sampler sampler(session, begin, edits, sampleEvery);
     sampler.take(0);
     std::vector<std::thread> posters;
     std::vector<std::exception_ptr> errors(kThreads);
