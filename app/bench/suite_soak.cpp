@@ -414,13 +414,13 @@ BenchReport runSoakSuite(const BenchContext& context) {
   // The same floors of malloc's bytes in use, where known: what a leak grows.
   std::optional<double> heapGrowthPct;
   {
-    std::optional<std::uint64_t> base, last;
+    std::optional<std::uint64_t> base, tail;
     for (const Sample& x : samples) {
       if (!x.heap) continue;
       if (x.edits >= tenth && x.edits <= 2 * tenth) base = std::min(base.value_or(*x.heap), *x.heap);
-      if (x.edits >= edits - tenth) last = std::min(last.value_or(*x.heap), *x.heap);
+      if (x.edits >= edits - tenth) tail = std::min(tail.value_or(*x.heap), *x.heap);
     }
-    if (base && last && *base > 0) heapGrowthPct = 100.0 * (double(*last) - double(*base)) / double(*base);
+    if (base && tail && *base > 0) heapGrowthPct = 100.0 * (double(*tail) - double(*base)) / double(*base);
   }
   const double peakGrowthPct = 100.0 * (peak - double(baseline.rss)) / double(baseline.rss);
 
