@@ -6,4 +6,9 @@ MeshAsset importMesh(const std::filesystem::path& file, const ImportOptions& opt
   return flattenImport(importScene(file, options));
 }
 
+MeshAsset importMeshFromMemory(std::span<const std::byte> bytes, const std::filesystem::path& file,
+                               const ImportOptions& options) {
+  return flattenImport(importSceneFromMemory(bytes, file, options));
+}
+
 }  // namespace hgrid

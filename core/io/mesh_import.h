@@ -17,4 +17,9 @@ namespace hgrid {
 // named after the file.
 MeshAsset importMesh(const std::filesystem::path& file, const ImportOptions& options = {});
 
+// The same from bytes in memory (importSceneFromMemory): `file` names the
+// mesh and its extension gives the format.
+MeshAsset importMeshFromMemory(std::span<const std::byte> bytes, const std::filesystem::path& file,
+                               const ImportOptions& options = {});
+
 }  // namespace hgrid

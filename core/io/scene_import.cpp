@@ -194,13 +194,20 @@ std::string takeUniqueName(const std::string& base, std::unordered_set<std::stri
   return name;
 }
 
+// The extension without its dot and in lower case ("obj", "fbx"): how the
+// format is known (and what Assimp's reading from memory is told).
+std::string formatHint(const std::filesystem::path& file) {
+  std::string ext = file.extension().string();
+  if (!ext.empty()) ext.erase(0, 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return ext;
+}
+
 // FBX stores lengths in its UnitScaleFactor: centimetres per file unit.
 // Other formats are taken as authored (glTF is metres by its spec; OBJ, PLY,
 // STL and OFF have no unit).
 float metresPerUnit(const std::filesystem::path& file, const aiScene& scene) {
-  std::string ext = file.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  if (ext != ".fbx" || !scene.mMetaData) return 1.0f;
+  if (formatHint(file) != "fbx" || !scene.mMetaData) return 1.0f;
   double factor = 0.0;
   float factorFloat = 0.0f;
   if (!scene.mMetaData->Get("UnitScaleFactor", factor) && scene.mMetaData->Get("UnitScaleFactor", factorFloat))
@@ -259,28 +266,21 @@ struct NodeWalk {
   }
 };
 
-}  // namespace
+// ValidateDataStructure rejects files whose indices or counts are broken
+// instead of handing us out-of-range data. Not PreTransformVertices: the
+// hierarchy is kept as instances.
+constexpr unsigned kImportSteps =
+    aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure;
 
-bool hasMeshImporter(const std::filesystem::path& file) {
-  const std::string extension = file.extension().string();
-  return extension.size() > 1 && Assimp::Importer().IsExtensionSupported(extension.c_str());
-}
-
-ImportedScene importScene(const std::filesystem::path& file, const ImportOptions& options) {
-  // Assimp's own message for a missing file is vague; say it plainly.
-  std::error_code ec;
-  if (!std::filesystem::exists(file, ec)) fail(file, "no such file");
-  if (!std::filesystem::is_regular_file(file, ec)) fail(file, "not a regular file");
-
+// The one import, whether Assimp reads a file or bytes: `read(importer,
+// steps)` is ReadFile or ReadFileFromMemory; everything after it is shared.
+template <class Read>
+ImportedScene importWith(const std::filesystem::path& file, const ImportOptions& options, const Read& read) {
   Assimp::Importer importer;
   ProgressBridge progress(options.progress);
   importer.SetProgressHandler(&progress);
   const HandlerGuard guard{importer};
-  // ValidateDataStructure rejects files whose indices or counts are broken
-  // instead of handing us out-of-range data. Not PreTransformVertices: the
-  // hierarchy is kept as instances.
-  const aiScene* scene = importer.ReadFile(
-      file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure);
+  const aiScene* scene = read(importer, kImportSteps);
   progress.throwIfStopped(file);
   if (!scene) fail(file, std::string("cannot import: ") + importer.GetErrorString());
   if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode)
@@ -315,6 +315,33 @@ ImportedScene importScene(const std::filesystem::path& file, const ImportOptions
     if (object.material >= out.materials.size()) object.material = 0;
   if (!progress.report(1.0f)) progress.throwIfStopped(file);
   return out;
+}
+
+}  // namespace
+
+bool hasMeshImporter(const std::filesystem::path& file) {
+  const std::string extension = file.extension().string();
+  return extension.size() > 1 && Assimp::Importer().IsExtensionSupported(extension.c_str());
+}
+
+ImportedScene importScene(const std::filesystem::path& file, const ImportOptions& options) {
+  // Assimp's own message for a missing file is vague; say it plainly.
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) fail(file, "no such file");
+  if (!std::filesystem::is_regular_file(file, ec)) fail(file, "not a regular file");
+  return importWith(file, options, [&](Assimp::Importer& importer, unsigned steps) {
+    return importer.ReadFile(file.string(), steps);
+  });
+}
+
+ImportedScene importSceneFromMemory(std::span<const std::byte> bytes, const std::filesystem::path& file,
+                                    const ImportOptions& options) {
+  // Assimp refuses an empty buffer with a message about its parameters.
+  if (bytes.empty()) fail(file, "the file is empty");
+  const std::string hint = formatHint(file);
+  return importWith(file, options, [&](Assimp::Importer& importer, unsigned steps) {
+    return importer.ReadFileFromMemory(bytes.data(), bytes.size(), steps, hint.c_str());
+  });
 }
 
 std::vector<SceneObjectId> appendImport(Scene& scene, const ImportedScene& imported) {

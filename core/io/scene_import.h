@@ -13,7 +13,9 @@
 #pragma once
 
 #include <filesystem>
+#include <cstddef>
 #include <functional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -64,6 +66,14 @@ bool hasMeshImporter(const std::filesystem::path& file);
 
 // Throws ImportError (bad file) or ImportCancelled (the callback said stop).
 ImportedScene importScene(const std::filesystem::path& file, const ImportOptions& options = {});
+
+// The same from the bytes of a file already in memory (a fuzz input, a
+// download): `file` names the import in messages and in the result, and its
+// extension tells Assimp the format to try first; it is not opened. Files
+// the bytes refer to (an OBJ's MTL) are looked for by Assimp's file system,
+// relative to the working folder, as their paths are written.
+ImportedScene importSceneFromMemory(std::span<const std::byte> bytes, const std::filesystem::path& file,
+                                    const ImportOptions& options = {});
 
 // Appends the import to a scene: its materials and meshes after the scene's
 // own (indices shifted), its objects with fresh ids and names made unique

@@ -1,7 +1,9 @@
 #include <catch2/catch.hpp>
 
 #include <fstream>
+#include <cstddef>
 #include <iterator>
+#include <span>
 #include <string>
 
 #include "io/mesh_import.h"
@@ -210,4 +212,54 @@ TEST_CASE("FBX units: UnitScaleFactor (cm per unit) becomes metres", "[io][impor
     CHECK(b.hi.x - b.lo.x == Approx(metres).epsilon(1e-5));
     CHECK(b.hi.y - b.lo.y == Approx(metres).epsilon(1e-5));
   }
+}
+
+namespace {
+std::span<const std::byte> asBytes(const std::string& text) { return std::as_bytes(std::span(text)); }
+}  // namespace
+
+TEST_CASE("Import from memory reads the bytes a file would give, in the format of its extension", "[io][import]") {
+  // Two named OBJ groups (a quad and a triangle) and an ASCII PLY triangle,
+  // written here with the coordinates the import must give back.
+  const std::string obj = "o quad\nv 0 0 0\nv 2 0 0\nv 2 1 0\nv 0 1 0\nf 1 2 3 4\n"
+                          "o tri\nv 0 0 3\nv 1 0 3\nv 0 1 3\nf 5 6 7\n";
+  TempFile file("hgrid-memory-import.obj");
+  std::ofstream(file.path, std::ios::binary) << obj;
+  const ImportedScene fromFile = importScene(file.path);
+  const ImportedScene fromMemory = importSceneFromMemory(asBytes(obj), "in-memory.obj");
+  CHECK(fromMemory.name == "in-memory.obj");
+  CHECK(fromMemory.path == "in-memory.obj");
+  REQUIRE(fromMemory.objects.size() == 2);
+  REQUIRE(fromMemory.objects.size() == fromFile.objects.size());
+  for (std::size_t i = 0; i < fromMemory.objects.size(); ++i) {
+    CHECK(fromMemory.objects[i].name == fromFile.objects[i].name);
+    CHECK(fromMemory.meshes[fromMemory.objects[i].mesh].blas->mesh().positions ==
+          fromFile.meshes[fromFile.objects[i].mesh].blas->mesh().positions);
+  }
+  CHECK(findObject(fromMemory, "quad") != nullptr);
+  CHECK(findObject(fromMemory, "tri") != nullptr);
+  const MeshAsset flat = importMeshFromMemory(asBytes(obj), "in-memory.obj");
+  CHECK(flat.triangleCount() == 3);  // the quad triangulated, and the triangle
+  CHECK(flat.bounds().lo == glm::vec3(0.0f));
+  CHECK(flat.bounds().hi == glm::vec3(2.0f, 1.0f, 3.0f));
+
+  const std::string ply = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                          "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                          "0 0 0\n4 0 0\n0 5 0\n3 0 1 2\n";
+  const MeshAsset plyMesh = importMeshFromMemory(asBytes(ply), "tri.PLY");
+  CHECK(plyMesh.triangleCount() == 1);
+  CHECK(plyMesh.bounds().hi == glm::vec3(4.0f, 5.0f, 0.0f));
+}
+
+TEST_CASE("Bad bytes in memory are ImportErrors naming the file", "[io][import][input]") {
+  const auto requireError = [](const std::string& bytes, const std::string& name) {
+    INFO(name);
+    CHECK_THROWS_AS(importSceneFromMemory(asBytes(bytes), name), ImportError);
+    CHECK_THROWS_WITH(importSceneFromMemory(asBytes(bytes), name), Catch::StartsWith(name + ": "));
+  };
+  requireError("", "empty.obj");
+  requireError("v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n", "nan.obj");
+  requireError("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 9", "cut.obj");
+  requireError("solid nothing\nendsolid nothing\n", "no-triangles.stl");
+  requireError("\x01\x02 not a mesh at all", "garbage.off");
 }
