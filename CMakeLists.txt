@@ -37,6 +37,24 @@ elseif(NOT HGRID_SANITIZE STREQUAL "")
   message(FATAL_ERROR "HGRID_SANITIZE: expected empty, address or thread, got '${HGRID_SANITIZE}'")
 endif()
 
+# The fuzz targets of tests/fuzz as libFuzzer binaries (clang only): every
+# target is instrumented for coverage, ASan and UBSan (any report fatal), and
+# only the engine, the app libraries the targets link and the targets are
+# built (no Qt: the studio is not fuzzed). Without it the same targets link
+# tests/fuzz/replay_main.cpp and CTest replays their seed corpus.
+option(HGRID_FUZZ "Build tests/fuzz as libFuzzer binaries (clang; only core and the fuzz targets)" OFF)
+if(HGRID_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HGRID_FUZZ needs clang (libFuzzer), e.g. -DCMAKE_CXX_COMPILER=clang++-15")
+  endif()
+  if(NOT HGRID_SANITIZE STREQUAL "")
+    message(FATAL_ERROR "HGRID_FUZZ brings its own sanitizers; leave HGRID_SANITIZE empty")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+    -fno-omit-frame-pointer -g1 -O1)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Warnings live in one INTERFACE target that every target links privately.
 add_library(hgrid_warnings INTERFACE)
 target_compile_options(hgrid_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion-null
@@ -51,6 +69,13 @@ find_package(TBB REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(assimp REQUIRED)
 find_package(nlohmann_json REQUIRED)
+if(HGRID_FUZZ)
+  add_subdirectory(core)
+  add_subdirectory(app)  # its libraries only (app/CMakeLists.txt stops before the executables)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 find_package(Qt6 REQUIRED COMPONENTS Widgets Charts Test)
 
 add_subdirectory(core)

@@ -27,9 +27,19 @@ add_library(hgrid_scene_loader STATIC
 target_include_directories(hgrid_scene_loader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hgrid_scene_loader PUBLIC hgrid_core PRIVATE hgrid_warnings)
 
+# The rays file of `hgrid check --rays-file`, a library of its own so that
+# tests/fuzz/fuzz_rays.cpp reads rays with the code hgrid uses.
+add_library(hgrid_rays_file STATIC rays_file.cpp)
+target_include_directories(hgrid_rays_file PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hgrid_rays_file PUBLIC hgrid_scene_loader hgrid_core PRIVATE hgrid_warnings)
+
+# The libFuzzer build (HGRID_FUZZ) needs only the libraries above.
+if(HGRID_FUZZ)
+  return()
+endif()
+
 add_executable(hgrid
   hgrid_main.cpp
-  rays_file.cpp
   check_command.cpp
   info_command.cpp
   render_command.cpp
@@ -40,7 +50,7 @@ add_executable(hgrid
 # Every benchmark suite is one file that registers itself (bench/bench_suites.h).
 file(GLOB HGRID_BENCH_SUITES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/suite_*.cpp)
 target_sources(hgrid PRIVATE ${HGRID_BENCH_SUITES})
-target_link_libraries(hgrid PRIVATE hgrid_core hgrid_scene_loader hgrid_bench nlohmann_json::nlohmann_json hgrid_warnings)
+target_link_libraries(hgrid PRIVATE hgrid_core hgrid_scene_loader hgrid_rays_file hgrid_bench nlohmann_json::nlohmann_json hgrid_warnings)
 target_include_directories(hgrid PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The benchmarks find the data folder through this.
 target_compile_definitions(hgrid PRIVATE HGRID_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")

@@ -60,12 +60,21 @@ add_library(hgrid_core STATIC
 )
 # -ffp-contract=off, which the packet and batch kernels need to equal the
 # scalar ones bit for bit, is set for every target in the top CMakeLists.txt.
+# Clang (the libFuzzer build, HGRID_FUZZ) ignores `#pragma GCC target`: the
+# two kernel files get their instruction set on the command line instead,
+# which also compiles the library code they include for it, so such a build
+# runs only on a CPU with AVX-512F (as the fuzzing machine has).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  set_source_files_properties(accel/hot_batch_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-Wno-unknown-pragmas")
+  set_source_files_properties(accel/hot_batch_avx512.cpp PROPERTIES COMPILE_OPTIONS
+    "-mavx512f;-Wno-unknown-pragmas;-Wno-unknown-warning-option")
+endif()
 # OpenMesh (mesh checks and normals) is used by core alone.
 find_package(OpenMesh REQUIRED)
 find_package(PNG REQUIRED)
 target_include_directories(hgrid_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# HGRID_DCHECK (base/check.h) is on by default in Debug and sanitizer builds.
-if(NOT HGRID_SANITIZE STREQUAL "")
+# HGRID_DCHECK (base/check.h) is on by default in Debug, sanitizer and fuzz builds.
+if(NOT HGRID_SANITIZE STREQUAL "" OR HGRID_FUZZ)
   target_compile_definitions(hgrid_core PRIVATE HGRID_DCHECKS_DEFAULT_ON)
 else()
   target_compile_definitions(hgrid_core PRIVATE $<$<CONFIG:Debug>:HGRID_DCHECKS_DEFAULT_ON>)

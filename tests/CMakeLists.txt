@@ -80,6 +80,9 @@ catch_discover_tests(hgrid_session_tests EXTRA_ARGS -w NoTests)
 # The hgrid command line, run as a script would run it.
 add_subdirectory(app)
 
+# The fuzz targets, replaying their seed corpus (tests/fuzz/CMakeLists.txt).
+add_subdirectory(fuzz)
+
 # The studio: document, undo commands and the window driven by QTest on the
 # offscreen platform, with the real render session.
 add_executable(hgrid_studio_tests

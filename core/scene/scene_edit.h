@@ -86,6 +86,10 @@ template <class... F>
 struct Overloaded : F... {
   using F::operator()...;
 };
+// Spelled out for clang 15 (the libFuzzer build), which does not deduce an
+// aggregate's template arguments by itself (C++20's P1816).
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;
 
 struct EditResult {
   enum class Status {
