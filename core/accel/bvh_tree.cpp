@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <numeric>
 #include <vector>
 
@@ -61,9 +62,16 @@ std::uint32_t BvhTree::buildRecursive(std::span<const Aabb> boxes, std::vector<g
   const bool medianOnly = depth >= kMaxBuildDepth / 2;
   if (extent > 0.0f && !medianOnly) {
     std::array<Bin, kBins> bins{};
+    // Centroids near both ends of the float range make the extent overflow
+    // to infinity, and (c - lo) * (kBins / inf) a NaN bin index (fuzz_edits
+    // found the crash): then the bins are found in double, which holds any
+    // float difference.
     const float scale = float(kBins) / extent;
+    const double wideScale = double(kBins) / (double(centroidBounds.hi[axis]) - double(lo));
+    const bool wide = !std::isfinite(extent);
     const auto binOf = [&](std::uint32_t prim) {
-      return std::min(kBins - 1, int((centroids[prim][axis] - lo) * scale));
+      const float c = centroids[prim][axis];
+      return std::min(kBins - 1, wide ? int((double(c) - double(lo)) * wideScale) : int((c - lo) * scale));
     };
     for (std::uint32_t i = begin; i < end; ++i) {
       Bin& b = bins[binOf(m_primIndices[i])];

@@ -95,10 +95,18 @@ void padOwnTriangle(glm::vec4* v) {
 // origin back to it; the shift is added to Embree's distances. Embree's
 // interval is closed and ours open, (tMin, tMax): one ulp in from each end
 // keeps a root exactly at tMin (a surface through the origin) out, as our
-// kernels do. False for a ray no structure can hit: non-finite input or an
-// empty interval.
-bool toEmbreeRay(const Ray& r, RTCRay& out, float& shift) {
+// kernels do. False for a ray no structure can hit (non-finite input or an
+// empty interval) and for one Embree refuses (a coordinate beyond the
+// structure's rayRange(), also after the shift).
+// `range` is the structure's rayRange().
+bool within(const glm::vec3& v, float range) {
+  const glm::vec3 a = glm::abs(v);
+  return std::max({a.x, a.y, a.z}) <= range;
+}
+
+bool toEmbreeRay(const Ray& r, float range, RTCRay& out, float& shift) {
   if (!isFinite(r.origin) || !isFinite(r.direction) || std::isnan(r.tMax) || !(r.tMin < r.tMax)) return false;
+  if (!within(r.origin, range) || !within(r.direction, range)) return false;
   glm::vec3 o = r.origin;
   float tNear = r.tMin, tFar = r.tMax;
   shift = 0.0f;
@@ -108,6 +116,7 @@ bool toEmbreeRay(const Ray& r, RTCRay& out, float& shift) {
     o += tNear * r.direction;
     tFar -= tNear;
     tNear = 0.0f;
+    if (!within(o, range)) return false;
   }
   tNear = nextFloatUp(tNear);
   if (std::isfinite(tFar)) tFar = nextFloatDown(tFar);
@@ -530,6 +539,27 @@ void EmbreeAccel::commit() {
   commitOwnScenes();
   rtcCommitScene(m_scene);
   throwIfFailed("commit");
+  m_rayRange = rayRangeOfInstances();
+}
+
+float EmbreeAccel::rayRangeOfInstances() const {
+  // An instance moves a ray into its mesh's space: o' = A^-1 (o - t) and
+  // d' = A^-1 d, so in max norms |o'| <= |A^-1| (|o| + |t|) and |d'| <=
+  // |A^-1| |d|. A world ray within the range stays within Embree's limit
+  // in every instance. A^-1 is the transpose of normalToWorld.
+  double range = kEmbreeMaxRayCoordinate;
+  for (const Instance& inst : m_instances) {
+    if (inst.kind != ShapeKind::Mesh || inst.object == kInvalidObject) continue;
+    const MeshInstance& mesh = std::get<MeshInstance>(m_geometry->shape(inst.object));
+    double inverseNorm = 0.0;  // max row sum of A^-1 = max column sum of normalToWorld
+    for (int c = 0; c < 3; ++c)
+      inverseNorm = std::max(inverseNorm, double(std::fabs(mesh.normalToWorld[c][0])) +
+                                              std::fabs(mesh.normalToWorld[c][1]) + std::fabs(mesh.normalToWorld[c][2]));
+    const glm::vec3 t = glm::abs(glm::vec3(mesh.objectToWorld[3]));
+    const double limit = double(kEmbreeMaxRayCoordinate) / std::max(inverseNorm, 1.0) - std::max({t.x, t.y, t.z});
+    range = std::min(range, limit);
+  }
+  return float(std::max(range, 0.0));
 }
 
 void EmbreeAccel::throwIfFailed(const char* where) {
@@ -566,7 +596,7 @@ Hit EmbreeAccel::hitFromEmbree(unsigned instID, unsigned geomID, unsigned primID
 bool EmbreeAccel::intersect(const Ray& r, Hit& hit, TraversalCounters*) const {
   RTCRayHit rh;
   float shift;
-  if (!m_scene || !toEmbreeRay(r, rh.ray, shift)) return false;
+  if (!m_scene || !toEmbreeRay(r, m_rayRange, rh.ray, shift)) return false;
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   RTCIntersectContext context;
@@ -580,7 +610,7 @@ bool EmbreeAccel::intersect(const Ray& r, Hit& hit, TraversalCounters*) const {
 bool EmbreeAccel::occluded(const Ray& r) const {
   RTCRay ray;
   float shift;
-  if (!m_scene || !toEmbreeRay(r, ray, shift)) return false;
+  if (!m_scene || !toEmbreeRay(r, m_rayRange, ray, shift)) return false;
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   rtcOccluded1(m_scene, &context, &ray);
@@ -602,7 +632,7 @@ void EmbreeAccel::intersectBatch(std::span<const Ray> rays, std::span<Hit> hits,
     for (std::size_t i = 0; i < n; ++i) {
       RTCRayHit& rh = stream[i];
       single[i] = streamsMiss(rays[first + i]);
-      if (single[i] || !toEmbreeRay(rays[first + i], rh.ray, shifts[i])) setInactive(rh.ray);
+      if (single[i] || !toEmbreeRay(rays[first + i], m_rayRange, rh.ray, shifts[i])) setInactive(rh.ray);
       rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
       rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     }
@@ -637,7 +667,7 @@ void EmbreeAccel::occludedBatch(std::span<const Ray> rays, std::span<std::uint8_
     std::array<bool, kStreamRays> single{};
     for (std::size_t i = 0; i < n; ++i) {
       single[i] = streamsMiss(rays[first + i]);
-      if (single[i] || !toEmbreeRay(rays[first + i], stream[i], shift)) setInactive(stream[i]);
+      if (single[i] || !toEmbreeRay(rays[first + i], m_rayRange, stream[i], shift)) setInactive(stream[i]);
     }
     rtcOccluded1M(m_scene, &context, stream.data(), unsigned(n), sizeof(RTCRay));
     for (std::size_t i = 0; i < n; ++i)

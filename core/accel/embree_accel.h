@@ -69,6 +69,20 @@
 
 #include "accel/accelerator.h"
 
+namespace hgrid {
+
+// The largest ray coordinate Embree accepts (its FLT_LARGE, 1.844e18): a
+// query with an origin or direction component beyond it, in the world or
+// in a mesh instance's space, fails Embree's `ray.valid()` assertion, which
+// aborts the process (fuzz_edits found it: a ray from an object moved 1e20
+// away, and one into a mesh instance scaled by 1e-38). EmbreeAccel answers a
+// miss for a ray beyond its rayRange(): this limit, lowered at each commit
+// so that no mesh instance's transform takes a ray within it past the
+// limit. The other structures trace such rays.
+inline constexpr float kEmbreeMaxRayCoordinate = 1.844e18f;
+
+}  // namespace hgrid
+
 // Embree's opaque handle types, so this header does not need Embree's.
 struct RTCDeviceTy;
 struct RTCSceneTy;
@@ -97,6 +111,9 @@ class EmbreeAccel final : public Accelerator {
   EmbreeAccel& operator=(const EmbreeAccel&) = delete;
 
   AccelKind kind() const override { return AccelKind::Embree; }
+  // The largest |coordinate| of a ray's origin and direction it traces (see
+  // kEmbreeMaxRayCoordinate); past it a query answers a miss.
+  float rayRange() const { return m_rayRange; }
   void build(const SceneGeometry& geometry) override;  // and commits
   void insert(ObjectId id) override;
   void remove(ObjectId id) override;
@@ -185,6 +202,7 @@ class EmbreeAccel final : public Accelerator {
   FlatGeometry& flatFor(ShapeKind kind) { return kind == ShapeKind::Sphere ? m_spheres : m_triangles; }
   bool tracesStreams() const { return m_rays == EmbreeRays::Stream && m_mode != EmbreeMode::Instanced && m_scene; }
   std::size_t hostBytes() const;
+  float rayRangeOfInstances() const;
 
   // Embree's device callbacks, defined with Embree's own signatures in the .cpp.
   struct Callbacks;
@@ -202,6 +220,7 @@ class EmbreeAccel final : public Accelerator {
   std::vector<std::uint32_t> m_ownChanged;     // slots whose own scene awaits commit()
   std::unordered_map<const MeshBlas*, Blas> m_blas;
   std::vector<Entry> m_entries;  // by ObjectId
+  float m_rayRange = kEmbreeMaxRayCoordinate;  // rayRange(), set by commit()
   std::size_t m_liveCount = 0;
 
   std::atomic<std::int64_t> m_embreeBytes{0};  // from the memory monitor, all threads

@@ -22,7 +22,9 @@ struct Aabb {
 
   bool isEmpty() const { return lo.x > hi.x || lo.y > hi.y || lo.z > hi.z; }
   glm::vec3 extent() const { return isEmpty() ? glm::vec3(0.0f) : hi - lo; }
-  glm::vec3 center() const { return 0.5f * (lo + hi); }
+  // Halves first: lo + hi overflows for boxes near the float range (the same
+  // value otherwise, halving being exact).
+  glm::vec3 center() const { return 0.5f * lo + 0.5f * hi; }
   float diagonal() const { return glm::length(extent()); }
   int longestAxis() const;
 

@@ -25,7 +25,8 @@
 //   Qt signal) says there is one. A slow reader misses frames, never slows
 //   the worker.
 // * Background rebuild, double-buffered, as the paper's conclusion suggests:
-//   the live igrid / hgrid never rebuilds itself; when its logical diagonal
+//   the live igrid / hgrid does not rebuild itself (unless stretched past
+//   kLiveStretchLimit, session_world.h); when its logical diagonal
 //   passes the rebuild threshold times the physical one, a copy of the
 //   geometry is built into a second structure on another thread while
 //   rendering goes on with the first. Edits that arrive meanwhile are applied

@@ -1,6 +1,5 @@
 #include "render/session_world.h"
 
-#include <limits>
 #include <stdexcept>
 #include <utility>
 
@@ -10,7 +9,7 @@ namespace hgrid {
 
 std::unique_ptr<Accelerator> makeLiveAccelerator(const SceneSettings& settings) {
   AccelSettings live = settings.accelSettings;
-  if (isWrappedGrid(settings.accel)) live.rebuildThreshold = std::numeric_limits<float>::infinity();
+  if (isWrappedGrid(settings.accel)) live.rebuildThreshold = kLiveStretchLimit;
   return makeAccelerator(settings.accel, live);
 }
 

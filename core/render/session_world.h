@@ -18,7 +18,7 @@
 // only (the document deletes several objects from the last one down). Apart
 // from that, only load and switch, which rebuild, are linear in the scene.
 //
-// The live igrid / hgrid never rebuilds itself (its threshold is infinite):
+// The live igrid / hgrid does not rebuild itself below kLiveStretchLimit:
 // rebuildDue() says when the logical box has outgrown the scene's threshold,
 // and the session rebuilds a second structure in the background
 // (background_rebuild.h). While one runs, every geometry change is also
@@ -54,8 +54,17 @@ enum class EditOutcome {
   Ignored,    // not a scene edit (render options, requests): the caller's
 };
 
+// How far the live igrid / hgrid may stretch before it rebuilds itself at
+// once, at the commit of the edit that stretched it: the logical over the
+// physical diagonal. A ray walks the logical grid cell by cell, so an object
+// moved 1e20 away would make every walk 1e20 cells long (a pass that never
+// ends, found by fuzz_edits) while the background rebuild is still running.
+// Far above any threshold the session's rebuild uses (2 by default).
+inline constexpr float kLiveStretchLimit = 1024.0f;
+
 // The structure a world renders with, given the scene's settings: the live
-// igrid / hgrid with an infinite threshold (the session rebuilds instead).
+// igrid / hgrid rebuilds itself only past kLiveStretchLimit, whatever the
+// scene's threshold (the session rebuilds in the background at that one).
 std::unique_ptr<Accelerator> makeLiveAccelerator(const SceneSettings& settings);
 
 class SessionWorld {
