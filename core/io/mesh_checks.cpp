@@ -7,6 +7,8 @@
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <OpenMesh/Core/System/omstream.hh>
 
+#include "math/float_util.h"
+
 namespace hgrid {
 
 namespace {
@@ -102,7 +104,10 @@ std::vector<glm::vec3> computeVertexNormals(const MeshAsset& mesh) {
   std::vector<glm::vec3> normals(mesh.positions.size());
   for (std::size_t v = 0; v < normals.size(); ++v) {
     const OmMesh::Normal& n = he.mesh.normal(OmMesh::VertexHandle(int(v)));
-    normals[v] = glm::vec3(n[0], n[1], n[2]);
+    // Faces with coordinates near the float range overflow OpenMesh's cross
+    // products into NaN (fuzz_mesh found it): no usable face, as documented.
+    const glm::vec3 normal(n[0], n[1], n[2]);
+    normals[v] = isFinite(normal) ? normal : glm::vec3(0.0f);
   }
   // A vertex used only by faces OpenMesh refused has no normal yet: take the
   // mean of those faces' normals, so a non-manifold fin still shades.

@@ -41,9 +41,13 @@ void checkReport(const hgrid::MeshAsset& mesh, const hgrid::MeshReport& r) {
 
 void checkNormals(const hgrid::MeshAsset& mesh, std::span<const glm::vec3> normals) {
   if (normals.size() != mesh.positions.size()) fail("computeVertexNormals: not one normal per position");
-  for (const glm::vec3& n : normals) {
+  for (std::size_t v = 0; v < normals.size(); ++v) {
+    const glm::vec3 n = normals[v], p = mesh.positions[v];
     const float length = glm::length(n);
-    if (!(length == 0.0f || std::fabs(length - 1.0f) < 1e-3f)) fail("computeVertexNormals: a normal neither zero nor unit");
+    if (!(length == 0.0f || std::fabs(length - 1.0f) < 1e-3f))
+      fail("computeVertexNormals: normal (" + std::to_string(n.x) + ", " + std::to_string(n.y) + ", " +
+           std::to_string(n.z) + ") of vertex " + std::to_string(v) + " at (" + std::to_string(p.x) + ", " +
+           std::to_string(p.y) + ", " + std::to_string(p.z) + ") is neither zero nor unit");
   }
 }
 

@@ -1,5 +1,9 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <span>
+#include <string>
+
 #include <glm/geometric.hpp>
 
 #include "io/mesh_checks.h"
@@ -66,4 +70,26 @@ TEST_CASE("Computed normals of a closed sphere point outward", "[io][checks]") {
     CHECK(glm::length(normals[v]) == Approx(1.0f));
     CHECK(glm::dot(normals[v], glm::normalize(sphere.positions[v] - center)) > 0.98f);
   }
+}
+
+TEST_CASE("Normals of faces whose cross product overflows are zero, never NaN", "[io][checks][input]") {
+  // Two triangles sharing an edge: one at everyday size, one with a corner
+  // at 2e31, whose edge vectors' cross product overflows to inf - inf. The
+  // vertices only the overflowing face touches get no normal; the others
+  // keep the unit normal of the small face (+z, counter-clockwise).
+  MeshAsset mesh;
+  mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {2e31f, 3e31f, 2e31f}};
+  mesh.indices = {0, 1, 2, 1, 3, 2};
+  const std::vector<glm::vec3> normals = computeVertexNormals(mesh);
+  REQUIRE(normals.size() == 4);
+  CHECK(normals[0] == glm::vec3(0.0f, 0.0f, 1.0f));
+  CHECK(normals[3] == glm::vec3(0.0f));
+  for (const glm::vec3& n : normals) {
+    INFO(n.x << " " << n.y << " " << n.z);
+    CHECK((n == glm::vec3(0.0f) || std::abs(glm::length(n) - 1.0f) < 1e-5f));
+  }
+  // The import that computes missing normals therefore accepts such a mesh.
+  const std::string obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2e31 3e31 2e31\nf 1 2 3\nf 2 4 3\n";
+  const MeshAsset imported = importMeshFromMemory(std::as_bytes(std::span(obj)), "huge.obj");
+  CHECK(imported.triangleCount() == 2);
 }
