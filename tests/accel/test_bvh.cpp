@@ -207,3 +207,20 @@ TEST_CASE("Bvh: objects spread over twenty orders of magnitude", "[accel][bvh][n
   }
   requireMatchesBrute(g, bvh, rays, kBruteTolerance);
 }
+
+TEST_CASE("Bvh: objects near both ends of the float range build and match brute force", "[accel][bvh][numerics]") {
+  // fuzz_edits found it (corpus/fuzz_edits/raw_floats.bin): centroids at
+  // -3.4e38 and +3.4e38 overflowed the binning's extent to infinity and made
+  // a NaN bin index; a box's centre overflowed too.
+  SceneGeometry g;
+  g.add(makeSphere({-3.0e38f, 0.0f, 0.0f}, 1e37f));
+  g.add(makeSphere({3.0e38f, 1.0f, 0.0f}, 1e37f));
+  g.add(makeTriangle({3.3e38f, 3.3e38f, 0.0f}, {3.4e38f, 3.3e38f, 0.0f}, {3.3e38f, 3.4e38f, 1.0f}));
+  std::mt19937_64 rng(3);
+  addRandomObjects(g, rng, 40, kRegion, 1.0f, twoTestMeshes());
+  Bvh bvh;
+  bvh.build(g);
+  bvh.commit();
+  bvh.verify();
+  requireMatchesBrute(g, bvh, 2000, 5, kBruteTolerance);
+}

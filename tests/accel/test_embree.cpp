@@ -330,3 +330,35 @@ TEST_CASE("Embree: queries never throw, bad rays miss, commit before build is an
   EmbreeAccel unbuilt(mode);
   CHECK_THROWS_AS(unbuilt.commit(), std::logic_error);
 }
+
+TEST_CASE("Embree: a ray past its range is a miss, not Embree's abort", "[accel][embree][numerics]") {
+  // fuzz_edits found both (corpus/fuzz_edits/zero_denormal_scales.bin,
+  // switch_settings.bin): Embree asserts that every ray coordinate is within
+  // 1.844e18, in the world and in an instance's space.
+  SceneGeometry g;
+  g.add(makeSphere(glm::vec3(0.0f), 1.0f));
+  const MeshBlasPtr mesh = twoTestMeshes().front();
+  const ObjectId instance = g.add(makeMeshInstance(mesh, glm::mat4(1.0f)));
+  EmbreeAccel embree;
+  embree.build(g);
+  CHECK(embree.rayRange() == kEmbreeMaxRayCoordinate);
+  Hit hit;
+  // Aimed at the sphere from 1e20 away: our structures hit it, Embree answers a miss.
+  const Ray far{{0.0f, 0.0f, -1e20f}, {0.0f, 0.0f, 1.0f}};
+  CHECK_FALSE(embree.intersect(far, hit));
+  CHECK_FALSE(embree.occluded(far));
+  const Ray huge{{0.0f, 0.0f, -5.0f}, {0.0f, 0.0f, 1e19f}};
+  CHECK_FALSE(embree.intersect(huge, hit));
+  // An instance scaled by 1e-6 multiplies rays by 1e6 in its space: the range shrinks to keep them within.
+  g.set(instance, makeMeshInstance(mesh, glm::scale(glm::mat4(1.0f), glm::vec3(1e-6f))));
+  embree.update(instance);
+  embree.commit();
+  CHECK(embree.rayRange() <= kEmbreeMaxRayCoordinate * 1e-6f * 1.001f);
+  CHECK(embree.rayRange() > 0.0f);
+  const Ray beyond{{0.0f, 0.0f, -1e13f}, {0.0f, 0.0f, 1.0f}};
+  CHECK_FALSE(embree.intersect(beyond, hit));
+  // An ordinary ray still hits the sphere.
+  const Ray near{{0.0f, 0.0f, -5.0f}, {0.0f, 0.0f, 1.0f}};
+  REQUIRE(embree.intersect(near, hit));
+  CHECK(hit.t == Approx(4.0f));
+}

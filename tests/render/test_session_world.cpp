@@ -152,4 +152,28 @@ TEST_CASE("SessionWorld stays consistent over random edits, and equals the docum
   }
 }
 
+TEST_CASE("SessionWorld's live grids rebuild at once when a far move stretches them past the limit",
+          "[session][world][numerics]") {
+  // fuzz_edits found it (corpus/fuzz_edits/move_far_and_back.bin): a move
+  // 1e20 away made the logical grid 1e20 cells across, and every walk through
+  // it endless. Past kLiveStretchLimit the live structure rebuilds in its
+  // commit, so the walk is bounded and the answers still those of brute force.
+  for (const AccelKind kind : {AccelKind::InteractiveGrid, AccelKind::HierarchicalGrid}) {
+    INFO(accelName(kind));
+    Scene scene = test::mixedScene();
+    scene.settings.accel = kind;
+    SessionWorld world(scene);
+    const SceneObjectId id = world.scene().objects[0].id;
+    CHECK(world.apply(edit::Move{id, {1e20f, 0.0f, 0.0f}}) == EditOutcome::Applied);
+    world.flush();
+    CHECK(world.accel().logicalOverPhysicalDiagonal() <= kLiveStretchLimit);
+    CHECK(world.accel().stats().rebuilds == 1);
+    requireConsistent(world);
+    // A moderate move stays for the session's background rebuild.
+    CHECK(world.apply(edit::Move{id, {0.0f, 0.0f, 1.0f}}) == EditOutcome::Applied);
+    world.flush();
+    requireConsistent(world);
+  }
+}
+
 }  // namespace hgrid
