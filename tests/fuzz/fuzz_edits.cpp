@@ -133,7 +133,7 @@ bool within(const Ray& r, float range) {
 bool sameBounds(const Aabb& a, const Aabb& b) { return a.lo == b.lo && a.hi == b.hi; }
 
 void checkWorld(SessionWorld& world, const Scene& reference, const SceneGeometryView& scratch,
-                std::uint64_t seed) {
+                std::vector<Ray> rays) {
   const std::string name(accelName(world.scene().settings.accel));
   world.flush();
   try {
@@ -157,7 +157,6 @@ void checkWorld(SessionWorld& world, const Scene& reference, const SceneGeometry
   }
   BruteForce brute;
   brute.build(geometry);
-  std::vector<Ray> rays = checkRays(geometry, seed);
   if (const auto* embree = dynamic_cast<const EmbreeAccel*>(&world.accel())) {
     const float range = embree->rayRange();  // it answers a miss past its range (embree_accel.h)
     std::erase_if(rays, [range](const Ray& r) { return !within(r, range); });
@@ -179,7 +178,10 @@ void checkAll(std::vector<std::unique_ptr<SessionWorld>>& worlds, const Scene& r
   } catch (const std::invalid_argument& e) {
     fail(std::string("applyEdit accepted a scene buildGeometry refuses: ") + e.what());
   }
-  for (auto& world : worlds) checkWorld(*world, reference, scratch, seed);
+  // The same rays for every world (its geometry equals the scratch one but for ids):
+  // hardCaseRays makes thousands, the dearest part of a check.
+  const std::vector<Ray> rays = checkRays(scratch.geometry, seed);
+  for (auto& world : worlds) checkWorld(*world, reference, scratch, rays);
 }
 
 }  // namespace
