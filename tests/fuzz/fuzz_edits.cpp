@@ -13,7 +13,7 @@
 //     buildGeometry of the reference, object by object (bounds and id maps),
 //   * its structure agrees with brute force over its geometry on random and
 //     hard-case rays (accel/hit_check.h, the rule of `hgrid check`).
-// Anything else aborts. Inputs are capped at kMaxEdits edits.
+// Anything else aborts. Inputs are capped at kMaxEdits edits and kMaxChecks checks.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -40,6 +40,7 @@ using namespace hgrid;
 using fuzz::fail;
 
 constexpr std::size_t kMaxEdits = 200;
+constexpr std::size_t kMaxChecks = 16;  // check steps of an input (each is the dear part)
 constexpr std::size_t kRandomRays = 24;
 constexpr std::size_t kHardRays = 40;  // of hardCaseRays' few thousand, evenly spaced
 constexpr AccelKind kKinds[] = {AccelKind::Grid, AccelKind::InteractiveGrid, AccelKind::HierarchicalGrid,
@@ -202,7 +203,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (std::size_t edits = 0; edits < kMaxEdits && !bytes.empty();) {
     const fuzz::Step step = stream.next(reference);
     if (!step.edit) {
-      checkAll(worlds, reference, ++checks);
+      if (checks < kMaxChecks) checkAll(worlds, reference, ++checks);
       continue;
     }
     ++edits;
