@@ -71,7 +71,8 @@ target_include_directories(hgrid_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The real meshes live beside the checkout; tests skip visibly without them.
 target_compile_definitions(hgrid_core_tests PRIVATE
   HGRID_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
-  HGRID_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
+  HGRID_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources"
+  HGRID_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 # A test case without its data folder prints the skip warning of
 # tests/test_data.h; CTest then reports it as skipped, not passed.
 # -w NoTests: a name CTest mangled (a ";" in it) matches nothing and fails, never passes.
@@ -91,6 +92,9 @@ catch_discover_tests(hgrid_session_tests EXTRA_ARGS -w NoTests)
 
 # The hgrid command line, run as a script would run it.
 add_subdirectory(app)
+
+# The fuzz targets, replaying their seed corpus (tests/fuzz/CMakeLists.txt).
+add_subdirectory(fuzz)
 
 # The studio: document, undo commands and the window driven by QTest on the
 # offscreen platform, with the real render session.

@@ -153,6 +153,34 @@ TEST_CASE("A worker that dies, hangs or babbles costs an ImportError, not the ca
   }
 }
 
+TEST_CASE("Files that crash Assimp cost an ImportError through the worker", "[io][import][worker]") {
+  // Found by the fuzz_mesh campaigns (tests/fuzz/known-library-crashes/, its
+  // README): each file is the format's index byte, then the mesh file.
+  const std::filesystem::path folder = std::filesystem::path(HGRID_TESTS_DIR) / "fuzz/known-library-crashes";
+  const TempDir dir("import-worker-crashes");
+  const WorkerScope scope(thisTestBinary());
+  int crashes = 0;
+  for (const auto& [name, extension] : {std::pair{"glb_segv_in_gltf2_reader.glb", ".glb"},
+                                        std::pair{"glb_segv_in_gltf2_reader_2.glb", ".glb"},
+                                        std::pair{"ply_binary_segv_in_ply_reader.ply", ".ply"},
+                                        std::pair{"ply_abort_triangulate_assert.ply", ".ply"}}) {
+    INFO(name);
+    const std::string input = test::readText(folder / name);  // binary-safe
+    REQUIRE(input.size() > 1);
+    const std::filesystem::path file = dir.path / (std::string("mesh") + extension);
+    std::ofstream(file, std::ios::binary) << input.substr(1);
+    const std::string why = importError(file);
+    INFO(why);
+    CHECK_THAT(why, Catch::StartsWith(file.string() + ": "));
+    // A signal in Release; the address build's report ends the child with an exit code.
+    crashes += why.find("the importer crashed reading this file (signal") != std::string::npos ||
+               why.find("the import worker exited with code") != std::string::npos;
+  }
+  // The two PLY files crash Assimp read from a file too (the GLB ones only
+  // from memory, as the fuzzer read them): each is an ImportError all the same.
+  CHECK(crashes >= 2);
+}
+
 TEST_CASE("A broken answer is refused whatever its bytes", "[io][import][worker]") {
   const TempDir dir("import-codec");
   const ImportedScene scene = importScene(writeSmallObj(dir.path));
