@@ -48,6 +48,7 @@ add_executable(hgrid_core_tests
   io/test_project_file.cpp
   io/test_scene_import.cpp
   io/test_mesh_checks.cpp
+  io/test_bad_numbers.cpp
   render/render_fixtures.cpp
   render/test_tracer.cpp
   render/test_tile_wavefront.cpp

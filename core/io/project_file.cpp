@@ -399,6 +399,63 @@ Scene readScene(const Node& root, const fs::path& projectDir, MeshLoading& meshe
   return scene;
 }
 
+// Where in the document a parse failed, as a JSON path ("/camera/fov"): the
+// DOM parser only says the byte, so a failed text is read again by this SAX
+// handler, which keeps the path of the value being read. A number past the
+// double range (1e999: JSON has no NaN or infinity literal, so that is how a
+// non-finite number reaches us) fails there too, naming its field.
+class ParsePathTracker final : public nlohmann::json_sax<Json> {
+ public:
+  std::string path() const {
+    std::string out;
+    for (const Level& level : m_levels) out += "/" + (level.isArray ? std::to_string(level.count) : level.key);
+    return out.empty() ? "/" : out;
+  }
+
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
+  bool start_object(std::size_t) override { return open(false); }
+  bool key(string_t& key) override {
+    m_levels.back().key = key;
+    return true;
+  }
+  bool end_object() override { return close(); }
+  bool start_array(std::size_t) override { return open(true); }
+  bool end_array() override { return close(); }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
+
+ private:
+  struct Level {
+    bool isArray = false;
+    std::size_t count = 0;  // an array's elements read so far: the index of the next one
+    std::string key;        // an object's member being read
+  };
+  bool value() {
+    if (!m_levels.empty() && m_levels.back().isArray) ++m_levels.back().count;
+    return true;
+  }
+  bool open(bool isArray) {
+    m_levels.push_back({isArray, 0, {}});
+    return true;
+  }
+  bool close() {
+    m_levels.pop_back();
+    return value();
+  }
+  std::vector<Level> m_levels;
+};
+
+std::string parseErrorPath(std::string_view text) {
+  ParsePathTracker tracker;
+  Json::sax_parse(text.begin(), text.end(), &tracker);
+  return tracker.path();
+}
+
 // ---------------------------------------------------------------- writing
 
 // The double whose shortest decimal form is the float's shortest form, so the
@@ -449,6 +506,20 @@ std::string relativeMeshPath(const MeshResource& mesh, const fs::path& projectDi
   return (relative.empty() ? absolute : relative).generic_string();
 }
 
+// The JSON path of the first number that is not finite, if any. JSON has no
+// literal for it and nlohmann writes null, which would load as an error: a
+// scene holding one is refused on save instead, before the old file is touched.
+std::optional<std::string> firstNonFinite(const Json& value, const std::string& path = "") {
+  if (value.is_number_float() && !std::isfinite(value.get<double>())) return path.empty() ? "/" : path;
+  if (value.is_object())
+    for (const auto& [key, member] : value.items())
+      if (auto bad = firstNonFinite(member, path + "/" + key)) return bad;
+  if (value.is_array())
+    for (std::size_t i = 0; i < value.size(); ++i)
+      if (auto bad = firstNonFinite(value[i], path + "/" + std::to_string(i))) return bad;
+  return std::nullopt;
+}
+
 fs::path projectFolder(const fs::path& file) { return fs::absolute(file).lexically_normal().parent_path(); }
 
 }  // namespace
@@ -497,6 +568,7 @@ std::string serializeProject(const Scene& scene, const fs::path& file) {
                        {"amplitude", toJson(m.amplitude)},
                        {"frequency", shortest(m.frequency)},
                        {"phase", shortest(m.phase)}});
+  if (const auto bad = firstNonFinite(root)) throw ProjectError(file.string() + ": cannot save: " + *bad + ": not finite");
   return root.dump(2) + "\n";
 }
 
@@ -506,9 +578,10 @@ LoadedProject parseProject(std::string_view text, const fs::path& file, const Pr
   try {
     document = Json::parse(text.begin(), text.end());
   } catch (const Json::parse_error& e) {
-    throw ProjectError(name + ": not valid JSON (byte " + std::to_string(e.byte) + "): " + e.what());
-  } catch (const Json::exception& e) {  // a number too large for a double
-    throw ProjectError(name + ": not valid JSON: " + e.what());
+    throw ProjectError(name + ": " + parseErrorPath(text) + ": not valid JSON (byte " + std::to_string(e.byte) +
+                       "): " + e.what());
+  } catch (const Json::exception& e) {  // a number too large for a double, "number overflow parsing '1e999'"
+    throw ProjectError(name + ": " + parseErrorPath(text) + ": not valid JSON: " + e.what());
   }
   const Node root(document, "", name);
   if (root["format"].string() != kProjectFormat)
@@ -529,9 +602,13 @@ LoadedProject loadProject(const fs::path& file, const ProjectLoadOptions& option
   if (ec) throw ProjectError(file.string() + ": cannot read: " + ec.message());
   if (size > kMaxFileBytes)
     throw ProjectError(file.string() + ": " + std::to_string(size) + " bytes is larger than a project can be");
+  // Why, in the system's words ("Permission denied"): a stream says only that it failed.
+  const auto cannotRead = [&] { return ProjectError(file.string() + ": cannot read: " + std::strerror(errno)); };
+  errno = 0;
   std::ifstream in(file, std::ios::binary);
+  if (!in) throw cannotRead();
   std::string text(size, '\0');
-  if (!in.read(text.data(), std::streamsize(size))) throw ProjectError(file.string() + ": cannot read");
+  if (!in.read(text.data(), std::streamsize(size))) throw cannotRead();
   return parseProject(text, file, options);
 }
 

@@ -7,7 +7,8 @@
 // shortest round-trip form and keys in a fixed order, so save -> load -> save
 // is byte-identical. Saving is atomic (a temporary file in the same folder,
 // then a rename). A bad file is a ProjectError naming the file and the JSON
-// path of the bad field (e.g. "/objects/3/transform/scale"); loading returns
+// path of the bad field (e.g. "/objects/3/transform/scale"), a number past
+// the double range (1e999) and a JSON syntax error included; loading returns
 // a new Scene, so the caller's scene is untouched on error. A mesh file that
 // is missing or unreadable is such an error, unless the caller opts in to
 // placeholders (MissingMeshes): then the mesh keeps its name and path, stands
@@ -63,8 +64,9 @@ LoadedProject loadProject(const std::filesystem::path& file, const ProjectLoadOp
 Scene parseProject(std::string_view text, const std::filesystem::path& file);
 LoadedProject parseProject(std::string_view text, const std::filesystem::path& file, const ProjectLoadOptions& options);
 
-// Writes atomically; throws ProjectError when the file cannot be written or a
-// mesh has no file to refer to (a generated mesh), leaving any old file as it was.
+// Writes atomically; throws ProjectError when the file cannot be written, a
+// mesh has no file to refer to (a generated mesh) or a number is not finite
+// (JSON cannot hold it), leaving any old file as it was.
 void saveProject(const Scene& scene, const std::filesystem::path& file);
 
 // The text saveProject writes, mesh paths made relative to `file`'s folder.
