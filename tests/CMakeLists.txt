@@ -49,6 +49,8 @@ add_executable(hgrid_core_tests
   io/test_scene_import.cpp
   io/test_mesh_checks.cpp
   io/test_bad_numbers.cpp
+  io/test_save_failures.cpp
+  io/test_unreadable_inputs.cpp
   render/render_fixtures.cpp
   render/test_tracer.cpp
   render/test_tile_wavefront.cpp

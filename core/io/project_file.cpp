@@ -209,7 +209,7 @@ struct MeshLoading {
     if (found != files.end()) return found->second;
     ImportedFile imported;
     std::error_code ec;
-    if (!fs::is_regular_file(file, ec)) {
+    if (!fs::exists(file, ec)) {  // a folder or an unreadable file: importScene says which
       imported.error = "no such mesh file: " + file.string();
     } else {
       try {

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cerrno>
+#include <cstring>
 #include <exception>
+#include <fstream>
 #include <memory>
 #include <optional>
 #include <system_error>
@@ -271,6 +274,9 @@ ImportedScene importScene(const std::filesystem::path& file, const ImportOptions
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) fail(file, "no such file");
   if (!std::filesystem::is_regular_file(file, ec)) fail(file, "not a regular file");
+  // Assimp says only "Unable to open file"; the system says why ("Permission denied").
+  errno = 0;
+  if (!std::ifstream(file, std::ios::binary)) fail(file, std::string("cannot open: ") + std::strerror(errno));
 
   Assimp::Importer importer;
   ProgressBridge progress(options.progress);
