@@ -1,8 +1,11 @@
 #include "rays_file.h"
 
 #include <algorithm>
+#include <array>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -28,13 +31,25 @@ bool parseFloat(std::string_view token, float& out) {
 
 bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
+constexpr std::array<std::string_view, 8> kColumns{"ox", "oy", "oz", "dx", "dy", "dz", "tmin", "tmax"};
+
 Ray parseRayLine(const std::string& text, const std::string& source, std::size_t line) {
   std::istringstream words(text);
   std::vector<float> values;
   std::string token;
   while (words >> token) {
     float v;
-    if (!parseFloat(token, v)) badLine(source, line, "'" + token + "' is not a number");
+    const std::string column = values.size() < kColumns.size() ? " (" + std::string(kColumns[values.size()]) + ")" : "";
+    if (!parseFloat(token, v)) {
+      // from_chars refuses 1e999 (or 1e39, 1e-50) as out of range: named
+      // as such, not as "not a number".
+      const std::string_view digits = std::string_view(token).substr(token.starts_with('+') ? 1 : 0);
+      double d;
+      const auto [end, err] = std::from_chars(digits.data(), digits.data() + digits.size(), d);
+      if (err == std::errc::result_out_of_range || (err == std::errc() && end == digits.data() + digits.size()))
+        badLine(source, line, "'" + token + "'" + column + " is outside the float range");
+      badLine(source, line, "'" + token + "'" + column + " is not a number");
+    }
     values.push_back(v);
   }
   if (values.size() != 6 && values.size() != 8)
@@ -73,8 +88,13 @@ std::vector<Ray> readRays(std::istream& in, const std::string& sourceName) {
 }
 
 std::vector<Ray> readRaysFile(const std::filesystem::path& file) {
+  // A folder opens as a stream that reads nothing: say what it is.
+  std::error_code ec;
+  if (std::filesystem::exists(file, ec) && !std::filesystem::is_regular_file(file, ec))
+    throw InputError(file.string() + ": cannot open the rays file: not a regular file");
+  errno = 0;
   std::ifstream in(file);
-  if (!in) throw InputError(file.string() + ": cannot open the rays file");
+  if (!in) throw InputError(file.string() + ": cannot open the rays file: " + std::strerror(errno));
   return readRays(in, file.string());
 }
 

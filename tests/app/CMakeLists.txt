@@ -125,3 +125,13 @@ hgrid_cli_test(check_missing_mesh_project 2 STDERR "${missing_mesh_error}"
   COMMAND check ${cli_data}/missing_mesh_project.hgrid --accel brute --rays 10)
 hgrid_cli_test(check_cornell 0 LAST_LINE "${checked_line}"
   COMMAND check builtin:cornell --accel brute,hgrid --rays 1000)
+
+# The rays file's bad input (the bad-input matrix of issue 13): its reader
+# compiled in, as the hgrid executable has it.
+add_executable(hgrid_rays_file_tests
+  test_rays_file_input.cpp
+  ${PROJECT_SOURCE_DIR}/app/rays_file.cpp
+)
+target_link_libraries(hgrid_rays_file_tests PRIVATE hgrid_test_main hgrid_scene_loader hgrid_core Catch2::Catch2 hgrid_warnings)
+target_include_directories(hgrid_rays_file_tests PRIVATE ${PROJECT_SOURCE_DIR}/app ${PROJECT_SOURCE_DIR}/tests)
+catch_discover_tests(hgrid_rays_file_tests TEST_PREFIX "rays.")
