@@ -27,7 +27,6 @@ namespace {
 
 constexpr int kDefaultSize = 512;
 constexpr int kDefaultSpp = 4;  // enough jitter for clean sphereflake edges in a few seconds
-constexpr int kMaxSide = 16384;
 
 constexpr OptionSpec kOptions[] = {
     {"-o", "FILE", "output image: .png (8-bit sRGB) or .pfm (float); required"},
@@ -55,8 +54,8 @@ struct RenderCommandOptions {
 void parseSize(const std::string& text, RenderOptions& o) {
   const auto x = text.find_first_of("xX");
   if (x == std::string::npos) throw InputError("--size: expected WxH, e.g. 640x480, got '" + text + "'");
-  o.width = int(parseUnsigned(text.substr(0, x), "--size width", 1, kMaxSide));
-  o.height = int(parseUnsigned(text.substr(x + 1), "--size height", 1, kMaxSide));
+  o.width = int(parseUnsigned(text.substr(0, x), "--size width", 1, kMaxRenderSide));
+  o.height = int(parseUnsigned(text.substr(x + 1), "--size height", 1, kMaxRenderSide));
 }
 
 RenderCommandOptions parseRenderOptions(const ParsedArgs& args) {
@@ -75,7 +74,7 @@ RenderCommandOptions parseRenderOptions(const ParsedArgs& args) {
     o.resolution = int(args.unsignedOr("--resolution", 0, 1, kMaxAccelResolution));
   o.render.width = o.render.height = kDefaultSize;
   if (const auto size = args.value("--size")) parseSize(*size, o.render);
-  o.render.spp = int(args.unsignedOr("--spp", kDefaultSpp, 1, 1u << 20));
+  o.render.spp = int(args.unsignedOr("--spp", kDefaultSpp, 1, kMaxSamplesPerPixel));
   const std::string mode = args.valueOr("--mode", "shaded");
   if (const auto m = parseRenderMode(mode))
     o.render.mode = *m;

@@ -75,6 +75,7 @@ add_executable(hgrid_session_tests
   render/render_fixtures.cpp
   render/test_session_world.cpp
   render/test_render_session.cpp
+  render/test_session_bad_input.cpp
 )
 target_link_libraries(hgrid_session_tests PRIVATE hgrid_test_main hgrid_core Catch2::Catch2 hgrid_warnings)
 target_include_directories(hgrid_session_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

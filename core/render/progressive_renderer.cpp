@@ -47,6 +47,9 @@ void checkRenderOptions(const RenderOptions& options) {
     throw std::invalid_argument("render options: " + std::to_string(options.width) + "x" +
                                 std::to_string(options.height) + " is larger than " + std::to_string(kMaxRenderSide) +
                                 " pixels a side");
+  if (options.spp > kMaxSamplesPerPixel)
+    throw std::invalid_argument("render options: " + std::to_string(options.spp) + " spp is more than " +
+                                std::to_string(kMaxSamplesPerPixel));
 }
 
 ProgressiveRenderer::ProgressiveRenderer(const Scene& scene, const SceneGeometryView& view, const Accelerator& accel,

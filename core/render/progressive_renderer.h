@@ -56,10 +56,13 @@ struct RenderOptions {
 };
 
 inline constexpr int kMaxRenderSide = 16384;
+// More samples than any image needs (a million): an absurd count is refused,
+// not rendered for ever.
+inline constexpr int kMaxSamplesPerPixel = 1 << 20;
 
 // Throws std::invalid_argument naming the problem for options no image can
 // be rendered with (sizes, spp, tile size or light samples not positive, a
-// side over kMaxRenderSide, a negative depth).
+// side over kMaxRenderSide, spp over kMaxSamplesPerPixel, a negative depth).
 void checkRenderOptions(const RenderOptions& options);
 
 struct PassResult {

@@ -53,6 +53,30 @@ hgrid_cli_test(render_bad_mode 2 STDERR "--mode: must be shaded, cost or normals
   COMMAND render builtin:sphereflake:1 -o ${CMAKE_CURRENT_BINARY_DIR}/x.png --mode sketch)
 hgrid_cli_test(render_bad_size 2 STDERR "--size width: 0 is outside"
   COMMAND render builtin:sphereflake:1 -o ${CMAKE_CURRENT_BINARY_DIR}/x.png --size 0x10)
+# Zero, negative, absurd and overflowing sizes and sample counts (the
+# bad-input matrix of issue 13): refused with the option and the range, at
+# the limits the render session keeps (kMaxRenderSide, kMaxSamplesPerPixel).
+foreach(bad IN ITEMS "10x0|--size height: 0 is outside" "-5x5|--size width: '-5' is not a non-negative integer"
+                     "16385x16|--size width: 16385 is outside \\[1, 16384\\]"
+                     "16x99999999999999999999|--size height: 99999999999999999999 is outside"
+                     "16|--size: expected WxH")
+  string(REPLACE "|" ";" bad "${bad}")
+  list(GET bad 0 value)
+  list(GET bad 1 message)
+  string(MAKE_C_IDENTIFIER "render_size_${value}" name)
+  hgrid_cli_test(${name} 2 STDERR "${message}"
+    COMMAND render builtin:sphereflake:1 -o ${CMAKE_CURRENT_BINARY_DIR}/x.png --size ${value})
+endforeach()
+foreach(bad IN ITEMS "0|--spp: 0 is outside \\[1, 1048576\\]" "1048577|--spp: 1048577 is outside"
+                     "99999999999999999999|--spp: 99999999999999999999 is outside"
+                     "-1|--spp: '-1' is not a non-negative integer")
+  string(REPLACE "|" ";" bad "${bad}")
+  list(GET bad 0 value)
+  list(GET bad 1 message)
+  string(MAKE_C_IDENTIFIER "render_spp_${value}" name)
+  hgrid_cli_test(${name} 2 STDERR "${message}"
+    COMMAND render builtin:sphereflake:1 -o ${CMAKE_CURRENT_BINARY_DIR}/x.png --spp ${value})
+endforeach()
 hgrid_cli_test(render_resolution 0 LAST_LINE "^wrote .*sphereflake1-r64.png$"
   COMMAND render builtin:sphereflake:1 -o ${CMAKE_CURRENT_BINARY_DIR}/sphereflake1-r64.png --size 16x16 --spp 1 --resolution 64)
 hgrid_cli_test(render_bad_resolution 2 STDERR "--resolution: 0 is outside"

@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "render/render_fixtures.h"
+#include "render/session_test_support.h"
 #include "render/render_session.h"
 #include "render/session_world.h"
 #include "scene/builtin_scenes.h"
@@ -27,39 +28,17 @@ namespace hgrid {
 namespace {
 
 using namespace std::chrono_literals;
-constexpr auto kWait = 120s;  // generous: the ThreadSanitizer build is slow
+constexpr auto kWait = test::kSessionWait;
 
-RenderOptions smallOptions() {
-  RenderOptions o;
-  o.width = 40;
-  o.height = 32;
-  o.spp = 2;
-  o.tileSize = 8;
-  o.trace.maxDepth = 2;
-  o.trace.areaLightSamplesPerAxis = 1;
-  return o;
-}
+using test::idle;
+using test::largestDifference;
+using test::reference;
+using test::smallOptions;
 
 Scene sceneWith(AccelKind kind) {
   Scene s = test::mixedScene();
   s.settings.accel = kind;
   return s;
-}
-
-Image reference(const Scene& scene, const RenderOptions& options) {
-  return test::PreparedScene(scene, scene.settings.accel).render(options);
-}
-
-// Largest channel difference over the image; the images must be the same size.
-float largestDifference(const Image& a, const Image& b) {
-  REQUIRE(a.width == b.width);
-  REQUIRE(a.height == b.height);
-  float worst = 0.0f;
-  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
-    const glm::vec3 d = glm::abs(a.pixels[i] - b.pixels[i]);
-    worst = std::max({worst, d.x, d.y, d.z});
-  }
-  return worst;
 }
 
 // Polls until `done` holds (a frame's contents, not its time); false after kWait.
@@ -70,12 +49,6 @@ bool waitFor(const std::function<bool()>& done) {
     std::this_thread::sleep_for(1ms);
   }
   return true;
-}
-
-std::shared_ptr<const Frame> idle(RenderSession& session) {
-  auto frame = session.waitUntilIdle(kWait);
-  REQUIRE(frame);
-  return frame;
 }
 
 // Random edits of a scene, each applied to `model` (the reference) as it is
