@@ -76,10 +76,13 @@ add_executable(hgrid_session_tests
   render/test_session_world.cpp
   render/test_render_session.cpp
   render/test_session_bad_input.cpp
+  render/test_session_out_of_memory.cpp
 )
 target_link_libraries(hgrid_session_tests PRIVATE hgrid_test_main hgrid_core Catch2::Catch2 hgrid_warnings)
 target_include_directories(hgrid_session_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-catch_discover_tests(hgrid_session_tests EXTRA_ARGS -w NoTests)
+# The address-space limit cannot work under AddressSanitizer: that case skips, visibly.
+catch_discover_tests(hgrid_session_tests EXTRA_ARGS -w NoTests
+  PROPERTIES SKIP_REGULAR_EXPRESSION "RLIMIT_AS cannot work under AddressSanitizer")
 
 # The hgrid command line, run as a script would run it.
 add_subdirectory(app)
