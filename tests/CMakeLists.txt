@@ -51,6 +51,7 @@ add_executable(hgrid_core_tests
   io/test_bad_numbers.cpp
   io/test_save_failures.cpp
   io/test_unreadable_inputs.cpp
+  io/test_huge_project.cpp
   render/render_fixtures.cpp
   render/test_tracer.cpp
   render/test_tile_wavefront.cpp

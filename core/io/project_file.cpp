@@ -36,7 +36,6 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t(1) << 31;  // 2 GiB
-constexpr std::size_t kMaxArrayLength = 100'000'000;
 
 // ---------------------------------------------------------------- reading
 
@@ -69,7 +68,7 @@ class Node {
   }
 
   // The elements of an array of at most maxLength (exactly `length` if given).
-  std::vector<Node> elements(std::size_t maxLength = kMaxArrayLength, std::size_t exactLength = 0) const {
+  std::vector<Node> elements(std::size_t maxLength = kMaxProjectEntries, std::size_t exactLength = 0) const {
     if (!m_value.is_array()) fail("expected an array, got " + typeName());
     const std::size_t n = m_value.size();
     if (exactLength != 0 && n != exactLength)
@@ -399,17 +398,27 @@ Scene readScene(const Node& root, const fs::path& projectDir, MeshLoading& meshe
   return scene;
 }
 
-// Where in the document a parse failed, as a JSON path ("/camera/fov"): the
-// DOM parser only says the byte, so a failed text is read again by this SAX
-// handler, which keeps the path of the value being read. A number past the
-// double range (1e999: JSON has no NaN or infinity literal, so that is how a
-// non-finite number reaches us) fails there too, naming its field.
-class ParsePathTracker final : public nlohmann::json_sax<Json> {
+// A first pass over the text, before the document is built: the DOM parser
+// says only the byte where the text is bad, and a 10^7-object file would
+// cost 80 s and 6 GB before its size could be refused. This SAX handler
+// keeps the JSON path of the value being read, so a syntax error or a number
+// past the double range (1e999: JSON has no NaN or infinity literal, so that
+// is how a non-finite number reaches us) names its field, and it stops once
+// a member of the root (objects, materials...) passes kMaxProjectEntries,
+// after reading that many: seconds, not minutes. It allocates only the path;
+// its cost is within the noise of a whole load (sphereflake:5, 28 MB: 0.9 to
+// 1.4 s with it, 1.0 to 1.6 s without).
+class ProjectPrescan final : public nlohmann::json_sax<Json> {
  public:
-  std::string path() const {
-    std::string out;
-    for (const Level& level : m_levels) out += "/" + (level.isArray ? std::to_string(level.count) : level.key);
-    return out.empty() ? "/" : out;
+  // Runs the pass; throws ProjectError naming `file` for a bad or too large text.
+  static void check(std::string_view text, const std::string& file) {
+    ProjectPrescan prescan;
+    if (Json::sax_parse(text.begin(), text.end(), &prescan)) return;
+    if (prescan.m_tooLarge)
+      throw ProjectError(file + ": /" + *prescan.m_tooLarge + ": more than " + std::to_string(kMaxProjectEntries) +
+                         " entries, the most a project holds");
+    throw ProjectError(file + ": " + prescan.path() + ": not valid JSON (byte " + std::to_string(prescan.m_errorByte) +
+                       "): " + prescan.m_error);
   }
 
   bool null() override { return value(); }
@@ -427,16 +436,29 @@ class ParsePathTracker final : public nlohmann::json_sax<Json> {
   bool end_object() override { return close(); }
   bool start_array(std::size_t) override { return open(true); }
   bool end_array() override { return close(); }
-  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
+  bool parse_error(std::size_t byte, const std::string&, const nlohmann::detail::exception& e) override {
+    m_errorByte = byte;
+    m_error = e.what();  // "[json.exception.out_of_range.406] number overflow parsing '1e999'"
+    return false;
+  }
 
  private:
   struct Level {
     bool isArray = false;
-    std::size_t count = 0;  // an array's elements read so far: the index of the next one
+    std::size_t count = 0;  // the values read so far: an array's next index
     std::string key;        // an object's member being read
   };
+  std::string path() const {
+    std::string out;
+    for (const Level& level : m_levels) out += "/" + (level.isArray ? std::to_string(level.count) : level.key);
+    return out.empty() ? "/" : out;
+  }
   bool value() {
-    if (!m_levels.empty() && m_levels.back().isArray) ++m_levels.back().count;
+    if (m_levels.empty()) return true;
+    if (++m_levels.back().count > kMaxProjectEntries && m_levels.size() == 2) {  // in a member of the root
+      m_tooLarge = m_levels.front().key;
+      return false;
+    }
     return true;
   }
   bool open(bool isArray) {
@@ -447,14 +469,12 @@ class ParsePathTracker final : public nlohmann::json_sax<Json> {
     m_levels.pop_back();
     return value();
   }
-  std::vector<Level> m_levels;
-};
 
-std::string parseErrorPath(std::string_view text) {
-  ParsePathTracker tracker;
-  Json::sax_parse(text.begin(), text.end(), &tracker);
-  return tracker.path();
-}
+  std::vector<Level> m_levels;
+  std::optional<std::string> m_tooLarge;  // the member of the root past the limit
+  std::size_t m_errorByte = 0;
+  std::string m_error;
+};
 
 // ---------------------------------------------------------------- writing
 
@@ -525,6 +545,14 @@ fs::path projectFolder(const fs::path& file) { return fs::absolute(file).lexical
 }  // namespace
 
 std::string serializeProject(const Scene& scene, const fs::path& file) {
+  // What could not be loaded again is not written.
+  for (const auto& [name, count] : {std::pair<const char*, std::size_t>{"objects", scene.objects.size()},
+                                    {"materials", scene.materials.size()}, {"meshes", scene.meshes.size()},
+                                    {"pointLights", scene.pointLights.size()}, {"areaLights", scene.areaLights.size()},
+                                    {"motions", scene.motions.size()}})
+    if (count > kMaxProjectEntries)
+      throw ProjectError(file.string() + ": cannot save: /" + name + ": " + std::to_string(count) + " entries, more than the " +
+                         std::to_string(kMaxProjectEntries) + " a project holds");
   const fs::path dir = projectFolder(file);
   const AccelSettings& a = scene.settings.accelSettings;
   Json root = {{"format", kProjectFormat},
@@ -574,14 +602,12 @@ std::string serializeProject(const Scene& scene, const fs::path& file) {
 
 LoadedProject parseProject(std::string_view text, const fs::path& file, const ProjectLoadOptions& options) {
   const std::string name = file.string();
+  ProjectPrescan::check(text, name);
   Json document;
   try {
     document = Json::parse(text.begin(), text.end());
-  } catch (const Json::parse_error& e) {
-    throw ProjectError(name + ": " + parseErrorPath(text) + ": not valid JSON (byte " + std::to_string(e.byte) +
-                       "): " + e.what());
-  } catch (const Json::exception& e) {  // a number too large for a double, "number overflow parsing '1e999'"
-    throw ProjectError(name + ": " + parseErrorPath(text) + ": not valid JSON: " + e.what());
+  } catch (const Json::exception& e) {  // the prescan has found these; kept for safety
+    throw ProjectError(name + ": not valid JSON: " + e.what());
   }
   const Node root(document, "", name);
   if (root["format"].string() != kProjectFormat)

@@ -16,6 +16,7 @@
 // described in README.md, "Project files".
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -28,6 +29,12 @@ namespace hgrid {
 
 inline constexpr int kProjectVersion = 1;
 inline constexpr std::string_view kProjectFormat = "hgrid-project";
+// The most objects (or materials, meshes, lights, motions) a project holds:
+// 2^20, above the largest built-in scene (sphereflake:6, 597,871 spheres). A
+// larger file is refused by a first pass over its text, after this many
+// entries, and a larger scene is not saved. (10^7 objects would take 80 s
+// and 6 GB to load here; refused, they take 3 s.)
+inline constexpr std::size_t kMaxProjectEntries = std::size_t(1) << 20;
 
 // A project that cannot be read or written. The message starts with the file.
 class ProjectError : public std::runtime_error {
