@@ -3,7 +3,8 @@
 // write fails with EFBIG), over a folder, and killed with SIGKILL at 50
 // random moments of a large save. Each failure says why in the system's
 // words and keeps the old file byte for byte; a kill leaves the old or the
-// new file, never a mix, checked by its bytes and by loading it. The studio's
+// new file, never a mix, checked by its bytes (and by loading the first
+// file of each kind: the same bytes load the same). The studio's
 // save path (SceneDocument::saveAs, the same saveProject) has the same cases
 // with the document's state in tests/studio/test_save_errors.cpp.
 #include <catch2/catch.hpp>
@@ -157,8 +158,10 @@ TEST_CASE("save failures: kill -9 at 50 random moments of a large save leaves th
     const std::string bytes = readText(file);
     const bool isOld = bytes == oldBytes, isNew = bytes == newBytes;
     CHECK((isOld || isNew));
-    const std::string loaded = serializeProject(loadProject(file), file);  // loads, as one of the two scenes
-    CHECK(loaded == (isNew ? newText : oldText));
+    if ((isOld && keptOld == 0) || (isNew && gotNew == 0)) {  // the same bytes load the same: once for each
+      const std::string loaded = serializeProject(loadProject(file), file);
+      CHECK(loaded == (isNew ? newText : oldText));
+    }
     keptOld += isOld;
     gotNew += isNew;
     for (const std::string& stray : strayFiles(dir.path, "big.hgrid"))
@@ -167,7 +170,7 @@ TEST_CASE("save failures: kill -9 at 50 random moments of a large save leaves th
         fs::remove(dir.path / stray);
       }
   }
-  INFO(keptOld << " kills kept the old file, " << gotNew << " found the new one, " << temporariesLeft
+  INFO("a save takes " << std::chrono::duration<double>(saveTime).count() << " s; " << keptOld << " kills kept the old file, " << gotNew << " found the new one, " << temporariesLeft
                << " left a temporary");
   CHECK(keptOld + gotNew == 50);
   CHECK(keptOld > 0);  // some kills came before the rename: the test saw a save cut short

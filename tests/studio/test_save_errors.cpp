@@ -19,9 +19,9 @@
 #include <csignal>
 #include <sys/resource.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
+#include "child_process.h"
 #include "document_commands.h"
 #include "io/project_file.h"
 #include "scene/builtin_scenes.h"
@@ -31,8 +31,6 @@ namespace hgrid::studio {
 namespace {
 
 namespace fs = std::filesystem;
-
-constexpr uid_t kNobody = 65534;
 
 std::string readBytes(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -77,35 +75,16 @@ SaveResult saveModified(const fs::path& file) {
 // Runs `prepare` (limits, a lesser user) then saveModified(file) in a forked
 // child, and brings the result back through a pipe.
 SaveResult saveInChild(const fs::path& file, const std::function<bool()>& prepare) {
-  int pipeEnds[2];
-  REQUIRE(::pipe(pipeEnds) == 0);
-  const pid_t child = ::fork();
-  REQUIRE(child >= 0);
-  if (child == 0) {
-    ::close(pipeEnds[0]);
-    std::string message = "prepare failed";
-    char modified = '?';
-    if (prepare()) {
-      const SaveResult r = saveModified(file);
-      message = r.error;
-      modified = r.modified ? '1' : '0';
-    }
-    const std::string reply = std::string(1, modified) + message;
-    [[maybe_unused]] const auto written = ::write(pipeEnds[1], reply.data(), reply.size());
-    ::_exit(0);
-  }
-  ::close(pipeEnds[1]);
-  std::string reply;
-  char buffer[512];
-  for (ssize_t n; (n = ::read(pipeEnds[0], buffer, sizeof buffer)) > 0;) reply.append(buffer, std::size_t(n));
-  ::close(pipeEnds[0]);
-  int status = 0;
-  REQUIRE(::waitpid(child, &status, 0) == child);
-  REQUIRE(WIFEXITED(status));
-  REQUIRE(!reply.empty());
-  INFO("child said: " << reply);
-  REQUIRE(reply[0] != '?');
-  return {reply.substr(1), reply[0] == '1'};
+  const test::ChildResult r = test::runInChild([&]() -> std::string {
+    if (!prepare()) return "?prepare failed";
+    const SaveResult saved = saveModified(file);
+    return (saved.modified ? "1" : "0") + saved.error;
+  });
+  REQUIRE(r.exited);
+  REQUIRE(!r.said.empty());
+  INFO("child said: " << r.said);
+  REQUIRE(r.said[0] != '?');
+  return {r.said.substr(1), r.said[0] == '1'};
 }
 
 struct OldProject {
@@ -130,10 +109,7 @@ struct OldProject {
 TEST_CASE("save errors: a read-only folder says why, stays modified, keeps the old file", "[studio][files]") {
   OldProject old;
   REQUIRE(::chmod(old.folder.c_str(), 0555) == 0);
-  const SaveResult r = saveInChild(old.file, [] {
-    if (::geteuid() != 0) return true;
-    return ::setgid(kNobody) == 0 && ::setuid(kNobody) == 0;  // root writes anywhere
-  });
+  const SaveResult r = saveInChild(old.file, test::becomeLesserUser);  // root writes anywhere
   ::chmod(old.folder.c_str(), 0755);
   CHECK(r.error.find(old.file.string()) == 0);
   CHECK(r.error.find("Permission denied") != std::string::npos);
