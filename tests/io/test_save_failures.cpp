@@ -111,7 +111,9 @@ TEST_CASE("save failures: kill -9 at 50 random moments of a large save leaves th
   const fs::path file = dir.path / "big.hgrid";
   // Two scenes of the same size whose every object differs: a mix of the two
   // files would be neither.
-  const Scene oldScene = makeBuiltinScene("sphereflake:4");
+  // sphereflake:4 (2 MB) here; under AddressSanitizer, which makes each save
+  // ten times slower, sphereflake:3 (250 KB), so the 50 kills take 30 s, not 2 min.
+  const Scene oldScene = makeBuiltinScene(test::kAddressSanitizer ? "sphereflake:3" : "sphereflake:4");
   Scene newScene = oldScene;
   for (SceneObject& o : newScene.objects) o.transform.translation.z += 0.5f;
   newScene.name = "moved";
@@ -119,7 +121,7 @@ TEST_CASE("save failures: kill -9 at 50 random moments of a large save leaves th
   saveProject(oldScene, oldFile);
   saveProject(newScene, newFile);
   const std::string oldBytes = readText(oldFile), newBytes = readText(newFile);
-  REQUIRE(oldBytes.size() > 1'000'000);
+  REQUIRE(oldBytes.size() > (test::kAddressSanitizer ? 200'000u : 1'000'000u));
   const std::string oldText = serializeProject(loadProject(oldFile), file);
   const std::string newText = serializeProject(loadProject(newFile), file);
 
