@@ -111,8 +111,8 @@ TEST_CASE("save failures: kill -9 at 50 random moments of a large save leaves th
   const fs::path file = dir.path / "big.hgrid";
   // Two scenes of the same size whose every object differs: a mix of the two
   // files would be neither.
-  // sphereflake:4 (2 MB) here; under AddressSanitizer, which makes each save
-  // ten times slower, sphereflake:3 (250 KB), so the 50 kills take 30 s, not 2 min.
+  // sphereflake:4 (2 MB) here; under AddressSanitizer, whose saves are 5 to 9
+  // times slower, sphereflake:3 (250 KB): the 50 kills take 13 s, not 128 s.
   const Scene oldScene = makeBuiltinScene(test::kAddressSanitizer ? "sphereflake:3" : "sphereflake:4");
   Scene newScene = oldScene;
   for (SceneObject& o : newScene.objects) o.transform.translation.z += 0.5f;
