@@ -7,7 +7,8 @@
 // shortest round-trip form and keys in a fixed order, so save -> load -> save
 // is byte-identical. Saving is atomic (a temporary file in the same folder,
 // then a rename). A bad file is a ProjectError naming the file and the JSON
-// path of the bad field (e.g. "/objects/3/transform/scale"); loading returns
+// path of the bad field (e.g. "/objects/3/transform/scale"), a number past
+// the double range (1e999) and a JSON syntax error included; loading returns
 // a new Scene, so the caller's scene is untouched on error. A mesh file that
 // is missing or unreadable is such an error, unless the caller opts in to
 // placeholders (MissingMeshes): then the mesh keeps its name and path, stands
@@ -15,6 +16,7 @@
 // described in README.md, "Project files".
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -27,6 +29,12 @@ namespace hgrid {
 
 inline constexpr int kProjectVersion = 1;
 inline constexpr std::string_view kProjectFormat = "hgrid-project";
+// The most objects (or materials, meshes, lights, motions) a project holds:
+// 2^20, above the largest built-in scene (sphereflake:6, 597,871 spheres). A
+// larger file is refused by a first pass over its text, after this many
+// entries, and a larger scene is not saved. (10^7 objects would take 80 s
+// and 6 GB to load here; refused, they take 3 s.)
+inline constexpr std::size_t kMaxProjectEntries = std::size_t(1) << 20;
 
 // A project that cannot be read or written. The message starts with the file.
 class ProjectError : public std::runtime_error {
@@ -63,8 +71,9 @@ LoadedProject loadProject(const std::filesystem::path& file, const ProjectLoadOp
 Scene parseProject(std::string_view text, const std::filesystem::path& file);
 LoadedProject parseProject(std::string_view text, const std::filesystem::path& file, const ProjectLoadOptions& options);
 
-// Writes atomically; throws ProjectError when the file cannot be written or a
-// mesh has no file to refer to (a generated mesh), leaving any old file as it was.
+// Writes atomically; throws ProjectError when the file cannot be written, a
+// mesh has no file to refer to (a generated mesh) or a number is not finite
+// (JSON cannot hold it), leaving any old file as it was.
 void saveProject(const Scene& scene, const std::filesystem::path& file);
 
 // The text saveProject writes, mesh paths made relative to `file`'s folder.
