@@ -31,6 +31,15 @@ inline constexpr bool kAddressSanitizer = false;
 inline constexpr bool kAddressSanitizer = false;
 #endif
 
+// ThreadSanitizer maps its shadow memory at start too, and its allocator
+// dies under a small RLIMIT_AS (the session tests run in the TSan build).
+#if defined(__SANITIZE_THREAD__)
+inline constexpr bool kThreadSanitizer = true;
+#else
+inline constexpr bool kThreadSanitizer = false;
+#endif
+inline constexpr bool kSanitizerReservesAddressSpace = kAddressSanitizer || kThreadSanitizer;
+
 struct ChildResult {
   bool exited = false;  // by _exit, with `code`; else killed by `signal`
   int code = -1;

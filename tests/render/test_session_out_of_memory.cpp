@@ -95,8 +95,9 @@ test::ChildResult runChildCase() {
 
 TEST_CASE("session out of memory: a film, a frame and a structure that cannot be allocated give error frames",
           "[session][errors][matrix][memory]") {
-  if (test::kAddressSanitizer) {
-    WARN("skipped: RLIMIT_AS cannot work under AddressSanitizer, which reserves terabytes of address space");
+  if (test::kSanitizerReservesAddressSpace) {
+    WARN("skipped: RLIMIT_AS cannot work under AddressSanitizer or ThreadSanitizer, which reserve terabytes of "
+         "address space");
     return;
   }
   const test::ChildResult r = runChildCase();
