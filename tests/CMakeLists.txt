@@ -50,6 +50,7 @@ add_executable(hgrid_core_tests
   accel/test_grid_packets.cpp
   accel/test_real_meshes.cpp
   accel/test_scene_geometry.cpp
+  accel/test_float_environment.cpp
   accel/test_simd_paths.cpp
   scene/test_builtin_scenes.cpp
   scene/test_scene_edit.cpp

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <thread>
 
+#include "base/float_environment.h"
 #include "io/scene_import.h"
 
 namespace hgrid::studio {
@@ -33,6 +34,7 @@ JobOutcome runInBackground(QWidget* parent, const QString& label, const Job& job
   dialog.setValue(0);  // starts the minimum-duration clock
 
   std::thread worker([&] {
+    const IeeeFloatScope ieee;  // base/float_environment.h
     const JobProgress progress = [&](float f) {
       fraction.store(f, std::memory_order_relaxed);
       reported.store(true, std::memory_order_relaxed);

@@ -4,6 +4,8 @@
 
 #include <exception>
 
+#include "base/float_environment.h"
+
 namespace hgrid::studio {
 
 ComparisonRunner::ComparisonRunner(QObject* parent) : QObject(parent) {}
@@ -33,6 +35,7 @@ void ComparisonRunner::launch(ComparisonRequest request) {
   m_cancel = std::make_shared<std::atomic<bool>>(false);
   Q_EMIT runStarted();
   m_thread = std::thread([this, cancel = m_cancel, request = std::move(request)] {
+    const IeeeFloatScope ieee;  // base/float_environment.h
     // Everything the run reports goes to the GUI thread; a cancelled run's
     // progress is not shown, only its end.
     const auto toGui = [this, cancel](auto call) {

@@ -14,6 +14,8 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
+#include "base/float_environment.h"
+
 namespace hgrid {
 
 namespace {
@@ -158,6 +160,7 @@ Tolerance toleranceBetween(AccelKind oracle, AccelKind checked) {
 std::vector<Answer> closestHits(const Accelerator& accel, std::span<const Ray> rays) {
   std::vector<Answer> answers(rays.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rays.size(), 256), [&](const auto& range) {
+    const IeeeFloatScope ieee;  // base/float_environment.h
     for (std::size_t i = range.begin(); i != range.end(); ++i) answers[i] = closestHit(accel, rays[i]);
   });
   return answers;
@@ -180,6 +183,7 @@ CheckReport checkAgainstAnswers(const SceneGeometry& geometry, std::span<const A
   std::vector<Hit> batchHits(batches ? rays.size() : 0);
   std::vector<std::uint8_t> batchBlocked(batches ? rays.size() : 0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rays.size(), 256), [&](const auto& range) {
+    const IeeeFloatScope ieee;  // base/float_environment.h
     if (batches) {
       const std::size_t first = range.begin(), n = range.size();
       actual.intersectBatch(rays.subspan(first, n), std::span(batchHits).subspan(first, n), *batches);

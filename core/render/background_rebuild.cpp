@@ -4,6 +4,8 @@
 #include <string>
 #include <utility>
 
+#include "base/float_environment.h"
+
 namespace hgrid {
 
 void BackgroundRebuild::start(const SceneGeometry& geometry, const SceneSettings& settings,
@@ -18,6 +20,7 @@ void BackgroundRebuild::start(const SceneGeometry& geometry, const SceneSettings
   m_error = nullptr;
   // The thread touches only the copy and the new structure until ready.
   m_thread = std::thread([this, built = std::move(built), wake = std::move(wake)] {
+    const IeeeFloatScope ieee;  // base/float_environment.h
     try {
       m_accel->build(m_view->geometry);
       m_accel->commit();

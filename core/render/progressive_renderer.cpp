@@ -6,6 +6,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "base/float_environment.h"
 #include "render/heat_ramp.h"
 #include "render/tile_wavefront.h"
 
@@ -128,6 +129,7 @@ PassResult ProgressiveRenderer::renderPass(const std::atomic<bool>* cancel, cons
   // Each pass pixel writes only its own film pixel (or preview block), so
   // tiles never share memory and need no locks.
   const auto traceTile = [&](std::size_t t) {
+    const IeeeFloatScope ieee;  // base/float_environment.h
     if (cancel && cancel->load(std::memory_order_relaxed)) {
       interrupted.store(true, std::memory_order_relaxed);
       return;

@@ -11,6 +11,7 @@
 #include <tbb/task_arena.h>
 
 #include "accel/ray_families.h"
+#include "base/float_environment.h"
 #include "math/float_util.h"
 #include "render/tracer.h"
 
@@ -32,6 +33,7 @@ std::size_t countInParallel(std::span<const Ray> rays, int threads, PerBatch&& p
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rays.size(), kRaysPerTask),
                       [&](const tbb::blocked_range<std::size_t>& range) {
+                        const IeeeFloatScope ieee;  // base/float_environment.h
                         std::size_t count = 0;
                         for (std::size_t i = range.begin(); i < range.end(); i += kRaysPerBatch)
                           count += perBatch(rays.subspan(i, std::min(kRaysPerBatch, range.end() - i)));

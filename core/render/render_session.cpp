@@ -14,6 +14,7 @@
 #include <tbb/task_arena.h>
 
 #include "base/check.h"
+#include "base/float_environment.h"
 #include "render/background_rebuild.h"
 #include "render/pinhole_camera.h"
 #include "render/session_world.h"
@@ -199,6 +200,7 @@ void RenderSession::Worker::wake() {
 }
 
 void RenderSession::Worker::run() {
+  const IeeeFloatScope ieee;  // base/float_environment.h
   for (;;) {
     std::vector<Posted> batch;
     {
