@@ -16,6 +16,7 @@
 #include "accel/hot_shape.h"
 #include "accel/simd_path.h"
 #include "geometry/hit.h"
+#include "geometry/sphere.h"
 #include "geometry/triangle.h"
 #include "math/ray.h"
 

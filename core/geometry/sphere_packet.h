@@ -16,6 +16,7 @@
 #include <emmintrin.h>
 #include <glm/geometric.hpp>
 
+#include "geometry/sphere.h"
 #include "math/ray.h"
 
 namespace hgrid {
@@ -53,6 +54,29 @@ inline __m128 laneDot3(__m128 x, __m128 y, __m128 z, __m128 x2, __m128 y2, __m12
 }  // namespace sphere_packet_detail
 
 namespace sphere_packet_detail {
+// The lanes in `lanes` by intersectSphere's double path, one by one (rare:
+// only rays or spheres outside sphere.h's float window get here).
+inline int inDouble(const float* sphere, __m128 ox, __m128 oy, __m128 oz, __m128 dx, __m128 dy, __m128 dz,
+                    __m128 vMin, __m128 vMax, int lanes, float t[4]) {
+  alignas(16) float o[3][4], d[3][4], tMin[4], tMax[4];
+  _mm_store_ps(o[0], ox);
+  _mm_store_ps(o[1], oy);
+  _mm_store_ps(o[2], oz);
+  _mm_store_ps(d[0], dx);
+  _mm_store_ps(d[1], dy);
+  _mm_store_ps(d[2], dz);
+  _mm_store_ps(tMin, vMin);
+  _mm_store_ps(tMax, vMax);
+  const glm::vec3 center(sphere[0], sphere[1], sphere[2]);
+  int hits = 0;
+  for (int i = 0; i < 4; ++i) {
+    if (!(lanes >> i & 1)) continue;
+    const Ray ray{{o[0][i], o[1][i], o[2][i]}, {d[0][i], d[1][i], d[2][i]}};
+    if (sphere_detail::intersectSphereInDouble(center, sphere[3], ray, tMin[i], tMax[i], t[i])) hits |= 1 << i;
+  }
+  return hits;
+}
+
 // The kernel on four rays given as registers; see intersectSphereRays4.
 inline int intersect4(const float* sphere, __m128 ox, __m128 oy, __m128 oz, __m128 dx, __m128 dy, __m128 dz,
                       __m128 a, __m128 vMin, __m128 vMax, float t[4]) {
@@ -61,15 +85,22 @@ inline int intersect4(const float* sphere, __m128 ox, __m128 oy, __m128 oz, __m1
                cz = _mm_shuffle_ps(s, s, _MM_SHUFFLE(2, 2, 2, 2)), r = _mm_shuffle_ps(s, s, _MM_SHUFFLE(3, 3, 3, 3));
   const __m128 signBit = _mm_set1_ps(-0.0f);
   const __m128 fx = _mm_sub_ps(ox, cx), fy = _mm_sub_ps(oy, cy), fz = _mm_sub_ps(oz, cz);
+  const __m128 r2 = _mm_mul_ps(r, r);
+  const __m128 ff = laneDot3(fx, fy, fz, fx, fy, fz);
+  // Lanes outside the float window (sphere.h, sphere_detail) take the double path.
+  const __m128 low = _mm_set1_ps(sphere_detail::kWindowLow), high = _mm_set1_ps(sphere_detail::kWindowHigh);
+  const int outside = _mm_movemask_ps(
+      _mm_or_ps(_mm_or_ps(_mm_or_ps(_mm_cmpnge_ps(a, low), _mm_cmpnle_ps(a, high)),
+                          _mm_or_ps(_mm_cmpnge_ps(r2, low), _mm_cmpnle_ps(r2, high))),
+                _mm_cmpnle_ps(ff, high)));
   const __m128 bHalf = _mm_xor_ps(laneDot3(fx, fy, fz, dx, dy, dz), signBit);  // -b/2
   const __m128 k = _mm_div_ps(bHalf, a);
   const __m128 px = _mm_add_ps(fx, _mm_mul_ps(k, dx)), py = _mm_add_ps(fy, _mm_mul_ps(k, dy)),
                pz = _mm_add_ps(fz, _mm_mul_ps(k, dz));
-  const __m128 r2 = _mm_mul_ps(r, r);
   const __m128 disc = _mm_mul_ps(a, _mm_sub_ps(r2, laneDot3(px, py, pz, px, py, pz)));
   const __m128 reaches = _mm_cmpnlt_ps(disc, _mm_setzero_ps());  // !(disc < 0), as the scalar test
-  if (_mm_movemask_ps(reaches) == 0) return 0;
-  const __m128 c = _mm_sub_ps(laneDot3(fx, fy, fz, fx, fy, fz), r2);
+  if ((_mm_movemask_ps(reaches) | outside) == 0) return 0;
+  const __m128 c = _mm_sub_ps(ff, r2);
   const __m128 q =
       _mm_add_ps(bHalf, _mm_or_ps(_mm_andnot_ps(signBit, _mm_sqrt_ps(disc)), _mm_and_ps(bHalf, signBit)));  // copysign
   const __m128 qZero = _mm_cmpeq_ps(q, _mm_setzero_ps());
@@ -83,7 +114,8 @@ inline int intersect4(const float* sphere, __m128 ox, __m128 oy, __m128 oz, __m1
   const __m128 hiIn = _mm_and_ps(_mm_cmpgt_ps(hi, vMin), _mm_cmplt_ps(hi, vMax));
   const __m128 hit = _mm_and_ps(reaches, _mm_or_ps(loIn, hiIn));
   _mm_storeu_ps(t, _mm_or_ps(_mm_and_ps(loIn, lo), _mm_andnot_ps(loIn, hi)));
-  return _mm_movemask_ps(hit);
+  if (outside == 0) return _mm_movemask_ps(hit);
+  return (_mm_movemask_ps(hit) & ~outside) | inDouble(sphere, ox, oy, oz, dx, dy, dz, vMin, vMax, outside, t);
 }
 }  // namespace sphere_packet_detail
 

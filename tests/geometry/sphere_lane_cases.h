@@ -55,18 +55,24 @@ inline SphereRayCase randomSphereCase(std::uint64_t seed, int sphereCount, int r
 
 // Tangent, grazing just inside and just outside, origin at the centre, on
 // the surface and inside, a tiny sphere 1e5 away, a huge one, spheres behind
-// the origin; the rays from the origin along the axes and a few special
-// directions, then `randomCount` random directions.
+// the origin, and spheres and rays outside the float window (sphere.h: a
+// radius of 1e-25 or 1e25, a centre 1e21 away, directions of 1e-35 and
+// 1e31), which take the double path, each group of four mixing both; the
+// rays from the origin along the axes and a few special directions, then
+// `randomCount` random directions.
 inline SphereRayCase hardSphereCase(std::uint64_t seed, int randomCount) {
   SphereRayCase c;
   c.spheres = {
       {0, 1, 5, 1},       {0, 1.0000001f, 5, 1}, {0, 0.9999999f, 5, 1}, {0, 0, 0, 1},
       {0, 0, -1, 1},      {0.2f, 0.1f, 0, 3},    {1e5f, 0, 0, 1e-2f},   {0, 0.009f, 1e5f, 1e-2f},
       {0, 0, 1e6f, 5e5f}, {0, 0, -5, 1},         {3e-3f, 0, 4, 1e-3f},  {0, 0, 2, 1e-30f},
+      {0, 0, 3, 1e-25f},  {0, 0, 5, 1},          {0, 0, 1e21f, 1e20f},  {0, 0, 0, 1},
+      {0, 0, 0, 1e25f},   {0, 1, 5, 1},          {0, 1e-20f, 4, 1e-20f}, {0, 0, -1, 1},
   };
   c.rays = {{{0, 0, 0}, {0, 0, 1}},      {{0, 0, 0}, {1, 0, 0}},      {{0, 0, 0}, {0, 0, -1}},
             {{0, 0, 0}, {0, 1, 0}},      {{0, 0, -1e-7f}, {0, 0, 1}}, {{0, 0.009f, 0}, {1, 0, 0}},
-            {{0, 0, 0}, {1e-20f, 0, 1}}, {{0, 0, 0}, {0, 1e-3f, 1}},  {{0, 2, 0}, {0, 0, 1}}};
+            {{0, 0, 0}, {1e-20f, 0, 1}}, {{0, 0, 0}, {0, 1e-3f, 1}},  {{0, 2, 0}, {0, 0, 1}},
+            {{0, 0, 0}, {0, 0, 1e-35f}}, {{0, 0, 0}, {0, 0, 1e31f}},  {{1e-3f, 0, -1}, {0, 0, 5e14f}}};
   std::mt19937_64 rng(seed);
   for (int i = 0; i < randomCount; ++i) c.rays.push_back({{0, 0, 0}, randomUnit(rng)});
   return c;

@@ -1,6 +1,8 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 #include <glm/geometric.hpp>
 
@@ -63,4 +65,86 @@ TEST_CASE("Sphere: NaN, Inf and non-positive radii are rejected at construction"
   CHECK_THROWS_AS(makeSphere({0, 0, 0}, 0.0f), InvalidGeometry);
   CHECK_THROWS_AS(makeSphere({0, 0, 0}, -1.0f), InvalidGeometry);
   CHECK_THROWS_WITH(makeSphere({0, 0, 0}, -1.0f), Catch::Contains("sphere radius"));
+}
+
+namespace {
+
+// The nearest root in (0, inf) of |o + t d - c| = r, in long double from
+// the float inputs: the oracle for the cases below. False for a miss, and
+// `margin` is how far the line passes from the silhouette, relative to r.
+bool referenceRoot(const glm::vec3& c, float r, const Ray& ray, long double& t, long double& margin) {
+  long double f[3], d[3], a = 0, b = 0, ff = 0;
+  for (int i = 0; i < 3; ++i) {
+    f[i] = (long double)ray.origin[i] - c[i];
+    d[i] = ray.direction[i];
+    a += d[i] * d[i];
+    b += f[i] * d[i];
+    ff += f[i] * f[i];
+  }
+  const long double rr = (long double)r * r;
+  const long double perp2 = ff - b * b / a;
+  margin = std::fabs(std::sqrt(std::max(perp2, 0.0L)) - r) / r;
+  const long double disc = b * b - a * (ff - rr);
+  if (disc < 0) return false;
+  const long double t0 = (-b - std::sqrt(disc)) / a, t1 = (-b + std::sqrt(disc)) / a;
+  t = t0 > 0 ? t0 : t1;
+  return t > 0;
+}
+
+}  // namespace
+
+TEST_CASE("Sphere: inputs whose squares leave the float range are decided in double", "[geometry][sphere][numerics]") {
+  float t = 0.0f;
+  SECTION("a radius of 1e-38 (fuzz_edits): r * r was 0, and a ray passing 1.3 r away hit") {
+    const Sphere s = makeSphere({1.0f, -3.5f, 1.62221808e-36f}, 9.99999935e-39f);
+    CHECK_FALSE(intersectSphere(s, Ray{{0.99999994f, -3.5f, 1.63476456e-36f}, {0.373031318f, -9.9999461e-41f, -0.0f}},
+                                0.0f, kInfinity, t));
+    // Through the sphere, 0.3 r from its centre, at t = 1 exactly.
+    REQUIRE(intersectSphere(s, Ray{{1.00000012f, -3.50000024f, 1.63584435e-36f}, {-1.1920929e-07f, 2.38418579e-07f, -1.06593747e-38f}},
+                            0.0f, kInfinity, t));
+    CHECK(t == Approx(1.0f).epsilon(1e-3));
+  }
+  SECTION("a radius of 2.5e14 and directions of 5e14 (fuzz_edits): the discriminant was infinite, every ray missed") {
+    const Sphere s = makeSphere({0, 0, 1}, 2.47605703e+14f);
+    const Ray outside{{-2.71962715e+14f, -2.70083079e+14f, -3.62384175e+13f}, {4.75671923e+14f, 2.55599191e+14f, -1.74511165e+14f}};
+    const Ray inside{{7.20965961e+13f, 5.35410623e+13f, 1.39773033e+14f}, {-4.73246676e+12f, 8.24827162e+13f, 5.6778008e+13f}};
+    for (const Ray& ray : {outside, inside}) {
+      long double expected, margin;
+      REQUIRE(referenceRoot(s.center, s.radius, ray, expected, margin));
+      REQUIRE(intersectSphere(s, ray, 0.0f, kInfinity, t));
+      CHECK(double(t) == Approx(double(expected)).epsilon(1e-6));
+    }
+  }
+  SECTION("scaled copies of ordinary cases answer as the reference does, at every scale") {
+    // The answer of a sphere and ray scaled together by s (t unchanged) or
+    // of a direction scaled by k (t / k) is the unscaled one; at these
+    // scales the float squares would underflow or overflow.
+    std::mt19937_64 rng(77);
+    std::uniform_real_distribution<float> u(-10.0f, 10.0f), radius(0.1f, 3.0f);
+    int compared = 0, hits = 0;
+    for (int i = 0; i < 400; ++i) {
+      const glm::vec3 c(u(rng), u(rng), u(rng)), o(u(rng), u(rng), u(rng));
+      const float r = radius(rng);
+      const glm::vec3 d = c + glm::vec3(u(rng), u(rng), u(rng)) * (0.1f * r) - o;  // hits and misses
+      for (const float s : {1e-30f, 1e-22f, 1e22f, 1e30f}) {
+        for (const bool scaleSpace : {true, false}) {
+          const Ray ray = scaleSpace ? Ray{o * s, d * s} : Ray{o, d * s};
+          const glm::vec3 center = scaleSpace ? c * s : c;
+          const float rs = scaleSpace ? r * s : r;
+          long double expected, margin;
+          const bool expectHit = referenceRoot(center, rs, ray, expected, margin);
+          if (margin < 1e-3L) continue;  // grazing: a rounding decides it
+          ++compared;
+          INFO("case " << i << " scale " << s << (scaleSpace ? " (space)" : " (direction)"));
+          REQUIRE(intersectSphere(center, rs, ray, 0.0f, kInfinity, t) == expectHit);
+          if (!expectHit) continue;
+          ++hits;
+          CHECK(double(t) == Approx(double(expected)).epsilon(1e-5));
+        }
+      }
+    }
+    CHECK(compared > 2000);
+    CHECK(hits > compared / 4);
+    CHECK(hits < compared * 3 / 4);
+  }
 }
