@@ -546,7 +546,11 @@ float EmbreeAccel::rayRangeOfInstances() const {
   // An instance moves a ray into its mesh's space: o' = A^-1 (o - t) and
   // d' = A^-1 d, so in max norms |o'| <= |A^-1| (|o| + |t|) and |d'| <=
   // |A^-1| |d|. A world ray within the range stays within Embree's limit
-  // in every instance. A^-1 is the transpose of normalToWorld.
+  // in every instance. A^-1 is the transpose of normalToWorld. Embree
+  // inverts the transform itself, in float, so its A^-1 differs from ours by
+  // roundings: the bound keeps a margin of 1/1024 for them.
+  // (makeMeshInstance refuses a transform whose inverse is not finite.)
+  constexpr double kLimit = double(kEmbreeMaxRayCoordinate) * (1.0 - 1.0 / 1024.0);
   double range = kEmbreeMaxRayCoordinate;
   for (const Instance& inst : m_instances) {
     if (inst.kind != ShapeKind::Mesh || inst.object == kInvalidObject) continue;
@@ -556,7 +560,7 @@ float EmbreeAccel::rayRangeOfInstances() const {
       inverseNorm = std::max(inverseNorm, double(std::fabs(mesh.normalToWorld[c][0])) +
                                               std::fabs(mesh.normalToWorld[c][1]) + std::fabs(mesh.normalToWorld[c][2]));
     const glm::vec3 t = glm::abs(glm::vec3(mesh.objectToWorld[3]));
-    const double limit = double(kEmbreeMaxRayCoordinate) / std::max(inverseNorm, 1.0) - std::max({t.x, t.y, t.z});
+    const double limit = kLimit / std::max(inverseNorm, 1.0) - std::max({t.x, t.y, t.z});
     range = std::min(range, limit);
   }
   return float(std::max(range, 0.0));

@@ -34,7 +34,15 @@ MeshInstance makeMeshInstance(MeshBlasPtr blas, const glm::mat4& objectToWorld) 
                                              std::to_string(r) + "]");
   const float det = glm::determinant(glm::mat3(objectToWorld));
   if (!std::isfinite(det) || det == 0.0f) throw InvalidGeometry("mesh instance transform is singular");
-  return {std::move(blas), objectToWorld, glm::transpose(glm::inverse(glm::mat3(objectToWorld)))};
+  // Singular in float too: a determinant that is a denormal (a scale of 1e-45
+  // on one axis) has an inverse past the float range, which every structure
+  // would move rays with (and Embree, inverting it itself, aborts on).
+  const glm::mat3 normalToWorld = glm::transpose(glm::inverse(glm::mat3(objectToWorld)));
+  const glm::mat4 worldToObject = glm::inverse(objectToWorld);  // SceneGeometry's, the same call
+  for (int c = 0; c < 3; ++c)
+    if (!isFinite(normalToWorld[c]) || !isFinite(glm::vec3(worldToObject[c])) || !isFinite(glm::vec3(worldToObject[3])))
+      throw InvalidGeometry("mesh instance transform is singular: its inverse exceeds the float range");
+  return {std::move(blas), objectToWorld, normalToWorld};
 }
 
 Aabb shapeBounds(const Shape& shape) {

@@ -341,7 +341,8 @@ TEST_CASE("Embree: a ray past its range is a miss, not Embree's abort", "[accel]
   const ObjectId instance = g.add(makeMeshInstance(mesh, glm::mat4(1.0f)));
   EmbreeAccel embree;
   embree.build(g);
-  CHECK(embree.rayRange() == kEmbreeMaxRayCoordinate);
+  // The identity instance keeps the range but for the margin left for Embree's own inverse.
+  CHECK(embree.rayRange() == Approx(kEmbreeMaxRayCoordinate).epsilon(1.0 / 512));
   Hit hit;
   // Aimed at the sphere from 1e20 away: our structures hit it, Embree answers a miss.
   const Ray far{{0.0f, 0.0f, -1e20f}, {0.0f, 0.0f, 1.0f}};

@@ -205,6 +205,11 @@ TEST_CASE("applyEdit refuses bad values and leaves the scene as it was", "[scene
   requireRefused(start, edit::Scale{2, glm::vec3(inf)}, "scale of object 2");
   requireRefused(start, edit::Scale{2, glm::vec3(0)}, "sphere radius");      // a sphere of radius 0
   requireRefused(start, edit::Scale{5, glm::vec3(0)}, "scale of object 5");  // a singular mesh transform
+  // Singular in float: a determinant that is a denormal, an inverse past the
+  // float range (fuzz_edits: Embree, inverting it itself, aborted).
+  requireRefused(start, edit::Scale{5, {6.875f, 6.875f, 1.4e-45f}}, "inverse exceeds the float range");
+  Scene flat = start;  // tiny, but invertible in float
+  REQUIRE(applyEdit(flat, edit::Scale{5, {6.875f, 6.875f, 1e-30f}}).applied());
   Scene far = start;  // a sphere and a triangle at 3e38 are fine, their bounds are finite...
   REQUIRE(applyEdit(far, edit::Move{2, {huge, 0, 0}}).applied());
   REQUIRE(applyEdit(far, edit::Move{4, {huge, 0, 0}}).applied());
