@@ -1,14 +1,22 @@
 find_package(Catch2 REQUIRED)
 include(Catch)
 
-# Catch2's runner with HGRID_DCHECK on, compiled once for every engine test
-# binary (Catch2's implementation is the costliest file of the suite to build).
+# Catch2's implementation, compiled once for every test binary (it is the
+# costliest file of the suite to build). A sanitizer build leaves it
+# uninstrumented: it is Catch2's code, and instrumented it took two minutes
+# of the address build (twice, when each main compiled it).
+add_library(hgrid_catch_runner OBJECT catch_runner.cpp)
+target_link_libraries(hgrid_catch_runner PRIVATE Catch2::Catch2)
+if(NOT HGRID_SANITIZE STREQUAL "")
+  set_source_files_properties(catch_runner.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=all")
+endif()
+
+# The engine tests' main, with HGRID_DCHECK on.
 add_library(hgrid_test_main OBJECT test_main.cpp)
-target_link_libraries(hgrid_test_main PUBLIC Catch2::Catch2 PRIVATE hgrid_core hgrid_warnings)
+target_link_libraries(hgrid_test_main PRIVATE hgrid_core hgrid_warnings)
 
 # Catch2's header is most of the compile time of a small test file: each test
-# binary precompiles it once (HGRID_PCH, CMakeLists.txt); the runners, which
-# define CATCH_CONFIG_RUNNER before including it, are left out.
+# binary precompiles it once (HGRID_PCH, CMakeLists.txt).
 function(hgrid_precompile_catch target)
   if(HGRID_PCH)
     target_precompile_headers(${target} PRIVATE <catch2/catch.hpp>)
@@ -70,7 +78,7 @@ add_executable(hgrid_core_tests
   render/test_image_io.cpp
   render/test_structure_comparison.cpp
 )
-target_link_libraries(hgrid_core_tests PRIVATE hgrid_test_main hgrid_core Catch2::Catch2 hgrid_warnings)
+target_link_libraries(hgrid_core_tests PRIVATE hgrid_test_main hgrid_catch_runner hgrid_core Catch2::Catch2 hgrid_warnings)
 hgrid_precompile_catch(hgrid_core_tests)
 target_include_directories(hgrid_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The real meshes live beside the checkout; tests skip visibly without them.
@@ -92,7 +100,7 @@ add_executable(hgrid_session_tests
   render/test_session_bad_input.cpp
   render/test_session_out_of_memory.cpp
 )
-target_link_libraries(hgrid_session_tests PRIVATE hgrid_test_main hgrid_core Catch2::Catch2 hgrid_warnings)
+target_link_libraries(hgrid_session_tests PRIVATE hgrid_test_main hgrid_catch_runner hgrid_core Catch2::Catch2 hgrid_warnings)
 hgrid_precompile_catch(hgrid_session_tests)
 target_include_directories(hgrid_session_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The address-space limit cannot work under AddressSanitizer: that case skips, visibly.
@@ -123,10 +131,9 @@ add_executable(hgrid_studio_tests
   studio/test_stats_history.cpp
 )
 set_target_properties(hgrid_studio_tests PROPERTIES AUTOMOC ON)
-target_link_libraries(hgrid_studio_tests PRIVATE hgrid_studio Qt6::Test Catch2::Catch2 hgrid_warnings)
+target_link_libraries(hgrid_studio_tests PRIVATE hgrid_studio Qt6::Test Catch2::Catch2 hgrid_catch_runner hgrid_warnings)
 hgrid_precompile_catch(hgrid_studio_tests)
 hgrid_precompile_qt(hgrid_studio_tests)
-set_source_files_properties(studio/studio_test_main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 target_include_directories(hgrid_studio_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(hgrid_studio_tests PRIVATE HGRID_STUDIO_EXECUTABLE="$<TARGET_FILE:hgrid-studio>"
   HGRID_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")

@@ -124,7 +124,7 @@ add_executable(hgrid_bench_tests
   test_bench_timing.cpp
   test_process_memory.cpp
 )
-target_link_libraries(hgrid_bench_tests PRIVATE hgrid_test_main hgrid_bench hgrid_core Catch2::Catch2 hgrid_warnings)
+target_link_libraries(hgrid_bench_tests PRIVATE hgrid_test_main hgrid_catch_runner hgrid_bench hgrid_core Catch2::Catch2 hgrid_warnings)
 hgrid_precompile_catch(hgrid_bench_tests)
 catch_discover_tests(hgrid_bench_tests TEST_PREFIX "bench.")
 
@@ -167,6 +167,6 @@ add_executable(hgrid_rays_file_tests
   test_rays_file_input.cpp
   ${PROJECT_SOURCE_DIR}/app/rays_file.cpp
 )
-target_link_libraries(hgrid_rays_file_tests PRIVATE hgrid_test_main hgrid_scene_loader hgrid_core Catch2::Catch2 hgrid_warnings)
+target_link_libraries(hgrid_rays_file_tests PRIVATE hgrid_test_main hgrid_catch_runner hgrid_scene_loader hgrid_core Catch2::Catch2 hgrid_warnings)
 target_include_directories(hgrid_rays_file_tests PRIVATE ${PROJECT_SOURCE_DIR}/app ${PROJECT_SOURCE_DIR}/tests)
 catch_discover_tests(hgrid_rays_file_tests TEST_PREFIX "rays.")

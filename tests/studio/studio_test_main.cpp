@@ -6,9 +6,7 @@
 // another case's) must not change what a case sees. HGRID_DCHECK is on
 // (core/base/check.h), as in every test binary. Imports run in a child
 // process, this binary, as the studio's do in the studio's own executable
-// (io/import_worker.h).
-#define CATCH_CONFIG_RUNNER
-#include <catch2/catch.hpp>
+// (io/import_worker.h). Catch2's session is tests/catch_runner.h.
 
 #include <QApplication>
 #include <QDir>
@@ -16,6 +14,7 @@
 #include <QTemporaryDir>
 
 #include "base/check.h"
+#include "catch_runner.h"
 #include "io/import_worker.h"
 
 int main(int argc, char** argv) {
@@ -30,5 +29,5 @@ int main(int argc, char** argv) {
   hgrid::setImportWorker(hgrid::ImportWorker{QCoreApplication::applicationFilePath().toStdString(), {}});
   QApplication::setOrganizationName("HGridTests");
   QApplication::setApplicationName("hgrid_studio_tests");
-  return Catch::Session().run(argc, argv);
+  return hgrid::test::runCatchSession(argc, argv);
 }
