@@ -2,14 +2,14 @@ find_package(Catch2 REQUIRED)
 include(Catch)
 
 # Catch2's implementation, compiled once for every test binary (it is the
-# costliest file of the suite to build). A sanitizer build leaves it
-# uninstrumented: it is Catch2's code, and instrumented it took two minutes
-# of the address build (twice, when each main compiled it).
+# costliest file of the suite to build: a minute in the address build, where
+# each main used to compile it). It stays instrumented in sanitizer builds:
+# the inline code of the standard library it holds (shared_ptr's release,
+# say) is one definition for the whole binary, and the linker may pick this
+# file's copy for every caller; uninstrumented, ThreadSanitizer then missed
+# shared_ptr's synchronisation and reported a race that was not there.
 add_library(hgrid_catch_runner OBJECT catch_runner.cpp)
 target_link_libraries(hgrid_catch_runner PRIVATE Catch2::Catch2)
-if(NOT HGRID_SANITIZE STREQUAL "")
-  set_source_files_properties(catch_runner.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=all")
-endif()
 
 # The engine tests' main, with HGRID_DCHECK on.
 add_library(hgrid_test_main OBJECT test_main.cpp)

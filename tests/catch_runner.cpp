@@ -1,7 +1,6 @@
 // Catch2's implementation, everything but main (CATCH_CONFIG_RUNNER),
 // compiled once for every test binary: it is the costliest file of the suite
-// to build. Sanitizer builds leave this file uninstrumented
-// (tests/CMakeLists.txt): it is Catch2's code, not ours.
+// to build.
 #define CATCH_CONFIG_RUNNER
 #include <catch2/catch.hpp>
 
