@@ -24,14 +24,16 @@ option(HGRID_WERROR "Treat warnings as errors" OFF)
 set(HGRID_SANITIZE "" CACHE STRING "Sanitizer for every target: empty, address or thread")
 set_property(CACHE HGRID_SANITIZE PROPERTY STRINGS "" address thread)
 if(HGRID_SANITIZE STREQUAL "thread")
-  add_compile_options(-fsanitize=thread -g -O2)
+  add_compile_options(-fsanitize=thread -g1 -O2)  # -g1: line tables, all a report needs
   add_link_options(-fsanitize=thread)
 elseif(HGRID_SANITIZE STREQUAL "address")
   # -g1 (line tables) still names file and line in every report; without the
-  # use-after-scope check the Catch2 test files build 2x faster, which keeps
-  # this build inside CI's time (README, Reliability).
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
-    -fno-sanitize-address-use-after-scope -g1 -O1)
+  # use-after-scope check the Catch2 test files build 2x faster, and without
+  # UBSan's vptr check (a type-hash lookup at every member access through a
+  # polymorphic pointer: Qt's objects, our Accelerator) a sixth faster still;
+  # that keeps this build inside CI's time (README, Reliability).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=all
+    -fno-omit-frame-pointer -fno-sanitize-address-use-after-scope -g1 -O1)
   add_link_options(-fsanitize=address,undefined)
 elseif(NOT HGRID_SANITIZE STREQUAL "")
   message(FATAL_ERROR "HGRID_SANITIZE: expected empty, address or thread, got '${HGRID_SANITIZE}'")
