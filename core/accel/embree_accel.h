@@ -78,7 +78,9 @@ namespace hgrid {
 // away, and one into a mesh instance scaled by 1e-38). EmbreeAccel answers a
 // miss for a ray beyond its rayRange(): this limit, lowered at each commit
 // so that no mesh instance's transform takes a ray within it past the
-// limit. The other structures trace such rays.
+// limit. The other structures trace such rays. Geometry past the limit is
+// beyond what Embree computes in range too: a hit point there may be missed
+// (fuzz_edits: a sphere of radius 1e20, hit at t = 1e20 by our kernels).
 inline constexpr float kEmbreeMaxRayCoordinate = 1.844e18f;
 
 }  // namespace hgrid

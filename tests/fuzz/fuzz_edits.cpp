@@ -159,8 +159,18 @@ void checkWorld(SessionWorld& world, const Scene& reference, const SceneGeometry
   BruteForce brute;
   brute.build(geometry);
   if (const auto* embree = dynamic_cast<const EmbreeAccel*>(&world.accel())) {
-    const float range = embree->rayRange();  // it answers a miss past its range (embree_accel.h)
-    std::erase_if(rays, [range](const Ray& r) { return !within(r, range); });
+    // It answers a miss past its range, and a hit point past it is beyond
+    // what it computes (embree_accel.h): such rays are not compared.
+    const float range = embree->rayRange();
+    const auto hitBeyond = [range](const Accelerator& accel, const Ray& r) {
+      const Answer a = closestHit(accel, r);
+      if (!a.hit) return false;
+      const glm::vec3 p = glm::abs(r.at(a.data.t));
+      return !(std::max({p.x, p.y, p.z}) <= range);
+    };
+    std::erase_if(rays, [&](const Ray& r) {
+      return !within(r, range) || hitBeyond(brute, r) || hitBeyond(*embree, r);
+    });
   }
   const CheckReport report = checkAgainstOracle(geometry, brute, world.accel(), rays,
                                                 toleranceBetween(AccelKind::Brute, world.accel().kind()));
