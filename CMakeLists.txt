@@ -24,7 +24,7 @@ option(HGRID_WERROR "Treat warnings as errors" OFF)
 set(HGRID_SANITIZE "" CACHE STRING "Sanitizer for every target: empty, address or thread")
 set_property(CACHE HGRID_SANITIZE PROPERTY STRINGS "" address thread)
 if(HGRID_SANITIZE STREQUAL "thread")
-  add_compile_options(-fsanitize=thread -g1 -O2)  # -g1: line tables, all a report needs
+  add_compile_options(-fsanitize=thread -g1 -O1)  # -g1: line tables, all a report needs
   add_link_options(-fsanitize=thread)
 elseif(HGRID_SANITIZE STREQUAL "address")
   # -g1 (line tables) still names file and line in every report; without the

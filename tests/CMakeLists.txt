@@ -1,6 +1,14 @@
 find_package(Catch2 REQUIRED)
 include(Catch)
 
+# The tests' own code is compiled at -O1 in a Release build (the engine they
+# call, core and app, keeps -O3): their time is spent in the engine, and at
+# -O3 their files took 45 % of the build's compile time. CI builds three
+# times and has 30 minutes.
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  add_compile_options(-O1)
+endif()
+
 # Catch2's implementation, compiled once for every test binary (it is the
 # costliest file of the suite to build: a minute in the address build, where
 # each main used to compile it). It stays instrumented in sanitizer builds:
