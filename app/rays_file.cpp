@@ -63,8 +63,9 @@ Ray parseRayLine(const std::string& text, const std::string& source, std::size_t
   if (!finite(ray.origin)) badLine(source, line, "origin is not finite");
   if (!finite(ray.direction)) badLine(source, line, "direction is not finite");
   if (ray.direction == glm::vec3(0.0f)) badLine(source, line, "direction is zero");
-  // Below this on every axis no grid steps at all (isNegligibleDirection),
-  // while a float kernel still reaches objects up to t = 3e38 away.
+  // Below this on every axis a ray moves less than 1e-30 per unit of t: the
+  // t of anything it reaches is past 1e30 and the kernels' scale factors
+  // (the triangle test's 1 / d) near float's end.
   const glm::vec3 d = glm::abs(ray.direction);
   if (std::max({d.x, d.y, d.z}) < 1e-30f) badLine(source, line, "direction is too small (every component below 1e-30)");
   if (!std::isfinite(ray.tMin) || ray.tMin < 0.0f) badLine(source, line, "tmin must be finite and >= 0");

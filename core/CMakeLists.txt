@@ -58,6 +58,7 @@ add_library(hgrid_core STATIC
   io/import_worker.cpp
   io/mesh_import.cpp
   io/project_file.cpp
+  io/atomic_file.cpp
   io/image_io.cpp
   io/mesh_checks.cpp
 )

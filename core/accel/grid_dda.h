@@ -3,13 +3,21 @@
 // or the physical box of the static grid) and steps from cell to cell in
 // order of t. It terminates on t, the ray's exit from that box or its tMax,
 // never on a cell index, since indices wrap. Each axis's boundary t is
-// computed afresh from the cell index, tBase + i * tStep in double (tBase
-// where the ray crosses the lattice origin's plane, tStep a cell's width in
-// t), rather than accumulated, and the clip to the box uses the same
-// expression; an axis whose direction component is negligible (0, -0,
-// denormal) never steps. The visitor also learns which
-// axis the last step was along and in which direction: what the hierarchical
-// grid's ancestor walk (Fig. 2) needs.
+// computed afresh from the cell index, rather than accumulated, in double:
+// the t of an anchor plane (its distance from the origin over the direction)
+// plus i cells' width in t beyond it; the clip to the box uses the same
+// expression. The anchor is the lattice's origin plane, except along a
+// component so small that its t values are past FLT_MAX
+// (isNegligibleDirection): there it is the plane nearest the ray's origin,
+// so that a crossing near the origin is not lost in the cancellation of two
+// t values of 1e45 (a ray three denormals off the plane x = 0, moving a
+// denormal per unit t, crosses it at t = 3 exactly). An
+// axis whose direction component is 0 or -0 never steps. Any other
+// component steps, a denormal too: its reciprocal and the boundary t values
+// are finite in double, and a ray started a few denormals off a cell
+// boundary does cross it (at a t far below FLT_MAX). The visitor also
+// learns which axis the last step was along and in which direction: what
+// the hierarchical grid's ancestor walk (Fig. 2) needs.
 //
 // A visitor may also ask to skip: to jump to the exit of the aligned block of
 // 2^k x 2^k x 2^k cells around the current one (a hierarchical grid cell with
@@ -46,6 +54,16 @@ struct DdaAction {
   int skipShift = 0;
 };
 
+namespace grid_dda_detail {
+// The cell plane along axis a nearest to x, among the range's planes (x
+// outside the range is nearest to the range's face on its side).
+inline int nearestPlane(const GridLattice& lattice, const CellRange& range, int a, double x) {
+  int i = std::clamp(lattice.cellCoordinate(a, x), range.lo[a], range.hi[a] + 1);
+  if (i <= range.hi[a] && lattice.boundary(a, i + 1) - x < x - lattice.boundary(a, i)) ++i;
+  return i;
+}
+}  // namespace grid_dda_detail
+
 // visit(const DdaCell&) -> bool (true stops the walk) or DdaAction.
 template <class Visit>
 void walkGridCells(const GridLattice& lattice, const CellRange& range, const Ray& ray, Visit&& visit) {
@@ -53,23 +71,28 @@ void walkGridCells(const GridLattice& lattice, const CellRange& range, const Ray
   double tEnter = ray.tMin, tExit = ray.tMax;
   if (!(tEnter <= tExit)) return;
 
-  double origin[3], tBase[3], tStep[3], nextT[3];
-  int step[3];
-  // Where the ray crosses the lower face of cell index i along axis a.
-  const auto boundaryT = [&](int a, int i) { return tBase[a] + double(i) * tStep[a]; };
+  double origin[3], tAnchor[3], tStep[3], nextT[3];
+  int anchor[3], step[3];
+  // Where the ray crosses the lower face of cell index i along axis a,
+  // counted from the anchor plane (inlined: the walk's innermost step).
+  const auto boundaryT = [&](int a, int i) __attribute__((always_inline)) {
+    return tAnchor[a] + double(i - anchor[a]) * tStep[a];
+  };
   // Clip to the range's box with the same boundary expression the steps use,
   // so the last cell's exit along an axis equals the clip exactly.
   for (int a = 0; a < 3; ++a) {
     origin[a] = double(ray.origin[a]);
-    if (isNegligibleDirection(ray.direction[a])) {
+    if (ray.direction[a] == 0.0f) {
       step[a] = 0;
-      tBase[a] = tStep[a] = 0.0;
+      anchor[a] = 0;
+      tAnchor[a] = tStep[a] = 0.0;
       if (origin[a] < lattice.boundary(a, range.lo[a]) || origin[a] > lattice.boundary(a, range.hi[a] + 1)) return;
       continue;
     }
     step[a] = ray.direction[a] > 0.0f ? 1 : -1;
     const double invDirection = 1.0 / double(ray.direction[a]);
-    tBase[a] = (lattice.origin()[a] - origin[a]) * invDirection;
+    anchor[a] = isNegligibleDirection(ray.direction[a]) ? grid_dda_detail::nearestPlane(lattice, range, a, origin[a]) : 0;
+    tAnchor[a] = (lattice.boundary(a, anchor[a]) - origin[a]) * invDirection;
     tStep[a] = lattice.cellSize()[a] * invDirection;
     double tNear = boundaryT(a, range.lo[a]);
     double tFar = boundaryT(a, range.hi[a] + 1);
@@ -89,7 +112,9 @@ void walkGridCells(const GridLattice& lattice, const CellRange& range, const Ray
 
   // Where the ray crosses the boundary of cell index i along axis a on its
   // way out (its far face in the step direction).
-  const auto exitBoundaryT = [&](int a, int i) { return boundaryT(a, i + (step[a] > 0 ? 1 : 0)); };
+  const auto exitBoundaryT = [&](int a, int i) __attribute__((always_inline)) {
+    return boundaryT(a, i + (step[a] > 0 ? 1 : 0));
+  };
 
   for (;;) {
     const int axis = nextT[0] < nextT[1] ? (nextT[0] < nextT[2] ? 0 : 2) : (nextT[1] < nextT[2] ? 1 : 2);

@@ -79,11 +79,21 @@ float ambiguityBand(float coordinateMagnitude, float shapeSize) {
   return kEdgeBand + kRoundingUlps * coordinateMagnitude / std::max(shapeSize, 1e-30f);
 }
 
-bool nearTriangleEdge(const Hit& h, const Triangle& tri, const Ray& ray) {
+// An origin this close to a surface, relative to the coordinates involved,
+// is on it: which side it starts on is a rounding.
+constexpr float kOriginUlps = 16.0f * std::numeric_limits<float>::epsilon();
+
+bool ambiguousTriangleHit(const Hit& h, const Triangle& tri, const Ray& ray) {
   const glm::vec3 n = tri.geometricNormal();
   const float nl = glm::length(n), dl = glm::length(ray.direction);
   // Seen edge-on, the whole triangle is a decision boundary.
   if (!(nl > 0.0f) || std::fabs(glm::dot(n, ray.direction)) <= kEdgeBand * nl * dl) return true;
+  // Started on the triangle's plane: the only hit it can have is there, and
+  // a kernel may take it or refuse it as within its rounding (ours refuses a
+  // t below its error bound, which grows as the ray grazes the plane).
+  const float planeDistance = std::fabs(glm::dot(n, ray.origin - tri.v0)) / nl;
+  const float magnitude = maxAbs(ray.origin) + std::max({maxAbs(tri.v0), maxAbs(tri.v1), maxAbs(tri.v2)});
+  if (planeDistance <= kOriginUlps * magnitude) return true;
   const float longestEdge = std::max(
       {glm::length(tri.v1 - tri.v0), glm::length(tri.v2 - tri.v1), glm::length(tri.v0 - tri.v2)});
   const float altitude = nl / longestEdge;
@@ -96,7 +106,6 @@ bool atDecisionBoundary(const SceneGeometry& geometry, const Ray& ray, const Ans
   if (!a.hit) return false;
   const Hit& h = a.data;
   // An origin on a surface: the hit is within a few ulps of the origin.
-  constexpr float kOriginUlps = 16.0f * std::numeric_limits<float>::epsilon();
   if (std::fabs(h.t) * glm::length(ray.direction) <= kOriginUlps * (maxAbs(ray.origin) + 1.0f)) return true;
   if (!geometry.alive(h.object)) return false;
   const Shape& shape = geometry.shape(h.object);
@@ -107,7 +116,7 @@ bool atDecisionBoundary(const SceneGeometry& geometry, const Ray& ray, const Ans
     const float band = ambiguityBand(maxAbs(s->center) + maxAbs(ray.origin), s->radius);
     return glm::length(perp) >= s->radius * (1.0f - band);
   }
-  if (const auto* tri = std::get_if<Triangle>(&shape)) return nearTriangleEdge(h, *tri, ray);
+  if (const auto* tri = std::get_if<Triangle>(&shape)) return ambiguousTriangleHit(h, *tri, ray);
   const auto& inst = std::get<MeshInstance>(shape);
   const MeshAsset& mesh = inst.blas->mesh();
   if (h.primitive >= mesh.triangleCount()) return false;
@@ -115,7 +124,7 @@ bool atDecisionBoundary(const SceneGeometry& geometry, const Ray& ray, const Ans
   // of world coordinates: judge the instance's triangle in world space.
   const Triangle local = mesh.triangle(h.primitive);
   const auto toWorld = [&](const glm::vec3& p) { return glm::vec3(inst.objectToWorld * glm::vec4(p, 1.0f)); };
-  return nearTriangleEdge(h, Triangle{toWorld(local.v0), toWorld(local.v1), toWorld(local.v2)}, ray);
+  return ambiguousTriangleHit(h, Triangle{toWorld(local.v0), toWorld(local.v1), toWorld(local.v2)}, ray);
 }
 }  // namespace
 

@@ -17,10 +17,11 @@
 // tie or NaN, as `a > b ? a : b` does). The scalar test swaps near and far
 // per axis; here the ray's direction signs pick the near plane once, which is
 // the same pair because (lo - o) * inv <= (hi - o) * inv exactly when inv > 0
-// (rounding is monotone). An axis the ray runs parallel to
-// (isNegligibleDirection) is a containment test in the scalar code; rays with
-// such an axis take a second instantiation that does the same, so the common
-// kernel has no branch for it. Counting is a template parameter too: a
+// (rounding is monotone). An axis whose planes' t would overflow
+// (isNegligibleDirection) is a test of the origin against the slab widened by
+// the ray's reach along it in the scalar code; rays with such an axis take a
+// second instantiation that does the same, so the common kernel has no
+// branch for it. Counting is a template parameter too: a
 // traversal without counters does no counting work.
 //
 // Counters: cellsVisited counts wide nodes visited plus leaves entered,
@@ -29,7 +30,9 @@
 
 #include <emmintrin.h>
 
+#include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 
 #include "accel/bvh_tree.h"
@@ -48,6 +51,7 @@ struct WideRay {
   __m128 origin[3];
   __m128 invDirection[3];
   int nearPlane[3], farPlane[3];
+  float direction[3];
   bool parallel[3];
   bool anyParallel = false;
 
@@ -58,7 +62,8 @@ struct WideRay {
       const bool positive = r.invDirection[a] >= 0.0f;
       nearPlane[a] = positive ? a : 3 + a;
       farPlane[a] = positive ? 3 + a : a;
-      parallel[a] = isNegligibleDirection(r.ray.direction[a]);
+      direction[a] = r.ray.direction[a];
+      parallel[a] = isNegligibleDirection(direction[a]);
       anyParallel = anyParallel || parallel[a];
     }
   }
@@ -75,10 +80,13 @@ inline int intersectChildren(const WideBvhNode& node, const WideRay& r, __m128 t
   for (int a = 0; a < 3; ++a) {
     if constexpr (kParallel) {
       if (r.parallel[a]) {
-        // Inside the slab for every t, or never.
-        const __m128 lo = _mm_load_ps(node.planes[a]);
-        const __m128 hi = _mm_load_ps(node.planes[3 + a]);
-        inside = _mm_and_ps(inside, _mm_and_ps(_mm_cmple_ps(lo, r.origin[a]), _mm_cmple_ps(r.origin[a], hi)));
+        // Within the ray's reach of the slab, as intersectSlabs decides it
+        // (tMin and tMax are broadcasts; "not greater" keeps its NaN rule).
+        const float tSpan = std::max(std::fabs(_mm_cvtss_f32(tMin)), std::fabs(_mm_cvtss_f32(tMax)));
+        const __m128 reach = _mm_set1_ps(negligibleDirectionReach(r.direction[a], tSpan));
+        const __m128 below = _mm_sub_ps(_mm_load_ps(node.planes[a]), r.origin[a]);
+        const __m128 above = _mm_sub_ps(r.origin[a], _mm_load_ps(node.planes[3 + a]));
+        inside = _mm_and_ps(inside, _mm_and_ps(_mm_cmpngt_ps(below, reach), _mm_cmpngt_ps(above, reach)));
         continue;
       }
     }

@@ -31,6 +31,7 @@ struct Lanes {
   HGRID_LANE_OP F sqrt(F a) { return _mm256_sqrt_ps(a); }
   HGRID_LANE_OP F signBits(F a) { return _mm256_and_ps(a, _mm256_set1_ps(-0.0f)); }
   HGRID_LANE_OP F abs(F a) { return _mm256_andnot_ps(_mm256_set1_ps(-0.0f), a); }
+  HGRID_LANE_OP F max(F a, F b) { return _mm256_max_ps(a, b); }  // a > b ? a : b
   HGRID_LANE_OP F xorBits(F a, F b) { return _mm256_xor_ps(a, b); }
   HGRID_LANE_OP F orBits(F a, F b) { return _mm256_or_ps(a, b); }
   // The predicates of the SSE2 comparisons: _CMP_LT_OS is CMPLTPS, _CMP_NLT_US is CMPNLTPS, ...

@@ -32,6 +32,7 @@ struct Lanes {
   HGRID_LANE_OP F sqrt(F a) { return _mm512_sqrt_ps(a); }
   HGRID_LANE_OP F signBits(F a) { return bitAnd(a, _mm512_set1_epi32(int(0x80000000u))); }
   HGRID_LANE_OP F abs(F a) { return bitAnd(a, _mm512_set1_epi32(0x7fffffff)); }
+  HGRID_LANE_OP F max(F a, F b) { return _mm512_max_ps(a, b); }  // a > b ? a : b
   HGRID_LANE_OP F xorBits(F a, F b) {
     return _mm512_castsi512_ps(_mm512_xor_si512(_mm512_castps_si512(a), _mm512_castps_si512(b)));
   }

@@ -29,6 +29,7 @@ struct Lanes {
   HGRID_LANE_OP F sqrt(F a) { return _mm_sqrt_ps(a); }
   HGRID_LANE_OP F signBits(F a) { return _mm_and_ps(a, _mm_set1_ps(-0.0f)); }
   HGRID_LANE_OP F abs(F a) { return _mm_andnot_ps(_mm_set1_ps(-0.0f), a); }
+  HGRID_LANE_OP F max(F a, F b) { return _mm_max_ps(a, b); }  // a > b ? a : b
   HGRID_LANE_OP F xorBits(F a, F b) { return _mm_xor_ps(a, b); }
   HGRID_LANE_OP F orBits(F a, F b) { return _mm_or_ps(a, b); }
   // Ordered comparisons are false on NaN; the "n" ones true.

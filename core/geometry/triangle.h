@@ -2,7 +2,8 @@
 // (JCGT 2013): vertices are sheared into the ray's frame and tested with 2D
 // edge functions, falling back to double precision when an edge function is
 // exactly zero, so a ray through a shared edge or vertex of a closed mesh
-// never slips through.
+// never slips through. A hit no farther than the rounding error of its own
+// distance is refused (pbrt's conservative t, below).
 #pragma once
 
 #include <cmath>
@@ -43,6 +44,32 @@ Triangle makeTriangle(const glm::vec3& v0, const glm::vec3& v1, const glm::vec3&
 struct TriangleHit {
   float t = 0.0f, u = 0.0f, v = 0.0f;
 };
+
+// Pharr, Jakob and Humphreys, Physically Based Rendering (3rd ed., 3.9.6):
+// a conservative bound on the rounding error of the hit distance t = T / det
+// the watertight test computes, from the largest magnitudes of the sheared
+// x and y coordinates, of the scaled z coordinates and of the edge
+// functions. A computed t at or below it may belong to a point behind the
+// origin: a ray started within rounding of the triangle's plane (a few
+// denormals above a floor at z = 0, next to vertices of magnitude 5) and
+// moving away from it comes out hitting at t = 3e-7. pbrt's product
+// 3 (2 gamma(3) maxE maxZ + deltaE maxZ) |1/det| is regrouped so that no
+// factor overflows before 1/det scales it down: maxE |1/det| <= 1, since
+// |det| = |U| + |V| + |W| for a hit.
+// The lane kernels (triangle_lanes.h) compute it with the same operations
+// in the same order.
+inline float triangleDistanceError(float maxX, float maxY, float maxZ, float maxE, float absInvDet) {
+  const float deltaX = gamma(5) * (maxX + maxZ);
+  const float deltaY = gamma(5) * (maxY + maxZ);
+  const float deltaE = 2.0f * ((gamma(2) * maxX * maxY + deltaY * maxX) + deltaX * maxY);
+  return 3.0f * (maxE * absInvDet * (2.0f * gamma(3) * maxZ) + deltaE * absInvDet * maxZ);
+}
+
+// The largest magnitude of three values (a > b ? a : b, as MAXPS).
+inline float maxMagnitude(float a, float b, float c) {
+  const float ab = std::fabs(a) > std::fabs(b) ? std::fabs(a) : std::fabs(b);
+  return ab > std::fabs(c) ? ab : std::fabs(c);
+}
 
 // Hit in (tMin, tMax), both faces, with barycentrics of v1 (u) and v2 (v).
 // Inline: the grids and the mesh BVH call it in their innermost loops.
@@ -93,7 +120,10 @@ inline bool intersectTriangle(const glm::vec3& p0, const glm::vec3& p1, const gl
   hit.v = W * invDet;
   // The scaled comparison can pass by rounding while the quotient falls just
   // outside; keep the interval exact.
-  return hit.t > tMin && hit.t < tMax;
+  if (!(hit.t > tMin && hit.t < tMax)) return false;
+  const float error = triangleDistanceError(maxMagnitude(ax, bx, cx), maxMagnitude(ay, by, cy),
+                                            maxMagnitude(az, bz, cz), maxMagnitude(U, V, W), std::fabs(invDet));
+  return !(hit.t <= error);
 }
 
 inline bool intersectTriangle(const Triangle& tri, const TraceRay& ray, float tMin, float tMax, TriangleHit& hit) {

@@ -13,6 +13,7 @@
 // Only templates here, and no include of a Lanes header (see sphere_lanes.h).
 #pragma once
 
+#include "math/float_util.h"
 #include "math/ray.h"
 
 namespace hgrid {
@@ -45,6 +46,14 @@ struct TriangleLanesHits {
   int fallback = 0;  // lanes with an edge function exactly 0: run the scalar test
 };
 
+// The vertices relative to the ray's origin, sheared into its frame: x and
+// y per vertex, and the unscaled kz components the distance is taken from.
+template <class L>
+struct TriangleLaneShear {
+  typename L::F ax, ay, bx, by, cx, cy;
+  typename L::F aKz, bKz, cKz;
+};
+
 // The steps after the shear, shared by the lanes over triangles below and
 // the lanes over rays of triangle_ray_packet.h: the scaled barycentrics
 // (2D edge functions) of sheared coordinates, and which lanes have an edge
@@ -57,15 +66,13 @@ struct TriangleLaneEdges {
 };
 
 template <class L>
-[[gnu::always_inline]] inline TriangleLaneEdges<L> triangleLaneEdges(typename L::F ax, typename L::F ay,
-                                                                     typename L::F bx, typename L::F by,
-                                                                     typename L::F cx, typename L::F cy) {
+[[gnu::always_inline]] inline TriangleLaneEdges<L> triangleLaneEdges(const TriangleLaneShear<L>& s) {
   using F = typename L::F;
   const F zero = L::zero();
   TriangleLaneEdges<L> e;
-  e.U = L::sub(L::mul(cx, by), L::mul(cy, bx));
-  e.V = L::sub(L::mul(ax, cy), L::mul(ay, cx));
-  e.W = L::sub(L::mul(bx, ay), L::mul(by, ax));
+  e.U = L::sub(L::mul(s.cx, s.by), L::mul(s.cy, s.bx));
+  e.V = L::sub(L::mul(s.ax, s.cy), L::mul(s.ay, s.cx));
+  e.W = L::sub(L::mul(s.bx, s.ay), L::mul(s.by, s.ax));
   e.onEdge = L::orMask(L::orMask(L::eq(e.U, zero), L::eq(e.V, zero)), L::eq(e.W, zero));
   const auto anyNeg = L::orMask(L::orMask(L::lt(e.U, zero), L::lt(e.V, zero)), L::lt(e.W, zero));
   const auto anyPos = L::orMask(L::orMask(L::gt(e.U, zero), L::gt(e.V, zero)), L::gt(e.W, zero));
@@ -74,8 +81,7 @@ template <class L>
   return e;
 }
 
-// The hit distance of lanes `edges` found inside, from the vertices' kz
-// components relative to the origin (unscaled), within (tMin, tMax) per
+// The hit distance of lanes `edges` found inside, within (tMin, tMax) per
 // lane: the scaled comparison before the division, then the quotient's.
 template <class L>
 struct TriangleLaneDistance {
@@ -85,12 +91,12 @@ struct TriangleLaneDistance {
 
 template <class L>
 [[gnu::always_inline]] inline TriangleLaneDistance<L> triangleLaneDistance(const TriangleLaneEdges<L>& e,
-                                                                           typename L::F aKz, typename L::F bKz,
-                                                                           typename L::F cKz, typename L::F sz,
-                                                                           typename L::F tMin, typename L::F tMax) {
+                                                                           const TriangleLaneShear<L>& s,
+                                                                           typename L::F sz, typename L::F tMin,
+                                                                           typename L::F tMax) {
   using F = typename L::F;
   TriangleLaneDistance<L> d;
-  const F az = L::mul(sz, aKz), bz = L::mul(sz, bKz), cz = L::mul(sz, cKz);
+  const F az = L::mul(sz, s.aKz), bz = L::mul(sz, s.bKz), cz = L::mul(sz, s.cKz);
   const F T = L::add(L::add(L::mul(e.U, az), L::mul(e.V, bz)), L::mul(e.W, cz));
   d.absDet = L::abs(e.det);
   d.signedT = L::xorBits(T, L::signBits(e.det));
@@ -102,27 +108,61 @@ template <class L>
   return d;
 }
 
+// maxMagnitude (triangle.h) per lane.
+template <class L>
+[[gnu::always_inline]] inline typename L::F maxMagnitudeLanes(typename L::F a, typename L::F b, typename L::F c) {
+  return L::max(L::max(L::abs(a), L::abs(b)), L::abs(c));
+}
+
+// The lanes whose t is farther than its own rounding error
+// (triangleDistanceError, triangle.h), which the scalar test requires of a
+// hit. Asked only once some lane is ok: most tests miss before this.
+template <class L>
+[[gnu::always_inline]] inline int triangleLanesClearOfError(const TriangleLaneEdges<L>& e,
+                                                           const TriangleLaneShear<L>& s, typename L::F sz,
+                                                           const TriangleLaneDistance<L>& d) {
+  using F = typename L::F;
+  const F maxX = maxMagnitudeLanes<L>(s.ax, s.bx, s.cx);
+  const F maxY = maxMagnitudeLanes<L>(s.ay, s.by, s.cy);
+  const F maxZ = maxMagnitudeLanes<L>(L::mul(sz, s.aKz), L::mul(sz, s.bKz), L::mul(sz, s.cKz));
+  const F maxE = maxMagnitudeLanes<L>(e.U, e.V, e.W);
+  const F absInvDet = L::abs(d.invDet);
+  // triangleDistanceError, operation for operation.
+  const F deltaX = L::mul(L::set1(gamma(5)), L::add(maxX, maxZ));
+  const F deltaY = L::mul(L::set1(gamma(5)), L::add(maxY, maxZ));
+  const F deltaE = L::mul(L::set1(2.0f), L::add(L::add(L::mul(L::mul(L::set1(gamma(2)), maxX), maxY),
+                                                       L::mul(deltaY, maxX)),
+                                                L::mul(deltaX, maxY)));
+  const F error = L::mul(L::set1(3.0f), L::add(L::mul(L::mul(maxE, absInvDet), L::mul(L::set1(2.0f * gamma(3)), maxZ)),
+                                               L::mul(L::mul(deltaE, absInvDet), maxZ)));
+  return L::bits(L::nle(d.t, error));
+}
+
 // v[vertex][axis]: the triangles' coordinates, one triangle per lane.
 // lanes: the bit mask of lanes holding real triangles.
 template <class L>
 [[gnu::always_inline]] inline void intersectTriangleLanes(const typename L::F (&v)[3][3], const TriangleLanesRay<L>& r, float tMin, float tMax,
                             int lanes, TriangleLanesHits<L>& out) {
-  using F = typename L::F;
   // Vertices relative to the origin, in the ray's permuted axes.
   const auto rel = [&](int vertex, int axis) { return L::sub(v[vertex][axis], r.origin[axis]); };
-  const F aKz = rel(0, r.kz), bKz = rel(1, r.kz), cKz = rel(2, r.kz);
+  TriangleLaneShear<L> s;
+  s.aKz = rel(0, r.kz);
+  s.bKz = rel(1, r.kz);
+  s.cKz = rel(2, r.kz);
   // Shear into the ray's frame.
-  const F ax = L::sub(rel(0, r.kx), L::mul(r.sx, aKz));
-  const F ay = L::sub(rel(0, r.ky), L::mul(r.sy, aKz));
-  const F bx = L::sub(rel(1, r.kx), L::mul(r.sx, bKz));
-  const F by = L::sub(rel(1, r.ky), L::mul(r.sy, bKz));
-  const F cx = L::sub(rel(2, r.kx), L::mul(r.sx, cKz));
-  const F cy = L::sub(rel(2, r.ky), L::mul(r.sy, cKz));
+  s.ax = L::sub(rel(0, r.kx), L::mul(r.sx, s.aKz));
+  s.ay = L::sub(rel(0, r.ky), L::mul(r.sy, s.aKz));
+  s.bx = L::sub(rel(1, r.kx), L::mul(r.sx, s.bKz));
+  s.by = L::sub(rel(1, r.ky), L::mul(r.sy, s.bKz));
+  s.cx = L::sub(rel(2, r.kx), L::mul(r.sx, s.cKz));
+  s.cy = L::sub(rel(2, r.ky), L::mul(r.sy, s.cKz));
 
-  const TriangleLaneEdges<L> e = triangleLaneEdges<L>(ax, ay, bx, by, cx, cy);
+  const TriangleLaneEdges<L> e = triangleLaneEdges<L>(s);
   out.fallback = L::bits(e.onEdge) & lanes;
-  const TriangleLaneDistance<L> d = triangleLaneDistance<L>(e, aKz, bKz, cKz, r.sz, L::set1(tMin), L::set1(tMax));
+  const TriangleLaneDistance<L> d = triangleLaneDistance<L>(e, s, r.sz, L::set1(tMin), L::set1(tMax));
   out.hit = L::bits(d.ok) & lanes & ~out.fallback;
+  if (out.hit == 0) return;
+  out.hit &= triangleLanesClearOfError<L>(e, s, r.sz, d);
   if (out.hit == 0) return;
   L::store(out.t, d.t);
   L::store(out.u, L::mul(e.V, d.invDet));

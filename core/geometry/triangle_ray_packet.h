@@ -118,23 +118,29 @@ inline void intersectTriangleRayGroup(const TrianglePacketRays& rays, int first,
   }
   // Shear into each ray's frame.
   const F sx = L::load(rays.sx + first), sy = L::load(rays.sy + first);
-  const F ax = L::sub(rel[0][0], L::mul(sx, rel[0][2]));
-  const F ay = L::sub(rel[0][1], L::mul(sy, rel[0][2]));
-  const F bx = L::sub(rel[1][0], L::mul(sx, rel[1][2]));
-  const F by = L::sub(rel[1][1], L::mul(sy, rel[1][2]));
-  const F cx = L::sub(rel[2][0], L::mul(sx, rel[2][2]));
-  const F cy = L::sub(rel[2][1], L::mul(sy, rel[2][2]));
+  TriangleLaneShear<L> s;
+  s.aKz = rel[0][2];
+  s.bKz = rel[1][2];
+  s.cKz = rel[2][2];
+  s.ax = L::sub(rel[0][0], L::mul(sx, s.aKz));
+  s.ay = L::sub(rel[0][1], L::mul(sy, s.aKz));
+  s.bx = L::sub(rel[1][0], L::mul(sx, s.bKz));
+  s.by = L::sub(rel[1][1], L::mul(sy, s.bKz));
+  s.cx = L::sub(rel[2][0], L::mul(sx, s.cKz));
+  s.cy = L::sub(rel[2][1], L::mul(sy, s.cKz));
 
-  const TriangleLaneEdges<L> e = triangleLaneEdges<L>(ax, ay, bx, by, cx, cy);
+  const TriangleLaneEdges<L> e = triangleLaneEdges<L>(s);
   out.fallback = L::bits(e.onEdge) & lanes;
   // Most triangles of a cell miss the rays: skip the distance then.
   if ((L::bits(e.inside) & lanes & ~out.fallback) == 0) {
     out.hit = 0;
     return;
   }
-  const TriangleLaneDistance<L> d = triangleLaneDistance<L>(e, rel[0][2], rel[1][2], rel[2][2], L::load(rays.sz + first),
-                                                            L::load(tMin + first), L::load(tMax + first));
+  const F sz = L::load(rays.sz + first);
+  const TriangleLaneDistance<L> d = triangleLaneDistance<L>(e, s, sz, L::load(tMin + first), L::load(tMax + first));
   out.hit = L::bits(d.ok) & lanes & ~out.fallback;
+  if (out.hit == 0) return;
+  out.hit &= triangleLanesClearOfError<L>(e, s, sz, d);
   if (out.hit == 0) return;
   L::store(out.t, d.t);
   L::store(out.u, L::mul(e.V, d.invDet));

@@ -1,11 +1,9 @@
 #include "io/project_file.h"
 
 #include <array>
-#include <atomic>
 #include <charconv>
 #include <cmath>
 #include <cerrno>
-#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <limits>
@@ -14,12 +12,11 @@
 #include <optional>
 #include <unordered_set>
 
-#include <unistd.h>
-
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
 #include "geometry/input_check.h"
+#include "io/atomic_file.h"
 #include "io/scene_import.h"
 #include "scene/mesh_placeholder.h"
 #include "scene/scene_checks.h"
@@ -644,33 +641,11 @@ Scene loadProject(const fs::path& file) { return loadProject(file, {}).scene; }
 
 void saveProject(const Scene& scene, const fs::path& file) {
   const std::string text = serializeProject(scene, file);
-  // The temporary lives beside the project, so the rename stays on one file
-  // system and is atomic; the pid keeps two processes' saves apart.
-  fs::path temporary = file;
-  // Unique per process and per save, so two saves never share a temporary.
-  static std::atomic<unsigned> saveCount{0};
-  temporary += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(saveCount++);
-  const auto failed = [&](const std::string& why) {
-    std::error_code ignored;
-    fs::remove(temporary, ignored);
-    return ProjectError(file.string() + ": cannot save: " + why);
-  };
-  // Each failure says why in the system's words ("Permission denied", "File
-  // too large", "No space left on device", "Is a directory").
-  std::FILE* out = std::fopen(temporary.c_str(), "wb");
-  if (!out) throw failed("cannot create " + temporary.string() + " (" + std::strerror(errno) + ")");
-  int error = 0;
-  const auto step = [&error](bool done) {
-    if (!done && error == 0) error = errno;
-    return done;
-  };
-  const bool written = step(std::fwrite(text.data(), 1, text.size(), out) == text.size()) &&
-                       step(std::fflush(out) == 0) && step(::fsync(::fileno(out)) == 0);
-  const bool closed = step(std::fclose(out) == 0);
-  if (!written || !closed) throw failed("writing " + temporary.string() + " failed (" + std::strerror(error) + ")");
-  std::error_code ec;
-  fs::rename(temporary, file, ec);
-  if (ec) throw failed(ec.message());
+  try {
+    writeFileAtomically(file, text);
+  } catch (const AtomicWriteError& e) {
+    throw ProjectError(file.string() + ": cannot save: " + e.what());
+  }
 }
 
 }  // namespace hgrid

@@ -73,7 +73,7 @@ LoadedProject parseProject(std::string_view text, const std::filesystem::path& f
 
 // Writes atomically; throws ProjectError when the file cannot be written, a
 // mesh has no file to refer to (a generated mesh) or a number is not finite
-// (JSON cannot hold it), leaving any old file as it was.
+// (JSON cannot hold it), leaving any old file as it was (io/atomic_file.h).
 void saveProject(const Scene& scene, const std::filesystem::path& file);
 
 // The text saveProject writes, mesh paths made relative to `file`'s folder.

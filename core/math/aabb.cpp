@@ -1,5 +1,6 @@
 #include "math/aabb.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -30,11 +31,14 @@ TraceRay::TraceRay(const Ray& r)
 
 bool intersectSlabs(const Aabb& box, const TraceRay& r, float tMin, float tMax, float& t0, float& t1) {
   constexpr float kWiden = 2.0f * gamma(3);
+  const float tFrom = tMin, tTo = tMax;  // the interval asked about, before the axes narrow it
   for (int a = 0; a < 3; ++a) {
     const float o = r.ray.origin[a];
     if (isNegligibleDirection(r.ray.direction[a])) {
-      // The ray runs parallel to this slab: inside it for every t, or never.
-      if (o < box.lo[a] || o > box.hi[a]) return false;
+      // Its planes' t overflow: keep the ray within its reach of the slab.
+      const float reach =
+          negligibleDirectionReach(r.ray.direction[a], std::max(std::fabs(tFrom), std::fabs(tTo)));
+      if (box.lo[a] - o > reach || o - box.hi[a] > reach) return false;
       continue;
     }
     float tNear = (box.lo[a] - o) * r.invDirection[a];

@@ -4,6 +4,7 @@
 // These are what keep the grids' 3D-DDA and the slab tests conservative.
 #pragma once
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -44,10 +45,25 @@ inline float safeReciprocal(float x) {
   return 1.0f / x;
 }
 
-// A direction component so small that crossing any cell along it takes more
-// than FLT_MAX in t: traversal never steps along such an axis.
+// A direction component so small (0, -0, denormal, or up to 1 / FLT_MAX)
+// that its reciprocal overflows float: the float slab tests cannot compute
+// its planes' t and test the origin against the slab widened by the ray's
+// reach instead (negligibleDirectionReach), and the grids' packet walk
+// leaves such a ray to the single-ray walk, which steps in double.
 inline bool isNegligibleDirection(float x) {
   return std::fabs(x) <= 1.0f / std::numeric_limits<float>::max();
+}
+
+// How far along its axis a ray with a negligible component x moves while
+// |t| <= tSpan: |x| min(tSpan, FLT_MAX), as no hit is farther than the
+// largest float (0 for a component of 0, infinite span or not). A slab test
+// keeps the ray when the origin is within this reach of the slab: the ray
+// reaches a plane at distance D exactly when D <= that product, and
+// rounding is monotone, so comparing the rounded D with the rounded product
+// never drops a slab the ray reaches, even when both are denormal (a ray
+// started a few denormals off a plane it moves towards).
+inline float negligibleDirectionReach(float x, float tSpan) {
+  return std::fabs(x) * std::min(tSpan, std::numeric_limits<float>::max());
 }
 
 inline glm::vec3 safeReciprocal(const glm::vec3& v) {

@@ -91,20 +91,42 @@ TEST_CASE("3D-DDA: a connected walk in t order that covers the whole ray", "[acc
   }
 }
 
-TEST_CASE("3D-DDA: zero, negative-zero and denormal components never step", "[accel][grid][lattice][numerics]") {
+TEST_CASE("3D-DDA: zero and negative-zero components never step, denormal ones step where they cross",
+          "[accel][grid][lattice][numerics]") {
   const CellRange range = kLattice.physicalRange();
   for (float tiny : {0.0f, -0.0f, 1e-40f, -1e-40f}) {
     INFO("tiny = " << tiny);
-    // Along x, exactly in the planes y = -1.5 and z = 1.0 (cell boundaries).
+    // Along x, exactly in the planes y = -1.5 and z = 1.0 (cell boundaries,
+    // the lower faces of cells y = 1 and z = 4). Moving up by a denormal it
+    // stays in those cells (the next planes are 1e39 away in t); moving down
+    // it leaves them at t = 0, onto cells y = 0 and z = 3.
     const Walk w = walk(kLattice, range, Ray{{-3.0f, -1.5f, 1.0f}, {1.0f, tiny, tiny}});
-    REQUIRE(w.cells.size() == 8);
-    for (std::size_t i = 0; i < w.cells.size(); ++i) {
-      CHECK(w.cells[i].cell == glm::ivec3(int(i), 1, 4));
-      CHECK(w.cells[i].axis == (i == 0 ? -1 : 0));
+    const bool down = tiny < 0.0f;
+    const std::size_t first = down ? 2 : 0;
+    REQUIRE(w.cells.size() == first + 8);
+    // Those planes are crossed at t = 0, before x brings the ray into the box.
+    for (std::size_t i = 0; i < first; ++i) CHECK(w.cells[i].exitT == 0.0);
+    for (std::size_t i = 0; i < 8; ++i) {
+      CHECK(w.cells[first + i].cell == (down ? glm::ivec3(int(i), 0, 3) : glm::ivec3(int(i), 1, 4)));
+      if (i > 0) CHECK(w.cells[first + i].axis == 0);
     }
-    // Outside the box and parallel to it: nothing.
+    // Outside the box, parallel to it or 1e39 in t from it: nothing.
     CHECK(walk(kLattice, range, Ray{{-3.0f, -2.5f, 1.0f}, {1.0f, tiny, tiny}}).cells.empty());
   }
+  // Three denormals to the right of the plane x = 0 (cell 4's lower face),
+  // moving left by one denormal per unit t: into cell 3 at t = 3 exactly, a
+  // t the double reciprocal gives exactly. (Until the fuzzer found such a
+  // ray, the walk took any denormal component as no motion at all.)
+  const float denorm = std::numeric_limits<float>::denorm_min();
+  const Walk across = walk(kLattice, range, Ray{{3.0f * denorm, -1.9f, 0.6f}, {-denorm, 0.1f, 0.0f}});
+  REQUIRE(across.cells.size() >= 3);
+  CHECK(across.cells[0].cell == glm::ivec3(4, 0, 0));
+  CHECK(across.cells[0].exitT == 3.0);
+  CHECK(across.cells[1].cell == glm::ivec3(3, 0, 0));
+  CHECK(across.cells[1].axis == 0);
+  CHECK(across.cells[1].step == -1);
+  CHECK(across.cells[1].exitT == Approx(4.0));  // y = -1.5
+  CHECK(across.cells[2].cell == glm::ivec3(3, 1, 0));
   // A zero direction visits the one cell holding the origin.
   const Walk still = walk(kLattice, range, Ray{{0.1f, -0.1f, 1.1f}, {0.0f, 0.0f, 0.0f}});
   REQUIRE(still.cells.size() == 1);

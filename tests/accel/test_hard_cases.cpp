@@ -3,6 +3,10 @@
 // closed form, against that).
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <limits>
+#include <random>
+
 #include <glm/geometric.hpp>
 
 #include "accel/brute_force.h"
@@ -168,4 +172,82 @@ TEST_CASE("Hard cases: a ray leaving a triangle through its edge from one ulp be
   for (float x : {-11.0f, -3.0f, 0.0f, 5.0f, 11.5f})
     for (float dz : {0.1f, 0.4134655f, 0.9f}) rays.push_back({{x, 12.0f, nextFloatDown(-0.5f)}, {0.3f, 0.5f, dz}});
   requireAgreement(g, rays);
+}
+
+namespace {
+constexpr float kDenorm = std::numeric_limits<float>::denorm_min();
+}  // namespace
+
+TEST_CASE("Hard cases: rays three denormals above the plane z = 0, sinking a denormal per unit t, reach a wall below it",
+          "[accel][numerics]") {
+  // Found by fuzz_edits: the BVH's slab test took a denormal component as no
+  // motion at all and skipped a box the ray reaches. Here the wall x = 5
+  // hangs from four denormals below z = 0 (its boxes end two below), and a
+  // ray from (x0, y, 3 denormals) with direction (0.5, 0, -1 denormal)
+  // meets it at t = 2 (5 - x0), at least five denormals below z = 0: inside
+  // the wall, as the watertight test sees it too (its sheared z coordinates
+  // are exact multiples of the denormal). The grids' walk did not step along
+  // such a component either (test_grid_lattice.cpp has the walk that now
+  // does); here their objects' padded cell ranges reach above z = 0 anyway.
+  SceneGeometry g;
+  const float top = -4.0f * kDenorm;
+  // In strips, so that the BVH's leaves hold wall alone.
+  constexpr int kStrips = 32;
+  for (int i = 0; i < kStrips; ++i) {
+    const float y0 = -5.0f + 10.0f * float(i) / kStrips, y1 = -5.0f + 10.0f * float(i + 1) / kStrips;
+    g.add(makeTriangle({5, y0, -1}, {5, y1, -1}, {5, y1, top}));
+    g.add(makeTriangle({5, y0, -1}, {5, y1, top}, {5, y0, top}));
+  }
+  const ObjectId lastWall = 2 * kStrips - 1;
+  for (int k = 0; k < 8; ++k)
+    g.add(makeSphere(glm::vec3(k & 1 ? 10.0f : -10.0f, k & 2 ? 10.0f : -10.0f, k & 4 ? 10.0f : -10.0f), 0.1f));
+  std::vector<Ray> rays;
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<float> x(-5.0f, 1.0f), y(-4.0f, 4.0f);
+  for (int i = 0; i < 400; ++i) rays.push_back({{x(rng), y(rng), 3.0f * kDenorm}, {0.5f, 0.0f, -kDenorm}});
+  BruteForce oracle;
+  oracle.build(g);
+  for (const Ray& r : rays) {
+    Hit h;
+    REQUIRE(oracle.intersect(r, h));
+    CHECK(h.object <= lastWall);
+    CHECK(h.t == Approx(2.0f * (5.0f - r.origin.x)).epsilon(1e-5));
+  }
+  requireAgreement(g, rays);
+}
+
+TEST_CASE("Hard cases: rays leaving a floor from within its rounding never hit it", "[accel][numerics]") {
+  // Found by fuzz_edits: a ray three denormals above the floor z = 0, moving
+  // up, "hit" it at t = 3e-7 in the watertight test (the origin's height is
+  // lost next to coordinates of 5), outside the floor's box, so brute force
+  // and the BVH disagreed. Every such ray moves away from the plane; the
+  // kernel now refuses a t within its own rounding error.
+  SceneGeometry g;
+  const ObjectId floor = g.add(makeTriangle({-5, -5, 0}, {5, -5, 0}, {0, 5, 0}));
+  g.add(makeSphere({0, 0, 4}, 1.0f));
+  std::vector<Ray> leaving, arriving;
+  std::mt19937_64 rng(32);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f), up(0.02f, 1.0f), angle(0.0f, 6.2831853f);
+  const float heights[] = {0.0f, kDenorm, 3.0f * kDenorm, 1e-38f, 1e-20f, 1e-9f};
+  for (int i = 0; i < 1200; ++i) {
+    const float a = angle(rng);
+    const glm::vec3 d{std::cos(a), std::sin(a), up(rng)};
+    leaving.push_back({{u(rng), u(rng), heights[i % 6]}, d});
+    // And from 1e-3 above, moving down: hits at the closed-form distance.
+    arriving.push_back({{u(rng), u(rng), 1e-3f}, {d.x, d.y, -d.z}});
+  }
+  BruteForce oracle;
+  oracle.build(g);
+  for (const Ray& r : leaving) {
+    Hit h;
+    if (oracle.intersect(r, h)) CHECK(h.object != floor);
+  }
+  for (const Ray& r : arriving) {
+    Hit h;
+    REQUIRE(oracle.intersect(r, h));
+    CHECK(h.object == floor);
+    CHECK(h.t == Approx(1e-3f / -r.direction.z).epsilon(1e-3));
+  }
+  requireAgreement(g, leaving);
+  requireAgreement(g, arriving);
 }

@@ -298,18 +298,11 @@ TEST_CASE("Wide BVH: the test meshes agree with the binary BVH and brute force",
 TEST_CASE("Wide BVH: rays with zero, negative-zero and denormal components along box faces",
           "[accel][bvh][wide][numerics]") {
   const std::vector<Ray> rays = zeroComponentRays(20000, true);
-  // The binary tree decides every box exactly as the wide one, on the lattice
-  // through 0 too. There zeroComponentRays starts rays 20 denormals off the
-  // plane 0 with a denormal component towards it: both slab tests take such
-  // an axis as parallel (math/float_util.h, isNegligibleDirection) and miss
-  // the boxes on the plane, which the ray reaches at t = 20, where brute
-  // force does hit. That is the scalar test's own limit, kept as it is here;
-  // away from 0 no float sits that close to a plane, and brute force agrees.
-  const Mismatches m = compare(boxLattice(0), rays, 0);
-  INFO(m.examples);
-  CHECK(m.hits > rays.size() / 10);
-  CHECK(m.binary == 0);
-  CHECK(m.any == 0);
+  // On the lattice through 0, zeroComponentRays starts rays 20 denormals off
+  // the plane 0 with a denormal component towards it, which reach the boxes
+  // on the plane at t = 20: both slab tests keep a box within the ray's
+  // reach along such an axis (math/float_util.h, negligibleDirectionReach).
+  requireAgreement(boxLattice(0), rays, 1);
   requireAgreement(boxLattice(1), rays, 1);
 }
 

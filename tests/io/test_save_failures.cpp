@@ -12,10 +12,12 @@
 #include <chrono>
 #include <csignal>
 #include <random>
+#include <set>
 #include <thread>
 
 #include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 
 #include "child_process.h"
 #include "io/project_file.h"
@@ -137,7 +139,8 @@ TEST_CASE("save failures: kill -9 at 50 random moments of a large save leaves th
 
   std::mt19937 rng(13);
   std::uniform_int_distribution<long long> moment(0, std::chrono::duration_cast<std::chrono::microseconds>(saveTime).count() * 3 / 2);
-  int keptOld = 0, gotNew = 0, temporariesLeft = 0;
+  int keptOld = 0, gotNew = 0;
+  std::set<std::string> temporariesLeft;  // by killed saves, each seen once (a later save may remove it)
   for (int trial = 0; trial < 50; ++trial) {
     fs::copy_file(oldFile, file, fs::copy_options::overwrite_existing);
     const pid_t child = ::fork();
@@ -167,16 +170,49 @@ TEST_CASE("save failures: kill -9 at 50 random moments of a large save leaves th
     keptOld += isOld;
     gotNew += isNew;
     for (const std::string& stray : strayFiles(dir.path, "big.hgrid"))
-      if (stray.find(".tmp-") != std::string::npos) {  // a temporary the kill left: never the project
-        ++temporariesLeft;
-        fs::remove(dir.path / stray);
-      }
+      if (stray.find(".tmp-") != std::string::npos) temporariesLeft.insert(stray);  // never the project
   }
-  INFO("a save takes " << std::chrono::duration<double>(saveTime).count() << " s; " << keptOld << " kills kept the old file, " << gotNew << " found the new one, " << temporariesLeft
-               << " left a temporary");
+  INFO("a save takes " << std::chrono::duration<double>(saveTime).count() << " s; " << keptOld
+                       << " kills kept the old file, " << gotNew << " found the new one, " << temporariesLeft.size()
+                       << " left a temporary");
   CHECK(keptOld + gotNew == 50);
   CHECK(keptOld > 0);  // some kills came before the rename: the test saw a save cut short
   CHECK(gotNew > 0);
+  // The next save of the file removes what the killed ones left.
+  saveProject(newScene, file);
+  for (const std::string& stray : strayFiles(dir.path, "big.hgrid")) CHECK(stray.find(".tmp-") == std::string::npos);
+}
+
+TEST_CASE("save failures: a save removes the temporaries of killed saves of its file, and only those",
+          "[io][project][files][matrix]") {
+  OldProject old;
+  // A temporary as a killed save leaves it: named by a process that is gone.
+  const pid_t gone = ::fork();
+  REQUIRE(gone >= 0);
+  if (gone == 0) ::_exit(0);
+  REQUIRE(::waitpid(gone, nullptr, 0) == gone);
+  // And one of a process still running (a save in progress elsewhere).
+  const pid_t running = ::fork();
+  REQUIRE(running >= 0);
+  if (running == 0) {
+    ::pause();
+    ::_exit(0);
+  }
+  const auto temporary = [&](const std::string& project, pid_t pid) {
+    const std::string name = project + ".tmp-" + std::to_string(pid) + "-3";
+    test::writeText(old.dir.path / name, "half a project");
+    return name;
+  };
+  temporary("scene.hgrid", gone);
+  const std::set<std::string> kept{temporary("scene.hgrid", running), temporary("scene.hgrid", ::getpid()),
+                                   temporary("other.hgrid", gone), "scene.hgrid.tmp-notapid-1"};
+  test::writeText(old.dir.path / "scene.hgrid.tmp-notapid-1", "not ours");
+
+  saveProject(makeBuiltinScene("sphereflake:1"), old.file);
+  ::kill(running, SIGKILL);
+  ::waitpid(running, nullptr, 0);
+  const std::vector<std::string> left = strayFiles(old.dir.path, "scene.hgrid");
+  CHECK(std::set<std::string>(left.begin(), left.end()) == kept);
 }
 
 }  // namespace hgrid

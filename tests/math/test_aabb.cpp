@@ -29,11 +29,32 @@ TEST_CASE("Slab test: zero, negative zero and denormal direction components", "[
     REQUIRE(slabs(box, Ray{{-1, 0.5f, 0.0f}, {1, 0, dz}}, t0, t1));
     CHECK(t0 == 1.0f);
     CHECK(t1 >= 2.0f);
-    // Parallel to the face but outside the slab: never inside.
+    // Parallel to the face, or moving 1e-40 per unit t, outside the slab:
+    // it reaches no farther than 1e-40 FLT_MAX = 0.034 from it.
     CHECK_FALSE(slabs(box, Ray{{-1, 0.5f, -0.25f}, {1, 0, dz}}, t0, t1));
     // On the far face z = 1 as well.
     REQUIRE(slabs(box, Ray{{-1, 0.5f, 1.0f}, {1, 0, dz}}, t0, t1));
   }
+}
+
+TEST_CASE("Slab test: a denormal component reaches a face a few denormals away", "[math][aabb][numerics]") {
+  // Found by fuzz_edits: a box on the plane z = 0, two denormals thick, and a
+  // ray three denormals above it moving down two denormals per unit t. It
+  // enters the box at t = 1 and leaves it at t = 2 (through the bottom face
+  // and the side x = 1 at once); the planes' own t overflow float.
+  const float denorm = std::numeric_limits<float>::denorm_min();
+  const Aabb box{{-1.0f, -1.0f, -denorm}, {1.0f, 1.0f, denorm}};
+  const Ray down{{0.0f, 0.0f, 3.0f * denorm}, {0.5f, 0.0f, -2.0f * denorm}};
+  float t0, t1;
+  REQUIRE(slabs(box, down, t0, t1));
+  CHECK(t0 <= 1.0f);
+  CHECK(t1 >= 2.0f);
+  // Until t = 0.4 it stays above the box; at t = 1 it touches it.
+  CHECK_FALSE(intersectSlabs(box, TraceRay(down), 0.0f, 0.4f, t0, t1));
+  CHECK(intersectSlabs(box, TraceRay(down), 0.0f, 1.0f, t0, t1));
+  // Moving up, only the bound on t stops it: the reach is symmetric.
+  const Ray up{down.origin, -down.direction};
+  CHECK_FALSE(intersectSlabs(box, TraceRay(up), 0.0f, 0.4f, t0, t1));
 }
 
 TEST_CASE("Slab test: a ray along a box edge and through a corner touches it", "[math][aabb][numerics]") {
