@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include <glm/geometric.hpp>
@@ -23,9 +24,17 @@ struct Sphere {
   float radius = 1.0f;
 
   // Rounded outward: centre +- radius rounds to nearest, which far from the
-  // origin (ulp > radius) would give a box inside the sphere it bounds.
+  // origin (ulp > radius) would give a box inside the sphere it bounds. And
+  // gamma(3) radius wider: the kernel rounds the origin's offset from the
+  // centre, which can make a ray passing just outside the sphere tangent to
+  // it and hit, and a slab test along an axis the ray runs parallel to is
+  // exact, so the box must hold that hit (found by fuzz_edits: a ray two
+  // denormals below a sphere touching the plane y = 0, and hit, since
+  // -2.8e-45 - 7.8125 rounds to -7.8125). Along such an axis the offset is
+  // all the kernel rounds there, and 2.5 ulps of the radius cover it.
   Aabb bounds() const {
-    const glm::vec3 lo = center - glm::vec3(radius), hi = center + glm::vec3(radius);
+    const float reach = std::fmin(radius + gamma(3) * radius, std::numeric_limits<float>::max());
+    const glm::vec3 lo = center - glm::vec3(reach), hi = center + glm::vec3(reach);
     return {{nextFloatDown(lo.x), nextFloatDown(lo.y), nextFloatDown(lo.z)},
             {nextFloatUp(hi.x), nextFloatUp(hi.y), nextFloatUp(hi.z)}};
   }

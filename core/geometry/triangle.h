@@ -48,8 +48,14 @@ struct TriangleHit {
 // Pharr, Jakob and Humphreys, Physically Based Rendering (3rd ed., 3.9.6):
 // a conservative bound on the rounding error of the hit distance t = T / det
 // the watertight test computes, from the largest magnitudes of the sheared
-// x and y coordinates, of the scaled z coordinates and of the edge
-// functions. A computed t at or below it may belong to a point behind the
+// x and y coordinates, of the shear terms Sx z and Sy z (shearX, shearY:
+// |Sx| and |Sy| times the largest unscaled kz), of the kz coordinates
+// scaled by 1 / d[kz] (maxZ, in units of t) and of the edge functions. pbrt
+// bounds the shear terms by the scaled z, which holds for the unit
+// directions it traces; for others it does not scale: a direction of
+// length 1e-5 (a ray in the space of a mesh instance scaled by 1e5) made
+// that bound 1e5 times too large and refused hits at t = 1e4, and one of
+// length 1e38 (a ray from 1e38 away) refused every hit. A computed t at or below it may belong to a point behind the
 // origin: a ray started within rounding of the triangle's plane (a few
 // denormals above a floor at z = 0, next to vertices of magnitude 5) and
 // moving away from it comes out hitting at t = 3e-7. pbrt's product
@@ -58,9 +64,10 @@ struct TriangleHit {
 // |det| = |U| + |V| + |W| for a hit.
 // The lane kernels (triangle_lanes.h) compute it with the same operations
 // in the same order.
-inline float triangleDistanceError(float maxX, float maxY, float maxZ, float maxE, float absInvDet) {
-  const float deltaX = gamma(5) * (maxX + maxZ);
-  const float deltaY = gamma(5) * (maxY + maxZ);
+inline float triangleDistanceError(float maxX, float maxY, float shearX, float shearY, float maxZ, float maxE,
+                                   float absInvDet) {
+  const float deltaX = gamma(5) * (maxX + shearX);
+  const float deltaY = gamma(5) * (maxY + shearY);
   const float deltaE = 2.0f * ((gamma(2) * maxX * maxY + deltaY * maxX) + deltaX * maxY);
   return 3.0f * (maxE * absInvDet * (2.0f * gamma(3) * maxZ) + deltaE * absInvDet * maxZ);
 }
@@ -121,8 +128,10 @@ inline bool intersectTriangle(const glm::vec3& p0, const glm::vec3& p1, const gl
   // The scaled comparison can pass by rounding while the quotient falls just
   // outside; keep the interval exact.
   if (!(hit.t > tMin && hit.t < tMax)) return false;
-  const float error = triangleDistanceError(maxMagnitude(ax, bx, cx), maxMagnitude(ay, by, cy),
-                                            maxMagnitude(az, bz, cz), maxMagnitude(U, V, W), std::fabs(invDet));
+  const float maxKz = maxMagnitude(a[s.kz], b[s.kz], c[s.kz]);
+  const float error = triangleDistanceError(maxMagnitude(ax, bx, cx), maxMagnitude(ay, by, cy), std::fabs(s.sx) * maxKz,
+                                            std::fabs(s.sy) * maxKz, maxMagnitude(az, bz, cz), maxMagnitude(U, V, W),
+                                            std::fabs(invDet));
   return !(hit.t <= error);
 }
 

@@ -119,17 +119,20 @@ template <class L>
 // hit. Asked only once some lane is ok: most tests miss before this.
 template <class L>
 [[gnu::always_inline]] inline int triangleLanesClearOfError(const TriangleLaneEdges<L>& e,
-                                                           const TriangleLaneShear<L>& s, typename L::F sz,
+                                                           const TriangleLaneShear<L>& s, typename L::F sx,
+                                                           typename L::F sy, typename L::F sz,
                                                            const TriangleLaneDistance<L>& d) {
   using F = typename L::F;
   const F maxX = maxMagnitudeLanes<L>(s.ax, s.bx, s.cx);
   const F maxY = maxMagnitudeLanes<L>(s.ay, s.by, s.cy);
+  const F maxKz = maxMagnitudeLanes<L>(s.aKz, s.bKz, s.cKz);
+  const F shearX = L::mul(L::abs(sx), maxKz), shearY = L::mul(L::abs(sy), maxKz);
   const F maxZ = maxMagnitudeLanes<L>(L::mul(sz, s.aKz), L::mul(sz, s.bKz), L::mul(sz, s.cKz));
   const F maxE = maxMagnitudeLanes<L>(e.U, e.V, e.W);
   const F absInvDet = L::abs(d.invDet);
   // triangleDistanceError, operation for operation.
-  const F deltaX = L::mul(L::set1(gamma(5)), L::add(maxX, maxZ));
-  const F deltaY = L::mul(L::set1(gamma(5)), L::add(maxY, maxZ));
+  const F deltaX = L::mul(L::set1(gamma(5)), L::add(maxX, shearX));
+  const F deltaY = L::mul(L::set1(gamma(5)), L::add(maxY, shearY));
   const F deltaE = L::mul(L::set1(2.0f), L::add(L::add(L::mul(L::mul(L::set1(gamma(2)), maxX), maxY),
                                                        L::mul(deltaY, maxX)),
                                                 L::mul(deltaX, maxY)));
@@ -162,7 +165,7 @@ template <class L>
   const TriangleLaneDistance<L> d = triangleLaneDistance<L>(e, s, r.sz, L::set1(tMin), L::set1(tMax));
   out.hit = L::bits(d.ok) & lanes & ~out.fallback;
   if (out.hit == 0) return;
-  out.hit &= triangleLanesClearOfError<L>(e, s, r.sz, d);
+  out.hit &= triangleLanesClearOfError<L>(e, s, r.sx, r.sy, r.sz, d);
   if (out.hit == 0) return;
   L::store(out.t, d.t);
   L::store(out.u, L::mul(e.V, d.invDet));

@@ -140,7 +140,7 @@ inline void intersectTriangleRayGroup(const TrianglePacketRays& rays, int first,
   const TriangleLaneDistance<L> d = triangleLaneDistance<L>(e, s, sz, L::load(tMin + first), L::load(tMax + first));
   out.hit = L::bits(d.ok) & lanes & ~out.fallback;
   if (out.hit == 0) return;
-  out.hit &= triangleLanesClearOfError<L>(e, s, sz, d);
+  out.hit &= triangleLanesClearOfError<L>(e, s, sx, sy, sz, d);
   if (out.hit == 0) return;
   L::store(out.t, d.t);
   L::store(out.u, L::mul(e.V, d.invDet));

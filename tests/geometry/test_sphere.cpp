@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include <glm/geometric.hpp>
@@ -147,4 +148,46 @@ TEST_CASE("Sphere: inputs whose squares leave the float range are decided in dou
     CHECK(hits > compared / 4);
     CHECK(hits < compared * 3 / 4);
   }
+}
+
+TEST_CASE("Sphere: every hit of a ray parallel to an axis lies within the sphere's bounds",
+          "[geometry][sphere][numerics]") {
+  // A box test along an axis the ray runs parallel to is exact, so the box
+  // must hold every hit the kernel reports, those it rounds into a tangent
+  // too. Found by fuzz_edits: a sphere of radius 7.8125 touching the plane
+  // y = 0 and a ray along x two denormals below it, which hit.
+  const float denorm = std::numeric_limits<float>::denorm_min();
+  const Sphere fuzzed = makeSphere(glm::vec3(7.8125f), 7.8125f);
+  float t;
+  const Ray below{{-6.8451438f, -2.0f * denorm, 7.8125f}, {1, 0, 0}};
+  if (intersectSphere(fuzzed, below, 0.0f, kInfinity, t)) CHECK(fuzzed.bounds().lo.y <= below.origin.y);
+
+  std::mt19937 rng(43);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  int hits = 0, rays = 0;
+  for (int i = 0; i < 300; ++i) {
+    const float scale = std::pow(10.0f, 3.0f * u(rng));
+    const Sphere s = makeSphere(scale * glm::vec3(u(rng), u(rng), u(rng)), scale * (0.01f + std::fabs(u(rng))));
+    const Aabb box = s.bounds();
+    for (int a = 0; a < 3; ++a) {
+      const int side = (a + 1) % 3;
+      for (int step = -40; step <= 40; ++step) {
+        // Along axis a, grazing the sphere's extreme on `side` by `step` ulps.
+        glm::vec3 o = s.center;
+        o[a] -= 2.0f * s.radius;
+        float y = s.center[side] - s.radius;
+        for (int k = 0; k < std::abs(step); ++k) y = step < 0 ? nextFloatDown(y) : nextFloatUp(y);
+        o[side] = y;
+        glm::vec3 d(0.0f);
+        d[a] = 1.0f;
+        ++rays;
+        if (!intersectSphere(s, Ray{o, d}, 0.0f, kInfinity, t)) continue;
+        ++hits;
+        INFO("sphere " << i << " axis " << a << " step " << step);
+        CHECK(box.lo[side] <= o[side]);
+      }
+    }
+  }
+  // Half the steps graze from inside: the rays do reach the silhouette.
+  CHECK(hits > rays / 3);
 }

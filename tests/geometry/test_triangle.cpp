@@ -29,6 +29,39 @@ TEST_CASE("Triangle: hit distance and barycentrics against the closed form", "[g
   CHECK_FALSE(hitTri(tri, Ray{{0.75f, 0.75f, 0}, {0, 0, 1}}, h));
 }
 
+TEST_CASE("Triangle: hits do not depend on the direction's length, refused within rounding or not",
+          "[geometry][triangle][numerics]") {
+  // The bound on t's rounding error under which a hit is refused is in units
+  // of t: a direction s times longer halves nothing but t, by s. Found by
+  // fuzz_edits: in the space of a mesh instance scaled by 1e5 a ray's
+  // direction is 1e-5 long, and a bound taken from the scaled coordinates
+  // refused its hits at t = 1e4. Each ray towards the interior from 0.1 to
+  // 3 away, with a unit direction, must hit at s times less t when its
+  // direction is s times longer, for s from 1e-7 to 1e7 (and 1e30: the
+  // shear's share of the bound is that of the shear factors, not of the
+  // scaled distance, which would refuse every hit from far away).
+  const Triangle tri = makeTriangle({-1.0f, -1.0f, 0.3f}, {1.5f, -0.8f, -0.2f}, {0.1f, 1.2f, 0.1f});
+  std::mt19937 rng(41);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f), distance(0.1f, 3.0f);
+  int checked = 0;
+  for (int i = 0; i < 500; ++i) {
+    const float b1 = 0.1f + 0.8f * u(rng), b2 = (0.9f - b1) * u(rng);
+    const glm::vec3 target = tri.v0 + b1 * (tri.v1 - tri.v0) + b2 * (tri.v2 - tri.v0);
+    const glm::vec3 d = glm::normalize(glm::vec3(u(rng) - 0.5f, u(rng) - 0.5f, u(rng) - 0.5f) + glm::vec3(0, 0, 0.7f));
+    const glm::vec3 origin = target - distance(rng) * d;
+    TriangleHit unit;
+    REQUIRE(hitTri(tri, Ray{origin, d}, unit));
+    for (float s : {1e-7f, 1e-5f, 1e-3f, 1e3f, 1e5f, 1e7f, 1e30f}) {
+      INFO("ray " << i << ", direction " << s << " long");
+      TriangleHit scaled;
+      REQUIRE(hitTri(tri, Ray{origin, s * d}, scaled));
+      CHECK(scaled.t * s == Approx(unit.t).epsilon(1e-5));
+      ++checked;
+    }
+  }
+  CHECK(checked == 3500);
+}
+
 TEST_CASE("Triangle: degenerate triangles are never hit", "[geometry][triangle][numerics]") {
   TriangleHit h;
   CHECK_FALSE(hitTri(makeTriangle({0, 0, 1}, {1, 0, 1}, {2, 0, 1}), Ray{{1, 0, 0}, {0, 0, 1}}, h));  // collinear
