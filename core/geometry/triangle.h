@@ -50,20 +50,21 @@ struct TriangleHit {
 // the watertight test computes, from the largest magnitudes of the sheared
 // x and y coordinates, of the shear terms Sx z and Sy z (shearX, shearY:
 // |Sx| and |Sy| times the largest unscaled kz), of the kz coordinates
-// scaled by 1 / d[kz] (maxZ, in units of t) and of the edge functions. pbrt
-// bounds the shear terms by the scaled z, which holds for the unit
-// directions it traces; for others it does not scale: a direction of
-// length 1e-5 (a ray in the space of a mesh instance scaled by 1e5) made
-// that bound 1e5 times too large and refused hits at t = 1e4, and one of
-// length 1e38 (a ray from 1e38 away) refused every hit. A computed t at or below it may belong to a point behind the
-// origin: a ray started within rounding of the triangle's plane (a few
-// denormals above a floor at z = 0, next to vertices of magnitude 5) and
-// moving away from it comes out hitting at t = 3e-7. pbrt's product
-// 3 (2 gamma(3) maxE maxZ + deltaE maxZ) |1/det| is regrouped so that no
-// factor overflows before 1/det scales it down: maxE |1/det| <= 1, since
-// |det| = |U| + |V| + |W| for a hit.
-// The lane kernels (triangle_lanes.h) compute it with the same operations
-// in the same order.
+// scaled by 1 / d[kz] (maxZ, in units of t) and of the edge functions. A
+// computed t at or below it may belong to a point behind the origin: a ray
+// started within rounding of the triangle's plane (a few denormals above a
+// floor at z = 0, next to vertices of magnitude 5) and moving away from it
+// comes out hitting at t = 3e-7.
+//
+// Two changes to pbrt's form. It bounds the shear terms by the scaled z,
+// which holds for the unit directions it traces but not for others: a
+// direction of length 1e-5 (a ray in the space of a mesh instance scaled by
+// 1e5) made the bound 1e5 times too large and refused hits at t = 1e4, and
+// one of length 1e38 (a ray from 1e38 away) refused every hit. And its
+// product 3 (2 gamma(3) maxE maxZ + deltaE maxZ) |1/det| is regrouped so
+// that no factor overflows before 1/det scales it down: maxE |1/det| <= 1,
+// since |det| = |U| + |V| + |W| for a hit. The lane kernels
+// (triangle_lanes.h) compute it with the same operations in the same order.
 inline float triangleDistanceError(float maxX, float maxY, float shearX, float shearY, float maxZ, float maxE,
                                    float absInvDet) {
   const float deltaX = gamma(5) * (maxX + shearX);
