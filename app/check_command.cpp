@@ -12,9 +12,9 @@
 #include <tbb/global_control.h>
 
 #include "accel/accelerator.h"
-#include "accel/hit_check.h"
-#include "accel/random_edits.h"
-#include "accel/ray_families.h"
+#include "check/hit_check.h"
+#include "check/random_edits.h"
+#include "check/ray_families.h"
 #include "base/check.h"
 #include "cli_args.h"
 #include "geometry/input_check.h"

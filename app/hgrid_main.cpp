@@ -1,4 +1,4 @@
-// hgrid: the command line of HGrid Studio (DESIGN.md, "Command-line
+// hgrid: the command line of HGrid Studio (design.md, "Command-line
 // contract"). It dispatches to one subcommand per file (check, info, render,
 // bench) and is the one place where errors
 // become messages and exit codes: InputError (bad arguments or input) is
@@ -14,7 +14,7 @@
 #include "check_command.h"
 #include "cli_args.h"
 #include "info_command.h"
-#include "accel/simd_path.h"
+#include "accel/kernels/simd_path.h"
 #include "render_command.h"
 #include "base/memory_policy.h"
 

@@ -1,4 +1,4 @@
-// `hgrid info SCENE [--accel A] [--json]` (DESIGN.md, "Command-line
+// `hgrid info SCENE [--accel A] [--json]` (design.md, "Command-line
 // contract"): what a scene holds and how a structure indexes it: object and
 // triangle counts (unique meshes and as instanced), world bounds, the grid
 // levels with their occupancy (AccelStats::levels), memory, and the

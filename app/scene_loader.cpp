@@ -86,7 +86,7 @@ EditableScene loadSceneForEditing(std::string_view spec) {
 
 std::string describeContents(const SceneGeometry& geometry) {
   std::size_t spheres = 0, triangles = 0, meshes = 0;
-  for (ObjectId id : geometry.liveIds()) {
+  for (GeometryId id : geometry.liveIds()) {
     switch (geometry.kind(id)) {
       case ShapeKind::Sphere: ++spheres; break;
       case ShapeKind::Triangle: ++triangles; break;

@@ -1,5 +1,5 @@
 // Turns a SCENE argument of the command line into a full scene model
-// (DESIGN.md, "Command-line contract"): `builtin:NAME[:ARG]` (see
+// (design.md, "Command-line contract"): `builtin:NAME[:ARG]` (see
 // scene/builtin_scenes.h), a `.hgrid` project (io/project_file.h), or a mesh
 // file Assimp reads. A mesh file becomes one triangle object per triangle by
 // default, so the grids are exercised on tens of thousands of objects; with

@@ -1,5 +1,8 @@
 # hgrid_core: the engine, C++20 and no Qt. Layers point one way:
-# base <- math <- geometry <- accel <- scene <- io.
+# base <- math <- geometry <- accel <- scene <- render <- io, check.
+# accel/ holds the structures' interface, accel/grid/, accel/bvh/,
+# accel/embree/ and accel/kernels/ the families; check/ is the oracle
+# harness of `hgrid check`, the benchmarks and the structure comparison.
 add_library(hgrid_core STATIC
   base/check.cpp
   base/memory_policy.cpp
@@ -8,35 +11,32 @@ add_library(hgrid_core STATIC
   geometry/triangle.cpp
   geometry/mesh_asset.cpp
   geometry/input_check.cpp
-  accel/bvh_tree.cpp
-  accel/wide_bvh.cpp
+  accel/bvh/bvh_tree.cpp
+  accel/bvh/wide_bvh.cpp
   accel/scene_geometry.cpp
-  accel/simd_path.cpp
-  accel/hot_batch.cpp
-  accel/hot_batch_avx2.cpp
-  accel/hot_batch_avx512.cpp
-  accel/mesh_blas.cpp
-  accel/mesh_blas_packet.cpp
+  accel/kernels/simd_path.cpp
+  accel/kernels/hot_batch.cpp
+  accel/kernels/hot_batch_avx2.cpp
+  accel/kernels/hot_batch_avx512.cpp
+  accel/bvh/mesh_blas.cpp
+  accel/bvh/mesh_blas_packet.cpp
   accel/accelerator.cpp
   accel/brute_force.cpp
-  accel/hit_check.cpp
-  accel/ray_families.cpp
-  accel/random_edits.cpp
-  accel/grid_lattice.cpp
-  accel/grid_homing.cpp
-  accel/grid_cost_model.cpp
-  accel/cell_lists.cpp
-  accel/cell_occupancy.cpp
-  accel/grid_overlay.cpp
-  accel/wrapped_grid.cpp
-  accel/wrapped_grid_packets.cpp
-  accel/wrapped_grid_lone.cpp
-  accel/static_grid.cpp
-  accel/interactive_grid.cpp
-  accel/hierarchical_grid.cpp
-  accel/bvh.cpp
-  accel/embree_accel.cpp
-  accel/trace_isa.cpp
+  accel/grid/grid_lattice.cpp
+  accel/grid/grid_homing.cpp
+  accel/grid/grid_cost_model.cpp
+  accel/grid/cell_lists.cpp
+  accel/grid/cell_occupancy.cpp
+  accel/grid/grid_overlay.cpp
+  accel/grid/wrapped_grid.cpp
+  accel/grid/wrapped_grid_packets.cpp
+  accel/grid/wrapped_grid_lone.cpp
+  accel/grid/static_grid.cpp
+  accel/grid/interactive_grid.cpp
+  accel/grid/hierarchical_grid.cpp
+  accel/bvh/bvh.cpp
+  accel/embree/embree_accel.cpp
+  accel/embree/trace_isa.cpp
   scene/builtin_scenes.cpp
   scene/scene.cpp
   scene/mesh_placeholder.cpp
@@ -46,8 +46,6 @@ add_library(hgrid_core STATIC
   render/film.cpp
   render/tracer.cpp
   render/tile_wavefront.cpp
-  render/ray_batch.cpp
-  render/structure_comparison.cpp
   render/progressive_renderer.cpp
   render/session_edit.cpp
   render/session_world.cpp
@@ -61,6 +59,11 @@ add_library(hgrid_core STATIC
   io/atomic_file.cpp
   io/image_io.cpp
   io/mesh_checks.cpp
+  check/hit_check.cpp
+  check/ray_families.cpp
+  check/random_edits.cpp
+  check/ray_batch.cpp
+  check/structure_comparison.cpp
 )
 # -ffp-contract=off, which the packet and batch kernels need to equal the
 # scalar ones bit for bit, is set for every target in the top CMakeLists.txt.
@@ -69,8 +72,8 @@ add_library(hgrid_core STATIC
 # which also compiles the library code they include for it, so such a build
 # runs only on a CPU with AVX-512F (as the fuzzing machine has).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-  set_source_files_properties(accel/hot_batch_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-Wno-unknown-pragmas")
-  set_source_files_properties(accel/hot_batch_avx512.cpp PROPERTIES COMPILE_OPTIONS
+  set_source_files_properties(accel/kernels/hot_batch_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-Wno-unknown-pragmas")
+  set_source_files_properties(accel/kernels/hot_batch_avx512.cpp PROPERTIES COMPILE_OPTIONS
     "-mavx512f;-Wno-unknown-pragmas;-Wno-unknown-warning-option")
 endif()
 # OpenMesh (mesh checks and normals) is used by core alone.

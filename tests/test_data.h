@@ -1,4 +1,4 @@
-// Where the tests find the real meshes of ../shared/data (DESIGN.md, "Real
+// Where the tests find the real meshes of ../shared/data (design.md, "Real
 // data"): the environment variable HGRID_DATA_DIR, else the directory CMake
 // bakes in as HGRID_DEFAULT_DATA_DIR. A fresh clone without the data still
 // passes: HGRID_REQUIRE_DATA_DIR skips the test case with a visible warning.

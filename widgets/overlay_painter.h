@@ -1,4 +1,4 @@
-// The viewport's overlays of the grid (DESIGN.md, "What the user does"):
+// The viewport's overlays of the grid (design.md, "What the user does"):
 // the physical bounding box solid and the logical one dashed, the occupied
 // voxels of each hierarchical-grid level in its own colour (all levels or
 // one), and the cells that hold the selected object. They come from the

@@ -31,7 +31,7 @@ constexpr double kScalePixels = 150.0;    // mouse pixels per factor e of a scal
 std::optional<float> hitDistance(const Scene& scene, const SceneObject& object, const Ray& ray) {
   try {
     SceneGeometry geometry;
-    const ObjectId id = geometry.add(shapeOf(scene, object));
+    const GeometryId id = geometry.add(shapeOf(scene, object));
     const TraceRay traceRay(ray);
     Hit hit;
     if (geometry.intersect(id, traceRay, ray.tMin, ray.tMax, hit, nullptr)) return hit.t;

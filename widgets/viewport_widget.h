@@ -1,7 +1,7 @@
 // The studio's central widget: paints the latest Frame of the render session
 // scaled to the widget, with the grid overlays, the selection's bounds and
 // the translate gizmo on top, and turns the mouse and keys into intents
-// (DESIGN.md, "Data flow"): a camera move, a selection, transforms of the
+// (design.md, "Data flow"): a camera move, a selection, transforms of the
 // selection, a delete. It never touches the session or the document: it
 // reads the document's scene and emits signals the main window routes.
 //

@@ -4,7 +4,7 @@
 #include <iomanip>
 #include <iostream>
 
-#include "accel/trace_isa.h"
+#include "accel/embree/trace_isa.h"
 #include "bench/bench_suites.h"
 #include "cli_args.h"
 

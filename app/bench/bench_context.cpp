@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cstdlib>
 
-#include "accel/embree_accel.h"
-#include "render/ray_batch.h"
+#include "accel/embree/embree_accel.h"
+#include "check/ray_batch.h"
 #include "scene_loader.h"
 
 namespace hgrid::bench {
@@ -59,9 +59,9 @@ std::string headlineName(std::string label) {
   return label;
 }
 
-ObjectId largestObject(const SceneGeometry& geometry) {
-  const std::vector<ObjectId> ids = geometry.liveIds();
-  return *std::max_element(ids.begin(), ids.end(), [&](ObjectId a, ObjectId b) {
+GeometryId largestObject(const SceneGeometry& geometry) {
+  const std::vector<GeometryId> ids = geometry.liveIds();
+  return *std::max_element(ids.begin(), ids.end(), [&](GeometryId a, GeometryId b) {
     return geometry.bounds(a).diagonal() < geometry.bounds(b).diagonal();
   });
 }

@@ -81,7 +81,7 @@ std::string headlineName(std::string label);
 
 // The object with the largest bounding box (by diagonal): the ground plane
 // of builtin:triangles.
-ObjectId largestObject(const SceneGeometry& geometry);
+GeometryId largestObject(const SceneGeometry& geometry);
 
 // total / count, or 0 when there are no items, for rows.
 inline double perItem(double total, double count) { return count > 0 ? total / count : 0.0; }

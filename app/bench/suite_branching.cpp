@@ -33,7 +33,7 @@ double diagonal(const Aabb& box) { return glm::length(box.hi - box.lo); }
 struct MoveJob {
   SceneGeometry geometry;
   std::unique_ptr<Accelerator> accel;
-  const std::vector<ObjectId>* ids = nullptr;
+  const std::vector<GeometryId>* ids = nullptr;
   const std::vector<Shape>* home = nullptr;
   const std::vector<Shape>* away = nullptr;
   std::size_t runs = 0;
@@ -51,14 +51,14 @@ struct MoveJob {
 // The objects to move: the `count` with the smallest bounding diagonal, or the
 // single largest; their shapes where they are and moved by `offset`.
 struct MoveSet {
-  std::vector<ObjectId> ids;
+  std::vector<GeometryId> ids;
   std::vector<Shape> home, away;
 };
 
 MoveSet moveSet(const LoadedScene& scene, bool large, std::size_t count, const glm::vec3& offset) {
   const SceneGeometry& geometry = scene.geometry();
-  std::vector<ObjectId> ids = geometry.liveIds();
-  std::sort(ids.begin(), ids.end(), [&](ObjectId a, ObjectId b) {
+  std::vector<GeometryId> ids = geometry.liveIds();
+  std::sort(ids.begin(), ids.end(), [&](GeometryId a, GeometryId b) {
     return diagonal(geometry.bounds(a)) < diagonal(geometry.bounds(b));
   });
   if (large)
@@ -66,7 +66,7 @@ MoveSet moveSet(const LoadedScene& scene, bool large, std::size_t count, const g
   else
     ids.resize(std::min(count, ids.size()));
   MoveSet set;
-  for (ObjectId id : ids) {
+  for (GeometryId id : ids) {
     SceneObject object = scene.scene.objects[scene.view->objectIndex[id]];
     set.ids.push_back(id);
     set.home.push_back(shapeOf(scene.scene, object));

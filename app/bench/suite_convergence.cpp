@@ -25,10 +25,10 @@
 #include <optional>
 #include <sstream>
 
-#include "accel/hit_check.h"
-#include "accel/ray_families.h"
+#include "check/hit_check.h"
+#include "check/ray_families.h"
 #include "bench/bench_suites.h"
-#include "render/ray_batch.h"
+#include "check/ray_batch.h"
 
 namespace hgrid::bench {
 

@@ -20,10 +20,10 @@
 #include <cmath>
 #include <random>
 
-#include "accel/random_edits.h"
-#include "accel/ray_families.h"
+#include "check/random_edits.h"
+#include "check/ray_families.h"
 #include "bench/bench_suites.h"
-#include "render/ray_batch.h"
+#include "check/ray_batch.h"
 
 namespace hgrid::bench {
 
@@ -41,7 +41,7 @@ struct Structure {
 };
 
 struct Move {
-  ObjectId id;
+  GeometryId id;
   Shape shape;
 };
 
@@ -76,8 +76,8 @@ SceneGeometry makeScene(std::uint64_t seed) {
 // displaced by a random offset.
 std::vector<std::vector<Move>> makeMoves(const SceneGeometry& original, std::size_t k, int frames,
                                          std::uint64_t seed) {
-  std::vector<ObjectId> movable;
-  for (ObjectId id = 2; id < original.idCapacity(); ++id) movable.push_back(id);
+  std::vector<GeometryId> movable;
+  for (GeometryId id = 2; id < original.idCapacity(); ++id) movable.push_back(id);
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<float> offset(-kMaxOffset, kMaxOffset);
   std::vector<std::vector<Move>> moves(static_cast<std::size_t>(frames));

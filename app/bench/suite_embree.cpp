@@ -17,9 +17,9 @@
 #include <string>
 #include <utility>
 
-#include "accel/embree_accel.h"
+#include "accel/embree/embree_accel.h"
 #include "bench/bench_suites.h"
-#include "render/ray_batch.h"
+#include "check/ray_batch.h"
 
 namespace hgrid::bench {
 

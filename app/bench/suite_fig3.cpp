@@ -8,7 +8,7 @@
 #include <cmath>
 #include <limits>
 
-#include "accel/ray_families.h"
+#include "check/ray_families.h"
 #include "bench/bench_suites.h"
 
 namespace hgrid::bench {

@@ -19,14 +19,14 @@ namespace {
 struct Mover {
   const MotionPath* path;
   std::size_t objectIndex;
-  ObjectId geometryId;
+  GeometryId geometryId;
 };
 
 std::vector<Mover> movers(const LoadedScene& scene) {
   std::vector<Mover> out;
   const std::vector<std::uint32_t>& index = scene.view->objectIndex;
   for (const MotionPath& path : scene.scene.motions)
-    for (ObjectId id = 0; id < index.size(); ++id)
+    for (GeometryId id = 0; id < index.size(); ++id)
       if (scene.scene.objects[index[id]].id == path.object) out.push_back({&path, index[id], id});
   return out;
 }

@@ -22,8 +22,8 @@
 #include <cmath>
 #include <string>
 
-#include "accel/random_edits.h"
-#include "accel/wrapped_grid.h"
+#include "check/random_edits.h"
+#include "accel/grid/wrapped_grid.h"
 #include "bench/bench_suites.h"
 
 namespace hgrid::bench {
@@ -32,15 +32,15 @@ namespace {
 
 struct MovedObject {
   std::string name;  // "plane" or "triangle"
-  ObjectId id = kInvalidObject;
+  GeometryId id = kInvalidGeometry;
   Shape base, moved;
 };
 
 // The ground plane (the largest object) and one of the small triangles.
 std::vector<MovedObject> movedObjects(const SceneGeometry& geometry) {
-  const std::vector<ObjectId> ids = geometry.liveIds();
-  const ObjectId plane = largestObject(geometry);
-  const ObjectId triangle = plane == ids.front() ? ids[1] : ids.front();
+  const std::vector<GeometryId> ids = geometry.liveIds();
+  const GeometryId plane = largestObject(geometry);
+  const GeometryId triangle = plane == ids.front() ? ids[1] : ids.front();
   // A hundredth of a scene unit up: both stay inside the physical box.
   const glm::vec3 offset(0.0f, 0.0f, 0.01f);
   std::vector<MovedObject> objects;

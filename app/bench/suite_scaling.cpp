@@ -75,9 +75,9 @@ std::string headlineKey(const Variant& v, std::size_t largest, const std::string
   return headlineName(v.label) + what + (n == largest ? "" : "_n" + std::to_string(n));
 }
 
-std::vector<ObjectId> addObjects(SceneGeometry& geometry, std::mt19937_64& rng, std::size_t count, float sizeLo,
+std::vector<GeometryId> addObjects(SceneGeometry& geometry, std::mt19937_64& rng, std::size_t count, float sizeLo,
                                  float sizeHi) {
-  std::vector<ObjectId> ids;
+  std::vector<GeometryId> ids;
   ids.reserve(count);
   for (std::size_t i = 0; i < count; ++i) ids.push_back(geometry.add(randomShape(rng, logUniform(rng, sizeLo, sizeHi))));
   return ids;
@@ -89,15 +89,15 @@ struct PhaseTimes {
 };
 
 // `rounds` rounds of: insert the probes, commit; remove them, commit.
-void insertRemoveRounds(Accelerator& accel, const std::vector<ObjectId>& probes, int rounds, PhaseTimes* times) {
+void insertRemoveRounds(Accelerator& accel, const std::vector<GeometryId>& probes, int rounds, PhaseTimes* times) {
   double insertSeconds = 0.0, removeSeconds = 0.0;
   for (int r = 0; r < rounds; ++r) {
     auto start = std::chrono::steady_clock::now();
-    for (ObjectId id : probes) accel.insert(id);
+    for (GeometryId id : probes) accel.insert(id);
     accel.commit();
     insertSeconds += secondsSince(start);
     start = std::chrono::steady_clock::now();
-    for (ObjectId id : probes) accel.remove(id);
+    for (GeometryId id : probes) accel.remove(id);
     accel.commit();
     removeSeconds += secondsSince(start);
   }
@@ -108,14 +108,14 @@ void insertRemoveRounds(Accelerator& accel, const std::vector<ObjectId>& probes,
 }
 
 // Mean cells written per probe insert (grids; 0 for the others), untimed.
-double meanCellsWritten(Accelerator& accel, const std::vector<ObjectId>& probes) {
+double meanCellsWritten(Accelerator& accel, const std::vector<GeometryId>& probes) {
   double cells = 0.0;
-  for (ObjectId id : probes) {
+  for (GeometryId id : probes) {
     accel.insert(id);
     cells += double(accel.lastInsertCellCount());
   }
   accel.commit();
-  for (ObjectId id : probes) accel.remove(id);
+  for (GeometryId id : probes) accel.remove(id);
   accel.commit();
   return cells / double(probes.size());
 }
@@ -129,7 +129,7 @@ struct OpResult {
 
 // Insert/remove cost of the probes in every structure, interleaved.
 std::vector<OpResult> timeInsertRemove(const std::vector<std::unique_ptr<Accelerator>>& accels,
-                                       const std::vector<ObjectId>& probes, double target, RepeatPolicy policy) {
+                                       const std::vector<GeometryId>& probes, double target, RepeatPolicy policy) {
   std::vector<OpResult> results(accels.size());
   std::vector<PhaseTimes> times(accels.size());
   std::vector<std::function<void()>> jobs;
@@ -208,7 +208,7 @@ void sweepN(const BenchContext& context, BenchReport& report) {
     }
     // The probes join the geometry after the builds, so no structure holds them yet.
     const std::size_t batch = std::clamp<std::size_t>(n / 10, 10, 1000);
-    const std::vector<ObjectId> probes = addObjects(geometry, rng, batch, 1e-3f, 1e-2f);
+    const std::vector<GeometryId> probes = addObjects(geometry, rng, batch, 1e-3f, 1e-2f);
     // Fewer repeats for the large scenes, where a BVH or Embree round is a
     // rebuild of 10^5 or 10^6 objects; the calibration has warmed all up.
     RepeatPolicy policy = context.repeats();
@@ -262,7 +262,7 @@ void sweepSize(const BenchContext& context, BenchReport& report) {
   std::vector<std::vector<double>> insertUs(vs.size());
   for (int bin = 0; bin < kBins; ++bin) {
     const float lo = std::pow(10.0f, -4.0f + 0.5f * float(bin)), hi = std::pow(10.0f, -4.0f + 0.5f * float(bin + 1));
-    const std::vector<ObjectId> probes = addObjects(geometry, rng, kBatch, lo, hi);
+    const std::vector<GeometryId> probes = addObjects(geometry, rng, kBatch, lo, hi);
     const std::vector<OpResult> results = timeInsertRemove(accels, probes, target, context.repeats());
     for (std::size_t a = 0; a < vs.size(); ++a) {
       insertUs[a].push_back(results[a].insertUs);
@@ -283,7 +283,7 @@ void sweepSize(const BenchContext& context, BenchReport& report) {
     context.log << "  size " << lo << " .. " << hi << ": hgrid insert " << results[1].insertUs << " us, igrid "
                 << results[0].insertUs << " us\n";
     // Out of the geometry again, so the next bin's population is the same.
-    for (ObjectId id : probes) geometry.remove(id);
+    for (GeometryId id : probes) geometry.remove(id);
   }
   for (std::size_t a = 0; a < 2; ++a)
     report.setHeadline(vs[a].label + "_insert_largest_over_smallest_size", insertUs[a].back() / insertUs[a].front());

@@ -24,7 +24,7 @@
 #include <cmath>
 #include <string>
 
-#include "accel/random_edits.h"
+#include "check/random_edits.h"
 #include "bench/bench_suites.h"
 
 namespace hgrid::bench {
@@ -32,14 +32,14 @@ namespace hgrid::bench {
 namespace {
 
 struct MovingSet {
-  std::vector<ObjectId> ids;
+  std::vector<GeometryId> ids;
   std::vector<Shape> base, moved;  // by position in ids
 };
 
-MovingSet movingSet(const SceneGeometry& geometry, const std::vector<ObjectId>& ids) {
+MovingSet movingSet(const SceneGeometry& geometry, const std::vector<GeometryId>& ids) {
   MovingSet set;
   set.ids = ids;
-  for (ObjectId id : ids) {
+  for (GeometryId id : ids) {
     set.base.push_back(geometry.shape(id));
     set.moved.push_back(translated(geometry.shape(id), {geometry.bounds(id).diagonal(), 0.0f, 0.0f}));
   }
@@ -47,17 +47,17 @@ MovingSet movingSet(const SceneGeometry& geometry, const std::vector<ObjectId>& 
 }
 
 // The triangles of builtin:triangles but the ground plane (the largest).
-std::vector<ObjectId> smallTriangles(const SceneGeometry& geometry) {
-  std::vector<ObjectId> ids = geometry.liveIds();
+std::vector<GeometryId> smallTriangles(const SceneGeometry& geometry) {
+  std::vector<GeometryId> ids = geometry.liveIds();
   std::erase(ids, largestObject(geometry));
   return ids;
 }
 
 // The sphereflake's spheres of one level (radius 0.5 / 3^level).
-std::vector<ObjectId> spheresOfLevel(const SceneGeometry& geometry, int level) {
+std::vector<GeometryId> spheresOfLevel(const SceneGeometry& geometry, int level) {
   const float radius = 0.5f / std::pow(3.0f, float(level));
-  std::vector<ObjectId> ids;
-  for (ObjectId id : geometry.liveIds())
+  std::vector<GeometryId> ids;
+  for (GeometryId id : geometry.liveIds())
     if (const auto* s = std::get_if<Sphere>(&geometry.shape(id)); s && std::abs(s->radius - radius) < 1e-3f * radius)
       ids.push_back(id);
   return ids;
@@ -80,7 +80,7 @@ void animate(SceneGeometry& geometry, Accelerator& accel, const MovingSet& set, 
 struct Case {
   std::string name;
   std::string scene;
-  std::vector<ObjectId> (*pick)(const SceneGeometry&);
+  std::vector<GeometryId> (*pick)(const SceneGeometry&);
 };
 
 BenchReport runUpdateVsRebuildSuite(const BenchContext& context) {

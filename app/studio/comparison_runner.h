@@ -1,4 +1,4 @@
-// Runs the structure comparison (render/structure_comparison.h) off the GUI
+// Runs the structure comparison (check/structure_comparison.h) off the GUI
 // thread for the studio's comparison dock. One run at a time on a thread of
 // its own, with its own copy of the request (the scene's meshes are shared,
 // immutable assets); its progress comes back to the GUI thread as queued
@@ -16,7 +16,7 @@
 #include <optional>
 #include <thread>
 
-#include "render/structure_comparison.h"
+#include "check/structure_comparison.h"
 
 namespace hgrid::studio {
 

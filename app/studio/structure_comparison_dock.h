@@ -17,7 +17,7 @@
 
 #include <functional>
 
-#include "render/structure_comparison.h"
+#include "check/structure_comparison.h"
 
 class QComboBox;
 class QLabel;

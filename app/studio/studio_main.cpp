@@ -24,7 +24,7 @@
 #include <optional>
 #include <stdexcept>
 
-#include "accel/simd_path.h"
+#include "accel/kernels/simd_path.h"
 #include "base/memory_policy.h"
 #include "io/import_worker.h"
 #include "document_commands.h"

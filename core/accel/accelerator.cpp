@@ -4,11 +4,11 @@
 #include <stdexcept>
 
 #include "accel/brute_force.h"
-#include "accel/bvh.h"
-#include "accel/embree_accel.h"
-#include "accel/hierarchical_grid.h"
-#include "accel/interactive_grid.h"
-#include "accel/static_grid.h"
+#include "accel/bvh/bvh.h"
+#include "accel/embree/embree_accel.h"
+#include "accel/grid/hierarchical_grid.h"
+#include "accel/grid/interactive_grid.h"
+#include "accel/grid/static_grid.h"
 #include "base/check.h"
 
 namespace hgrid {

@@ -1,4 +1,4 @@
-// The one interface of every acceleration structure (DESIGN.md): build from
+// The one interface of every acceleration structure (design.md): build from
 // the scene's objects, insert, remove and update one object, commit a batch
 // of edits, closest-hit and any-hit queries, and statistics. The renderer,
 // `hgrid check`, the tests and the benchmarks swap structures through it.
@@ -28,7 +28,7 @@
 #include <vector>
 
 #include "accel/accel_settings.h"
-#include "accel/bvh_tree.h"
+#include "accel/bvh/bvh_tree.h"
 #include "accel/scene_geometry.h"
 #include "geometry/hit.h"
 #include "math/ray.h"
@@ -88,9 +88,9 @@ class Accelerator {
 
   virtual AccelKind kind() const = 0;
   virtual void build(const SceneGeometry& geometry) = 0;
-  virtual void insert(ObjectId id) = 0;
-  virtual void remove(ObjectId id) = 0;
-  virtual void update(ObjectId id) = 0;
+  virtual void insert(GeometryId id) = 0;
+  virtual void remove(GeometryId id) = 0;
+  virtual void update(GeometryId id) = 0;
   virtual void commit() {}
 
   virtual bool intersect(const Ray& ray, Hit& hit, TraversalCounters* counters = nullptr) const = 0;
@@ -115,7 +115,7 @@ class Accelerator {
   virtual float logicalOverPhysicalDiagonal() const { return 1.0f; }
   // The grids' overlay (nullopt for structures without cells); O(cells).
   virtual std::optional<GridOverlay> overlay(std::size_t cellCapPerLevel,
-                                             std::optional<ObjectId> selected = std::nullopt) const {
+                                             std::optional<GeometryId> selected = std::nullopt) const {
     (void)cellCapPerLevel;
     (void)selected;
     return std::nullopt;

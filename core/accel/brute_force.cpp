@@ -6,16 +6,16 @@ void BruteForce::build(const SceneGeometry& geometry) {
   m_geometry = &geometry;
   m_ids.clear();
   m_slot.assign(geometry.idCapacity(), ~0u);
-  for (ObjectId id : geometry.liveIds()) insert(id);
+  for (GeometryId id : geometry.liveIds()) insert(id);
 }
 
-void BruteForce::insert(ObjectId id) {
+void BruteForce::insert(GeometryId id) {
   if (m_slot.size() <= id) m_slot.resize(id + 1, ~0u);
   m_slot[id] = std::uint32_t(m_ids.size());
   m_ids.push_back(id);
 }
 
-void BruteForce::remove(ObjectId id) {
+void BruteForce::remove(GeometryId id) {
   const std::uint32_t slot = m_slot[id];
   m_ids[slot] = m_ids.back();
   m_slot[m_ids[slot]] = slot;
@@ -27,7 +27,7 @@ bool BruteForce::intersect(const Ray& r, Hit& hit, TraversalCounters* counters) 
   const TraceRay ray(r);
   return dispatchCounting(counters, [&]<bool kCount>() {
     ClosestHitSearch<kCount> search(*m_geometry, ray, counters);
-    for (ObjectId id : m_ids) search.test(id);
+    for (GeometryId id : m_ids) search.test(id);
     if (search.found()) hit = search.hit();
     return search.found();
   });
@@ -36,7 +36,7 @@ bool BruteForce::intersect(const Ray& r, Hit& hit, TraversalCounters* counters) 
 bool BruteForce::occluded(const Ray& r) const {
   const TraceRay ray(r);
   AnyHitSearch search(*m_geometry, ray);
-  for (ObjectId id : m_ids)
+  for (GeometryId id : m_ids)
     if (search.test(id)) return true;
   return search.blocked();
 }
@@ -45,7 +45,7 @@ AccelStats BruteForce::stats() const {
   AccelStats s;
   s.objects = m_ids.size();
   s.references = m_ids.size();
-  s.memoryBytes = m_ids.capacity() * sizeof(ObjectId) + m_slot.capacity() * sizeof(std::uint32_t);
+  s.memoryBytes = m_ids.capacity() * sizeof(GeometryId) + m_slot.capacity() * sizeof(std::uint32_t);
   return s;
 }
 

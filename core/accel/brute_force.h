@@ -10,9 +10,9 @@ class BruteForce final : public Accelerator {
  public:
   AccelKind kind() const override { return AccelKind::Brute; }
   void build(const SceneGeometry& geometry) override;
-  void insert(ObjectId id) override;
-  void remove(ObjectId id) override;
-  void update(ObjectId) override {}
+  void insert(GeometryId id) override;
+  void remove(GeometryId id) override;
+  void update(GeometryId) override {}
 
   bool intersect(const Ray& ray, Hit& hit, TraversalCounters* counters = nullptr) const override;
   bool occluded(const Ray& ray) const override;
@@ -20,7 +20,7 @@ class BruteForce final : public Accelerator {
 
  private:
   const SceneGeometry* m_geometry = nullptr;
-  std::vector<ObjectId> m_ids;
+  std::vector<GeometryId> m_ids;
   std::vector<std::uint32_t> m_slot;  // id -> index into m_ids, for O(1) removal
 };
 

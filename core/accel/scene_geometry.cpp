@@ -58,9 +58,9 @@ Aabb checkedBounds(const Shape& shape) {
   return b;
 }
 
-ObjectId SceneGeometry::add(Shape shape) {
+GeometryId SceneGeometry::add(Shape shape) {
   const Aabb bounds = checkedBounds(shape);  // before anything changes
-  const auto id = ObjectId(m_shapes.size());
+  const auto id = GeometryId(m_shapes.size());
   m_hot.emplace_back();
   m_shapes.emplace_back();
   m_bounds.emplace_back();
@@ -72,7 +72,7 @@ ObjectId SceneGeometry::add(Shape shape) {
   return id;
 }
 
-void SceneGeometry::set(ObjectId id, Shape shape) {
+void SceneGeometry::set(GeometryId id, Shape shape) {
   if (!alive(id)) throw std::out_of_range("no live object " + std::to_string(id));
   const Aabb bounds = checkedBounds(shape);
   --m_liveByKind[std::size_t(kind(id))];
@@ -80,7 +80,7 @@ void SceneGeometry::set(ObjectId id, Shape shape) {
   ++m_liveByKind[std::size_t(kind(id))];
 }
 
-void SceneGeometry::remove(ObjectId id) {
+void SceneGeometry::remove(GeometryId id) {
   if (!alive(id)) throw std::out_of_range("no live object " + std::to_string(id));
   m_alive[id] = 0;
   --m_liveByKind[std::size_t(kind(id))];
@@ -90,7 +90,7 @@ void SceneGeometry::remove(ObjectId id) {
   --m_liveCount;
 }
 
-void SceneGeometry::store(ObjectId id, Shape&& shape, const Aabb& bounds) {
+void SceneGeometry::store(GeometryId id, Shape&& shape, const Aabb& bounds) {
   HotShape& hot = m_hot[id];
   hot = HotShape{};
   hot.kind = ShapeKind(shape.index());
@@ -108,24 +108,24 @@ void SceneGeometry::store(ObjectId id, Shape&& shape, const Aabb& bounds) {
   m_shapes[id] = std::move(shape);
 }
 
-std::vector<ObjectId> SceneGeometry::liveIds() const {
-  std::vector<ObjectId> ids;
+std::vector<GeometryId> SceneGeometry::liveIds() const {
+  std::vector<GeometryId> ids;
   ids.reserve(m_liveCount);
-  for (ObjectId id = 0; id < m_alive.size(); ++id)
+  for (GeometryId id = 0; id < m_alive.size(); ++id)
     if (m_alive[id]) ids.push_back(id);
   return ids;
 }
 
 Aabb SceneGeometry::sceneBounds() const {
   Aabb b;
-  for (ObjectId id = 0; id < m_alive.size(); ++id)
+  for (GeometryId id = 0; id < m_alive.size(); ++id)
     if (m_alive[id]) b.extend(m_bounds[id]);
   return b;
 }
 
 std::size_t SceneGeometry::triangleCount() const {
   std::size_t n = 0;
-  for (ObjectId id = 0; id < m_alive.size(); ++id) {
+  for (GeometryId id = 0; id < m_alive.size(); ++id) {
     if (!m_alive[id]) continue;
     if (std::holds_alternative<Triangle>(m_shapes[id])) ++n;
     if (const auto* m = std::get_if<MeshInstance>(&m_shapes[id])) n += m->blas->mesh().triangleCount();
@@ -133,12 +133,12 @@ std::size_t SceneGeometry::triangleCount() const {
   return n;
 }
 
-Ray SceneGeometry::toObjectSpace(ObjectId id, const Ray& ray) const {
+Ray SceneGeometry::toObjectSpace(GeometryId id, const Ray& ray) const {
   const glm::mat4& toObject = m_worldToObject[id];
   return {transformPoint(toObject, ray.origin), transformVector(toObject, ray.direction), ray.tMin, ray.tMax};
 }
 
-bool SceneGeometry::intersectMesh(ObjectId id, const TraceRay& ray, float tMin, float tMax, Hit& hit,
+bool SceneGeometry::intersectMesh(GeometryId id, const TraceRay& ray, float tMin, float tMax, Hit& hit,
                                   TraversalCounters* counters) const {
   const auto& inst = *std::get_if<MeshInstance>(&m_shapes[id]);
   Hit h;
@@ -148,7 +148,7 @@ bool SceneGeometry::intersectMesh(ObjectId id, const TraceRay& ray, float tMin, 
   return true;
 }
 
-bool SceneGeometry::occludedMesh(ObjectId id, const TraceRay& ray, float tMin, float tMax) const {
+bool SceneGeometry::occludedMesh(GeometryId id, const TraceRay& ray, float tMin, float tMax) const {
   const auto& inst = *std::get_if<MeshInstance>(&m_shapes[id]);
   return inst.blas->occluded(TraceRay(toObjectSpace(id, ray.ray)), tMin, tMax);
 }
@@ -175,7 +175,7 @@ std::span<BlasPacketRay> objectSpaceRays(std::span<const WorldRay> rays, RayMask
 }  // namespace
 
 template <class WorldRay>
-std::span<const BlasPacketRay> SceneGeometry::intersectMeshPacketOf(ObjectId id, std::span<const WorldRay> rays,
+std::span<const BlasPacketRay> SceneGeometry::intersectMeshPacketOf(GeometryId id, std::span<const WorldRay> rays,
                                                                     RayMask which, const float* tMax) const {
   const std::span<BlasPacketRay> objectRays =
       objectSpaceRays(rays, which, tMax, [&](const Ray& ray) { return toObjectSpace(id, ray); });
@@ -184,7 +184,7 @@ std::span<const BlasPacketRay> SceneGeometry::intersectMeshPacketOf(ObjectId id,
 }
 
 template <class WorldRay>
-RayMask SceneGeometry::occludedMeshPacketOf(ObjectId id, std::span<const WorldRay> rays, RayMask which) const {
+RayMask SceneGeometry::occludedMeshPacketOf(GeometryId id, std::span<const WorldRay> rays, RayMask which) const {
   const std::span<BlasPacketRay> objectRays =
       objectSpaceRays(rays, which, nullptr, [&](const Ray& ray) { return toObjectSpace(id, ray); });
   const RayMask blocked = std::get_if<MeshInstance>(&m_shapes[id])->blas->occludedPacket(objectRays);
@@ -195,21 +195,21 @@ RayMask SceneGeometry::occludedMeshPacketOf(ObjectId id, std::span<const WorldRa
   return out;
 }
 
-std::span<const BlasPacketRay> SceneGeometry::intersectMeshPacket(ObjectId id, std::span<const TraceRay> rays,
+std::span<const BlasPacketRay> SceneGeometry::intersectMeshPacket(GeometryId id, std::span<const TraceRay> rays,
                                                                   RayMask which, const float* tMax) const {
   return intersectMeshPacketOf(id, rays, which, tMax);
 }
 
-std::span<const BlasPacketRay> SceneGeometry::intersectMeshPacket(ObjectId id, std::span<const Ray> rays,
+std::span<const BlasPacketRay> SceneGeometry::intersectMeshPacket(GeometryId id, std::span<const Ray> rays,
                                                                   RayMask which, const float* tMax) const {
   return intersectMeshPacketOf(id, rays, which, tMax);
 }
 
-RayMask SceneGeometry::occludedMeshPacket(ObjectId id, std::span<const TraceRay> rays, RayMask which) const {
+RayMask SceneGeometry::occludedMeshPacket(GeometryId id, std::span<const TraceRay> rays, RayMask which) const {
   return occludedMeshPacketOf(id, rays, which);
 }
 
-RayMask SceneGeometry::occludedMeshPacket(ObjectId id, std::span<const Ray> rays, RayMask which) const {
+RayMask SceneGeometry::occludedMeshPacket(GeometryId id, std::span<const Ray> rays, RayMask which) const {
   return occludedMeshPacketOf(id, rays, which);
 }
 

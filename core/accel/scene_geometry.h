@@ -1,5 +1,5 @@
 // The objects every acceleration structure indexes: spheres, triangles and
-// mesh instances, each under a stable ObjectId that is never reused. The
+// mesh instances, each under a stable GeometryId that is never reused. The
 // structures store ids; intersecting an object goes through here. Edits
 // change an object here first, then tell the structures which id changed.
 //
@@ -24,11 +24,11 @@
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 
-#include "accel/bvh_tree.h"
-#include "accel/grid_packet.h"
-#include "accel/hot_batch.h"
-#include "accel/hot_shape.h"
-#include "accel/mesh_blas.h"
+#include "accel/bvh/bvh_tree.h"
+#include "accel/ray_packet.h"
+#include "accel/kernels/hot_batch.h"
+#include "accel/kernels/hot_shape.h"
+#include "accel/bvh/mesh_blas.h"
 #include "accel/traversal_counters.h"
 #include "geometry/hit.h"
 #include "geometry/shape_kind.h"
@@ -54,28 +54,28 @@ static_assert(std::is_same_v<std::variant_alternative_t<std::size_t(ShapeKind::M
 class SceneGeometry {
  public:
   // Both throw InvalidGeometry, changing nothing, for bounds past the float range.
-  ObjectId add(Shape shape);
-  void set(ObjectId id, Shape shape);  // move, scale, replace
-  void remove(ObjectId id);
+  GeometryId add(Shape shape);
+  void set(GeometryId id, Shape shape);  // move, scale, replace
+  void remove(GeometryId id);
 
-  bool alive(ObjectId id) const { return id < m_alive.size() && m_alive[id]; }
+  bool alive(GeometryId id) const { return id < m_alive.size() && m_alive[id]; }
   // One past the largest id ever handed out: per-object tables size to this.
   std::size_t idCapacity() const { return m_alive.size(); }
   std::size_t liveCount() const { return m_liveCount; }
   std::size_t liveCount(ShapeKind kind) const { return m_liveByKind[std::size_t(kind)]; }
   std::size_t liveSphereCount() const { return liveCount(ShapeKind::Sphere); }
-  std::vector<ObjectId> liveIds() const;
+  std::vector<GeometryId> liveIds() const;
 
-  ShapeKind kind(ObjectId id) const { return ShapeKind(m_shapes[id].index()); }
-  const Shape& shape(ObjectId id) const { return m_shapes[id]; }
-  const HotShape& hot(ObjectId id) const { return m_hot[id]; }
+  ShapeKind kind(GeometryId id) const { return ShapeKind(m_shapes[id].index()); }
+  const Shape& shape(GeometryId id) const { return m_shapes[id]; }
+  const HotShape& hot(GeometryId id) const { return m_hot[id]; }
   const HotShape* hotShapes() const { return m_hot.data(); }  // indexed by id
-  const Aabb& bounds(ObjectId id) const { return m_bounds[id]; }
+  const Aabb& bounds(GeometryId id) const { return m_bounds[id]; }
   Aabb sceneBounds() const;  // of all live objects
   std::size_t triangleCount() const;  // triangles + mesh triangles of live objects
 
   // Closest hit of one object in (tMin, tMax); fills hit (object id included).
-  bool intersect(ObjectId id, const TraceRay& ray, float tMin, float tMax, Hit& hit,
+  bool intersect(GeometryId id, const TraceRay& ray, float tMin, float tMax, Hit& hit,
                  TraversalCounters* counters = nullptr) const {
     const HotShape& h = m_hot[id];
     switch (h.kind) {
@@ -95,7 +95,7 @@ class SceneGeometry {
         return intersectMesh(id, ray, tMin, tMax, hit, counters);
     }
   }
-  bool occluded(ObjectId id, const TraceRay& ray, float tMin, float tMax) const {
+  bool occluded(GeometryId id, const TraceRay& ray, float tMin, float tMax) const {
     if (m_hot[id].kind == ShapeKind::Mesh) return occludedMesh(id, ray, tMin, tMax);
     Hit unused;
     return intersect(id, ray, tMin, tMax, unused);
@@ -108,28 +108,28 @@ class SceneGeometry {
   // local storage, valid until the next call on this thread); the closest
   // hit of a ray is intersect()'s unless it has a near tie.
   // tMax may be null: each ray's own tMax.
-  std::span<const BlasPacketRay> intersectMeshPacket(ObjectId id, std::span<const TraceRay> rays, RayMask which,
+  std::span<const BlasPacketRay> intersectMeshPacket(GeometryId id, std::span<const TraceRay> rays, RayMask which,
                                                      const float* tMax) const;
-  std::span<const BlasPacketRay> intersectMeshPacket(ObjectId id, std::span<const Ray> rays, RayMask which,
+  std::span<const BlasPacketRay> intersectMeshPacket(GeometryId id, std::span<const Ray> rays, RayMask which,
                                                      const float* tMax) const;
   // The rays of `which` that occluded(id, ray, its tMin, its tMax) says are blocked.
-  RayMask occludedMeshPacket(ObjectId id, std::span<const TraceRay> rays, RayMask which) const;
-  RayMask occludedMeshPacket(ObjectId id, std::span<const Ray> rays, RayMask which) const;
+  RayMask occludedMeshPacket(GeometryId id, std::span<const TraceRay> rays, RayMask which) const;
+  RayMask occludedMeshPacket(GeometryId id, std::span<const Ray> rays, RayMask which) const;
 
  private:
-  void store(ObjectId id, Shape&& shape, const Aabb& bounds);
-  bool intersectMesh(ObjectId id, const TraceRay& ray, float tMin, float tMax, Hit& hit,
+  void store(GeometryId id, Shape&& shape, const Aabb& bounds);
+  bool intersectMesh(GeometryId id, const TraceRay& ray, float tMin, float tMax, Hit& hit,
                      TraversalCounters* counters) const;
-  bool occludedMesh(ObjectId id, const TraceRay& ray, float tMin, float tMax) const;
+  bool occludedMesh(GeometryId id, const TraceRay& ray, float tMin, float tMax) const;
   // A world ray in a mesh instance's object space. Not normalised, so t is
   // the same in both spaces.
-  Ray toObjectSpace(ObjectId id, const Ray& ray) const;
+  Ray toObjectSpace(GeometryId id, const Ray& ray) const;
   // The packet queries for world rays given as Ray or TraceRay.
   template <class WorldRay>
-  std::span<const BlasPacketRay> intersectMeshPacketOf(ObjectId id, std::span<const WorldRay> rays, RayMask which,
+  std::span<const BlasPacketRay> intersectMeshPacketOf(GeometryId id, std::span<const WorldRay> rays, RayMask which,
                                                        const float* tMax) const;
   template <class WorldRay>
-  RayMask occludedMeshPacketOf(ObjectId id, std::span<const WorldRay> rays, RayMask which) const;
+  RayMask occludedMeshPacketOf(GeometryId id, std::span<const WorldRay> rays, RayMask which) const;
 
   std::vector<HotShape> m_hot;  // per id, in step with m_shapes
   std::vector<Shape> m_shapes;
@@ -155,7 +155,7 @@ inline constexpr int kInlineSpheres = 4;
 inline constexpr int kInlineTriangles = 2;
 
 // As HotBatchKernels::closestSphere, n <= 4, in one inline SSE2 test.
-inline int closestSphereInline(const HotShape* hot, const ObjectId* ids, int n, const SphereBatchRay& ray, float tMin,
+inline int closestSphereInline(const HotShape* hot, const GeometryId* ids, int n, const SphereBatchRay& ray, float tMin,
                                float& best) {
   const float* rows[4];
   for (int i = 0; i < 4; ++i) rows[i] = hot[ids[i < n ? i : n - 1]].row(0);
@@ -193,7 +193,7 @@ class ClosestHitSearch {
         m_best(ray.ray.tMax),
         m_counters(counters) {}
 
-  void test(ObjectId id) {
+  void test(GeometryId id) {
     if constexpr (kCount) ++m_counters->objectsTested;
     switch (m_hot[id].kind) {
       case ShapeKind::Sphere:
@@ -260,8 +260,8 @@ class ClosestHitSearch {
   Hit m_hit;
   bool m_found = false;
   int m_sphereCount = 0, m_triangleCount = 0;
-  ObjectId m_spheres[kMaxHotBatch];
-  ObjectId m_triangles[kMaxHotBatch];
+  GeometryId m_spheres[kMaxHotBatch];
+  GeometryId m_triangles[kMaxHotBatch];
 };
 
 // Whether anything blocks one ray in (tMin, tMax), over candidate objects:
@@ -274,7 +274,7 @@ class AnyHitSearch {
   AnyHitSearch(const SceneGeometry& geometry, const TraceRay& ray)
       : m_geometry(geometry), m_hot(geometry.hotShapes()), m_kernels(activeHotBatchKernels()), m_ray(ray) {}
 
-  bool test(ObjectId id) {
+  bool test(GeometryId id) {
     if (m_blocked) return true;
     switch (m_hot[id].kind) {
       case ShapeKind::Sphere:
@@ -325,8 +325,8 @@ class AnyHitSearch {
   const TraceRay& m_ray;
   bool m_blocked = false;
   int m_sphereCount = 0, m_triangleCount = 0;
-  ObjectId m_spheres[kMaxHotBatch];
-  ObjectId m_triangles[kMaxHotBatch];
+  GeometryId m_spheres[kMaxHotBatch];
+  GeometryId m_triangles[kMaxHotBatch];
 };
 
 }  // namespace hgrid

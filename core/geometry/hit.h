@@ -9,16 +9,18 @@
 
 namespace hgrid {
 
-using ObjectId = std::uint32_t;
-inline constexpr ObjectId kInvalidObject = ~ObjectId(0);
+// A geometry slot: an index into the structures' SceneGeometry, reused after
+// compaction. Not a scene object's stable id (SceneObjectId, scene/scene.h).
+using GeometryId = std::uint32_t;
+inline constexpr GeometryId kInvalidGeometry = ~GeometryId(0);
 
 struct Hit {
   float t = kInfinity;
-  ObjectId object = kInvalidObject;
+  GeometryId object = kInvalidGeometry;
   std::uint32_t primitive = 0;  // triangle index inside a mesh, else 0
   float u = 0.0f, v = 0.0f;     // barycentrics of v1 and v2 (triangles)
 
-  bool valid() const { return object != kInvalidObject; }
+  bool valid() const { return object != kInvalidGeometry; }
 };
 
 }  // namespace hgrid

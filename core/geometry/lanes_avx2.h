@@ -1,7 +1,7 @@
 // Eight float lanes in AVX2, the interface of lanes_sse2.h (read it first).
 // Include this only where `#pragma GCC target("avx2")` is in force (the
-// kernel files of accel/hot_batch_avx2.cpp): the baseline build has no AVX,
-// and code from here runs only after the CPU check of accel/simd_path.h.
+// kernel files of accel/kernels/hot_batch_avx2.cpp): the baseline build has no AVX,
+// and code from here runs only after the CPU check of accel/kernels/simd_path.h.
 // No "fma" in the target: the compiler cannot contract a product and a sum.
 #pragma once
 

@@ -1,7 +1,7 @@
 // Sixteen float lanes in AVX-512F, the interface of lanes_sse2.h (read it
 // first), with comparisons into mask registers. Include this only where
-// `#pragma GCC target("avx512f")` is in force (accel/hot_batch_avx512.cpp),
-// whose code runs only after the CPU check of accel/simd_path.h. AVX-512F
+// `#pragma GCC target("avx512f")` is in force (accel/kernels/hot_batch_avx512.cpp),
+// whose code runs only after the CPU check of accel/kernels/simd_path.h. AVX-512F
 // alone: the bit operations go through the integer unit, since the float
 // ones (and, xor) are AVX-512DQ.
 #pragma once

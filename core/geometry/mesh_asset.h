@@ -1,6 +1,6 @@
 // A triangle mesh as flat arrays: positions, and three vertex indices per
 // triangle. Shared, immutable once built, and instanced any number of times
-// (see accel/mesh_blas.h for its object-space acceleration structure).
+// (see accel/bvh/mesh_blas.h for its object-space acceleration structure).
 #pragma once
 
 #include <cstdint>

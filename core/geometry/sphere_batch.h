@@ -1,9 +1,9 @@
 // Four sphere tests at once in SSE2: the width-generic kernel of
 // sphere_lanes.h at four lanes, for callers that hold four spheres as
 // (centre, radius) quadruples of 16 bytes (the first row of a HotShape,
-// accel/hot_shape.h). SSE2 is part of every x86-64 CPU, so this needs no
+// accel/kernels/hot_shape.h). SSE2 is part of every x86-64 CPU, so this needs no
 // run-time choice of instruction set; the wider widths are chosen at run
-// time in accel/hot_batch.h.
+// time in accel/kernels/hot_batch.h.
 #pragma once
 
 #include "geometry/lanes_sse2.h"

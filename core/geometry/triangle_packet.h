@@ -1,10 +1,10 @@
 // Four triangles tested against one ray at once, for the mesh BLAS's leaves
-// (accel/mesh_blas.h): the width-generic watertight kernel of
+// (accel/bvh/mesh_blas.h): the width-generic watertight kernel of
 // triangle_lanes.h at four SSE2 lanes, over triangles stored four to a
 // packet. Each lane is bit for bit intersectTriangle (see triangle_lanes.h).
 //
 // SSE2 is the x86-64 baseline, so no runtime dispatch is needed (see
-// accel/wide_bvh_traversal.h).
+// accel/bvh/wide_bvh_traversal.h).
 #pragma once
 
 #include <cstdint>

@@ -17,7 +17,7 @@
 // gathering them measured level with sending their rays to the scalar test.
 //
 // The triangle is three rows of four floats, each row's first three a
-// vertex: the layout of the grids' hot record (accel/hot_shape.h).
+// vertex: the layout of the grids' hot record (accel/kernels/hot_shape.h).
 #pragma once
 
 #include <cstdint>

@@ -1,4 +1,4 @@
-// Mesh checks and shading normals through OpenMesh (DESIGN.md, "io/"): the
+// Mesh checks and shading normals through OpenMesh (design.md, "io/"): the
 // validation report `hgrid info` shows for each mesh (degenerate faces,
 // boundary edges, non-manifold edges and vertices), and area-independent
 // vertex normals for files that carry none. OpenMesh's half-edge kernel

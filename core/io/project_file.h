@@ -1,4 +1,4 @@
-// Project files (DESIGN.md, "Project file"): a scene saved as `.hgrid` JSON
+// Project files (design.md, "Project file"): a scene saved as `.hgrid` JSON
 // with "format": "hgrid-project" and an integer "version" (kProjectVersion;
 // older versions are upgraded on load). Everything in the Scene is kept:
 // objects with their stable ids, materials, lights, camera, background,

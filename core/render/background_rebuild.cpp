@@ -12,8 +12,8 @@ void BackgroundRebuild::start(const SceneGeometry& geometry, const SceneSettings
                               std::function<void()> built, std::function<void()> wake) {
   abandon();
   m_view = std::make_unique<SceneGeometryView>();
-  m_newIds.assign(geometry.idCapacity(), kInvalidObject);
-  for (ObjectId id = 0; id < ObjectId(geometry.idCapacity()); ++id)
+  m_newIds.assign(geometry.idCapacity(), kInvalidGeometry);
+  for (GeometryId id = 0; id < GeometryId(geometry.idCapacity()); ++id)
     if (geometry.alive(id)) m_newIds[id] = m_view->geometry.add(geometry.shape(id));
   m_accel = makeLiveAccelerator(settings);
   m_ready.store(false, std::memory_order_relaxed);
@@ -41,8 +41,8 @@ BackgroundRebuild::Result BackgroundRebuild::finish() {
   if (m_error) std::rethrow_exception(std::exchange(m_error, nullptr));
   SceneGeometry& geometry = m_view->geometry;
   // The id in the copy of a live object's id.
-  const auto copied = [&](ObjectId id) {
-    if (id >= m_newIds.size() || m_newIds[id] == kInvalidObject)
+  const auto copied = [&](GeometryId id) {
+    if (id >= m_newIds.size() || m_newIds[id] == kInvalidGeometry)
       throw std::logic_error("background rebuild: the log names object " + std::to_string(id) +
                              ", which the copy does not hold");
     return m_newIds[id];
@@ -54,22 +54,22 @@ BackgroundRebuild::Result BackgroundRebuild::finish() {
         if (change.id != m_newIds.size())
           throw std::logic_error("background rebuild: a replayed add of id " + std::to_string(change.id) +
                                  " where the next id is " + std::to_string(m_newIds.size()));
-        const ObjectId id = geometry.add(std::move(change.shape));
+        const GeometryId id = geometry.add(std::move(change.shape));
         m_newIds.push_back(id);
         m_accel->insert(id);
         break;
       }
       case GeometryChange::Kind::Set: {
-        const ObjectId id = copied(change.id);
+        const GeometryId id = copied(change.id);
         geometry.set(id, std::move(change.shape));
         m_accel->update(id);
         break;
       }
       case GeometryChange::Kind::Remove: {
-        const ObjectId id = copied(change.id);
+        const GeometryId id = copied(change.id);
         m_accel->remove(id);
         geometry.remove(id);
-        m_newIds[change.id] = kInvalidObject;
+        m_newIds[change.id] = kInvalidGeometry;
         break;
       }
     }

@@ -46,8 +46,8 @@ class BackgroundRebuild {
     std::unique_ptr<SceneGeometryView> view;  // geometry only; the caller makes objectIndex
     std::unique_ptr<Accelerator> accel;
     // The id in `view` of each id of the live geometry (by index), after the
-    // log; kInvalidObject for one not alive.
-    std::vector<ObjectId> newIds;
+    // log; kInvalidGeometry for one not alive.
+    std::vector<GeometryId> newIds;
   };
   // Waits for the build, replays the log (old ids translated), commits; the rebuild is over.
   // A failed build rethrows its exception.
@@ -62,7 +62,7 @@ class BackgroundRebuild {
   std::unique_ptr<SceneGeometryView> m_view;
   std::unique_ptr<Accelerator> m_accel;
   std::vector<GeometryChange> m_log;
-  std::vector<ObjectId> m_newIds;  // old id -> id in the copy
+  std::vector<GeometryId> m_newIds;  // old id -> id in the copy
 };
 
 }  // namespace hgrid

@@ -1,6 +1,6 @@
 // The scene camera as a ray generator: a pinhole at `from` looking at `at`
 // with a vertical field of view, image row 0 at the top. The same convention
-// as accel/ray_families.h cameraRays(), so `hgrid check` fires the rays the
+// as check/ray_families.h cameraRays(), so `hgrid check` fires the rays the
 // renderer traces.
 #pragma once
 

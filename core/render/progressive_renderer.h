@@ -1,5 +1,5 @@
 // The progressive schedule of the viewport and the one-shot render of the
-// command line (DESIGN.md, "render/"). A ProgressiveRenderer runs one pass
+// command line (design.md, "render/"). A ProgressiveRenderer runs one pass
 // per renderPass() call: previews at 1/32 and 1/16 (for images of 512 and
 // 256 pixels a side or more: 16 blocks a side at least), 1/8, 1/4 and 1/2
 // resolution (one ray per block of 32x32 ... 2x2 pixels, the block filled

@@ -413,7 +413,7 @@ std::optional<SceneObjectId> RenderSession::Worker::pickAt(const edit::Pick& pic
   const PinholeCamera camera(view, width, height);
   Hit hit;
   if (!m_world.accel().intersect(camera.ray(float(pick.x) + 0.5f, float(pick.y) + 0.5f), hit)) return std::nullopt;
-  return m_world.objectIdOf(hit.object);
+  return m_world.sceneObjectOf(hit.object);
 }
 
 void RenderSession::Worker::startRebuildIfDue() {
@@ -520,7 +520,7 @@ void RenderSession::Worker::refreshOverlay() {
     m_overlay.reset();
     return;
   }
-  const std::optional<ObjectId> selected = m_selected ? m_world.geometryIdOf(*m_selected) : std::nullopt;
+  const std::optional<GeometryId> selected = m_selected ? m_world.geometryIdOf(*m_selected) : std::nullopt;
   std::optional<GridOverlay> overlay = m_world.accel().overlay(m_overlayCap, selected);
   m_overlay = overlay ? std::make_shared<const GridOverlay>(std::move(*overlay)) : nullptr;
 }

@@ -1,4 +1,4 @@
-// The engine of the interactive viewport (DESIGN.md, "Data flow"): one
+// The engine of the interactive viewport (design.md, "Data flow"): one
 // long-lived worker thread that owns its copy of the scene, the acceleration
 // structure and the film, consumes a thread-safe edit queue and renders
 // progressively. No Qt; the studio wraps it.

@@ -1,4 +1,4 @@
-// The edits a RenderSession consumes (DESIGN.md, "Data flow"): the scene
+// The edits a RenderSession consumes (design.md, "Data flow"): the scene
 // edits of scene/scene_edit.h, which the session's world applies by the same
 // applyEdit as the studio's document, and the session's own commands and
 // requests (render options, load, play, selection, overlay; pick and

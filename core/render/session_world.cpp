@@ -24,9 +24,9 @@ void SessionWorld::rebuildAll(Scene scene) {
   auto accel = makeLiveAccelerator(scene.settings);
   accel->build(view->geometry);
   accel->commit();
-  std::unordered_map<SceneObjectId, ObjectId> geometryIds;
+  std::unordered_map<SceneObjectId, GeometryId> geometryIds;
   geometryIds.reserve(scene.objects.size());
-  for (std::size_t i = 0; i < scene.objects.size(); ++i) geometryIds.emplace(scene.objects[i].id, ObjectId(i));
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) geometryIds.emplace(scene.objects[i].id, GeometryId(i));
   // Nothing below throws: the world changes all at once.
   m_accel.reset();
   m_view = std::move(view);
@@ -118,8 +118,8 @@ void SessionWorld::flush() {
       geometry.set(geometryId->second, std::move(shape));
       m_accel->update(geometryId->second);
     } else {
-      record({GeometryChange::Kind::Add, ObjectId(geometry.idCapacity()), shape});
-      const ObjectId id = geometry.add(std::move(shape));
+      record({GeometryChange::Kind::Add, GeometryId(geometry.idCapacity()), shape});
+      const GeometryId id = geometry.add(std::move(shape));
       m_view->objectIndex.resize(geometry.idCapacity());
       m_view->objectIndex[id] = std::uint32_t(index);
       m_geometryIds.emplace(m.id, id);
@@ -144,12 +144,12 @@ void SessionWorld::switchAccel(const SceneSettings& before) {
   }
 }
 
-std::optional<ObjectId> SessionWorld::geometryIdOf(SceneObjectId id) const {
+std::optional<GeometryId> SessionWorld::geometryIdOf(SceneObjectId id) const {
   const auto geometryId = m_geometryIds.find(id);
-  return geometryId == m_geometryIds.end() ? std::nullopt : std::optional<ObjectId>(geometryId->second);
+  return geometryId == m_geometryIds.end() ? std::nullopt : std::optional<GeometryId>(geometryId->second);
 }
 
-std::optional<SceneObjectId> SessionWorld::objectIdOf(ObjectId geometryId) const {
+std::optional<SceneObjectId> SessionWorld::sceneObjectOf(GeometryId geometryId) const {
   if (!m_view->geometry.alive(geometryId)) return std::nullopt;
   return m_scene.objects[m_view->objectIndex[geometryId]].id;
 }
@@ -165,14 +165,14 @@ bool SessionWorld::compactionDue() const {
 }
 
 void SessionWorld::swapIn(std::unique_ptr<SceneGeometryView> view, std::unique_ptr<Accelerator> accel,
-                          const std::vector<ObjectId>& newIds) {
+                          const std::vector<GeometryId>& newIds) {
   // The scene index of each object under its new id; allocated before
   // anything changes, so the world stays as it was if it throws.
   std::vector<std::uint32_t> objectIndex(view->geometry.idCapacity());
-  std::unordered_map<SceneObjectId, ObjectId> geometryIds;
+  std::unordered_map<SceneObjectId, GeometryId> geometryIds;
   geometryIds.reserve(m_geometryIds.size());
   for (const auto& [object, old] : m_geometryIds) {
-    HGRID_CHECK(old < newIds.size() && newIds[old] != kInvalidObject && view->geometry.alive(newIds[old]),
+    HGRID_CHECK(old < newIds.size() && newIds[old] != kInvalidGeometry && view->geometry.alive(newIds[old]),
                 "background rebuild: object " << object << " (geometry id " << old << ") is not in the rebuilt geometry");
     objectIndex[newIds[old]] = m_view->objectIndex[old];
     geometryIds.emplace(object, newIds[old]);

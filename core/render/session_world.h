@@ -48,7 +48,7 @@ namespace hgrid {
 // One change of the geometry, as the background rebuild replays it.
 struct GeometryChange {
   enum class Kind { Add, Set, Remove } kind = Kind::Add;
-  ObjectId id = 0;
+  GeometryId id = 0;
   Shape shape;  // Add, Set
 };
 
@@ -103,8 +103,8 @@ class SessionWorld {
   const Accelerator& accel() const { return *m_accel; }
   bool pendingFlush() const { return !m_marked.empty(); }
 
-  std::optional<ObjectId> geometryIdOf(SceneObjectId id) const;
-  std::optional<SceneObjectId> objectIdOf(ObjectId geometryId) const;
+  std::optional<GeometryId> geometryIdOf(SceneObjectId id) const;
+  std::optional<SceneObjectId> sceneObjectOf(GeometryId geometryId) const;
 
   // The threshold of the scene's settings is passed by the live structure.
   bool rebuildDue() const;
@@ -115,7 +115,7 @@ class SessionWorld {
   // A rebuilt view and structure for the same objects (the log replayed),
   // under new ids: newIds[old] (BackgroundRebuild::Result).
   void swapIn(std::unique_ptr<SceneGeometryView> view, std::unique_ptr<Accelerator> accel,
-              const std::vector<ObjectId>& newIds);
+              const std::vector<GeometryId>& newIds);
 
  private:
   struct Marked {
@@ -136,7 +136,7 @@ class SessionWorld {
   ObjectPositions m_positions;  // id -> index in m_scene.objects, kept by applyEdit
   std::unique_ptr<SceneGeometryView> m_view;
   std::unique_ptr<Accelerator> m_accel;
-  std::unordered_map<SceneObjectId, ObjectId> m_geometryIds;  // objects flushed to the geometry
+  std::unordered_map<SceneObjectId, GeometryId> m_geometryIds;  // objects flushed to the geometry
   std::vector<Marked> m_marked;                               // in first-mark order
   std::unordered_map<SceneObjectId, std::size_t> m_markedAt;  // id -> index in m_marked
   std::vector<GeometryChange>* m_log = nullptr;

@@ -1,4 +1,4 @@
-// Whitted-style ray tracing of a Scene through any Accelerator (DESIGN.md,
+// Whitted-style ray tracing of a Scene through any Accelerator (design.md,
 // "render/"). At each hit: emission, ambient (ka * baseColor), direct light
 // from point lights and from area lights (stratified, jittered samples on
 // the parallelogram) with shadow rays, Lambert diffuse and Phong highlights,

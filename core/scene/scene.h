@@ -1,4 +1,4 @@
-// The scene model (DESIGN.md, "scene/"): plain data with stable object ids,
+// The scene model (design.md, "scene/"): plain data with stable object ids,
 // and only what a scene needs. Objects are spheres, triangles and mesh
 // instances, each with a name, a transform (translate + rotate + scale;
 // spheres scale uniformly) and a material; lights are points and
@@ -18,7 +18,7 @@
 #include <glm/vec3.hpp>
 
 #include "accel/accel_settings.h"
-#include "accel/mesh_blas.h"
+#include "accel/bvh/mesh_blas.h"
 #include "geometry/shape_kind.h"
 
 namespace hgrid {

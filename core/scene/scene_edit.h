@@ -1,4 +1,4 @@
-// The scene edits and their one meaning (DESIGN.md, "Data flow"): add,
+// The scene edits and their one meaning (design.md, "Data flow"): add,
 // delete, move, scale, rotate, rename, material, camera and the structure's
 // settings. The studio's document and the render session's world both call
 // applyEdit, so they agree on every edit, the refused ones included: an edit

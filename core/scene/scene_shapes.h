@@ -1,4 +1,4 @@
-// From the scene model to the engine's geometry (DESIGN.md, "scene/"): the
+// From the scene model to the engine's geometry (design.md, "scene/"): the
 // world-space shape of an object, and the whole scene as a SceneGeometry.
 // Apart from scene.h so that the plain data does not pull in the geometry
 // kernels; whatever the engine cannot hold (a zero scale, bounds past the

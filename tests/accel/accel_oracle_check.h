@@ -17,9 +17,9 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "accel/brute_force.h"
-#include "accel/hit_check.h"
-#include "accel/random_edits.h"
-#include "accel/ray_families.h"
+#include "check/hit_check.h"
+#include "check/random_edits.h"
+#include "check/ray_families.h"
 
 namespace hgrid::test {
 
@@ -58,19 +58,19 @@ inline void addRandomObjects(SceneGeometry& geometry, std::mt19937_64& rng, std:
 }
 
 // The edits, applied to the geometry first and then to every structure given.
-inline ObjectId insertObject(SceneGeometry& geometry, Shape shape, std::initializer_list<Accelerator*> structures) {
-  const ObjectId id = geometry.add(std::move(shape));
+inline GeometryId insertObject(SceneGeometry& geometry, Shape shape, std::initializer_list<Accelerator*> structures) {
+  const GeometryId id = geometry.add(std::move(shape));
   for (Accelerator* s : structures) s->insert(id);
   return id;
 }
 
-inline void setObject(SceneGeometry& geometry, ObjectId id, Shape shape,
+inline void setObject(SceneGeometry& geometry, GeometryId id, Shape shape,
                       std::initializer_list<Accelerator*> structures) {
   geometry.set(id, std::move(shape));
   for (Accelerator* s : structures) s->update(id);
 }
 
-inline void removeObject(SceneGeometry& geometry, ObjectId id, std::initializer_list<Accelerator*> structures) {
+inline void removeObject(SceneGeometry& geometry, GeometryId id, std::initializer_list<Accelerator*> structures) {
   for (Accelerator* s : structures) s->remove(id);  // before the geometry forgets it
   geometry.remove(id);
 }

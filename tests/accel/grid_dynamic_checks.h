@@ -20,7 +20,7 @@ inline void checkRebuildAtThreshold(const GridConfig& base, float threshold, flo
   config.settings.rebuildThreshold = threshold;
   SceneGeometry g;
   addRandomObjects(g, 200, {glm::vec3(0.0f), glm::vec3(10.0f)}, 1e-2f, 0.3f, 31);
-  const ObjectId mover = g.add(makeSphere({5.0f, 5.0f, 5.0f}, 0.05f));
+  const GeometryId mover = g.add(makeSphere({5.0f, 5.0f, 5.0f}, 0.05f));
   const auto accel = buildGrid(config, g);
   const WrappedGrid& grid = wrappedGrid(*accel);
   const Aabb physical = grid.physicalBounds();
@@ -85,10 +85,10 @@ inline void checkWrapAround(const GridConfig& base) {
   std::mt19937_64 rng(42);
   std::uniform_real_distribution<float> u(0.0f, 1.0f);
   const float offsets[] = {-37.3f, -21.1f, -10.6f, -4.9f, 0.0f, 13.7f, 24.4f, 33.1f};
-  std::vector<ObjectId> ids = g.liveIds();
+  std::vector<GeometryId> ids = g.liveIds();
   std::size_t movedOutside = 0;
   for (std::size_t k = 0; k < 120; ++k) {
-    const ObjectId id = ids[k];
+    const GeometryId id = ids[k];
     glm::vec3 offset;
     for (int a = 0; a < 3; ++a) offset[a] = offsets[(k * (a + 3) + std::size_t(a)) % 8] + u(rng);
     if (offset == glm::vec3(0.0f)) offset.x = -25.0f;
@@ -113,7 +113,7 @@ inline void checkWrapAround(const GridConfig& base) {
   CHECK(s.rebuilds == 0);
   CHECK(s.logicalOverPhysicalDiagonal > 5.0f);
   std::size_t tagged = 0;
-  for (ObjectId id : g.liveIds()) tagged += grid.isOutside(id);
+  for (GeometryId id : g.liveIds()) tagged += grid.isOutside(id);
   CHECK(tagged >= movedOutside);
   CHECK(grid.logicalRange().lo.x < -2 * grid.level(0).resolution().x);  // several wraps, negative side
   CHECK(grid.logicalRange().hi.x > 3 * grid.level(0).resolution().x);
@@ -147,15 +147,15 @@ inline void checkOutsideTagsSkipWrappedObjects(const GridConfig& base) {
   // Centre of cell (1, 1, 1) of the leaf lattice, and its image one period on.
   const glm::dvec3 c = leaf.origin() + 1.5 * leaf.cellSize();
   const float r = float(0.1 * std::min({leaf.cellSize().x, leaf.cellSize().y, leaf.cellSize().z}));
-  const ObjectId inside = g.add(makeSphere(glm::vec3(c), r));
+  const GeometryId inside = g.add(makeSphere(glm::vec3(c), r));
   accel->insert(inside);
   const double period = double(leaf.resolution().x) * leaf.cellSize().x;
-  const ObjectId outside = g.add(makeSphere(glm::vec3(c + glm::dvec3(period, 0, 0)), r));
+  const GeometryId outside = g.add(makeSphere(glm::vec3(c + glm::dvec3(period, 0, 0)), r));
   accel->insert(outside);
   accel->commit();
   REQUIRE_FALSE(grid.isOutside(inside));
   REQUIRE(grid.isOutside(outside));
-  for (ObjectId target : {inside, outside}) {
+  for (GeometryId target : {inside, outside}) {
     const glm::vec3 centre = g.bounds(target).center();
     // Straight down the z axis of that column of cells, from below the box.
     const Ray ray{{centre.x, centre.y, float(leaf.boundary(2, -1))}, {0.0f, 0.0f, 1.0f}};

@@ -14,11 +14,11 @@
 #include <vector>
 
 #include "accel/brute_force.h"
-#include "accel/hierarchical_grid.h"
-#include "accel/hit_check.h"
-#include "accel/interactive_grid.h"
-#include "accel/ray_families.h"
-#include "accel/static_grid.h"
+#include "accel/grid/hierarchical_grid.h"
+#include "check/hit_check.h"
+#include "accel/grid/interactive_grid.h"
+#include "check/ray_families.h"
+#include "accel/grid/static_grid.h"
 
 namespace hgrid::gridtest {
 
@@ -141,7 +141,7 @@ inline std::vector<Ray> latticeRays(const GridLattice& lattice, const SceneGeome
     rays.push_back({from, glm::vec3(u(rng) - 0.5f, u(rng) - 0.5f, u(rng) - 0.5f)});
   }
   // From inside objects (their centres) and from their bounds' corners.
-  const std::vector<ObjectId> ids = g.liveIds();
+  const std::vector<GeometryId> ids = g.liveIds();
   for (std::size_t k = 0; k < std::min<std::size_t>(ids.size(), 300); ++k) {
     const Aabb& b = g.bounds(ids[k]);
     const glm::vec3 d(u(rng) - 0.5f, u(rng) - 0.5f, u(rng) - 0.5f);

@@ -5,8 +5,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "accel/embree_accel.h"
-#include "accel/hit_check.h"
+#include "accel/embree/embree_accel.h"
+#include "check/hit_check.h"
 
 namespace hgrid::test {
 

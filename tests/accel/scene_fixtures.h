@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "accel/accelerator.h"
-#include "accel/hit_check.h"
+#include "check/hit_check.h"
 
 namespace hgrid::test {
 

@@ -16,7 +16,7 @@
 #include <cstring>
 
 #include "accel/accel_oracle_check.h"
-#include "accel/embree_accel.h"
+#include "accel/embree/embree_accel.h"
 #include "accel/scene_fixtures.h"
 #include "scene/builtin_scenes.h"
 #include "render/tracer.h"

@@ -9,7 +9,7 @@
 #include <limits>
 
 #include "accel/accel_oracle_check.h"
-#include "accel/bvh.h"
+#include "accel/bvh/bvh.h"
 
 using namespace hgrid;
 using namespace hgrid::test;
@@ -49,8 +49,8 @@ TEST_CASE("Bvh: refit after moving objects of every kind still matches brute for
 
   SECTION("small moves are refits, not rebuilds") {
     for (int round = 0; round < 3; ++round) {
-      for (ObjectId id : g.liveIds())
-        if (id % 2 == ObjectId(round % 2))
+      for (GeometryId id : g.liveIds())
+        if (id % 2 == GeometryId(round % 2))
           setObject(g, id, translated(g.shape(id), {jitter(rng), jitter(rng), jitter(rng)}), {&bvh});
       bvh.commit();
       requireMatchesBrute(g, bvh, kRays, 20 + round, kBruteTolerance);
@@ -58,7 +58,7 @@ TEST_CASE("Bvh: refit after moving objects of every kind still matches brute for
     CHECK(bvh.stats().rebuilds == 0);
   }
   SECTION("scaling and flinging objects far away degrades the refit tree until it rebuilds") {
-    for (ObjectId id : g.liveIds()) {
+    for (GeometryId id : g.liveIds()) {
       if (id % 5 == 0) setObject(g, id, scaled(g.shape(id), 3.0f), {&bvh});
       if (id % 7 == 0) setObject(g, id, translated(g.shape(id), {40.0f * jitter(rng), 0.0f, -30.0f}), {&bvh});
     }
@@ -80,11 +80,11 @@ TEST_CASE("Bvh: rebuild after inserts and deletes still matches brute force", "[
   // New ids lie beyond the build-time tables; one is inserted and deleted
   // before any commit, one is moved before its first commit.
   for (int i = 0; i < 200; ++i) insertObject(g, randomShape(rng, ShapeKind(i % 3), kRegion, 1.0f, meshes), {&bvh});
-  const ObjectId transient = insertObject(g, makeSphere({5, 5, 5}, 2.0f), {&bvh});
+  const GeometryId transient = insertObject(g, makeSphere({5, 5, 5}, 2.0f), {&bvh});
   removeObject(g, transient, {&bvh});
-  const ObjectId movedEarly = insertObject(g, makeSphere({1, 1, 1}, 0.5f), {&bvh});
+  const GeometryId movedEarly = insertObject(g, makeSphere({1, 1, 1}, 0.5f), {&bvh});
   setObject(g, movedEarly, makeSphere({9, 9, 1}, 0.5f), {&bvh});
-  for (ObjectId id : g.liveIds())
+  for (GeometryId id : g.liveIds())
     if (id % 4 == 1) removeObject(g, id, {&bvh});
   bvh.commit();
   CHECK(bvh.stats().rebuilds == 1);
@@ -105,7 +105,7 @@ TEST_CASE("Bvh: rebuild after inserts and deletes still matches brute force", "[
     requireMatchesBrute(g, bvh, kRays, 42, kBruteTolerance);
   }
   SECTION("deleting everything leaves a structure every ray misses") {
-    for (ObjectId id : g.liveIds()) removeObject(g, id, {&bvh});
+    for (GeometryId id : g.liveIds()) removeObject(g, id, {&bvh});
     bvh.commit();
     CHECK(bvh.stats().objects == 0);
     requireMatchesBrute(g, bvh, kRays, 43, kBruteTolerance);
@@ -145,7 +145,7 @@ TEST_CASE("Bvh: empty scene, single object and degenerate triangles", "[accel][b
   requireMatchesBrute(g, bvh, kRays, 50, kBruteTolerance);
 
   // The first object arrives after an empty build.
-  const ObjectId only = insertObject(g, makeSphere({1, 2, 3}, 0.5f), {&bvh});
+  const GeometryId only = insertObject(g, makeSphere({1, 2, 3}, 0.5f), {&bvh});
   bvh.commit();
   REQUIRE(bvh.intersect({{1, 2, -5}, {0, 0, 1}}, h));
   CHECK(h.object == only);
@@ -163,7 +163,7 @@ TEST_CASE("Bvh: a tiny sphere 1e5 away among ordinary objects", "[accel][bvh][nu
   SceneGeometry g;
   addRandomObjects(g, rng, 200, kRegion, 1.0f, meshes);
   const glm::vec3 farCentre(1e5f, 3.0f, -2.0f);
-  const ObjectId tiny = g.add(makeSphere(farCentre, 1e-3f));
+  const GeometryId tiny = g.add(makeSphere(farCentre, 1e-3f));
   Bvh bvh;
   bvh.build(g);
   bvh.commit();

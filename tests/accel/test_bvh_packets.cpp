@@ -17,12 +17,12 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "accel/brute_force.h"
-#include "accel/hit_check.h"
-#include "accel/mesh_blas.h"
-#include "accel/ray_families.h"
-#include "accel/wrapped_grid.h"
+#include "check/hit_check.h"
+#include "accel/bvh/mesh_blas.h"
+#include "check/ray_families.h"
+#include "accel/grid/wrapped_grid.h"
 #include "io/mesh_import.h"
-#include "render/ray_batch.h"
+#include "check/ray_batch.h"
 #include "test_data.h"
 
 using namespace hgrid;
@@ -223,7 +223,7 @@ std::vector<Ray> worldRays(const SceneGeometry& g, int side) {
     if (brute.intersect(rays[i], hit)) rays.push_back({light, rays[i].at(hit.t) - light, 0.0f, 0.999f});
   }
   const glm::vec3 eye = b.center() + glm::vec3(0.3f, 0.5f, 0.9f) * b.diagonal();
-  for (ObjectId id : g.liveIds()) {
+  for (GeometryId id : g.liveIds()) {
     const auto* inst = std::get_if<MeshInstance>(&g.shape(id));
     if (inst == nullptr) continue;
     const MeshAsset& mesh = inst->blas->mesh();

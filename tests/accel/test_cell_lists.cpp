@@ -14,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-#include "accel/cell_lists.h"
+#include "accel/grid/cell_lists.h"
 #include "grid_test_support.h"
 
 using namespace hgrid;
@@ -22,7 +22,7 @@ using namespace hgrid::gridtest;
 
 namespace {
 
-using Entries = std::vector<std::pair<ObjectId, bool>>;  // (id, outside), sorted
+using Entries = std::vector<std::pair<GeometryId, bool>>;  // (id, outside), sorted
 
 Entries sortedEntries(std::span<const CellEntry> cell) {
   Entries entries;
@@ -51,7 +51,7 @@ void requireConsistent(const CellLists& lists) {
 
 // What the lists should hold: per object, its cells and its tag.
 struct Model {
-  std::map<ObjectId, std::pair<std::vector<std::uint32_t>, bool>> objects;
+  std::map<GeometryId, std::pair<std::vector<std::uint32_t>, bool>> objects;
 
   Entries cell(std::uint32_t c) const {
     Entries entries;
@@ -66,7 +66,7 @@ struct Model {
 void requireMatches(const CellLists& lists, const Model& model, std::size_t objectIds) {
   requireConsistent(lists);
   for (std::uint32_t c = 0; c < lists.cellCount(); ++c) REQUIRE(sortedEntries(lists.cell(c)) == model.cell(c));
-  for (ObjectId id = 0; id < objectIds; ++id) {
+  for (GeometryId id = 0; id < objectIds; ++id) {
     const auto it = model.objects.find(id);
     REQUIRE(lists.cellsOf(id) == (it == model.objects.end() ? 0 : it->second.first.size()));
   }
@@ -82,10 +82,10 @@ TEST_CASE("CellLists: random adds, removals and retags match a plain model", "[a
   Model model;
   std::mt19937_64 rng(91);
   std::uniform_int_distribution<std::uint32_t> anyCell(0, kCells - 1);
-  std::uniform_int_distribution<ObjectId> anyId(0, ObjectId(kIds - 1));
+  std::uniform_int_distribution<GeometryId> anyId(0, GeometryId(kIds - 1));
   for (int round = 0; round < 3; ++round) {
     for (int step = 0; step < 3000; ++step) {
-      const ObjectId id = anyId(rng);
+      const GeometryId id = anyId(rng);
       const auto it = model.objects.find(id);
       if (it == model.objects.end()) {
         // Add to distinct cells: mostly a few, sometimes many (a large
@@ -155,7 +155,7 @@ TEST_CASE("WrappedGrid: an update onto the same cells leaves the lists a remove 
         SceneGeometry g;
         const Aabb region{glm::vec3(0.0f), glm::vec3(16.0f, 16.0f, 1.0f)};
         addRandomObjects(g, 150, region, 1e-2f, 4.0f, 93);
-        const ObjectId plane = g.add(makeTriangle({0.5f, 0.5f, 0.5f}, {15.5f, 0.5f, 0.5f}, {0.5f, 15.5f, 0.5f}));
+        const GeometryId plane = g.add(makeTriangle({0.5f, 0.5f, 0.5f}, {15.5f, 0.5f, 0.5f}, {0.5f, 15.5f, 0.5f}));
         const auto updated = buildGrid(config, g);  // update(id)
         const auto reinserted = buildGrid(config, g);  // remove(id) + insert(id)
         const WrappedGrid& a = wrappedGrid(*updated);
@@ -166,7 +166,7 @@ TEST_CASE("WrappedGrid: an update onto the same cells leaves the lists a remove 
         std::uniform_real_distribution<float> u(-1.0f, 1.0f);
         int keptInPlace = 0, retagged = 0;
         for (int step = 0; step < 600; ++step) {
-          const ObjectId id = step % 5 == 0 ? plane : ObjectId(rng() % 150);
+          const GeometryId id = step % 5 == 0 ? plane : GeometryId(rng() % 150);
           // Mostly small steps (a drag), some a cell or two, a few far away;
           // the plane is also lifted above the slab and lowered again.
           const float scale = step % 7 == 0 ? 3.0f : step % 3 == 0 ? 0.5f : 0.02f;

@@ -12,7 +12,7 @@
 #include <glm/common.hpp>
 #include <glm/vector_relational.hpp>
 
-#include "accel/cell_occupancy.h"
+#include "accel/grid/cell_occupancy.h"
 
 using namespace hgrid;
 

@@ -6,9 +6,9 @@
 #include <algorithm>
 
 #include "accel/brute_force.h"
-#include "accel/hit_check.h"
-#include "accel/random_edits.h"
-#include "accel/ray_families.h"
+#include "check/hit_check.h"
+#include "check/random_edits.h"
+#include "check/ray_families.h"
 #include "accel/scene_fixtures.h"
 
 using namespace hgrid;
@@ -82,6 +82,6 @@ TEST_CASE("Differential: a mixed scene far from the origin", "[accel][differenti
   populate(g, {ShapeMix::Mixed, 300, 10.0f, 1e-3f, 1.0f, 15});
   // The same scene shifted 1e5 away: the grids' cell arithmetic at large coordinates.
   SceneGeometry far;
-  for (ObjectId id : g.liveIds()) far.add(translated(g.shape(id), glm::vec3(1e5f, -2e5f, 3e4f)));
+  for (GeometryId id : g.liveIds()) far.add(translated(g.shape(id), glm::vec3(1e5f, -2e5f, 3e4f)));
   requireAllAgreeWithBrute(far, 105);
 }

@@ -4,9 +4,9 @@
 #include <catch2/catch.hpp>
 
 #include "accel/brute_force.h"
-#include "accel/hit_check.h"
-#include "accel/random_edits.h"
-#include "accel/ray_families.h"
+#include "check/hit_check.h"
+#include "check/random_edits.h"
+#include "check/ray_families.h"
 #include "accel/scene_fixtures.h"
 
 using namespace hgrid;

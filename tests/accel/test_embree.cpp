@@ -15,7 +15,7 @@
 #include <limits>
 
 #include "accel/accel_oracle_check.h"
-#include "accel/embree_accel.h"
+#include "accel/embree/embree_accel.h"
 
 using namespace hgrid;
 using namespace hgrid::test;
@@ -57,7 +57,7 @@ TEST_CASE("Embree: a mixed scene of spheres, triangles and mesh instances matche
   CHECK(s.memoryBytes > 600 * sizeof(glm::vec4));
 
   // Mesh hits name the triangle of the asset, with its barycentrics.
-  for (ObjectId id : g.liveIds()) {
+  for (GeometryId id : g.liveIds()) {
     if (g.kind(id) != ShapeKind::Mesh) continue;
     const auto& inst = std::get<MeshInstance>(g.shape(id));
     const glm::vec3 centre = g.bounds(id).center();
@@ -88,8 +88,8 @@ TEST_CASE("Embree: moves of spheres, triangles and mesh instances still match br
   const std::size_t memoryBefore = embree.stats().memoryBytes;
 
   for (int round = 0; round < 3; ++round) {
-    for (ObjectId id : g.liveIds()) {
-      if (id % 3 == ObjectId(round)) continue;  // a different subset each round, every kind
+    for (GeometryId id : g.liveIds()) {
+      if (id % 3 == GeometryId(round)) continue;  // a different subset each round, every kind
       Shape moved = translated(g.shape(id), {jitter(rng), jitter(rng), 5.0f * jitter(rng)});
       if (id % 5 == 0) moved = scaled(moved, 1.5f);
       setObject(g, id, std::move(moved), {&embree});
@@ -115,7 +115,7 @@ TEST_CASE("Embree: inserts, deletes and replacements still match brute force", "
   // buffer slots are reused), an object inserted and deleted between commits.
   for (int round = 0; round < 3; ++round) {
     for (int i = 0; i < 100; ++i) insertObject(g, randomShape(rng, ShapeKind(i % 3), kRegion, 1.0f, meshes), {&embree});
-    const ObjectId transient = insertObject(g, makeSphere({5, 5, 5}, 3.0f), {&embree});
+    const GeometryId transient = insertObject(g, makeSphere({5, 5, 5}, 3.0f), {&embree});
     removeObject(g, transient, {&embree});
     const auto live = g.liveIds();
     for (std::size_t i = std::size_t(round); i < live.size(); i += 4) removeObject(g, live[i], {&embree});
@@ -134,7 +134,7 @@ TEST_CASE("Embree: inserts, deletes and replacements still match brute force", "
     requireEmbreeMatchesBrute(g, embree, 40);
   }
   SECTION("deleting everything, then adding again") {
-    for (ObjectId id : g.liveIds()) removeObject(g, id, {&embree});
+    for (GeometryId id : g.liveIds()) removeObject(g, id, {&embree});
     embree.commit();
     CHECK(embree.stats().objects == 0);
     requireEmbreeMatchesBrute(g, embree, 41);
@@ -165,7 +165,7 @@ TEST_CASE("Embree: exact moves, scales between them, twice-moved objects and a b
   std::mt19937_64 rng(8);
   std::uniform_int_distribution<int> step(-8, 8);
   for (int round = 0; round < 4; ++round) {
-    for (ObjectId id : g.liveIds()) {
+    for (GeometryId id : g.liveIds()) {
       Shape moved = translated(g.shape(id), 0.25f * glm::vec3(step(rng), step(rng), step(rng)));
       if ((id + round) % 7 == 0) moved = scaled(moved, 1.25f);  // no translation: the object's buffer changes
       setObject(g, id, std::move(moved), {&embree});
@@ -222,7 +222,7 @@ TEST_CASE("Embree: empty scene, single object and degenerate triangles", "[accel
   CHECK(embree.stats().objects == 0);
   requireEmbreeMatchesBrute(g, embree, 50);
 
-  const ObjectId only = insertObject(g, makeSphere({1, 2, 3}, 0.5f), {&embree});
+  const GeometryId only = insertObject(g, makeSphere({1, 2, 3}, 0.5f), {&embree});
   embree.commit();
   REQUIRE(embree.intersect({{1, 2, -5}, {0, 0, 1}}, h));
   CHECK(h.object == only);
@@ -240,7 +240,7 @@ TEST_CASE("Embree: a tiny sphere 1e5 away among ordinary objects", "[accel][embr
   SceneGeometry g;
   addRandomObjects(g, rng, 200, kRegion, 1.0f, meshes);
   const glm::vec3 farCentre(1e5f, 3.0f, -2.0f);
-  const ObjectId tiny = g.add(makeSphere(farCentre, 1e-3f));
+  const GeometryId tiny = g.add(makeSphere(farCentre, 1e-3f));
   FOR_EVERY_EMBREE_MODE(mode);
   EmbreeAccel embree(mode);
   embree.build(g);
@@ -281,8 +281,8 @@ TEST_CASE("Embree: a tiny sphere 1e5 away among ordinary objects", "[accel][embr
 
 TEST_CASE("Embree: the ray interval (tMin, tMax) is honoured, negative tMin included", "[accel][embree]") {
   SceneGeometry g;
-  const ObjectId nearId = g.add(makeSphere({0, 0, 5}, 1.0f));
-  const ObjectId farId = g.add(makeSphere({0, 0, 15}, 1.0f));
+  const GeometryId nearId = g.add(makeSphere({0, 0, 5}, 1.0f));
+  const GeometryId farId = g.add(makeSphere({0, 0, 15}, 1.0f));
   FOR_EVERY_EMBREE_MODE(mode);
   EmbreeAccel embree(mode);
   embree.build(g);
@@ -338,7 +338,7 @@ TEST_CASE("Embree: a ray past its range is a miss, not Embree's abort", "[accel]
   SceneGeometry g;
   g.add(makeSphere(glm::vec3(0.0f), 1.0f));
   const MeshBlasPtr mesh = twoTestMeshes().front();
-  const ObjectId instance = g.add(makeMeshInstance(mesh, glm::mat4(1.0f)));
+  const GeometryId instance = g.add(makeMeshInstance(mesh, glm::mat4(1.0f)));
   EmbreeAccel embree;
   embree.build(g);
   // The identity instance keeps the range but for the margin left for Embree's own inverse.

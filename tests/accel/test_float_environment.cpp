@@ -13,13 +13,13 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "accel/brute_force.h"
-#include "accel/bvh.h"
-#include "accel/hit_check.h"
-#include "accel/mesh_blas.h"
+#include "accel/bvh/bvh.h"
+#include "check/hit_check.h"
+#include "accel/bvh/mesh_blas.h"
 #include "accel/scene_geometry.h"
 #include "base/float_environment.h"
 #include "geometry/mesh_asset.h"
-#include "render/ray_batch.h"
+#include "check/ray_batch.h"
 
 using namespace hgrid;
 

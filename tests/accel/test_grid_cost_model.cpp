@@ -1,4 +1,4 @@
-// The hierarchical grid's resolution cost model (accel/grid_cost_model.h).
+// The hierarchical grid's resolution cost model (accel/grid/grid_cost_model.h).
 // Its expectations are checked against what random lines really meet in a
 // grid built at that resolution: isotropic lines meeting a convex box are
 // exactly the measure Crofton's formula speaks of, so the counted objects
@@ -15,7 +15,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "accel/grid_cost_model.h"
+#include "accel/grid/grid_cost_model.h"
 #include "accel_oracle_check.h"
 #include "grid_test_support.h"
 
@@ -76,7 +76,7 @@ std::vector<Ray> linesMeeting(const Aabb& box, std::size_t count, std::uint64_t 
 TEST_CASE("grid cost model: predicted tests and leaf steps are what random lines meet", "[accel][hgrid][cost]") {
   const SceneGeometry g = sliversAndSpecks(7);
   std::vector<Aabb> boxes;
-  for (ObjectId id : g.liveIds()) boxes.push_back(g.bounds(id));
+  for (GeometryId id : g.liveIds()) boxes.push_back(g.bounds(id));
   for (int branching : {2, 4})
     for (int resolution : {16, 64}) {
       DYNAMIC_SECTION("branching " << branching << ", " << resolution << " leaf cells a side") {

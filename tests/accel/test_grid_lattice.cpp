@@ -5,8 +5,8 @@
 
 #include <random>
 
-#include "accel/grid_dda.h"
-#include "accel/grid_lattice.h"
+#include "accel/grid/grid_dda.h"
+#include "accel/grid/grid_lattice.h"
 
 using namespace hgrid;
 

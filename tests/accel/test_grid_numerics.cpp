@@ -50,7 +50,7 @@ TEST_CASE("Grids: geometry on the cell planes, rays in planes, edges and corners
       // Squares and cell-sized cubes whose faces lie exactly on cell planes
       // (as near as float gets), spheres centred on lattice corners.
       const auto plane = [&](int axis, int i) { return float(lattice.boundary(axis, i)); };
-      const ObjectId firstNew = ObjectId(g.idCapacity());
+      const GeometryId firstNew = GeometryId(g.idCapacity());
       for (int axis = 0; axis < 3; ++axis)
         for (int i = 2; i < 15; i += 3)
           addSquare(g, axis, plane(axis, i), {plane((axis + 1) % 3, i - 1), plane((axis + 2) % 3, 3)},
@@ -62,7 +62,7 @@ TEST_CASE("Grids: geometry on the cell planes, rays in planes, edges and corners
                       {plane((axis + 1) % 3, i + 1), plane((axis + 2) % 3, i + 1)});
       for (int i = 1; i < 16; i += 4)
         g.add(makeSphere({plane(0, i), plane(1, 15 - i), plane(2, i)}, 0.5f * float(lattice.cellSize().x)));
-      for (ObjectId id = firstNew; id < g.idCapacity(); ++id) accel->insert(id);
+      for (GeometryId id = firstNew; id < g.idCapacity(); ++id) accel->insert(id);
       accel->commit();
       REQUIRE(leafLattice(*accel).resolution() == lattice.resolution());
       REQUIRE(leafLattice(*accel).origin() == lattice.origin());
@@ -154,7 +154,7 @@ TEST_CASE("Grids: huge and tiny (1e-4 of the scene) objects together", kTags) {
       // Aimed at the tiny ones.
       std::mt19937_64 rng(94);
       std::uniform_real_distribution<float> u(-5.0f, 15.0f);
-      for (ObjectId id = 0; id < 400; ++id) {
+      for (GeometryId id = 0; id < 400; ++id) {
         const glm::vec3 from(u(rng), u(rng), u(rng));
         rays.push_back({from, g.bounds(id).center() - from});
       }
@@ -169,7 +169,7 @@ TEST_CASE("Grids: a scene 1e5 away from the origin", kTags) {
       SceneGeometry near;
       addRandomObjects(near, 300, {glm::vec3(0.0f), glm::vec3(10.0f)}, 1e-3f, 1.0f, 95);
       SceneGeometry g;
-      for (ObjectId id : near.liveIds()) g.add(movedBy(near.shape(id), {1e5f, -2e5f, 3e4f}));
+      for (GeometryId id : near.liveIds()) g.add(movedBy(near.shape(id), {1e5f, -2e5f, 3e4f}));
       const auto accel = buildGrid(config, g);
       requireMatchesBrute(g, *accel, 6000, 96);
     }

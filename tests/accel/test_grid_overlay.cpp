@@ -37,7 +37,7 @@ const GridLattice& latticeOf(const Accelerator& accel, const GridConfig& config,
   return isStatic(config) ? leafLattice(accel) : wrappedGrid(accel).level(level);
 }
 
-int homeLevelOf(const Accelerator& accel, const GridConfig& config, ObjectId id) {
+int homeLevelOf(const Accelerator& accel, const GridConfig& config, GeometryId id) {
   return isStatic(config) ? 0 : wrappedGrid(accel).homeLevel(id);
 }
 
@@ -119,7 +119,7 @@ void checkOccupied(const Accelerator& accel, const GridConfig& config, const Sce
   CHECK(overlay->selectedLevel == -1);
 
   std::vector<CellMap> expected(overlay->levels.size());
-  for (ObjectId id : g.liveIds()) {
+  for (GeometryId id : g.liveIds()) {
     const int level = homeLevelOf(accel, config, id);
     REQUIRE(level >= 0);
     expected[std::size_t(level)].merge(expectedCells(accel, config, g.bounds(id), level));
@@ -147,7 +147,7 @@ void checkOccupied(const Accelerator& accel, const GridConfig& config, const Sce
 // The selected object's cells: exactly its expected physical cells at its
 // home level, each once, inside the physical box; for an object inside the
 // box, cells that cover it and each overlap it.
-void checkSelected(const Accelerator& accel, const GridConfig& config, const SceneGeometry& g, ObjectId id,
+void checkSelected(const Accelerator& accel, const GridConfig& config, const SceneGeometry& g, GeometryId id,
                    std::uint64_t seed) {
   const std::optional<GridOverlay> overlay = accel.overlay(kNoCap, id);
   REQUIRE(overlay);
@@ -191,7 +191,7 @@ TEST_CASE("overlay: occupied and selected cells match the lattice oracle", "[acc
       addRandomObjects(g, 300, {glm::vec3(0.0f), glm::vec3(10.0f)}, 1e-3f, 3.0f, 91);
       const auto accel = buildGrid(config, g);
       checkOccupied(*accel, config, g);
-      const std::vector<ObjectId> ids = g.liveIds();
+      const std::vector<GeometryId> ids = g.liveIds();
       for (std::size_t k = 0; k < ids.size(); k += 7) checkSelected(*accel, config, g, ids[k], 92 + k);
 
       // Removals empty cells; the overlay counts lists, before the flush too.
@@ -221,17 +221,17 @@ TEST_CASE("overlay: an object moved outside the physical box selects its wrapped
       std::mt19937_64 rng(94);
       std::uniform_real_distribution<float> u(0.0f, 1.0f);
       const float periods[] = {-2.6f, -1.3f, 1.2f, 2.7f, 0.0f};
-      std::vector<ObjectId> moved;
-      const std::vector<ObjectId> ids = g.liveIds();
+      std::vector<GeometryId> moved;
+      const std::vector<GeometryId> ids = g.liveIds();
       for (std::size_t k = 0; k < 60; ++k) {
-        const ObjectId id = ids[k * 5];
+        const GeometryId id = ids[k * 5];
         glm::vec3 offset;
         for (int a = 0; a < 3; ++a) offset[a] = extent[a] * (periods[(k + std::size_t(a) * 2) % 5] + 0.1f * u(rng));
         g.set(id, movedBy(g.shape(id), offset));
         accel->update(id);
         moved.push_back(id);
       }
-      const ObjectId big = g.add(makeSphere(physical.center() + glm::vec3(2.2f * extent.x, 0.0f, 0.0f), 0.7f * extent.x));
+      const GeometryId big = g.add(makeSphere(physical.center() + glm::vec3(2.2f * extent.x, 0.0f, 0.0f), 0.7f * extent.x));
       accel->insert(big);
       moved.push_back(big);
       accel->commit();
@@ -240,7 +240,7 @@ TEST_CASE("overlay: an object moved outside the physical box selects its wrapped
       checkOccupied(*accel, config, g);
       std::size_t outside = 0;
       for (std::size_t k = 0; k < moved.size(); ++k) {
-        const ObjectId id = moved[k];
+        const GeometryId id = moved[k];
         if (physical.contains(g.bounds(id))) continue;
         ++outside;
         CHECK(grid.isOutside(id));
@@ -263,7 +263,7 @@ TEST_CASE("overlay: the cap limits the listed cells, not the count", "[accel][ov
       SceneGeometry g;
       addRandomObjects(g, 200, {glm::vec3(0.0f), glm::vec3(10.0f)}, 1e-2f, 2.0f, 96);
       const auto accel = buildGrid(config, g);
-      const ObjectId selected = g.liveIds()[17];
+      const GeometryId selected = g.liveIds()[17];
       const std::optional<GridOverlay> full = accel->overlay(kNoCap, selected);
       REQUIRE(full);
       for (std::size_t cap : {std::size_t(0), std::size_t(1), std::size_t(7), std::size_t(50)}) {
@@ -294,15 +294,15 @@ TEST_CASE("overlay: before the first object, and for objects not held", "[accel]
       const auto isBlank = [](const std::optional<GridOverlay>& o) {
         return o && o->levels.empty() && o->selectedLevel == -1 && o->physical.isEmpty() && o->logical.isEmpty();
       };
-      CHECK(isBlank(accel->overlay(10, ObjectId(0))));  // never built
+      CHECK(isBlank(accel->overlay(10, GeometryId(0))));  // never built
       SceneGeometry g;
       accel->build(g);
       accel->commit();
-      CHECK(isBlank(accel->overlay(10, ObjectId(0))));  // built over nothing
+      CHECK(isBlank(accel->overlay(10, GeometryId(0))));  // built over nothing
 
-      const ObjectId a = g.add(makeSphere({1.0f, 2.0f, 3.0f}, 0.5f));
+      const GeometryId a = g.add(makeSphere({1.0f, 2.0f, 3.0f}, 0.5f));
       accel->insert(a);
-      const ObjectId b = g.add(makeTriangle({0.0f, 0.0f, 0.0f}, {2.0f, 0.0f, 1.0f}, {0.0f, 3.0f, 2.0f}));
+      const GeometryId b = g.add(makeTriangle({0.0f, 0.0f, 0.0f}, {2.0f, 0.0f, 1.0f}, {0.0f, 3.0f, 2.0f}));
       accel->insert(b);
       accel->commit();
       checkOccupied(*accel, config, g);
@@ -312,8 +312,8 @@ TEST_CASE("overlay: before the first object, and for objects not held", "[accel]
       accel->remove(b);
       g.remove(b);
       accel->commit();
-      for (const std::optional<ObjectId> notHeld : {std::optional<ObjectId>(b), std::optional<ObjectId>(kInvalidObject),
-                                                    std::optional<ObjectId>(ObjectId(1000)), std::optional<ObjectId>()}) {
+      for (const std::optional<GeometryId> notHeld : {std::optional<GeometryId>(b), std::optional<GeometryId>(kInvalidGeometry),
+                                                    std::optional<GeometryId>(GeometryId(1000)), std::optional<GeometryId>()}) {
         const std::optional<GridOverlay> o = accel->overlay(kNoCap, notHeld);
         REQUIRE(o);
         CHECK(o->selectedLevel == -1);

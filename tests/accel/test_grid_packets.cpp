@@ -15,12 +15,12 @@
 #include <random>
 
 #include "accel/accel_oracle_check.h"
-#include "accel/hierarchical_grid.h"
-#include "accel/interactive_grid.h"
+#include "accel/grid/hierarchical_grid.h"
+#include "accel/grid/interactive_grid.h"
 #include "accel/scene_fixtures.h"
 #include "geometry/mesh_asset.h"
 #include "io/mesh_import.h"
-#include "render/ray_batch.h"
+#include "check/ray_batch.h"
 #include "render/tracer.h"
 #include "scene/builtin_scenes.h"
 #include "scene/scene_shapes.h"
@@ -187,7 +187,7 @@ TEST_CASE("Grid packets: random scenes after random edits, objects wrapped outsi
   brute.commit();
   for (auto& grid : grids) grid->commit();
   std::size_t outside = 0;
-  for (ObjectId id : base.liveIds()) outside += dynamic_cast<const WrappedGridAccelerator&>(*grids[0]).grid().isOutside(id);
+  for (GeometryId id : base.liveIds()) outside += dynamic_cast<const WrappedGridAccelerator&>(*grids[0]).grid().isOutside(id);
   if (threshold > 1e29f) CHECK(outside > 0);
 
   const std::vector<Ray> rays = oracleRays(base, test::randomSamples(4000), 29);  // random (mixed directions), then the hard cases
@@ -244,7 +244,7 @@ TEST_CASE("Grid packets: mixed directions, interval limits and zero components i
 // test).
 std::vector<Ray> raysAtVertices(const SceneGeometry& g, const glm::vec3& eye) {
   std::vector<Ray> rays;
-  for (ObjectId id : g.liveIds()) {
+  for (GeometryId id : g.liveIds()) {
     const Triangle* t = std::get_if<Triangle>(&g.shape(id));
     if (t == nullptr) continue;
     for (const glm::vec3& p : {t->v0, 0.5f * (t->v0 + t->v1), t->v1 + 0.25f * (t->v2 - t->v1)})

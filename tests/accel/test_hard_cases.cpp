@@ -10,8 +10,8 @@
 #include <glm/geometric.hpp>
 
 #include "accel/brute_force.h"
-#include "accel/hit_check.h"
-#include "accel/ray_families.h"
+#include "check/hit_check.h"
+#include "check/ray_families.h"
 #include "accel/scene_fixtures.h"
 
 using namespace hgrid;
@@ -198,7 +198,7 @@ TEST_CASE("Hard cases: rays three denormals above the plane z = 0, sinking a den
     g.add(makeTriangle({5, y0, -1}, {5, y1, -1}, {5, y1, top}));
     g.add(makeTriangle({5, y0, -1}, {5, y1, top}, {5, y0, top}));
   }
-  const ObjectId lastWall = 2 * kStrips - 1;
+  const GeometryId lastWall = 2 * kStrips - 1;
   for (int k = 0; k < 8; ++k)
     g.add(makeSphere(glm::vec3(k & 1 ? 10.0f : -10.0f, k & 2 ? 10.0f : -10.0f, k & 4 ? 10.0f : -10.0f), 0.1f));
   std::vector<Ray> rays;
@@ -223,7 +223,7 @@ TEST_CASE("Hard cases: rays leaving a floor from within its rounding never hit i
   // and the BVH disagreed. Every such ray moves away from the plane; the
   // kernel now refuses a t within its own rounding error.
   SceneGeometry g;
-  const ObjectId floor = g.add(makeTriangle({-5, -5, 0}, {5, -5, 0}, {0, 5, 0}));
+  const GeometryId floor = g.add(makeTriangle({-5, -5, 0}, {5, -5, 0}, {0, 5, 0}));
   g.add(makeSphere({0, 0, 4}, 1.0f));
   std::vector<Ray> leaving, arriving;
   std::mt19937_64 rng(32);

@@ -8,7 +8,7 @@
 
 #include <set>
 
-#include "accel/grid_dda.h"
+#include "accel/grid/grid_dda.h"
 #include "grid_dynamic_checks.h"
 
 using namespace hgrid;
@@ -50,7 +50,7 @@ TEST_CASE("hgrid: an insert touches at most k^3 cells (8 by the paper's rule), p
           const glm::vec3 a = 10.0f * glm::vec3(u(rng), u(rng), u(rng)) * (1.0f - 0.1f * float(k) / 4.0f);
           const Triangle tri = k == 40 ? makeTriangle({0, 0, 0}, {10, 0, 0}, {0, 10, 0})
                                        : makeTriangle(a, a + glm::vec3(size, 0, 0.5f * size), a + glm::vec3(0, size, size));
-          const ObjectId id = g.add(tri);
+          const GeometryId id = g.add(tri);
           grid.insert(id);
           INFO("object of size " << size << " at level " << grid.grid().homeLevel(id));
           CHECK(grid.lastInsertCellCount() <= bound);
@@ -66,7 +66,7 @@ TEST_CASE("hgrid: an insert touches at most k^3 cells (8 by the paper's rule), p
         // The plane, wider than the scene, lives at the finest level whose
         // cells are at least 1/(k-1) of its extent and where it overlaps at
         // most k of them per axis: the root by the paper's rule (k = 2).
-        const ObjectId plane = g.add(makeTriangle({-0.5f, -0.5f, 5}, {10.5f, -0.5f, 5}, {-0.5f, 10.5f, 5}));
+        const GeometryId plane = g.add(makeTriangle({-0.5f, -0.5f, 5}, {10.5f, -0.5f, 5}, {-0.5f, 10.5f, 5}));
         grid.insert(plane);
         const Aabb& box = g.bounds(plane);
         const auto fits = [&](int l) {

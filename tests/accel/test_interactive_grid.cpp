@@ -27,7 +27,7 @@ TEST_CASE("igrid: cells touched by an insert grow with the object's size", "[acc
   std::uint64_t previous = 0, tiny = 0;
   for (int k = 0; k <= 16; ++k) {
     const float size = 10.0f * std::pow(10.0f, -4.0f + 0.25f * float(k));
-    const ObjectId id = g.add(makeTriangle(anchor, anchor + glm::vec3(size, 0, size), anchor + glm::vec3(0, size, 0)));
+    const GeometryId id = g.add(makeTriangle(anchor, anchor + glm::vec3(size, 0, size), anchor + glm::vec3(0, size, 0)));
     grid.insert(id);
     const std::uint64_t cells = grid.lastInsertCellCount();
     INFO("size " << size << ": " << cells << " cells");
@@ -44,7 +44,7 @@ TEST_CASE("igrid: cells touched by an insert grow with the object's size", "[acc
   CHECK(previous >= std::uint64_t(n.x) * std::uint64_t(n.y) * std::uint64_t(n.z) / 2);
 
   // A ground plane spanning the scene touches a whole layer of cells.
-  const ObjectId plane = g.add(makeTriangle({-1, -1, 5}, {25, -1, 5}, {-1, 25, 5}));
+  const GeometryId plane = g.add(makeTriangle({-1, -1, 5}, {25, -1, 5}, {-1, 25, 5}));
   grid.insert(plane);
   CHECK(grid.lastInsertCellCount() >= std::uint64_t(n.x) * std::uint64_t(n.y));
   CHECK(grid.lastInsertCellCount() > 100 * tiny);
@@ -57,13 +57,13 @@ TEST_CASE("igrid: removal through back-references leaves every cell empty", "[ac
   InteractiveGrid grid({});
   grid.build(g);
   std::uint64_t sum = 0;
-  for (ObjectId id : g.liveIds()) {
+  for (GeometryId id : g.liveIds()) {
     grid.update(id);
     sum += grid.lastInsertCellCount();
   }
   CHECK(grid.stats().references == sum);
   // Remove in an order unrelated to insertion, so swap-removes move entries.
-  std::vector<ObjectId> ids = g.liveIds();
+  std::vector<GeometryId> ids = g.liveIds();
   std::shuffle(ids.begin(), ids.end(), std::mt19937_64(64));
   for (std::size_t k = 0; k < ids.size(); ++k) {
     grid.remove(ids[k]);
@@ -75,7 +75,7 @@ TEST_CASE("igrid: removal through back-references leaves every cell empty", "[ac
   CHECK(s.references == 0);
   CHECK(s.levels.at(0).occupiedCells == 0);
   // Ids are never reused and may exceed the build-time capacity.
-  const ObjectId late = g.add(makeSphere({3, 3, 3}, 1.0f));
+  const GeometryId late = g.add(makeSphere({3, 3, 3}, 1.0f));
   REQUIRE(late >= ids.size());
   grid.insert(late);
   requireMatchesBrute(g, grid, 1000, 66);
@@ -109,8 +109,8 @@ TEST_CASE("igrid: random edits with and without rebuilds match brute force", "[a
       std::mt19937_64 rng(68);
       std::uniform_real_distribution<float> u(-20.0f, 30.0f);
       for (int k = 0; k < 2000; ++k) {
-        const std::vector<ObjectId> ids = g.liveIds();
-        const ObjectId id = ids[rng() % ids.size()];
+        const std::vector<GeometryId> ids = g.liveIds();
+        const GeometryId id = ids[rng() % ids.size()];
         if (k % 4 == 0) {
           grid.insert(g.add(makeSphere({u(rng), u(rng), u(rng)}, 0.01f + 0.1f * std::fabs(u(rng)))));
         } else if (k % 4 == 3) {

@@ -9,9 +9,9 @@
 #include <string>
 
 #include "accel/brute_force.h"
-#include "accel/cell_lists.h"
-#include "accel/cell_occupancy.h"
-#include "accel/random_edits.h"
+#include "accel/grid/cell_lists.h"
+#include "accel/grid/cell_occupancy.h"
+#include "check/random_edits.h"
 #include "accel/scene_fixtures.h"
 #include "base/check.h"
 
@@ -88,7 +88,7 @@ TEST_CASE("verify() names an object moved or removed behind the structure's back
     INFO("structure: " << accelName(kind));
     SceneGeometry geometry;
     populate(geometry, {ShapeMix::Spheres, 50, 10.0f, 1e-3f, 0.1f, 41});
-    const ObjectId moved = geometry.add(makeSphere({1, 1, 1}, 0.05f));
+    const GeometryId moved = geometry.add(makeSphere({1, 1, 1}, 0.05f));
     auto accel = makeAccelerator(kind);
     accel->build(geometry);
     accel->commit();

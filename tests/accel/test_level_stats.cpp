@@ -5,7 +5,7 @@
 
 #include <limits>
 
-#include "accel/random_edits.h"
+#include "check/random_edits.h"
 #include "accel/scene_fixtures.h"
 
 using namespace hgrid;

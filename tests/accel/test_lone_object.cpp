@@ -12,11 +12,11 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "accel/brute_force.h"
-#include "accel/hierarchical_grid.h"
-#include "accel/hit_check.h"
-#include "accel/ray_families.h"
-#include "accel/wrapped_grid.h"
-#include "render/ray_batch.h"
+#include "accel/grid/hierarchical_grid.h"
+#include "check/hit_check.h"
+#include "check/ray_families.h"
+#include "accel/grid/wrapped_grid.h"
+#include "check/ray_batch.h"
 
 using namespace hgrid;
 
@@ -115,9 +115,9 @@ TEST_CASE("Lone object: tested without the walk, as the walk and brute force ans
 TEST_CASE("Lone object: made lone by removals, moved, then joined", "[accel][grid][lone]") {
   const AccelKind kind = GENERATE(AccelKind::HierarchicalGrid, AccelKind::InteractiveGrid);
   SceneGeometry g;
-  const ObjectId a = g.add(loneShape(2));
-  const ObjectId b = g.add(makeSphere({4.0f, 0.0f, 0.0f}, 0.5f));
-  const ObjectId c = g.add(loneShape(1));
+  const GeometryId a = g.add(loneShape(2));
+  const GeometryId b = g.add(makeSphere({4.0f, 0.0f, 0.0f}, 0.5f));
+  const GeometryId c = g.add(loneShape(1));
   const auto accel = makeAccelerator(kind);
   accel->build(g);
   accel->commit();

@@ -6,8 +6,8 @@
 #include <catch2/catch.hpp>
 
 #include "accel/brute_force.h"
-#include "accel/hit_check.h"
-#include "accel/ray_families.h"
+#include "check/hit_check.h"
+#include "check/ray_families.h"
 #include "accel/scene_fixtures.h"
 #include "io/mesh_import.h"
 #include "test_data.h"

@@ -12,7 +12,7 @@ using namespace hgrid;
 
 TEST_CASE("SceneGeometry refuses bounds past the float range and changes nothing", "[accel][input]") {
   SceneGeometry g;
-  const ObjectId id = g.add(makeSphere({0, 0, 0}, 1.0f));
+  const GeometryId id = g.add(makeSphere({0, 0, 0}, 1.0f));
   // Finite centre and radius, but centre + radius overflows.
   CHECK_THROWS_AS(g.add(makeSphere({3e38f, 0, 0}, 1e38f)), InvalidGeometry);
   CHECK(g.liveCount() == 1);
@@ -32,13 +32,13 @@ TEST_CASE("SceneGeometry keeps its live sphere count through adds and replacemen
     return makeTriangle(p, p + glm::vec3(1, 0, 0), p + glm::vec3(0, 1, 0));
   };
   for (int step = 0; step < 2000; ++step) {
-    const std::vector<ObjectId> ids = g.liveIds();
+    const std::vector<GeometryId> ids = g.liveIds();
     const unsigned action = ids.empty() ? 0 : unsigned(rng() % 3);
     if (action == 0) g.add(randomShape());
     if (action == 1) g.set(ids[rng() % ids.size()], randomShape());
     if (action == 2) g.remove(ids[rng() % ids.size()]);
     std::size_t spheres = 0;
-    for (ObjectId id : g.liveIds()) spheres += g.kind(id) == ShapeKind::Sphere;
+    for (GeometryId id : g.liveIds()) spheres += g.kind(id) == ShapeKind::Sphere;
     REQUIRE(g.liveSphereCount() == spheres);
   }
 }

@@ -1,4 +1,4 @@
-// The SIMD paths of accel/simd_path.h, each the CPU has, against the scalar
+// The SIMD paths of accel/kernels/simd_path.h, each the CPU has, against the scalar
 // kernels. First the batch kernels of hot_batch.h lane for lane: an object
 // alone at each lane position of a 16-object batch (the others objects that
 // cannot be hit) answers as intersectSphere / intersectTriangle, to the bit;
@@ -20,11 +20,11 @@
 #include <glm/geometric.hpp>
 
 #include "accel/brute_force.h"
-#include "accel/hit_check.h"
-#include "accel/hot_batch.h"
-#include "accel/ray_families.h"
+#include "check/hit_check.h"
+#include "accel/kernels/hot_batch.h"
+#include "check/ray_families.h"
 #include "accel/scene_fixtures.h"
-#include "accel/simd_path.h"
+#include "accel/kernels/simd_path.h"
 #include "geometry/mesh_asset.h"
 #include "geometry/sphere.h"
 #include "scene/builtin_scenes.h"
@@ -63,8 +63,8 @@ glm::vec3 randomUnit(std::mt19937_64& rng) {
 // collinear, point-like and far ones. Ids of the spheres come first.
 struct HardObjects {
   SceneGeometry geometry;
-  std::vector<ObjectId> spheres, triangles;
-  ObjectId missSphere = 0, missTriangle = 0;  // never hit: the filler lanes
+  std::vector<GeometryId> spheres, triangles;
+  GeometryId missSphere = 0, missTriangle = 0;  // never hit: the filler lanes
 };
 
 HardObjects makeHardObjects() {
@@ -179,8 +179,8 @@ TEST_CASE("SIMD paths: each lane of every width answers as the scalar kernels, t
       REQUIRE_FALSE(intersectSphere(o.geometry.hot(o.missSphere).p0, o.geometry.hot(o.missSphere).radius, r, r.tMin,
                                     r.tMax, unusedT));
       for (int lane = 0; lane < kMaxHotBatch; ++lane) {
-        ObjectId ids[kMaxHotBatch];
-        for (ObjectId id : o.spheres) {
+        GeometryId ids[kMaxHotBatch];
+        for (GeometryId id : o.spheres) {
           std::fill(std::begin(ids), std::end(ids), o.missSphere);
           ids[lane] = id;
           float t = 0.0f;
@@ -192,7 +192,7 @@ TEST_CASE("SIMD paths: each lane of every width answers as the scalar kernels, t
                    (!scalarHit && (winner != -1 || bits(best) != bits(r.tMax)));
           wrong += k.anySphere(hot, ids, kMaxHotBatch, r, r.tMin, r.tMax) != scalarHit;
         }
-        for (ObjectId id : o.triangles) {
+        for (GeometryId id : o.triangles) {
           std::fill(std::begin(ids), std::end(ids), o.missTriangle);
           ids[lane] = id;
           TriangleHit th;
@@ -230,7 +230,7 @@ TEST_CASE("SIMD paths: batches of every length give one scalar test after anothe
     for (const Ray& r : rays) {
       const TraceRay ray(r);
       for (int n = 1; n <= kMaxHotBatch; ++n) {
-        ObjectId sphereIds[kMaxHotBatch], triangleIds[kMaxHotBatch];
+        GeometryId sphereIds[kMaxHotBatch], triangleIds[kMaxHotBatch];
         for (int i = 0; i < n; ++i) {
           sphereIds[i] = o.spheres[std::uniform_int_distribution<std::size_t>(0, o.spheres.size() - 1)(rng)];
           triangleIds[i] = o.triangles[std::uniform_int_distribution<std::size_t>(0, o.triangles.size() - 1)(rng)];

@@ -37,10 +37,10 @@ TEST_CASE("Static grid: one offsets array and one flat id array", "[accel][grid]
   REQUIRE(s.levels.size() == 1);
   // References: the sum of each object's padded cell range (all inside).
   std::uint64_t expected = 0;
-  for (ObjectId id : g.liveIds()) expected += lattice.cellsOverlapping(g.bounds(id)).cellCount();
+  for (GeometryId id : g.liveIds()) expected += lattice.cellsOverlapping(g.bounds(id)).cellCount();
   CHECK(s.references == expected);
-  CHECK(s.memoryBytes >= (s.cells + 1) * sizeof(std::uint32_t) + s.references * sizeof(ObjectId));
-  CHECK(s.memoryBytes < 2 * ((s.cells + 1) * sizeof(std::uint32_t) + s.references * sizeof(ObjectId)) + 4096);
+  CHECK(s.memoryBytes >= (s.cells + 1) * sizeof(std::uint32_t) + s.references * sizeof(GeometryId));
+  CHECK(s.memoryBytes < 2 * ((s.cells + 1) * sizeof(std::uint32_t) + s.references * sizeof(GeometryId)) + 4096);
 }
 
 TEST_CASE("Static grid: automatic resolution gives about 27 cubic cells per object", "[accel][grid]") {
@@ -80,8 +80,8 @@ TEST_CASE("Static grid: inserts, moves and removals take effect on commit()", "[
   std::mt19937_64 rng(6);
   std::uniform_real_distribution<float> u(-15.0f, 15.0f);
   for (int k = 0; k < 300; ++k) {
-    const std::vector<ObjectId> ids = g.liveIds();
-    const ObjectId id = ids[rng() % ids.size()];
+    const std::vector<GeometryId> ids = g.liveIds();
+    const GeometryId id = ids[rng() % ids.size()];
     switch (k % 3) {
       case 0: grid.insert(g.add(makeSphere({u(rng), u(rng), u(rng)}, 0.3f))); break;
       case 1: g.set(id, movedBy(g.shape(id), {u(rng), u(rng), u(rng)})); grid.update(id); break;

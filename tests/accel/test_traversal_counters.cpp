@@ -5,7 +5,7 @@
 // checked on id sequences whose slots are known.
 #include <catch2/catch.hpp>
 
-#include "accel/ray_mailbox.h"
+#include "accel/grid/ray_mailbox.h"
 #include "grid_test_support.h"
 
 using namespace hgrid;
@@ -13,11 +13,11 @@ using namespace hgrid::gridtest;
 
 namespace {
 // The mailbox slot of an id, as the direct-mapped mailbox computes it.
-std::uint32_t slotOf(ObjectId id) { return (id * 0x9E3779B1u) >> (32 - RayMailbox<>::kSlotBits); }
+std::uint32_t slotOf(GeometryId id) { return (id * 0x9E3779B1u) >> (32 - RayMailbox<>::kSlotBits); }
 
 // Two different ids sharing a slot, found by search.
-std::pair<ObjectId, ObjectId> collidingIds() {
-  for (ObjectId b = 1;; ++b)
+std::pair<GeometryId, GeometryId> collidingIds() {
+  for (GeometryId b = 1;; ++b)
     if (slotOf(b) == slotOf(0)) return {0, b};
 }
 }  // namespace
@@ -79,11 +79,11 @@ TEST_CASE("counters: the mailbox counts duplicates it caught and retests it let 
   // Ids in distinct slots are all remembered.
   TraversalCounters fresh;
   RayMailbox<true> roomy(&fresh);
-  std::vector<ObjectId> distinct;
-  for (ObjectId id = 0; distinct.size() < 8; ++id)
-    if (std::ranges::none_of(distinct, [&](ObjectId d) { return slotOf(d) == slotOf(id); })) distinct.push_back(id);
-  for (ObjectId id : distinct) CHECK_FALSE(roomy.testedBefore(id));
-  for (ObjectId id : distinct) CHECK(roomy.testedBefore(id));
+  std::vector<GeometryId> distinct;
+  for (GeometryId id = 0; distinct.size() < 8; ++id)
+    if (std::ranges::none_of(distinct, [&](GeometryId d) { return slotOf(d) == slotOf(id); })) distinct.push_back(id);
+  for (GeometryId id : distinct) CHECK_FALSE(roomy.testedBefore(id));
+  for (GeometryId id : distinct) CHECK(roomy.testedBefore(id));
   CHECK(fresh.duplicatesSkipped == 8);
   CHECK(fresh.retests == 0);
 }

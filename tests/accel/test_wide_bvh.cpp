@@ -16,8 +16,8 @@
 #include <string>
 
 #include "accel/accel_oracle_check.h"
-#include "accel/mesh_blas.h"
-#include "accel/wide_bvh.h"
+#include "accel/bvh/mesh_blas.h"
+#include "accel/bvh/wide_bvh.h"
 #include "io/mesh_import.h"
 #include "test_data.h"
 

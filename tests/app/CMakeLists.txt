@@ -81,7 +81,7 @@ hgrid_cli_test(render_resolution 0 LAST_LINE "^wrote .*sphereflake1-r64.png$"
   COMMAND render builtin:sphereflake:1 -o ${CMAKE_CURRENT_BINARY_DIR}/sphereflake1-r64.png --size 16x16 --spp 1 --resolution 64)
 hgrid_cli_test(render_bad_resolution 2 STDERR "--resolution: 0 is outside"
   COMMAND render builtin:sphereflake:1 -o ${CMAKE_CURRENT_BINARY_DIR}/x.png --resolution 0)
-# A bad or unavailable kernel path (accel/simd_path.h) is refused before any work.
+# A bad or unavailable kernel path (accel/kernels/simd_path.h) is refused before any work.
 hgrid_cli_test(bad_simd_path 2 STDERR "HGRID_SIMD: unknown value 'avx3' \\(expected scalar\\|sse2\\|avx2\\|avx512\\)"
   COMMAND info builtin:cornell)
 set_tests_properties(cli.bad_simd_path PROPERTIES ENVIRONMENT HGRID_SIMD=avx3)

@@ -12,7 +12,7 @@
 //   * its scene equals the reference and its geometry equals a from-scratch
 //     buildGeometry of the reference, object by object (bounds and id maps),
 //   * its structure agrees with brute force over its geometry on random and
-//     hard-case rays (accel/hit_check.h, the rule of `hgrid check`).
+//     hard-case rays (check/hit_check.h, the rule of `hgrid check`).
 // Anything else aborts. Inputs are capped at kMaxEdits edits and kMaxChecks checks.
 #include <algorithm>
 #include <cmath>
@@ -26,9 +26,9 @@
 #include <glm/common.hpp>
 
 #include "accel/brute_force.h"
-#include "accel/embree_accel.h"
-#include "accel/hit_check.h"
-#include "accel/ray_families.h"
+#include "accel/embree/embree_accel.h"
+#include "check/hit_check.h"
+#include "check/ray_families.h"
 #include "edit_stream.h"
 #include "fuzz_support.h"
 #include "render/session_world.h"
@@ -152,8 +152,8 @@ void checkWorld(SessionWorld& world, const Scene& reference, const SceneGeometry
     const SceneObjectId id = reference.objects[i].id;
     const auto geometryId = world.geometryIdOf(id);
     if (!geometryId || !geometry.alive(*geometryId)) fail(name + ": object " + std::to_string(id) + " not in the geometry");
-    if (world.objectIdOf(*geometryId) != id) fail(name + ": object " + std::to_string(id) + " maps back to another");
-    if (!sameBounds(geometry.bounds(*geometryId), scratch.geometry.bounds(ObjectId(i))))
+    if (world.sceneObjectOf(*geometryId) != id) fail(name + ": object " + std::to_string(id) + " maps back to another");
+    if (!sameBounds(geometry.bounds(*geometryId), scratch.geometry.bounds(GeometryId(i))))
       fail(name + ": object " + std::to_string(id) + " has other bounds than a from-scratch build");
   }
   BruteForce brute;

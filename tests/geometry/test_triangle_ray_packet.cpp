@@ -8,7 +8,7 @@
 // around the aimed-at triangle's hit (tMax at the hit, refused; one float
 // beyond, kept; tMin at it, refused; empty). Lanes with an edge function of
 // exactly 0 are handed back (and do occur); masked lanes never report; and
-// the grids' helper over a whole packet (accel/grid_packet_triangles.h),
+// the grids' helper over a whole packet (accel/grid/grid_packet_triangles.h),
 // which decides those lanes by the scalar test, answers as the scalar test
 // for every ray.
 #include <catch2/catch.hpp>
@@ -21,7 +21,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "accel/grid_packet_triangles.h"
+#include "accel/grid/grid_packet_triangles.h"
 #include "geometry/mesh_asset.h"
 #include "geometry/triangle_ray_packet.h"
 

@@ -29,7 +29,7 @@ const fs::path kExample = fs::path(HGRID_RESOURCES_DIR) / "examples" / "two-sphe
 void requireSameGeometry(const Scene& a, const Scene& b) {
   const SceneGeometryView ga = buildGeometry(a), gb = buildGeometry(b);
   REQUIRE(ga.geometry.liveCount() == gb.geometry.liveCount());
-  for (ObjectId id : ga.geometry.liveIds()) {
+  for (GeometryId id : ga.geometry.liveIds()) {
     const Shape &sa = ga.geometry.shape(id), &sb = gb.geometry.shape(id);
     REQUIRE(sa.index() == sb.index());
     if (const auto* s = std::get_if<Sphere>(&sa)) {

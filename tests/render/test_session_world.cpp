@@ -18,10 +18,10 @@ namespace {
 void requireConsistent(const SessionWorld& world) {
   const SceneGeometry& geometry = world.view().geometry;
   REQUIRE(geometry.liveCount() == world.scene().objects.size());
-  for (ObjectId id : geometry.liveIds()) {
-    const auto object = world.objectIdOf(id);
+  for (GeometryId id : geometry.liveIds()) {
+    const auto object = world.sceneObjectOf(id);
     REQUIRE(object);
-    REQUIRE(world.geometryIdOf(*object) == std::optional<ObjectId>(id));
+    REQUIRE(world.geometryIdOf(*object) == std::optional<GeometryId>(id));
     const SceneObject& o = world.scene().objects[world.view().objectIndex[id]];
     CHECK(o.id == *object);
     CHECK(shapeBounds(shapeOf(world.scene(), o)).lo == geometry.bounds(id).lo);

@@ -1,4 +1,4 @@
-// The structure comparison (render/structure_comparison.h) against its
+// The structure comparison (check/structure_comparison.h) against its
 // oracle, brute force: every structure of the engine's list agrees with it
 // on every primary and shadow ray of the sphereflake and of the Stanford
 // bunny (as the studio opens a mesh file: one instance; and as the bench
@@ -15,7 +15,7 @@
 #include "accel/accelerator.h"
 #include "io/mesh_import.h"
 #include "io/scene_import.h"
-#include "render/structure_comparison.h"
+#include "check/structure_comparison.h"
 #include "scene/builtin_scenes.h"
 #include "scene/scene_shapes.h"
 #include "test_data.h"

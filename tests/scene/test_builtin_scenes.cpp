@@ -20,7 +20,7 @@ namespace {
 std::vector<Shape> shapesOf(const Scene& scene) {
   const SceneGeometryView view = buildGeometry(scene);
   std::vector<Shape> shapes;
-  for (ObjectId id : view.geometry.liveIds()) shapes.push_back(view.geometry.shape(id));
+  for (GeometryId id : view.geometry.liveIds()) shapes.push_back(view.geometry.shape(id));
   return shapes;
 }
 

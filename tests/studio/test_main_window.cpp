@@ -278,7 +278,7 @@ TEST_CASE("studio: the voxel overlay paints a busy level and marks the selection
   const auto structure = makeAccelerator(s.doc().scene().settings.accel, s.doc().scene().settings.accelSettings);
   structure->build(view.geometry);
   structure->commit();
-  const auto expected = structure->overlay(1u << 16, ObjectId(0));  // object 0 is the first, geometry id 0
+  const auto expected = structure->overlay(1u << 16, GeometryId(0));  // object 0 is the first, geometry id 0
   REQUIRE(expected);
   REQUIRE(expected->levels.size() == frame->overlay->levels.size());
   CHECK(expected->selectedLevel == frame->overlay->selectedLevel);

@@ -1,0 +1,68 @@
+// The scalar and SSE2 tables of hot_batch.h, and the choice among all four.
+// SSE2 is the baseline, so its lane kernels compile here without a pragma;
+// the AVX2 and AVX-512 tables live in files of their own (hot_batch_avx2.cpp,
+// hot_batch_avx512.cpp) compiled for those sets.
+#include "accel/kernels/hot_batch.h"
+
+#include "accel/kernels/hot_batch_lanes.h"
+#include "geometry/lanes_sse2.h"
+#include "geometry/sphere.h"
+
+namespace hgrid {
+
+extern const HotBatchKernels kHotBatchAvx2;
+extern const HotBatchKernels kHotBatchAvx512;
+
+namespace {
+
+// One scalar test after another: the reference every lane kernel equals.
+int closestSphereScalar(const HotShape* hot, const GeometryId* ids, int n, const Ray& ray, float tMin, float& best) {
+  int winner = -1;
+  for (int i = 0; i < n; ++i) {
+    const HotShape& h = hot[ids[i]];
+    float t;
+    if (intersectSphere(h.p0, h.radius, ray, tMin, best, t)) {
+      best = t;
+      winner = i;
+    }
+  }
+  return winner;
+}
+
+bool anySphereScalar(const HotShape* hot, const GeometryId* ids, int n, const Ray& ray, float tMin, float tMax) {
+  float t;
+  for (int i = 0; i < n; ++i)
+    if (intersectSphere(hot[ids[i]].p0, hot[ids[i]].radius, ray, tMin, tMax, t)) return true;
+  return false;
+}
+
+bool anyTriangleScalar(const HotShape* hot, const GeometryId* ids, int n, const TraceRay& ray, float tMin,
+                       float tMax) {
+  TriangleHit hit;
+  for (int i = 0; i < n; ++i) {
+    const HotShape& h = hot[ids[i]];
+    if (intersectTriangle(h.p0, h.p1, h.p2, ray, tMin, tMax, hit)) return true;
+  }
+  return false;
+}
+
+constexpr HotBatchKernels kScalar{SimdPath::Scalar, closestSphereScalar, closestTriangleOneByOne, anySphereScalar,
+                                  anyTriangleScalar};
+struct Lanes4 : lanes_sse2::Lanes {};
+constexpr HotBatchKernels kSse2 = hot_batch_detail::kernelsFor<Lanes4>(SimdPath::Sse2);
+
+}  // namespace
+
+const HotBatchKernels& hotBatchKernels(SimdPath path) {
+  switch (path) {
+    case SimdPath::Scalar: return kScalar;
+    case SimdPath::Sse2: return kSse2;
+    case SimdPath::Avx2: return kHotBatchAvx2;
+    case SimdPath::Avx512: return kHotBatchAvx512;
+  }
+  return kScalar;
+}
+
+const HotBatchKernels& activeHotBatchKernels() { return hotBatchKernels(activeSimdPath()); }
+
+}  // namespace hgrid

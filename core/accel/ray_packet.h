@@ -1,0 +1,164 @@
+// The pieces of coherent grid traversal (Wald, Ize, Kensler, Knoll, Parker,
+// "Ray Tracing Animated Scenes using Coherent Grid Traversal", SIGGRAPH 2006)
+// that do not depend on the grid: which rays of a batch may travel together,
+// each ray's constants in double (the 3D-DDA's precision, grid_dda.h), and
+// the per-packet mailbox.
+//
+// A packet is up to 64 rays whose direction components all have the same
+// signs, none of them negligible (0, -0, denormal): then every ray crosses
+// the slices of the packet's dominant axis in the same order, and each
+// slice's entry and exit t of a ray are finite. Any other ray goes through
+// the single-ray walk, which handles those cases exactly.
+//
+// The mailbox remembers, per object, WHICH rays of the packet tested it: a
+// cell is tested only against the rays whose frustum footprint covers it, so
+// an object met again in another cell is tested against the rays not yet
+// tested. Direct-mapped by a hash of the id: an evicted object is tested
+// again, which costs time, never an answer (every test spans the ray's whole
+// interval).
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <span>
+
+#include "geometry/hit.h"
+#include "math/float_util.h"
+#include "math/ray.h"
+
+namespace hgrid {
+
+inline constexpr int kMaxPacketRays = 64;
+using RayMask = std::uint64_t;  // bit r: ray r of the packet
+
+// The direction octant a packet shares (bit a: component a negative), or -1
+// for a ray the packet walk does not take: non-finite, a negligible
+// component, or an empty or NaN interval.
+inline int packetOctant(const Ray& ray) {
+  if (!isFinite(ray.origin) || !isFinite(ray.direction) || !(ray.tMin <= ray.tMax)) return -1;
+  int octant = 0;
+  for (int a = 0; a < 3; ++a) {
+    if (isNegligibleDirection(ray.direction[a])) return -1;
+    octant |= ray.direction[a] < 0.0f ? 1 << a : 0;
+  }
+  return octant;
+}
+
+// The near-tie rule of the packets: a packet searches past its best hit t
+// up to this bound (but no further than the ray's tMax), and a second hit
+// below it means the order of tests may decide the answer, so the
+// single-ray walk answers that ray. 2^-17 relative, at least one float.
+inline float nearTieBound(float t, float tMax) {
+  constexpr float kTieMargin = 0x1p-17f;
+  return std::min(tMax, std::max(t + std::fabs(t) * kTieMargin, nextFloatUp(t)));
+}
+
+// The bits of rays 0 .. n - 1 (n <= kMaxPacketRays).
+inline RayMask firstRays(std::size_t n) { return n >= kMaxPacketRays ? ~RayMask(0) : (RayMask(1) << n) - 1; }
+
+// f(int r) for each set bit r of a mask, lowest first.
+template <class F>
+inline void forEachRay(RayMask mask, F&& f) {
+  while (mask) {
+    f(std::countr_zero(mask));
+    mask &= mask - 1;
+  }
+}
+
+// One ray of a packet in double: origin, direction, reciprocal, and its
+// interval clipped to a box (the logical box), padded outward by a few
+// ulps of double so the clip can only add cells.
+struct PacketLane {
+  double o[3];
+  double d[3];
+  double inv[3];
+  double tEnter = 0.0;
+  double tExit = -1.0;  // < tEnter: the ray misses the box
+};
+
+inline PacketLane makePacketLane(const Ray& ray, const double boxLo[3], const double boxHi[3]) {
+  PacketLane lane;
+  double tEnter = ray.tMin, tExit = ray.tMax;
+  for (int a = 0; a < 3; ++a) {
+    lane.o[a] = ray.origin[a];
+    lane.d[a] = ray.direction[a];
+    lane.inv[a] = 1.0 / lane.d[a];
+    double tNear = (boxLo[a] - lane.o[a]) * lane.inv[a];
+    double tFar = (boxHi[a] - lane.o[a]) * lane.inv[a];
+    if (tNear > tFar) std::swap(tNear, tFar);
+    tEnter = std::max(tEnter, tNear);
+    tExit = std::min(tExit, tFar);
+  }
+  constexpr double kPad = 1e-9;
+  lane.tEnter = tEnter - std::fabs(tEnter) * kPad;
+  lane.tExit = tExit + std::fabs(tExit) * kPad;
+  return lane;
+}
+
+// The axis along which the packet's rays move most, summed over the rays:
+// the one it is sliced along.
+inline int dominantAxis(std::span<const PacketLane> lanes) {
+  double sum[3] = {0.0, 0.0, 0.0};
+  for (const PacketLane& lane : lanes)
+    for (int a = 0; a < 3; ++a) sum[a] += std::fabs(lane.d[a]);
+  return sum[0] >= sum[1] ? (sum[0] >= sum[2] ? 0 : 2) : (sum[1] >= sum[2] ? 1 : 2);
+}
+
+// Cut a batch into packets: rays of one octant gather, in batch order, until
+// 64 have come (then packet(indices) runs) or the batch ends; single(i) for
+// every ray a packet cannot take, and for an octant's lone ray at the end.
+template <class Single, class Packet>
+void formPackets(std::span<const Ray> rays, Single&& single, Packet&& packet) {
+  std::uint32_t pending[8][kMaxPacketRays];
+  int counts[8] = {};
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const int octant = packetOctant(rays[i]);
+    if (octant < 0) {
+      single(std::uint32_t(i));
+      continue;
+    }
+    pending[octant][counts[octant]++] = std::uint32_t(i);
+    if (counts[octant] == kMaxPacketRays) {
+      packet(std::span<const std::uint32_t>(pending[octant], kMaxPacketRays));
+      counts[octant] = 0;
+    }
+  }
+  for (int octant = 0; octant < 8; ++octant) {
+    if (counts[octant] == 1)
+      single(pending[octant][0]);
+    else if (counts[octant] > 1)
+      packet(std::span<const std::uint32_t>(pending[octant], std::size_t(counts[octant])));
+  }
+}
+
+class PacketMailbox {
+ public:
+  static constexpr int kSlotBits = 9;
+
+  PacketMailbox() { m_slots.fill(Slot{}); }
+
+  // The rays of `rays` that have not tested id yet; they count as tested
+  // from now on.
+  RayMask untested(GeometryId id, RayMask rays) {
+    Slot& slot = m_slots[(id * 0x9E3779B1u) >> (32 - kSlotBits)];
+    if (slot.id != id) {
+      slot = {id, rays};
+      return rays;
+    }
+    const RayMask fresh = rays & ~slot.tested;
+    slot.tested |= rays;
+    return fresh;
+  }
+
+ private:
+  struct Slot {
+    GeometryId id = kInvalidGeometry;
+    RayMask tested = 0;
+  };
+  std::array<Slot, std::size_t(1) << kSlotBits> m_slots;
+};
+
+}  // namespace hgrid
