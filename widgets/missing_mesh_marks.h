@@ -1,5 +1,5 @@
-// How the studio marks a mesh whose file could not be read (issue 11,
-// "Missing meshes"; the placeholder is scene/mesh_placeholder.h): the
+// How the studio marks a mesh whose file could not be read (the
+// placeholder is scene/mesh_placeholder.h): the
 // style's warning icon and one description naming the file and why, shared
 // by the outliner, the property panel and the main window's notice.
 #pragma once

@@ -1,4 +1,4 @@
-// What one benchmark suite produces (issue 4, design.md "hgrid bench"): a
+// What one benchmark suite produces (design.md, "Command-line contract"): a
 // headline of named numbers, rows of measurements, and the plots to draw
 // from those rows. write() puts DIR/SUITE.json
 // ({"suite", "machine": {cpu, cores, build, ...}, "headline", "rows", "plots",

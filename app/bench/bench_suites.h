@@ -1,4 +1,4 @@
-// The registry of `hgrid bench` suites (issue 4). Each suite lives in its
+// The registry of `hgrid bench` suites. Each suite lives in its
 // own file, bench/suite_NAME.cpp, and registers itself with one
 // SuiteRegistration at namespace scope; CMake compiles every such file into
 // hgrid, so adding a suite touches no other file. A suite runs its

@@ -1,4 +1,4 @@
-// Suite `soak` (issue 13): a million random edits into one RenderSession,
+// Suite `soak`: a million random edits into one RenderSession,
 // then proof that none was lost and that the image is the scene's. Two
 // threads post 1,000,000 edits in all (--edits N; quick: 100,000) at once,
 // with no lock-step between them, into a session rendering builtin:triangles

@@ -1,4 +1,4 @@
-// The autosave (issue 11, "Nothing lost"): every interval, and only when the
+// The autosave: every interval, and only when the
 // document is modified and has changed since the last autosave, the document
 // is written to its recovery file (recovery_file.h). The file goes when the
 // document becomes unmodified again (saved, or undone to its saved state),

@@ -1,5 +1,5 @@
-// Work that takes time off the GUI thread (issue 11, "never freezes the
-// window"): a job runs on a thread of its own behind a window-modal
+// Work that takes time off the GUI thread: a job runs on a thread of its own
+// behind a window-modal
 // QProgressDialog with Cancel, while the caller waits in a nested event
 // loop, so the window keeps painting and frames keep coming, and the caller
 // still reads as one synchronous step. The job reports a fraction in [0, 1]

@@ -1,5 +1,5 @@
-// Notices when the open project changes on disk (issue 11, "Changed on
-// disk"), through QFileSystemWatcher. Editors and version control replace a
+// Notices when the open project changes on disk, through QFileSystemWatcher.
+// Editors and version control replace a
 // file by renaming a new one over it, which drops the path from the watcher,
 // so the path is watched again after each change, and the folder is watched
 // too so that a file removed and written again is seen. A change is reported

@@ -1,5 +1,5 @@
 // Recovery files: what the autosave writes and a crashed studio leaves
-// behind (issue 11, "Nothing lost"). One JSON file per open document in
+// behind. One JSON file per open document in
 // <AppDataLocation>/recovery, named after the document:
 //
 //   { "format": "hgrid-recovery", "version": 1,

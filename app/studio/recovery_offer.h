@@ -1,4 +1,4 @@
-// Finding what a crash left and offering it (issue 11, "Nothing lost"): a
+// Finding what a crash left and offering it: a
 // recovery file whose lock nobody holds (its studio died: kill -9, a crash,
 // a power cut) is a leftover. At start the studio offers each one, newest
 // first, with its time and object count: Recover opens it in the window

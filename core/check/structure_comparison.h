@@ -1,5 +1,5 @@
 // Speed beside error, structure by structure, for one scene and one view:
-// what the studio's Tools > Compare Structures shows (issue 11). Every
+// what the studio's Tools > Compare Structures shows. Every
 // structure of comparedAccelKinds() is built over the scene, traces the rays
 // of `hgrid bench embree` (ray_batch.h: one primary ray per pixel centre,
 // shadow rays from the hits to each point light) and has its answers to the

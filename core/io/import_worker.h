@@ -1,4 +1,4 @@
-// Mesh import in a child process (issue 13, "crashes inside a library"):
+// Mesh import in a child process:
 // Assimp's forty-odd readers parse whatever a file holds, and a file that
 // crashes one of them must cost the studio an error message, not the editor
 // and the user's work. Once a worker is configured (the studio does it at

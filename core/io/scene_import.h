@@ -1,4 +1,4 @@
-// Scene import through Assimp (design.md, "io/"; issue 3, "Mesh import"): a
+// Scene import through Assimp (design.md, "io/"): a
 // file Assimp reads (OBJ with MTL, PLY, STL, OFF, glTF/GLB, FBX, ...) becomes
 // a fragment of a Scene that keeps the file's node hierarchy as NAMED
 // INSTANCES. Each Assimp mesh with triangles is one MeshResource (one shared

@@ -1,4 +1,4 @@
-// The renderer's full passes as a wavefront per tile (issue 12, item 6):
+// The renderer's full passes as a wavefront per tile:
 // instead of one pixel's sample to the end after another, each step's rays
 // of the whole tile go to the structure in one batch, so a grid can trace
 // them as coherent packets where those pay (wrapped_grid_packets.cpp,

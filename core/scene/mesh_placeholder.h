@@ -1,5 +1,5 @@
-// The stand-in for a project's mesh whose file is missing or unreadable
-// (issue 11, "Missing meshes"): the studio opens such a project anyway, and
+// The stand-in for a project's mesh whose file is missing or unreadable:
+// the studio opens such a project anyway, and
 // every instance of the mesh keeps its transform, material and mesh index.
 // The instance is drawn as the unit box [-0.5, 0.5]^3 in object space (12
 // triangles facing out), so it renders, picks and moves like any mesh; the

@@ -54,7 +54,7 @@ hgrid_cli_test(render_bad_mode 2 STDERR "--mode: must be shaded, cost or normals
 hgrid_cli_test(render_bad_size 2 STDERR "--size width: 0 is outside"
   COMMAND render builtin:sphereflake:1 -o ${CMAKE_CURRENT_BINARY_DIR}/x.png --size 0x10)
 # Zero, negative, absurd and overflowing sizes and sample counts (the
-# bad-input matrix of issue 13): refused with the option and the range, at
+# bad-input matrix): refused with the option and the range, at
 # the limits the render session keeps (kMaxRenderSide, kMaxSamplesPerPixel).
 foreach(bad IN ITEMS "10x0|--size height: 0 is outside" "-5x5|--size width: '-5' is not a non-negative integer"
                      "16385x16|--size width: 16385 is outside \\[1, 16384\\]"
@@ -110,7 +110,7 @@ hgrid_cli_test(bench_edits_other_suite 2 STDERR "--edits: only the soak suite ta
 hgrid_cli_test(bench_help 0 STDOUT "^usage: hgrid bench SUITE\\|all .*\nsuites:\n  ${bench_usage} [^\n]*\n  all "
   COMMAND bench --help)
 
-# The soak's quick run (issue 13): 100,000 edits from two threads into a
+# The soak's quick run: 100,000 edits from two threads into a
 # render session; it exits 1 when an edit is unaccounted or the converged
 # frame differs from a render from scratch. The address build runs it too.
 hgrid_cli_test(bench_soak_quick 0
@@ -161,7 +161,7 @@ hgrid_cli_test(check_missing_mesh_project 2 STDERR "${missing_mesh_error}"
 hgrid_cli_test(check_cornell 0 LAST_LINE "${checked_line}"
   COMMAND check builtin:cornell --accel brute,hgrid --rays 1000)
 
-# The rays file's bad input (the bad-input matrix of issue 13): its reader
+# The rays file's bad input (the bad-input matrix): its reader
 # compiled in, as the hgrid executable has it.
 add_executable(hgrid_rays_file_tests
   test_rays_file_input.cpp

@@ -1,4 +1,4 @@
-// The bad-input matrix (issue 13), the rays file of `hgrid check
+// The bad-input matrix, the rays file of `hgrid check
 // --rays-file`: every one of a ray's eight numbers written as NaN, an
 // infinity or a number past the float range, in turn, is an InputError
 // naming the file, the line and the field (only tmax may be infinite); a

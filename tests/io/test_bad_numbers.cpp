@@ -1,4 +1,4 @@
-// The bad-input matrix (issue 13), NaN and infinity: in every number of a
+// The bad-input matrix, NaN and infinity: in every number of a
 // project and in every float field of every scene edit. The project cases
 // are generated from a valid project the writer wrote (so every field it
 // writes is there) by walking its JSON and replacing each number in turn:

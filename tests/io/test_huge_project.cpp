@@ -1,4 +1,4 @@
-// The bad-input matrix (issue 13), a 10^7-object project: generated here into
+// The bad-input matrix, a 10^7-object project: generated here into
 // a temporary file (300 MB of the smallest objects a project can hold), it
 // is refused while it is parsed, once its "objects" pass kMaxProjectEntries
 // (2^20): the parse of a million entries, about 3 s here, not the 80 s and

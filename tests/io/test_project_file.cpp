@@ -269,7 +269,7 @@ TEST_CASE("A failed load leaves the caller's scene untouched", "[io][project][in
   CHECK(scene.name == "sphereflake:1");
 }
 
-// ------------------------------------------------- missing mesh files (issue 11)
+// ------------------------------------------------- missing mesh files
 
 namespace {
 

@@ -1,4 +1,4 @@
-// The bad-input matrix (issue 13), saving: saveProject into a read-only
+// The bad-input matrix, saving: saveProject into a read-only
 // folder, onto a full disk (RLIMIT_FSIZE in a child, SIGXFSZ ignored, so the
 // write fails with EFBIG), over a folder, and killed with SIGKILL at 50
 // random moments of a large save. Each failure says why in the system's

@@ -1,4 +1,4 @@
-// The bad-input matrix (issue 13), files that cannot be read: a folder where
+// The bad-input matrix, files that cannot be read: a folder where
 // a file is expected and a file without read permission (chmod 000), for a
 // project, a mesh file and a project's mesh. Each is an error naming the
 // file and saying why. Root reads through any permission bit, so the

@@ -1,4 +1,4 @@
-// The bad-input matrix (issue 13) through the render session's post(): NaN
+// The bad-input matrix through the render session's post(): NaN
 // and infinity in every float field of every scene edit kind (the cases of
 // tests/scene/non_finite_edits.h, which applyEdit's test uses too) are each
 // counted rejected and change nothing, the converged image equal to a

@@ -1,4 +1,4 @@
-// The bad-input matrix (issue 13), allocation failures in the render
+// The bad-input matrix, allocation failures in the render
 // session: under an address-space limit (RLIMIT_AS, a soft limit a little
 // above what the process maps, in a child process) a film that cannot be
 // allocated (render options of 16384 x 16384), a frame that cannot be

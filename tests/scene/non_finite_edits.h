@@ -1,4 +1,4 @@
-// The bad-input matrix's edits (issue 13): every float field of every
+// The bad-input matrix's edits: every float field of every
 // SceneEdit kind, set to NaN, +inf and -inf in turn, each with the name of
 // the field its refusal must carry. applyEdit's test (tests/io/
 // test_bad_numbers.cpp) and the session's (tests/render/

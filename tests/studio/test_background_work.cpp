@@ -1,4 +1,4 @@
-// Work that takes time never freezes the window (issue 11): an import runs
+// Work that takes time never freezes the window: an import runs
 // off the GUI thread behind a progress dialog, a cancelled one changes
 // nothing, and the event loop keeps turning while the bunny imports (the
 // longest gap between the ticks of a 10 ms timer is printed, not asserted:

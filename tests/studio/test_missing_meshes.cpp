@@ -1,5 +1,5 @@
 // A project whose mesh file is missing, opened through the real window's
-// openScene (issue 11, "Missing meshes"): it opens with one warning naming
+// openScene: it opens with one warning naming
 // the file, the instance is marked in the outliner, the property panel and
 // the status bar, renders and picks as the unit box (brute force over the
 // scene is the oracle of where it is), and saving writes the mesh entries

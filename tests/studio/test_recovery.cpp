@@ -1,4 +1,4 @@
-// Autosave and recovery (issue 11, "Nothing lost"), for real: a studio
+// Autosave and recovery, for real: a studio
 // started as a child process on a project, edited through its test hook,
 // autosaving every second, killed with SIGKILL once the autosave is on disk;
 // then a studio finds the leftover, recovers it, and holds the project as

@@ -1,4 +1,4 @@
-// Saving that cannot succeed (issue 11, "Saving errors"): into a read-only
+// Saving that cannot succeed: into a read-only
 // folder, onto a full disk (a file size limit, RLIMIT_FSIZE, in a child
 // process) and over a path that is a folder. Each says why in the system's
 // words, keeps the document modified, leaves the old file's bytes as they

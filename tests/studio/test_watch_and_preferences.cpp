@@ -1,4 +1,4 @@
-// The open project changed on disk (issue 11): another program's save asks
+// The open project changed on disk: another program's save asks
 // to reload, and Reload gives the new file's scene; with unsaved changes
 // Keep Mine leaves the document as it was, modified; the studio's own saves
 // never ask. And the Preferences: the dialog edits them, they are stored,

@@ -1,5 +1,5 @@
 // The hierarchical grid's automatic leaf resolution, chosen by a cost model
-// rather than a fixed number of cells per object (issue 12, item 4): the
+// rather than a fixed number of cells per object: the
 // approach of Ize, Shirley and Parker, "Grid Creation Strategies for
 // Efficient Ray Tracing" (2007), where the expected cost of a ray is its
 // expected traversal steps times a step's cost plus its expected object
