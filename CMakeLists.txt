@@ -31,7 +31,7 @@ elseif(HGRID_SANITIZE STREQUAL "address")
   # use-after-scope check the Catch2 test files build 2x faster, and without
   # UBSan's vptr check (a type-hash lookup at every member access through a
   # polymorphic pointer: Qt's objects, our Accelerator) a sixth faster still;
-  # that keeps this build inside CI's time (README, Reliability).
+  # that keeps this build inside CI's time (reliability.md).
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=all
     -fno-omit-frame-pointer -fno-sanitize-address-use-after-scope -g1 -O1)
   add_link_options(-fsanitize=address,undefined)

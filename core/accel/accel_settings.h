@@ -49,9 +49,9 @@ struct AccelSettings {
   // hgrid: an object lives at the finest level where it overlaps at most
   // this many cells per axis (2..4). 2 is the paper's rule (8 cells at most).
   // 3 (27 at most, still a constant) is ours: a mesh's triangles stay in
-  // cells their own size, so a ray meets a third as many of them (README,
-  // Performance), for 6 % more memory and 1.25 times the cost of inserting
-  // the largest object rather than the smallest.
+  // cells their own size, so a ray meets a third as many of them
+  // (performance.md), for 6 % more memory and 1.25 times the cost of
+  // inserting the largest object rather than the smallest.
   int cellsPerAxis = 3;
   EmbreeMode embreeMode = EmbreeMode::Rebuild;  // embree: how edits reach Embree
   EmbreeBuild embreeBuild = EmbreeBuild::Dynamic;  // embree: how the world scene is built

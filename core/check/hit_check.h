@@ -41,7 +41,7 @@ struct Tolerance {
   bool sameKernels() const { return foreign == ForeignKernels::None; }
 };
 
-// Documented in the README.
+// Documented in design.md, "Numerics".
 inline constexpr Tolerance kBruteTolerance{1e-5f, ForeignKernels::None};  // same routines: only ties differ
 inline constexpr Tolerance kEmbreeTolerance{2e-4f, ForeignKernels::Checked};      // Embree checked against ours
 inline constexpr Tolerance kEmbreeOracleTolerance{2e-4f, ForeignKernels::Oracle};  // ours checked against Embree

@@ -13,7 +13,7 @@
 // is missing or unreadable is such an error, unless the caller opts in to
 // placeholders (MissingMeshes): then the mesh keeps its name and path, stands
 // as a unit box, and saving writes its entry back as it was. The format is
-// described in README.md, "Project files".
+// described in project-format.md.
 #pragma once
 
 #include <cstddef>

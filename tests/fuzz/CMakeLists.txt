@@ -1,4 +1,4 @@
-# The fuzz targets, one per input the program reads (README, "Reliability"):
+# The fuzz targets, one per input the program reads (tests/fuzz/README.md):
 # each is a file defining LLVMFuzzerTestOneInput. With HGRID_FUZZ (clang) they
 # are libFuzzer binaries (tests/fuzz/run.sh runs a campaign); in every other
 # build they link replay_main.cpp. Either way CTest replays the committed seed

@@ -25,7 +25,7 @@ namespace {
 
 using hgrid::fuzz::fail;
 
-// The formats of README's import list, and a few more Assimp reads. The
+// The formats the studio imports (design.md, "io/"), and a few more Assimp reads. The
 // index is the seed corpus's first byte (make_mesh_seeds.py writes them).
 constexpr const char* kFormats[] = {"obj", "ply", "stl", "off", "gltf", "glb", "fbx", "dae", "3ds", "x"};
 constexpr std::size_t kFormatCount = std::size(kFormats);

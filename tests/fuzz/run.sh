@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A libFuzzer campaign on one fuzz target (README, "Reliability"):
+# A libFuzzer campaign on one fuzz target (tests/fuzz/README.md):
 #   tests/fuzz/run.sh TARGET MINUTES [JOBS]
 # Builds the libFuzzer build (clang-15, -DHGRID_FUZZ=ON) in build-fuzz/ of
 # the checkout if needed, then fuzzes TARGET for MINUTES with JOBS worker

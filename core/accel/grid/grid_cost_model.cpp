@@ -14,7 +14,7 @@ namespace {
 
 // Weights in units of one object test, fitted to camera-ray times of five
 // scenes at every candidate resolution (sphereflake, triangles, the bunny
-// and the teapot as triangles, the edit-frame scene; README, Performance):
+// and the teapot as triangles, the edit-frame scene; performance.md):
 // a leaf step with its level walk and skip test costs six object tests, a
 // cell entry (its mailbox and outside checks) a fifth of one, and a step
 // costs 2 % more for every doubling of the leaf cells beyond 4096, as the

@@ -16,7 +16,7 @@ std::mutex g_initMutex;
 
 // The path without HGRID_SIMD: the widest the CPU has. On the AMD EPYC
 // (Zen 4) this was measured on, the wide paths are level with SSE2 on the
-// built-in scenes, not faster (README, Performance): a grid cell's batch
+// built-in scenes, not faster (performance.md): a grid cell's batch
 // rarely fills 8 or 16 lanes, gathering hot records into lanes costs about
 // what the wider test saves, and Zen 4 runs a 512-bit operation as two
 // 256-bit halves.
