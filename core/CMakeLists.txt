@@ -50,6 +50,9 @@ add_library(hgrid_core STATIC
   render/session_edit.cpp
   render/session_world.cpp
   render/background_rebuild.cpp
+  render/rebuild_swap.cpp
+  render/animation_clock.cpp
+  render/frame_board.cpp
   render/render_session.cpp
   io/scene_import.cpp
   io/imported_scene_codec.cpp

@@ -19,7 +19,7 @@
 
 #include <memory>
 
-#include "render/render_session.h"
+#include "render/frame.h"
 
 class QPainter;
 

@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "chart_view.h"
-#include "render/render_session.h"
+#include "render/frame.h"
 #include "scene/scene.h"
 #include "stats_history.h"
 

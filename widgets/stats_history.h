@@ -21,7 +21,7 @@
 #include <utility>
 #include <vector>
 
-#include "render/render_session.h"
+#include "render/frame.h"
 
 namespace hgrid::studio {
 

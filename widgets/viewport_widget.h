@@ -25,7 +25,8 @@
 #include <optional>
 
 #include "overlay_painter.h"
-#include "render/render_session.h"
+#include "render/frame.h"
+#include "render/session_edit.h"
 #include "studio_types.h"
 #include "translate_gizmo.h"
 

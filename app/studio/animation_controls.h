@@ -17,7 +17,8 @@
 #include <functional>
 #include <memory>
 
-#include "render/render_session.h"
+#include "render/frame.h"
+#include "render/session_edit.h"
 #include "scene_document.h"
 
 class QAction;

@@ -15,7 +15,7 @@
 
 #include "accel/accelerator.h"
 #include "comparison_runner.h"
-#include "render/render_session.h"
+#include "render/frame.h"
 #include "scene_document.h"
 
 namespace hgrid::studio {

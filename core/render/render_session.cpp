@@ -15,8 +15,10 @@
 
 #include "base/check.h"
 #include "base/float_environment.h"
-#include "render/background_rebuild.h"
+#include "render/animation_clock.h"
+#include "render/frame_board.h"
 #include "render/pinhole_camera.h"
+#include "render/rebuild_swap.h"
 #include "render/session_world.h"
 #include "scene/scene_checks.h"
 
@@ -30,10 +32,6 @@ struct Posted {
   Edit edit;
 };
 
-double millisecondsBetween(SessionClock::time_point from, SessionClock::time_point to) {
-  return std::chrono::duration<double, std::milli>(to - from).count();
-}
-
 bool isRequest(const Edit& edit) {
   return std::holds_alternative<edit::Pick>(edit) || std::holds_alternative<edit::Snapshot>(edit);
 }
@@ -45,8 +43,7 @@ struct RenderSession::Worker {
   ~Worker();
 
   std::uint64_t post(Edit edit);
-  std::shared_ptr<const Frame> latestFrame() const;
-  std::vector<FrameSample> samplesSince(std::uint64_t afterNumber) const;
+  const FrameBoard& frames() const { return m_frames; }
   std::shared_ptr<const Frame> waitUntilIdle(std::chrono::milliseconds timeout);
 
  private:
@@ -62,12 +59,9 @@ struct RenderSession::Worker {
   void applyBatch(std::vector<Posted>& batch);
   void applyOne(Edit& edit, BatchEffects& effects);
   void applyWorldEdit(const Edit& edit, BatchEffects& effects);  // a scene edit or a load
-  void setPlaying(bool playing);
-  float animationTime() const;  // seconds played, while playing
   void answerQuickPicks();
   std::optional<SceneObjectId> pickAt(const edit::Pick& pick) const;
   void swapInRebuild();
-  void startRebuildIfDue();
   bool animationStepDue() const;  // playing, a frame shown, and a moving object there
   bool postAnimationStep();       // false when no moving object is there
   void recoverFrom(const std::exception& error);
@@ -77,7 +71,8 @@ struct RenderSession::Worker {
   void renderPass();
   void remakeRenderer();
   void refreshOverlay();
-  void publish(const PassResult& pass, double traceMs, std::string passError = {});
+  // A frame of the renderer's image, or (failed) of the last good one.
+  void publish(const PassResult& pass, double traceMs, bool failed = false);
   void publishIfConverged();
   void publishUnchangedImage();
   void wake();
@@ -96,9 +91,7 @@ struct RenderSession::Worker {
   std::atomic<bool> m_stopping{false};         // the same for the first pass: only at shutdown
   std::atomic<bool> m_quickPickWaiting{false};  // m_quickPicks is not empty
 
-  mutable std::mutex m_frameMutex;
-  std::shared_ptr<const Frame> m_frame;
-  std::vector<FrameSample> m_samples = std::vector<FrameSample>(kFrameSamples);  // frame n at n % kFrameSamples
+  FrameBoard m_frames;
 
   // The worker's own.
   SessionOptions m_options;
@@ -106,26 +99,17 @@ struct RenderSession::Worker {
   SessionWorld m_world;
   std::unique_ptr<ProgressiveRenderer> m_renderer;
   bool m_failed = false;  // the last pass threw; wait for an edit
-  bool m_rebuildFailed = false;  // no background rebuild until the scene changes
-  bool m_rebuildCompacts = false;  // the running rebuild was started for dead ids, not for the box
-  bool m_playing = false;
-  float m_animationTime = 0.0f;  // seconds of animation played before m_playStart
-  SessionClock::time_point m_playStart;
-  float m_shownTime = 0.0f;      // the time of the last animation step: where the objects are
+  AnimationClock m_clock;
   bool m_overlayEnabled = false;
   std::size_t m_overlayCap = 4096;
   std::optional<SceneObjectId> m_selected;
   std::shared_ptr<const GridOverlay> m_overlay;
 
   SessionStats m_stats;
-  std::string m_errors;           // of rejected edits, for the next frame
   std::uint64_t m_appliedSeq = 0;  // the newest edit applied
-  bool m_unshown = false;          // edits applied since the last frame
-  SessionClock::time_point m_oldestUnshown, m_newestUnshown;
-  std::uint64_t m_frameCount = 0;
 
   tbb::task_arena m_arena;
-  BackgroundRebuild m_rebuild;  // after what its wake-up uses, so it is joined first
+  RebuildSwap m_rebuild{m_world};  // after what its wake-up uses, so it is joined first
   std::thread m_thread;         // last: starts when everything else is ready
 };
 
@@ -171,27 +155,12 @@ std::uint64_t RenderSession::Worker::post(Edit edit) {
   return seq;
 }
 
-std::shared_ptr<const Frame> RenderSession::Worker::latestFrame() const {
-  std::lock_guard lock(m_frameMutex);
-  return m_frame;
-}
-
-std::vector<FrameSample> RenderSession::Worker::samplesSince(std::uint64_t afterNumber) const {
-  std::lock_guard lock(m_frameMutex);
-  const std::uint64_t newest = m_frame ? m_frame->number : 0;
-  const std::uint64_t first = std::max(afterNumber + 1, newest >= kFrameSamples ? newest - kFrameSamples + 1 : 1);
-  std::vector<FrameSample> samples;
-  if (first <= newest) samples.reserve(newest - first + 1);
-  for (std::uint64_t n = first; n <= newest; ++n) samples.push_back(m_samples[n % kFrameSamples]);
-  return samples;
-}
-
 std::shared_ptr<const Frame> RenderSession::Worker::waitUntilIdle(std::chrono::milliseconds timeout) {
   std::unique_lock lock(m_mutex);
   if (!m_idle.wait_for(lock, timeout, [&] { return m_isIdle && m_queue.empty() && m_quickPicks.empty(); }))
     return nullptr;
   lock.unlock();
-  return latestFrame();
+  return m_frames.latest();
 }
 
 void RenderSession::Worker::wake() {
@@ -232,7 +201,7 @@ void RenderSession::Worker::run() {
         m_batchTaken = false;
       }
       swapInRebuild();
-      startRebuildIfDue();
+      m_rebuild.startIfDue(m_options.beforeRebuildSwap, [this] { wake(); });
       if (animationStepDue() && postAnimationStep()) continue;  // drained and applied like any edit
       renderPass();
     } catch (const std::exception& error) {
@@ -249,18 +218,17 @@ void RenderSession::Worker::recoverFrom(const std::exception& error) {
     std::lock_guard lock(m_mutex);
     m_batchTaken = false;
   }
-  std::string message = std::string("session: ") + error.what();
+  m_frames.addError("session", error.what());
   try {
-    m_world.setChangeLog(nullptr);
     m_rebuild.abandon();
     m_world.rebuild();  // all or nothing: the old structure stays if it throws
     m_renderer->rebind(m_world.view(), m_world.accel());  // allocates nothing
     m_renderer->restart();
   } catch (const std::exception& again) {
-    message += std::string("; making the structure again: ") + again.what();
+    m_frames.addError("making the structure again", again.what());
   }
   m_failed = true;
-  publish(PassResult{PassResult::Kind::Cancelled, 1, m_renderer->samplesPerPixel()}, 0.0, message);
+  publish(PassResult{PassResult::Kind::Cancelled, 1, m_renderer->samplesPerPixel()}, 0.0, true);
 }
 
 bool RenderSession::Worker::hasWork() const {
@@ -270,7 +238,7 @@ bool RenderSession::Worker::hasWork() const {
 void RenderSession::Worker::applyBatch(std::vector<Posted>& batch) {
   const auto start = SessionClock::now();
   const RenderOptions optionsBefore = m_render;
-  const bool playingBefore = m_playing;
+  const bool playingBefore = m_clock.playing();
   const auto sceneBefore = m_stats.editsApplied + m_stats.editsCoalesced;
   BatchEffects effects;
   for (Posted& p : batch) {
@@ -278,28 +246,24 @@ void RenderSession::Worker::applyBatch(std::vector<Posted>& batch) {
       applyOne(p.edit, effects);
     } catch (const std::exception& error) {
       ++m_stats.editsRejected;
-      if (!m_errors.empty()) m_errors += "; ";
-      m_errors += std::string(editName(p.edit)) + ": " + error.what();
+      m_frames.addError(editName(p.edit), error.what());
     }
   }
   m_world.flush();
   m_stats.updateMs = millisecondsBetween(start, SessionClock::now());
 
-  if (!m_unshown) m_oldestUnshown = batch.front().postedAt;
-  m_newestUnshown = batch.back().postedAt;
+  m_frames.editsApplied(batch.front().postedAt, batch.back().postedAt);
   m_appliedSeq = batch.back().seq;
-  m_unshown = true;
   if (!std::all_of(batch.begin(), batch.end(), [](const Posted& p) { return isRequest(p.edit); }))
     m_failed = false;  // an edit: try again
-  if (sceneChangedSince(sceneBefore)) m_rebuildFailed = false;
+  if (sceneChangedSince(sceneBefore)) m_rebuild.sceneChanged();
 
   const bool sceneChanged = sceneChangedSince(sceneBefore);
-  if (effects.structureReplaced || m_render != optionsBefore || m_playing != playingBefore) {
+  if (effects.structureReplaced || m_render != optionsBefore || m_clock.playing() != playingBefore) {
     try {
       remakeRenderer();
     } catch (const std::exception& error) {  // no memory for the new film: the old options stay
-      if (!m_errors.empty()) m_errors += "; ";
-      m_errors += std::string("render options: ") + error.what();
+      m_frames.addError("render options", error.what());
       m_render = optionsBefore;
       remakeRenderer();
     }
@@ -309,7 +273,7 @@ void RenderSession::Worker::applyBatch(std::vector<Posted>& batch) {
   else if (sceneChanged)
     m_renderer->restart();
   if (effects.overlayChanged || sceneChanged || effects.structureReplaced) refreshOverlay();
-  const bool restarted = effects.structureReplaced || m_render != optionsBefore || m_playing != playingBefore ||
+  const bool restarted = effects.structureReplaced || m_render != optionsBefore || m_clock.playing() != playingBefore ||
                          effects.cameraChanged || sceneChanged;
   if (!restarted) publishUnchangedImage();  // a selection is shown now, not after the pass it cut short
 }
@@ -329,7 +293,7 @@ void RenderSession::Worker::applyOne(Edit& edit, BatchEffects& effects) {
                    checkRenderOptions(e.options);
                    m_render = e.options;
                  },
-                 [&](edit::SetPlaying& e) { setPlaying(e.playing); },
+                 [&](edit::SetPlaying& e) { m_clock.setPlaying(e.playing); },
                  [&](edit::Select& e) {
                    m_selected = e.id;
                    effects.overlayChanged = true;
@@ -351,10 +315,7 @@ void RenderSession::Worker::applyOne(Edit& edit, BatchEffects& effects) {
 void RenderSession::Worker::applyWorldEdit(const Edit& edit, BatchEffects& effects) {
   const bool loads = std::holds_alternative<edit::LoadScene>(edit);
   const bool replaces = loads || std::holds_alternative<edit::SwitchAccel>(edit);
-  if (replaces) {  // a rebuild of the structure being replaced is of no use
-    m_world.setChangeLog(nullptr);
-    m_rebuild.abandon();
-  }
+  if (replaces) m_rebuild.abandon();  // a rebuild of the structure being replaced is of no use
   switch (m_world.apply(edit)) {
     case EditOutcome::Applied: ++m_stats.editsApplied; break;
     case EditOutcome::Coalesced: ++m_stats.editsCoalesced; break;
@@ -363,28 +324,12 @@ void RenderSession::Worker::applyWorldEdit(const Edit& edit, BatchEffects& effec
   }
   if (std::holds_alternative<edit::SetCamera>(edit)) effects.cameraChanged = true;
   if (replaces) effects.structureReplaced = true;
-  if (loads) {  // a new scene starts paused at time 0
-    m_playing = false;
-    m_animationTime = m_shownTime = 0.0f;
-  }
-}
-
-void RenderSession::Worker::setPlaying(bool playing) {
-  if (playing == m_playing) return;
-  if (playing)
-    m_playStart = SessionClock::now();
-  else
-    m_animationTime = m_shownTime;  // what is shown: playing again goes on from there
-  m_playing = playing;
-}
-
-float RenderSession::Worker::animationTime() const {
-  return m_animationTime + float(millisecondsBetween(m_playStart, SessionClock::now()) / 1000.0);
+  if (loads) m_clock.reset();  // a new scene starts paused at time 0
 }
 
 void RenderSession::Worker::remakeRenderer() {
   RenderOptions options = m_render;
-  options.previews = m_render.previews && !m_playing;  // animation frames come at full resolution
+  options.previews = m_render.previews && !m_clock.playing();  // animation frames come at full resolution
   m_renderer = std::make_unique<ProgressiveRenderer>(m_world.scene(), m_world.view(), m_world.accel(), options);
 }
 
@@ -416,32 +361,19 @@ std::optional<SceneObjectId> RenderSession::Worker::pickAt(const edit::Pick& pic
   return m_world.sceneObjectOf(hit.object);
 }
 
-void RenderSession::Worker::startRebuildIfDue() {
-  if (m_rebuildFailed || m_rebuild.running()) return;
-  const bool stretched = m_world.rebuildDue();
-  if (!stretched && !m_world.compactionDue()) return;
-  m_rebuild.start(m_world.view().geometry, m_world.scene().settings, m_options.beforeRebuildSwap,
-                  [this] { wake(); });
-  m_world.setChangeLog(&m_rebuild.log());
-  m_rebuildCompacts = !stretched;
-}
-
 void RenderSession::Worker::swapInRebuild() {
   if (!m_rebuild.ready()) return;
-  m_world.setChangeLog(nullptr);
+  bool compacted = false;
   try {
-    BackgroundRebuild::Result rebuilt = m_rebuild.finish();
-    m_world.swapIn(std::move(rebuilt.view), std::move(rebuilt.accel), rebuilt.newIds);
+    compacted = m_rebuild.swapIn();
   } catch (const std::exception& error) {  // the live structure goes on; no retry until the next edit
-    if (!m_errors.empty()) m_errors += "; ";
-    m_errors += std::string("background rebuild: ") + error.what();
-    m_rebuildFailed = true;
+    m_frames.addError("background rebuild", error.what());
     publishIfConverged();
     return;
   }
   m_renderer->rebind(m_world.view(), m_world.accel());
   ++m_stats.rebuilds;
-  if (m_rebuildCompacts) ++m_stats.compactions;
+  if (compacted) ++m_stats.compactions;
   refreshOverlay();
   publishIfConverged();
 }
@@ -451,7 +383,7 @@ void RenderSession::Worker::publishUnchangedImage() {
   // image so far with the news, at once. Before the first frame there is no
   // image to show yet; the coming pass brings it.
   if (m_renderer->finished()) return publishIfConverged();
-  if (const std::shared_ptr<const Frame> last = latestFrame(); last && !last->failed)
+  if (const std::shared_ptr<const Frame> last = m_frames.latest(); last && !last->failed)
     publish(PassResult{PassResult::Kind::Preview, last->blockSize, m_renderer->samplesPerPixel()}, 0.0);
 }
 
@@ -461,14 +393,14 @@ void RenderSession::Worker::publishIfConverged() {
 }
 
 bool RenderSession::Worker::animationStepDue() const {
-  if (!m_playing || m_renderer->samplesPerPixel() < 1) return false;
+  if (!m_clock.playing() || m_renderer->samplesPerPixel() < 1) return false;
   const auto& motions = m_world.scene().motions;
   return std::any_of(motions.begin(), motions.end(),
                      [&](const MotionPath& m) { return m_world.geometryIdOf(m.object).has_value(); });
 }
 
 bool RenderSession::Worker::postAnimationStep() {
-  const float t = animationTime();
+  const float t = m_clock.now();
   std::vector<Edit> moves;
   for (const MotionPath& motion : m_world.scene().motions)
     if (m_world.geometryIdOf(motion.object)) moves.push_back(edit::Move{motion.object, motion.positionAt(t)});
@@ -483,7 +415,7 @@ bool RenderSession::Worker::postAnimationStep() {
   if (superseded) return true;  // the queue has work either way
   const auto now = SessionClock::now();
   for (Edit& move : moves) m_queue.push_back(Posted{++m_lastSeq, now, std::move(move)});
-  m_shownTime = t;
+  m_clock.setShown(t);
   return true;
 }
 
@@ -504,8 +436,8 @@ void RenderSession::Worker::renderPass() {
     });
   } catch (const std::exception& error) {
     m_failed = true;
-    publish(PassResult{PassResult::Kind::Cancelled, 1, m_renderer->samplesPerPixel()}, 0.0,
-            std::string("render pass: ") + error.what());
+    m_frames.addError("render pass", error.what());
+    publish(PassResult{PassResult::Kind::Cancelled, 1, m_renderer->samplesPerPixel()}, 0.0, true);
     return;
   }
   if (pass.kind == PassResult::Kind::Cancelled) {  // a new edit is waiting
@@ -525,15 +457,11 @@ void RenderSession::Worker::refreshOverlay() {
   m_overlay = overlay ? std::make_shared<const GridOverlay>(std::move(*overlay)) : nullptr;
 }
 
-void RenderSession::Worker::publish(const PassResult& pass, double traceMs, std::string passError) {
-  auto frame = std::make_shared<Frame>();
-  const auto now = SessionClock::now();
-  frame->number = ++m_frameCount;
-  frame->publishedAt = now;
-  frame->failed = !passError.empty();
-  if (frame->failed) {
-    const std::shared_ptr<const Frame> last = latestFrame();
-    if (last) {  // the last good image, not a half-traced one
+void RenderSession::Worker::publish(const PassResult& pass, double traceMs, bool failed) {
+  const std::shared_ptr<Frame> frame = m_frames.next();
+  frame->failed = failed;
+  if (failed) {
+    if (const std::shared_ptr<const Frame> last = m_frames.latest()) {  // the last good image, not a half-traced one
       frame->image = last->image;
       frame->camera = last->camera;
     }
@@ -546,18 +474,12 @@ void RenderSession::Worker::publish(const PassResult& pass, double traceMs, std:
   frame->converged = m_renderer->finished();
   frame->editSeq = m_appliedSeq;
   frame->overlay = m_overlay;
-  frame->playing = m_playing;
-  frame->animationTime = m_shownTime;
+  frame->playing = m_clock.playing();
+  frame->animationTime = m_clock.shown();
   frame->levels = m_world.accel().levelStats();
-  frame->error = std::move(m_errors);
-  m_errors.clear();
-  if (!passError.empty()) frame->error += (frame->error.empty() ? "" : "; ") + passError;
 
   SessionStats& stats = frame->stats;
   stats = m_stats;
-  stats.editLatencyMs = m_unshown ? millisecondsBetween(m_oldestUnshown, now) : 0.0;
-  stats.newestEditLatencyMs = m_unshown ? millisecondsBetween(m_newestUnshown, now) : 0.0;
-  m_unshown = false;
   stats.traceMs = traceMs;
   stats.rays = pass.rays;
   stats.mraysPerSecond = traceMs > 0.0 ? double(pass.rays) / (traceMs * 1e3) : 0.0;
@@ -569,16 +491,12 @@ void RenderSession::Worker::publish(const PassResult& pass, double traceMs, std:
     std::lock_guard lock(m_mutex);
     stats.editsPosted = m_lastSeq;
   }
-  {
-    std::lock_guard lock(m_frameMutex);
-    m_samples[frame->number % kFrameSamples] = sampleOf(*frame);
-    m_frame = std::move(frame);
-  }
+  m_frames.publish(frame);  // with the errors and the edit latencies since the last frame
   if (!m_options.onFrame) return;
   try {
     m_options.onFrame();
   } catch (const std::exception& error) {  // the consumer's fault: told in the next frame
-    m_errors += std::string("onFrame: ") + error.what();
+    m_frames.addError("onFrame", error.what());
   }
 }
 
@@ -603,15 +521,10 @@ std::future<Scene> RenderSession::snapshot() {
   return future;
 }
 
-std::shared_ptr<const Frame> RenderSession::latestFrame() const { return m_worker->latestFrame(); }
+std::shared_ptr<const Frame> RenderSession::latestFrame() const { return m_worker->frames().latest(); }
 
 std::vector<FrameSample> RenderSession::samplesSince(std::uint64_t afterNumber) const {
-  return m_worker->samplesSince(afterNumber);
-}
-
-FrameSample sampleOf(const Frame& frame) {
-  return {frame.number, frame.publishedAt, frame.samplesPerPixel, frame.blockSize,
-          frame.playing, frame.animationTime, frame.stats};
+  return m_worker->frames().samplesSince(afterNumber);
 }
 
 std::shared_ptr<const Frame> RenderSession::waitUntilIdle(std::chrono::milliseconds timeout) {
