@@ -7,8 +7,8 @@
 #include <glm/geometric.hpp>
 
 #include "cli_args.h"
+#include "io/import_worker.h"
 #include "io/project_file.h"
-#include "io/scene_import.h"
 #include "scene/builtin_scenes.h"
 #include "scene/scene_shapes.h"
 
@@ -26,9 +26,10 @@ Scene fromBuiltin(std::string_view spec) {
   }
 }
 
-LoadedProject fromProject(const std::filesystem::path& file, MissingMeshes missingMeshes) {
+LoadedProject fromProject(const std::filesystem::path& file, MissingMeshes missingMeshes,
+                          const std::optional<ImportWorker>& importWorker) {
   try {
-    return loadProject(file, {.missingMeshes = missingMeshes});
+    return loadProject(file, {.missingMeshes = missingMeshes, .importWorker = importWorker});
   } catch (const ProjectError& e) {
     throw InputError(e.what());
   }
@@ -37,7 +38,7 @@ LoadedProject fromProject(const std::filesystem::path& file, MissingMeshes missi
 Scene fromMeshFile(const std::filesystem::path& file, const SceneLoadOptions& options) {
   const ImportedScene imported = [&] {
     try {
-      return importScene(file);
+      return importScene(file, {.worker = options.importWorker});
     } catch (const ImportError& e) {
       throw InputError(e.what());
     }
@@ -74,13 +75,14 @@ Scene loadSceneSpec(std::string_view spec, const SceneLoadOptions& options) {
   if (isMeshFileSpec(spec)) return fromMeshFile(std::filesystem::path(std::string(spec)), options);
   if (options.meshAsInstance) throw InputError(std::string(spec) + ": --as-instance applies to mesh files only");
   if (spec.starts_with(kBuiltinPrefix)) return fromBuiltin(spec);
-  return fromProject(std::filesystem::path(std::string(spec)), MissingMeshes::Refuse).scene;
+  return fromProject(std::filesystem::path(std::string(spec)), MissingMeshes::Refuse, options.importWorker).scene;
 }
 
-EditableScene loadSceneForEditing(std::string_view spec) {
+EditableScene loadSceneForEditing(std::string_view spec, const std::optional<ImportWorker>& importWorker) {
   if (isMeshFileSpec(spec) || spec.starts_with(kBuiltinPrefix))
-    return {loadSceneSpec(spec, {.meshAsInstance = isMeshFileSpec(spec)}), {}};
-  LoadedProject loaded = fromProject(std::filesystem::path(std::string(spec)), MissingMeshes::Placeholder);
+    return {loadSceneSpec(spec, {.meshAsInstance = isMeshFileSpec(spec), .importWorker = importWorker}), {}};
+  LoadedProject loaded =
+      fromProject(std::filesystem::path(std::string(spec)), MissingMeshes::Placeholder, importWorker);
   return {std::move(loaded.scene), std::move(loaded.warnings)};
 }
 

@@ -11,17 +11,21 @@
 // (scene/scene_shapes.h).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "accel/scene_geometry.h"
+#include "io/scene_import.h"
 #include "scene/scene.h"
 
 namespace hgrid::cli {
 
 struct SceneLoadOptions {
   bool meshAsInstance = false;  // mesh files only; an error for other scenes
+  // Where mesh files, a project's too, are imported (io/import_worker.h); nullopt: in this process.
+  std::optional<ImportWorker> importWorker;
 };
 
 // True when SCENE names a mesh file (neither builtin:NAME nor a .hgrid project).
@@ -41,7 +45,8 @@ struct EditableScene {
 // a project whose mesh files are missing or unreadable with placeholders and
 // a warning each (io/project_file.h, MissingMeshes::Placeholder); otherwise
 // as loadSceneSpec, whose callers (the commands) keep refusing such projects.
-EditableScene loadSceneForEditing(std::string_view spec);
+// Mesh files are imported in `importWorker` (SceneLoadOptions::importWorker).
+EditableScene loadSceneForEditing(std::string_view spec, const std::optional<ImportWorker>& importWorker);
 
 // "7381 spheres, 2 triangles, 0 meshes (0 triangles)": what the geometry holds.
 std::string describeContents(const SceneGeometry& geometry);

@@ -58,7 +58,8 @@ add_library(hgrid_core STATIC
   io/imported_scene_codec.cpp
   io/import_worker.cpp
   io/mesh_import.cpp
-  io/project_file.cpp
+  io/project_reader.cpp
+  io/project_writer.cpp
   io/atomic_file.cpp
   io/image_io.cpp
   io/mesh_checks.cpp

@@ -29,8 +29,8 @@
 #include "animation_controls.h"
 #include "document_commands.h"
 #include "io/image_io.h"
+#include "io/import_worker.h"
 #include "io/project_file.h"
-#include "io/scene_import.h"
 #include "missing_mesh_notice.h"
 #include "render/pinhole_camera.h"
 #include "outliner_dock.h"
@@ -577,7 +577,7 @@ bool MainWindow::loadScene(const QString& spec, QString* error, bool askAboutCha
   cli::EditableScene loaded;
   const JobOutcome outcome =
       runInBackground(this, tr("Opening %1…").arg(QFileInfo(spec).fileName()), [&](const JobProgress&) {
-        loaded = cli::loadSceneForEditing(path);
+        loaded = cli::loadSceneForEditing(path, m_importWorker);
         ObjectPositions check(loaded.scene);  // an id twice: refused before the document is touched
       });
   if (outcome.cancelled) {
@@ -606,7 +606,7 @@ bool MainWindow::recover(Leftover& leftover, QString* error) {
   LoadedProject loaded;
   const JobOutcome outcome =
       runInBackground(this, tr("Recovering %1…").arg(leftover.info.displayName), [&](const JobProgress&) {
-        loaded = loadRecoveredScene(leftover.info);
+        loaded = loadRecoveredScene(leftover.info, m_importWorker);
         ObjectPositions check(loaded.scene);
       });
   if (!outcome.succeeded()) {
@@ -651,6 +651,7 @@ bool MainWindow::importMesh(const QString& file, QString* error, std::optional<g
       runInBackground(this, tr("Importing %1…").arg(QFileInfo(file).fileName()), [&](const JobProgress& progress) {
         ImportOptions options;
         options.progress = progress;
+        options.worker = m_importWorker;
         mesh = {path.filename().string(), path.string(),
                 std::make_shared<const MeshBlas>(flattenImport(importScene(path, options)))};
       });

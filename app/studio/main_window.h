@@ -8,9 +8,11 @@
 
 #include <memory>
 #include <optional>
+#include <utility>
 
 #include <glm/vec3.hpp>
 
+#include "io/scene_import.h"
 #include "overlay_painter.h"
 #include "scene_document.h"
 #include "studio_settings.h"
@@ -72,6 +74,10 @@ class MainWindow : public QMainWindow {
 
   Autosaver& autosaver() { return *m_autosaver; }
   const settings::Preferences& preferences() const { return m_preferences; }
+  // Where opening, recovering and importing read mesh files (io/import_worker.h);
+  // nullopt, the default: in this process.
+  void setImportWorker(std::optional<ImportWorker> worker) { m_importWorker = std::move(worker); }
+  const std::optional<ImportWorker>& importWorker() const { return m_importWorker; }
   // Stores and applies them (a new thread count restarts the render session).
   void setPreferences(const settings::Preferences& preferences);
 
@@ -112,6 +118,7 @@ class MainWindow : public QMainWindow {
   ProjectWatcher* m_watcher = nullptr;
   settings::Preferences m_preferences;
   bool m_busy = false;  // a file is being read (refuseWhileBusy)
+  std::optional<ImportWorker> m_importWorker;
   ViewportWidget* m_viewport = nullptr;
   OutlinerDock* m_outliner = nullptr;
   PropertyPanel* m_panel = nullptr;

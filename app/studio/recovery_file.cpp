@@ -95,10 +95,11 @@ RecoveryInfo readRecoveryInfo(const QString& file) {
   return info;
 }
 
-LoadedProject loadRecoveredScene(const RecoveryInfo& info) {
+LoadedProject loadRecoveredScene(const RecoveryInfo& info, const std::optional<ImportWorker>& importWorker) {
   const std::string project = readRoot(info.file).value("project").toString().toStdString();
   try {
-    return parseProject(project, projectBase(info), {.missingMeshes = MissingMeshes::Placeholder});
+    return parseProject(project, projectBase(info),
+                        {.missingMeshes = MissingMeshes::Placeholder, .importWorker = importWorker});
   } catch (const std::exception& e) {
     fail(info.file, QString::fromUtf8(e.what()));
   }

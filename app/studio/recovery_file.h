@@ -60,7 +60,9 @@ RecoveryInfo readRecoveryInfo(const QString& file);
 
 // The scene a recovery file holds, meshes imported, a missing or unreadable
 // one as a placeholder with a warning (as the studio opens projects);
-// throws RecoveryError naming the recovery file.
-LoadedProject loadRecoveredScene(const RecoveryInfo& info);
+// throws RecoveryError naming the recovery file. The meshes are imported in
+// `importWorker` (ProjectLoadOptions::importWorker).
+LoadedProject loadRecoveredScene(const RecoveryInfo& info,
+                                 const std::optional<ImportWorker>& importWorker = std::nullopt);
 
 }  // namespace hgrid::studio

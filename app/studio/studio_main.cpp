@@ -111,7 +111,7 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   QApplication::setOrganizationName("HGrid");
   QApplication::setApplicationName("HGrid Studio");
-  hgrid::setImportWorker(hgrid::ImportWorker{QCoreApplication::applicationFilePath().toStdString(), {}});
+  const hgrid::ImportWorker importWorker{QCoreApplication::applicationFilePath().toStdString(), {}};
 
   QCommandLineParser parser;
   parser.setApplicationDescription("HGrid Studio: a scene editor on a progressive ray tracer");
@@ -157,7 +157,7 @@ int main(int argc, char** argv) {
   hgrid::cli::EditableScene loaded;
   QString path;
   try {
-    loaded = hgrid::cli::loadSceneForEditing(spec.toStdString());
+    loaded = hgrid::cli::loadSceneForEditing(spec.toStdString(), importWorker);
     if (spec.endsWith(".hgrid", Qt::CaseInsensitive)) path = QFileInfo(spec).absoluteFilePath();
     if (!spec.startsWith("builtin:")) hgrid::studio::settings::addRecentFile(spec);  // as File → Open does
   } catch (const std::exception& e) {
@@ -170,6 +170,7 @@ int main(int argc, char** argv) {
 
   try {
     hgrid::studio::MainWindow window(std::move(loaded.scene), path);
+    window.setImportWorker(importWorker);
     if (grabbing) {
       hgrid::RenderOptions options = window.document().renderOptions();
       options.spp = std::max(options.spp, spp);

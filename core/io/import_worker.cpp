@@ -11,6 +11,10 @@
 #include <cerrno>
 #include <cstdint>
 #include <cstring>
+#include <fstream>
+#include <string>
+#include <system_error>
+#include <vector>
 
 #include "io/imported_scene_codec.h"
 
@@ -30,11 +34,6 @@ constexpr int kPollMs = 100;
 // Progress forwarded from the child stops short of 1: decoding and building
 // the BVHs follow in the parent.
 constexpr float kChildShare = 0.95f;
-
-std::optional<ImportWorker>& configured() {
-  static std::optional<ImportWorker> worker;
-  return worker;
-}
 
 [[noreturn]] void fail(const std::filesystem::path& file, const std::string& reason) {
   throw ImportError(file.string() + ": " + reason);
@@ -62,8 +61,7 @@ bool writeFrame(Tag tag, std::string_view payload) {
 
 int importAndAnswer(const std::filesystem::path& file, bool computeNormals) {
   ::signal(SIGPIPE, SIG_IGN);  // a parent gone: write fails and we exit
-  setImportWorker(std::nullopt);  // this process is the worker: import here
-  ImportOptions options;
+  ImportOptions options;  // no worker: this process is the worker, it imports here
   options.computeMissingNormals = computeNormals;
   bool written = true;
   options.progress = [&written](float fraction) {
@@ -191,12 +189,7 @@ std::optional<std::pair<Tag, std::string>> readAnswer(Child& child, const std::f
   }
 }
 
-}  // namespace
-
-void setImportWorker(std::optional<ImportWorker> worker) { configured() = std::move(worker); }
-
-const std::optional<ImportWorker>& importWorker() { return configured(); }
-
+// Runs the import in `worker`; throws as importScene does.
 ImportedScene importSceneInWorker(const ImportWorker& worker, const std::filesystem::path& file,
                                   const ImportOptions& options) {
   Child child(worker, file, options.computeMissingNormals);
@@ -211,6 +204,20 @@ ImportedScene importSceneInWorker(const ImportWorker& worker, const std::filesys
   ImportedScene scene = decodeImportedScene(answer->second, file);
   if (options.progress && !options.progress(1.0f)) throw ImportCancelled(file.string() + ": import cancelled");
   return scene;
+}
+
+}  // namespace
+
+ImportedScene importScene(const std::filesystem::path& file, const ImportOptions& options) {
+  // Assimp's own message for a missing file is vague; say it plainly.
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) fail(file, "no such file");
+  if (!std::filesystem::is_regular_file(file, ec)) fail(file, "not a regular file");
+  // Assimp says only "Unable to open file"; the system says why ("Permission denied").
+  errno = 0;
+  if (!std::ifstream(file, std::ios::binary)) fail(file, std::string("cannot open: ") + std::strerror(errno));
+  if (options.worker) return importSceneInWorker(*options.worker, file, options);
+  return importSceneInProcess(file, options);
 }
 
 std::optional<int> runImportWorkerIfAsked(int argc, const char* const* argv) {

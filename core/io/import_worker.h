@@ -1,8 +1,11 @@
-// Mesh import in a child process:
+// Mesh import, in a child process or in this one: importScene checks the
+// file, then reads it in the worker ImportOptions::worker names, or in this
+// process (scene_import.h) when it names none.
+//
 // Assimp's forty-odd readers parse whatever a file holds, and a file that
 // crashes one of them must cost the studio an error message, not the editor
-// and the user's work. Once a worker is configured (the studio does it at
-// start, naming its own executable), importScene (scene_import.h) starts
+// and the user's work. With a worker (the studio names its own executable),
+// importScene starts
 //
 //     WORKER [ARGS...] --import-worker FILE normals|no-normals
 //
@@ -19,13 +22,12 @@
 // The cost is a process start (about 20 ms for the studio's executable) and
 // a copy of the triangles through a pipe, against an import that takes
 // 100 ms or more for a mesh worth a progress bar. Without a worker (the
-// command line, the tests), imports run in the calling process as before.
+// command line, most tests), imports run in the calling process.
 #pragma once
 
 #include <filesystem>
 #include <optional>
-#include <string>
-#include <vector>
+#include <string_view>
 
 #include "io/scene_import.h"
 
@@ -33,20 +35,11 @@ namespace hgrid {
 
 inline constexpr std::string_view kImportWorkerFlag = "--import-worker";
 
-struct ImportWorker {
-  std::filesystem::path executable;
-  std::vector<std::string> arguments;  // before kImportWorkerFlag and the file
-};
-
-// Process-wide; set once at start, before any import (not synchronised with
-// imports running at the same time). nullopt: imports run in this process.
-void setImportWorker(std::optional<ImportWorker> worker);
-const std::optional<ImportWorker>& importWorker();
-
-// The parent's side: runs the import in `worker`. Throws ImportError or
-// ImportCancelled as importScene does.
-ImportedScene importSceneInWorker(const ImportWorker& worker, const std::filesystem::path& file,
-                                  const ImportOptions& options);
+// Throws ImportError (bad file, or a worker that crashed or broke its answer)
+// or ImportCancelled (the callback said stop). A missing, irregular or
+// unreadable file is refused first, in the system's words, wherever the
+// import would run.
+ImportedScene importScene(const std::filesystem::path& file, const ImportOptions& options = {});
 
 // The child's side, first thing in a main(): when argv[1] is
 // kImportWorkerFlag, imports the file it names in this process, writes the

@@ -1,5 +1,7 @@
 #include "io/mesh_import.h"
 
+#include "io/import_worker.h"
+
 namespace hgrid {
 
 MeshAsset importMesh(const std::filesystem::path& file, const ImportOptions& options) {

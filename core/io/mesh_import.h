@@ -1,5 +1,5 @@
 // Mesh import as ONE concatenated MeshAsset, for `hgrid check` and the tests
-// that want a file's triangles in world space: importScene (scene_import.h)
+// that want a file's triangles in world space: importScene (import_worker.h)
 // followed by flattenImport, so there is one importer and one way to read a
 // file. Failures are an ImportError naming the file and the reason, which the
 // command line and the studio turn into a message, never a crash.

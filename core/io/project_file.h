@@ -13,16 +13,19 @@
 // is missing or unreadable is such an error, unless the caller opts in to
 // placeholders (MissingMeshes): then the mesh keeps its name and path, stands
 // as a unit box, and saving writes its entry back as it was. The format is
-// described in README.md, "Project files".
+// described in README.md, "Project files". Read in project_reader.cpp,
+// written in project_writer.cpp; what both need is project_json.h.
 #pragma once
 
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "io/scene_import.h"
 #include "scene/scene.h"
 
 namespace hgrid {
@@ -51,6 +54,8 @@ enum class MissingMeshes {
 
 struct ProjectLoadOptions {
   MissingMeshes missingMeshes = MissingMeshes::Refuse;
+  // Where the mesh files are imported (ImportOptions::worker); nullopt: in this process.
+  std::optional<ImportWorker> importWorker;
 };
 
 // A loaded project and one warning per mesh that stands as a placeholder:

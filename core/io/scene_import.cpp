@@ -3,13 +3,9 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <cerrno>
-#include <cstring>
 #include <exception>
-#include <fstream>
 #include <memory>
 #include <optional>
-#include <system_error>
 #include <unordered_set>
 
 #include <assimp/Importer.hpp>
@@ -22,7 +18,6 @@
 #include <glm/mat3x3.hpp>
 
 #include "geometry/input_check.h"
-#include "io/import_worker.h"
 #include "io/mesh_checks.h"
 
 namespace hgrid {
@@ -328,15 +323,7 @@ bool hasMeshImporter(const std::filesystem::path& file) {
   return extension.size() > 1 && Assimp::Importer().IsExtensionSupported(extension.c_str());
 }
 
-ImportedScene importScene(const std::filesystem::path& file, const ImportOptions& options) {
-  // Assimp's own message for a missing file is vague; say it plainly.
-  std::error_code ec;
-  if (!std::filesystem::exists(file, ec)) fail(file, "no such file");
-  if (!std::filesystem::is_regular_file(file, ec)) fail(file, "not a regular file");
-  // Assimp says only "Unable to open file"; the system says why ("Permission denied").
-  errno = 0;
-  if (!std::ifstream(file, std::ios::binary)) fail(file, std::string("cannot open: ") + std::strerror(errno));
-  if (const std::optional<ImportWorker>& worker = importWorker()) return importSceneInWorker(*worker, file, options);
+ImportedScene importSceneInProcess(const std::filesystem::path& file, const ImportOptions& options) {
   return importWith(file, options, [&](Assimp::Importer& importer, unsigned steps) {
     return importer.ReadFile(file.string(), steps);
   });

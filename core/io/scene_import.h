@@ -1,4 +1,4 @@
-// Scene import through Assimp (design.md, "io/"): a
+// Scene import through Assimp, in this process (design.md, "io/"): a
 // file Assimp reads (OBJ with MTL, PLY, STL, OFF, glTF/GLB, FBX, ...) becomes
 // a fragment of a Scene that keeps the file's node hierarchy as NAMED
 // INSTANCES. Each Assimp mesh with triangles is one MeshResource (one shared
@@ -9,12 +9,15 @@
 // that one object, whose Transform is then the identity. Materials come from
 // the file; FBX lengths are converted to metres. The progress callback lets
 // the studio show a bar and cancel. Bad input is an ImportError naming the
-// file; a cancel is an ImportCancelled, which is not an error.
+// file; a cancel is an ImportCancelled, which is not an error. A file is
+// imported by importScene (io/import_worker.h), which checks it and then
+// runs this reader in a child process or here, as ImportOptions::worker says.
 #pragma once
 
 #include <filesystem>
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -43,10 +46,20 @@ class ImportCancelled : public std::runtime_error {
 // the rest. It runs on the importing thread.
 using ImportProgress = std::function<bool(float fraction)>;
 
+// A child process to import in (io/import_worker.h): an executable whose
+// main() answers runImportWorkerIfAsked.
+struct ImportWorker {
+  std::filesystem::path executable;
+  std::vector<std::string> arguments;  // before kImportWorkerFlag and the file
+};
+
 struct ImportOptions {
   ImportProgress progress;
   // Fill MeshAsset::normals for meshes the file gives none (OpenMesh).
   bool computeMissingNormals = true;
+  // Where importScene runs the import; nullopt: in this process. The
+  // readers below run here whatever it says.
+  std::optional<ImportWorker> worker;
 };
 
 struct ImportedScene {
@@ -64,10 +77,10 @@ struct ImportedScene {
 // opened): what a file dialog's filter or a drop checks before importing.
 bool hasMeshImporter(const std::filesystem::path& file);
 
-// Throws ImportError (bad file) or ImportCancelled (the callback said stop).
-// Runs in a child process when an import worker is configured
-// (io/import_worker.h: the studio does), else in this one.
-ImportedScene importScene(const std::filesystem::path& file, const ImportOptions& options = {});
+// Reads a file with Assimp in this process; importScene (io/import_worker.h)
+// has checked that it is there and can be opened. Throws ImportError (bad
+// file) or ImportCancelled (the callback said stop).
+ImportedScene importSceneInProcess(const std::filesystem::path& file, const ImportOptions& options = {});
 
 // The same from the bytes of a file already in memory (a fuzz input, a
 // download): `file` names the import in messages and in the result, and its

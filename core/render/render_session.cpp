@@ -91,7 +91,7 @@ struct RenderSession::Worker {
   std::atomic<bool> m_stopping{false};         // the same for the first pass: only at shutdown
   std::atomic<bool> m_quickPickWaiting{false};  // m_quickPicks is not empty
 
-  FrameBoard m_frames;
+  FrameBoard m_frames;  // read by latestFrame() and samplesSince() under its own lock
 
   // The worker's own.
   SessionOptions m_options;
@@ -110,7 +110,7 @@ struct RenderSession::Worker {
 
   tbb::task_arena m_arena;
   RebuildSwap m_rebuild{m_world};  // after what its wake-up uses, so it is joined first
-  std::thread m_thread;         // last: starts when everything else is ready
+  std::thread m_thread;            // last: starts when everything else is ready
 };
 
 RenderSession::Worker::Worker(Scene scene, RenderOptions render, SessionOptions options)

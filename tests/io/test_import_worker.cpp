@@ -17,12 +17,6 @@ using hgrid::test::TempDir;
 
 namespace {
 
-// Sets a worker for one test case and puts back "no worker" after it.
-struct WorkerScope {
-  explicit WorkerScope(ImportWorker worker) { setImportWorker(std::move(worker)); }
-  ~WorkerScope() { setImportWorker(std::nullopt); }
-};
-
 ImportWorker thisTestBinary() { return {std::filesystem::read_symlink("/proc/self/exe"), {}}; }
 ImportWorker shellWorker(const std::string& script) { return {"/bin/sh", {"-c", script, "sh"}}; }
 
@@ -60,9 +54,10 @@ void requireSameScene(const ImportedScene& a, const ImportedScene& b) {
   }
 }
 
-std::string importError(const std::filesystem::path& file) {
+// The import's error, in `worker` or in this process.
+std::string importError(const std::filesystem::path& file, std::optional<ImportWorker> worker = std::nullopt) {
   try {
-    importScene(file);
+    importScene(file, {.worker = std::move(worker)});
   } catch (const ImportError& e) {
     return e.what();
   }
@@ -79,9 +74,9 @@ TEST_CASE("The import worker answers the scene the import in this process makes"
   REQUIRE(here.objects.size() == 2);
   REQUIRE(here.materials.size() >= 2);
 
-  const WorkerScope scope(thisTestBinary());
   std::vector<float> progress;
   ImportOptions options;
+  options.worker = thisTestBinary();
   options.progress = [&progress](float f) {
     progress.push_back(f);
     return true;
@@ -94,8 +89,9 @@ TEST_CASE("The import worker answers the scene the import in this process makes"
   SECTION("without computed normals, as asked") {
     ImportOptions noNormals;
     noNormals.computeMissingNormals = false;
+    noNormals.worker = thisTestBinary();
     const ImportedScene a = importScene(obj, noNormals);
-    setImportWorker(std::nullopt);
+    noNormals.worker.reset();
     requireSameScene(a, importScene(obj, noNormals));
   }
 }
@@ -105,8 +101,7 @@ TEST_CASE("A real mesh comes through the worker unchanged", "[io][import][worker
   for (const char* name : {"CornellBox/CornellBox-Original.obj", "stanford-bunny-binary.ply", "BoxTextured.glb"}) {
     INFO(name);
     const ImportedScene here = importScene(data / name);
-    const WorkerScope scope(thisTestBinary());
-    requireSameScene(importScene(data / name), here);
+    requireSameScene(importScene(data / name, {.worker = thisTestBinary()}), here);
   }
 }
 
@@ -117,8 +112,7 @@ TEST_CASE("The worker's errors are the import's errors", "[io][import][worker]")
   for (const char* name : {"nan.obj", "lines.obj"}) {
     INFO(name);
     const std::string here = importError(dir.path / name);
-    const WorkerScope scope(thisTestBinary());
-    CHECK(importError(dir.path / name) == here);
+    CHECK(importError(dir.path / name, thisTestBinary()) == here);
   }
 }
 
@@ -127,26 +121,25 @@ TEST_CASE("A worker that dies, hangs or babbles costs an ImportError, not the ca
   const std::filesystem::path obj = writeSmallObj(dir.path);
 
   SECTION("a crash inside the importer (SIGSEGV)") {
-    const WorkerScope scope(shellWorker("kill -SEGV $$"));
-    const std::string why = importError(obj);
+    const std::string why = importError(obj, shellWorker("kill -SEGV $$"));
     CHECK_THAT(why, Catch::StartsWith(obj.string() + ": the importer crashed reading this file (signal 11"));
   }
   SECTION("an exit without an answer") {
-    const WorkerScope scope(shellWorker("exit 3"));
-    CHECK_THAT(importError(obj), Catch::Contains("the import worker exited with code 3 without an answer"));
+    CHECK_THAT(importError(obj, shellWorker("exit 3")),
+               Catch::Contains("the import worker exited with code 3 without an answer"));
   }
   SECTION("bytes that are no answer") {
-    const WorkerScope scope(shellWorker("printf 'S\\001\\000\\000\\000\\000\\000\\000\\000x'"));
-    CHECK_THAT(importError(obj), Catch::Contains("the import worker's answer is broken"));
+    CHECK_THAT(importError(obj, shellWorker("printf 'S\\001\\000\\000\\000\\000\\000\\000\\000x'")),
+               Catch::Contains("the import worker's answer is broken"));
   }
   SECTION("a worker that cannot be started") {
-    const WorkerScope scope(ImportWorker{dir.path / "no-such-worker", {}});
-    CHECK_THAT(importError(obj), Catch::Contains("cannot start the import worker"));
+    CHECK_THAT(importError(obj, ImportWorker{dir.path / "no-such-worker", {}}),
+               Catch::Contains("cannot start the import worker"));
   }
   SECTION("a worker that never answers is stopped by a cancel") {
-    const WorkerScope scope(shellWorker("exec sleep 600"));
     int calls = 0;
     ImportOptions options;
+    options.worker = shellWorker("exec sleep 600");
     options.progress = [&calls](float) { return ++calls < 3; };
     CHECK_THROWS_AS(importScene(obj, options), ImportCancelled);
     CHECK(calls == 3);
@@ -158,7 +151,6 @@ TEST_CASE("Files that crash Assimp cost an ImportError through the worker", "[io
   // README): each file is the format's index byte, then the mesh file.
   const std::filesystem::path folder = std::filesystem::path(HGRID_TESTS_DIR) / "fuzz/known-library-crashes";
   const TempDir dir("import-worker-crashes");
-  const WorkerScope scope(thisTestBinary());
   int crashes = 0;
   for (const auto& [name, extension] : {std::pair{"glb_segv_in_gltf2_reader.glb", ".glb"},
                                         std::pair{"glb_segv_in_gltf2_reader_2.glb", ".glb"},
@@ -169,7 +161,7 @@ TEST_CASE("Files that crash Assimp cost an ImportError through the worker", "[io
     REQUIRE(input.size() > 1);
     const std::filesystem::path file = dir.path / (std::string("mesh") + extension);
     std::ofstream(file, std::ios::binary) << input.substr(1);
-    const std::string why = importError(file);
+    const std::string why = importError(file, thisTestBinary());
     INFO(why);
     CHECK_THAT(why, Catch::StartsWith(file.string() + ": "));
     // A signal in Release; the address build's report ends the child with an exit code.

@@ -6,6 +6,7 @@
 #include <variant>
 
 #include "accel/accelerator.h"
+#include "io/import_worker.h"
 #include "io/project_file.h"
 #include "io/scene_import.h"
 #include "render/progressive_renderer.h"

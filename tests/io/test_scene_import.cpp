@@ -8,6 +8,7 @@
 #include <string>
 #include <tuple>
 
+#include "io/import_worker.h"
 #include "io/mesh_import.h"
 #include "io/scene_import.h"
 #include "scene/scene_shapes.h"

@@ -13,6 +13,7 @@
 #include <glm/geometric.hpp>
 
 #include "accel/accelerator.h"
+#include "io/import_worker.h"
 #include "io/mesh_import.h"
 #include "io/scene_import.h"
 #include "check/structure_comparison.h"

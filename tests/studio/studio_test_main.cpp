@@ -4,9 +4,10 @@
 // recovery files) in a folder of its own, empty at the start: CTest runs
 // test cases as parallel processes, and a user's settings or files (or
 // another case's) must not change what a case sees. HGRID_DCHECK is on
-// (core/base/check.h), as in every test binary. Imports run in a child
-// process, this binary, as the studio's do in the studio's own executable
-// (io/import_worker.h). Catch2's session is tests/catch_runner.h.
+// (core/base/check.h), as in every test binary. This binary answers
+// --import-worker, so windows import in a child process of it, as the
+// studio's do in the studio's own executable (io/import_worker.h,
+// studio_test_support.h). Catch2's session is tests/catch_runner.h.
 
 #include <QApplication>
 #include <QDir>
@@ -26,7 +27,6 @@ int main(int argc, char** argv) {
   QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settingsDir.path());
   QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir.path());
   QApplication app(argc, argv);
-  hgrid::setImportWorker(hgrid::ImportWorker{QCoreApplication::applicationFilePath().toStdString(), {}});
   QApplication::setOrganizationName("HGridTests");
   QApplication::setApplicationName("hgrid_studio_tests");
   return hgrid::test::runCatchSession(argc, argv);

@@ -84,10 +84,17 @@ class BoxAnswerer {
   QTimer m_timer;
 };
 
+// This test binary as a window's import worker, as the studio names its own
+// executable (studio_test_main.cpp answers --import-worker).
+inline ImportWorker thisBinaryAsImportWorker() {
+  return {QCoreApplication::applicationFilePath().toStdString(), {}};
+}
+
 // A small window on the sphereflake, rendering few samples so that tests converge quickly.
 struct Studio {
   explicit Studio(Scene scene = makeBuiltinScene("sphereflake:2"), QString filePath = {})
       : window(std::move(scene), std::move(filePath)) {
+    window.setImportWorker(thisBinaryAsImportWorker());
     RenderOptions options = window.document().renderOptions();
     options.spp = 2;
     window.document().setRenderOptions(options);

@@ -102,14 +102,14 @@ TEST_CASE("background import: a crash inside the importer is an error message, n
   Studio s(makeBuiltinScene("sphereflake:1"));
   const Scene before = s.doc().scene();
   const int steps = s.doc().undoStack()->count();
-  const std::optional<ImportWorker> studiosWorker = importWorker();
+  const std::optional<ImportWorker> studiosWorker = s.window.importWorker();
   REQUIRE(studiosWorker);  // the studio imports in a child process
 
   // What a file that crashes Assimp does to the child.
-  setImportWorker(ImportWorker{"/bin/sh", {"-c", "kill -SEGV $$", "sh"}});
+  s.window.setImportWorker(ImportWorker{"/bin/sh", {"-c", "kill -SEGV $$", "sh"}});
   QString error;
   const bool imported = s.window.importMesh(QString::fromStdString(terrain), &error);
-  setImportWorker(studiosWorker);
+  s.window.setImportWorker(studiosWorker);
   CHECK_FALSE(imported);
   CHECK(error.contains("terrain.obj"));
   CHECK(error.contains("the importer crashed reading this file (signal 11"));

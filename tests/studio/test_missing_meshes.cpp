@@ -78,6 +78,7 @@ TEST_CASE("studio: a project whose mesh file is missing opens with a placeholder
   const QString goneName = QString::fromStdString(folder.gone.lexically_normal().string());
 
   MainWindow window(makeBuiltinScene("sphereflake:1"), {});
+  window.setImportWorker(test::thisBinaryAsImportWorker());
   RenderOptions options = window.document().renderOptions();
   options.spp = 2;
   window.document().setRenderOptions(options);
@@ -171,6 +172,7 @@ TEST_CASE("studio: a project whose meshes are all there opens without a warning"
   MissingMeshFolder folder;
   test::writeText(folder.gone, kTetrahedronObj);
   MainWindow window(makeBuiltinScene("sphereflake:1"), {});
+  window.setImportWorker(test::thisBinaryAsImportWorker());
   window.show();
   REQUIRE(window.openScene(QString::fromStdString(folder.project.string())));
   CHECK_FALSE(window.missingMeshNotice()->warningBox());

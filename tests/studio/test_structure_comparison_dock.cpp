@@ -31,6 +31,7 @@ constexpr auto kRunTimeout = std::chrono::minutes(3);
 // The window on `scene`, shown, rendering few samples.
 struct ComparisonStudio {
   explicit ComparisonStudio(Scene scene) : window(std::move(scene), {}) {
+    window.setImportWorker(test::thisBinaryAsImportWorker());
     RenderOptions options = window.document().renderOptions();
     options.spp = 2;
     window.document().setRenderOptions(options);
