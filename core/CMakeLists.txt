@@ -50,12 +50,16 @@ add_library(hgrid_core STATIC
   render/session_edit.cpp
   render/session_world.cpp
   render/background_rebuild.cpp
+  render/rebuild_swap.cpp
+  render/animation_clock.cpp
+  render/frame_board.cpp
   render/render_session.cpp
   io/scene_import.cpp
   io/imported_scene_codec.cpp
   io/import_worker.cpp
   io/mesh_import.cpp
-  io/project_file.cpp
+  io/project_reader.cpp
+  io/project_writer.cpp
   io/atomic_file.cpp
   io/image_io.cpp
   io/mesh_checks.cpp
