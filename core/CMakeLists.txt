@@ -36,6 +36,8 @@ add_library(hgrid_core STATIC
   accel/grid/hierarchical_grid.cpp
   accel/bvh/bvh.cpp
   accel/embree/embree_accel.cpp
+  accel/embree/embree_instances.cpp
+  accel/embree/embree_queries.cpp
   accel/embree/trace_isa.cpp
   scene/builtin_scenes.cpp
   scene/scene.cpp

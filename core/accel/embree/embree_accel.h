@@ -134,7 +134,6 @@ class EmbreeAccel final : public Accelerator {
   void verify() const override;
 
   EmbreeMode mode() const { return m_mode; }
-  EmbreeBuild buildKind() const { return m_build; }
   EmbreeRays rays() const { return m_rays; }
 
  private:
@@ -185,6 +184,9 @@ class EmbreeAccel final : public Accelerator {
 
   void addEntry(GeometryId id);
   void removeEntry(GeometryId id);
+  // The Embree vertices of a sphere (1: x, y, z, r) or a triangle (3, w = 0);
+  // returns how many.
+  static unsigned primitiveVertices(const Shape& shape, glm::vec4* v);
   void writePrimitive(FlatGeometry& flat, std::uint32_t slot, const Shape& shape);
   bool instanced(ShapeKind kind) const { return kind == ShapeKind::Mesh || m_mode == EmbreeMode::Instanced; }
   std::uint32_t addInstance(GeometryId id, const Shape& shape);
