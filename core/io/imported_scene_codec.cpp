@@ -6,6 +6,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "accel/bvh/mesh_blas.h"
 #include "geometry/input_check.h"
 
 namespace hgrid {

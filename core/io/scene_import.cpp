@@ -21,6 +21,7 @@
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/mat3x3.hpp>
 
+#include "accel/bvh/mesh_blas.h"
 #include "geometry/input_check.h"
 #include "io/import_worker.h"
 #include "io/mesh_checks.h"

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/mesh_asset.h"
 #include "scene/scene.h"
 
 namespace hgrid {

@@ -2,6 +2,8 @@
 
 #include <memory>
 
+#include "accel/bvh/mesh_blas.h"
+
 namespace hgrid {
 
 const MeshBlasPtr& placeholderMeshBlas() {

@@ -18,7 +18,7 @@
 #include <glm/vec3.hpp>
 
 #include "accel/accel_settings.h"
-#include "accel/bvh/mesh_blas.h"
+#include "accel/bvh/mesh_blas_ptr.h"
 #include "geometry/shape_kind.h"
 
 namespace hgrid {

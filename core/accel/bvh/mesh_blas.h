@@ -27,6 +27,7 @@
 #include <span>
 #include <vector>
 
+#include "accel/bvh/mesh_blas_ptr.h"
 #include "accel/ray_packet.h"
 #include "accel/bvh/wide_bvh.h"
 #include "accel/bvh/wide_bvh_traversal.h"
@@ -109,7 +110,5 @@ class MeshBlas {
   std::vector<TrianglePacket> m_packets;   // leaves' triangles in leaf order, a leaf's last packet padded
   std::vector<std::uint32_t> m_packetIds;  // per lane: the mesh's triangle index
 };
-
-using MeshBlasPtr = std::shared_ptr<const MeshBlas>;
 
 }  // namespace hgrid
