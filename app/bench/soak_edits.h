@@ -79,7 +79,6 @@ class SoakEditStream {
   bool done() const { return m_drawn == m_config.edits; }
   Edit next();  // a scene edit or a selection; only while !done()
 
-  std::size_t owned() const { return m_ids.size(); }
   const SoakEditCounts& counts() const { return m_counts; }
 
  private:

@@ -18,8 +18,6 @@ struct Aabb {
   glm::vec3 lo{kInfinity};
   glm::vec3 hi{-kInfinity};
 
-  static Aabb fromPoints(const glm::vec3& a, const glm::vec3& b) { return {glm::min(a, b), glm::max(a, b)}; }
-
   bool isEmpty() const { return lo.x > hi.x || lo.y > hi.y || lo.z > hi.z; }
   glm::vec3 extent() const { return isEmpty() ? glm::vec3(0.0f) : hi - lo; }
   // Halves first: lo + hi overflows for boxes near the float range (the same
