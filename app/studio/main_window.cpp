@@ -377,10 +377,9 @@ void MainWindow::createMenus() {
   add->addAction(action("addTriangle"));
   add->addAction(action("addMesh"));
   QMenu* builtins = add->addMenu(tr("&Built-in Scene"));
-  for (const char* name : {"sphereflake", "sphereflake:3", "sphereflake-animated", "triangles", "triangles-animated",
-                           "triangles-expanding", "cornell"}) {
-    const QString spec = QString("builtin:") + name;
-    builtins->addAction(QString(name), this, [this, spec] { openScene(spec); });
+  for (const std::string& name : builtinSceneSpecs()) {
+    const QString spec = QString("builtin:") + QString::fromStdString(name);
+    builtins->addAction(QString::fromStdString(name), this, [this, spec] { openScene(spec); });
   }
 
   QMenu* view = menuBar()->addMenu(tr("&View"));

@@ -5,8 +5,10 @@
 #include <charconv>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -382,40 +384,94 @@ Scene makeCornellScene() {
   return scene;
 }
 
+namespace {
+
+// A built-in scene's name and how a spec of it becomes the scene: `arg` is
+// what follows the colon, none without one; `spec` is for the messages.
+struct BuiltinMaker {
+  BuiltinSceneName name;
+  Scene (*make)(std::string_view spec, std::optional<std::string_view> arg);
+};
+
+std::uint64_t seedOf(std::string_view spec, std::optional<std::string_view> arg) {
+  return arg ? parseArgument<std::uint64_t>(spec, *arg) : std::uint64_t(1);
+}
+
+// The one list of the built-in scenes: builtinSceneNames(), builtinSceneList()
+// and makeBuiltinScene() all read it.
+const std::array<BuiltinMaker, 6> kBuiltinMakers{{
+    {{"sphereflake", "LEVEL"},
+     [](std::string_view spec, std::optional<std::string_view> arg) {
+       const int level = arg ? parseArgument<int>(spec, *arg) : 4;
+       if (level > kMaxSphereflakeLevel)
+         badSpec(spec, "level " + std::to_string(level) + " is above the maximum " +
+                           std::to_string(kMaxSphereflakeLevel));
+       return makeSphereflakeScene(level);
+     }},
+    {{"triangles", "SEED"},
+     [](std::string_view spec, std::optional<std::string_view> arg) { return makeTrianglesScene(seedOf(spec, arg)); }},
+    {{"triangles-expanding", "SEED"},
+     [](std::string_view spec, std::optional<std::string_view> arg) {
+       return makeExpandingTrianglesScene(seedOf(spec, arg));
+     }},
+    {{"sphereflake-animated", "MOVING"},
+     [](std::string_view spec, std::optional<std::string_view> arg) {
+       const int moving = arg ? parseArgument<int>(spec, *arg) : 81;
+       try {
+         return makeAnimatedSphereflakeScene(moving);
+       } catch (const std::invalid_argument& e) {
+         badSpec(spec, e.what());
+       }
+     }},
+    {{"triangles-animated", "SEED"},
+     [](std::string_view spec, std::optional<std::string_view> arg) {
+       return makeAnimatedTrianglesScene(seedOf(spec, arg));
+     }},
+    {{"cornell", ""},
+     [](std::string_view spec, std::optional<std::string_view> arg) {
+       if (arg) badSpec(spec, "cornell takes no argument");
+       return makeCornellScene();
+     }},
+}};
+
+}  // namespace
+
+const std::vector<BuiltinSceneName>& builtinSceneNames() {
+  static const std::vector<BuiltinSceneName> names = [] {
+    std::vector<BuiltinSceneName> all;
+    for (const BuiltinMaker& maker : kBuiltinMakers) all.push_back(maker.name);
+    return all;
+  }();
+  return names;
+}
+
 Scene makeBuiltinScene(std::string_view spec) {
   const auto colon = spec.find(':');
   const std::string_view name = spec.substr(0, colon);
-  const bool hasArg = colon != std::string_view::npos;
-  const std::string_view arg = hasArg ? spec.substr(colon + 1) : std::string_view{};
-  const auto seed = [&] { return hasArg ? parseArgument<std::uint64_t>(spec, arg) : std::uint64_t(1); };
-  if (name == "sphereflake") {
-    const int level = hasArg ? parseArgument<int>(spec, arg) : 4;
-    if (level > kMaxSphereflakeLevel)
-      badSpec(spec, "level " + std::to_string(level) + " is above the maximum " +
-                        std::to_string(kMaxSphereflakeLevel));
-    return makeSphereflakeScene(level);
-  }
-  if (name == "triangles") return makeTrianglesScene(seed());
-  if (name == "triangles-expanding") return makeExpandingTrianglesScene(seed());
-  if (name == "sphereflake-animated") {
-    const int moving = hasArg ? parseArgument<int>(spec, arg) : 81;
-    try {
-      return makeAnimatedSphereflakeScene(moving);
-    } catch (const std::invalid_argument& e) {
-      badSpec(spec, e.what());
-    }
-  }
-  if (name == "triangles-animated") return makeAnimatedTrianglesScene(seed());
-  if (name == "cornell") {
-    if (hasArg) badSpec(spec, "cornell takes no argument");
-    return makeCornellScene();
-  }
+  std::optional<std::string_view> arg;
+  if (colon != std::string_view::npos) arg = spec.substr(colon + 1);
+  for (const BuiltinMaker& maker : kBuiltinMakers)
+    if (maker.name.name == name) return maker.make(spec, arg);
   badSpec(spec, "unknown scene");
 }
 
 std::string builtinSceneList() {
-  return "sphereflake[:LEVEL], triangles[:SEED], triangles-expanding[:SEED], sphereflake-animated[:MOVING], "
-         "triangles-animated[:SEED], cornell";
+  std::string list;
+  for (const BuiltinSceneName& scene : builtinSceneNames()) {
+    if (!list.empty()) list += ", ";
+    list += scene.name;
+    if (!scene.argument.empty()) list.append("[:").append(scene.argument).append("]");
+  }
+  return list;
+}
+
+std::vector<std::string> builtinSceneSpecs() {
+  std::vector<std::string> specs;
+  for (const BuiltinSceneName& scene : builtinSceneNames()) {
+    specs.emplace_back(scene.name);
+    if (scene.name == "sphereflake") specs.push_back("sphereflake:3");
+  }
+  return specs;
 }
 
 }  // namespace hgrid

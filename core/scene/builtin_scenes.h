@@ -61,6 +61,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "scene/scene.h"
 
@@ -98,14 +99,30 @@ Scene makeAnimatedTrianglesScene(std::uint64_t seed = 1);
 
 Scene makeCornellScene();
 
-// By name with an optional ":ARG": "sphereflake[:LEVEL]", "triangles[:SEED]",
-// "triangles-expanding[:SEED]", "sphereflake-animated[:MOVING]" (9 or 81,
-// default 81), "triangles-animated[:SEED]", "cornell". Throws std::invalid_argument naming
-// the problem and the known scenes.
+// A built-in scene's name and the name of the argument it takes after a
+// colon ("LEVEL", "SEED", "MOVING"), empty when it takes none.
+struct BuiltinSceneName {
+  std::string_view name;
+  std::string_view argument;
+};
+
+// Every built-in scene, the one list of them: sphereflake[:LEVEL] (default
+// 4), triangles[:SEED], triangles-expanding[:SEED] and
+// triangles-animated[:SEED] (default seed 1), sphereflake-animated[:MOVING]
+// (9 or 81, default 81), cornell.
+const std::vector<BuiltinSceneName>& builtinSceneNames();
+
+// By name with an optional ":ARG", as builtinSceneNames() lists them. Throws
+// std::invalid_argument naming the problem and the known scenes.
 Scene makeBuiltinScene(std::string_view spec);
 
 // "sphereflake[:LEVEL], triangles[:SEED], ...", for usage and error messages.
 std::string builtinSceneList();
+
+// The specs a menu offers, in the order of builtinSceneNames(): each scene
+// with its default argument, and after the sphereflake its level 3 (820
+// spheres, quick to build and render).
+std::vector<std::string> builtinSceneSpecs();
 
 // Number of spheres of a sphereflake of the given level: sum_{n=0..level} 9^n.
 std::size_t sphereflakeSphereCount(int level);

@@ -344,3 +344,16 @@ TEST_CASE("Every built-in scene builds its geometry and lists itself", "[scene][
     CHECK(builtinSceneList().find(std::string(spec).substr(0, std::string(spec).find(':'))) != std::string::npos);
   }
 }
+
+TEST_CASE("The built-in scenes' one list names what makeBuiltinScene makes", "[scene][builtin]") {
+  // Every name of the list, as the studio's menu offers it, is a scene.
+  std::size_t named = 0;
+  for (const std::string& spec : builtinSceneSpecs()) {
+    CHECK_NOTHROW(makeBuiltinScene(spec));
+    named += spec.find(':') == std::string::npos;
+  }
+  CHECK(named == builtinSceneNames().size());
+  CHECK(builtinSceneList() ==
+        "sphereflake[:LEVEL], triangles[:SEED], triangles-expanding[:SEED], sphereflake-animated[:MOVING], "
+        "triangles-animated[:SEED], cornell");
+}
