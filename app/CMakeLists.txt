@@ -2,15 +2,16 @@
 # One file pair per job: argument parsing, scene loading, the rays file, and
 # one per subcommand.
 
-# The benchmarks' report (JSON/CSV writer), timing statistics and memory figure depend on
-# neither core nor the rest of the front end: they are a small library of
-# their own so that tests/app can unit-test them without linking hgrid.
+# The benchmarks' report (JSON/CSV writer), timing statistics and memory
+# figure depend on no structure and on nothing else of the front end: they
+# are a small library of their own so that tests/app can unit-test them
+# without linking hgrid. The timing is built on core's (check/timing.h).
 add_library(hgrid_bench STATIC
   bench/bench_report.cpp
   bench/bench_timing.cpp
   bench/process_memory.cpp
 )
-target_link_libraries(hgrid_bench PUBLIC nlohmann_json::nlohmann_json PRIVATE hgrid_warnings)
+target_link_libraries(hgrid_bench PUBLIC hgrid_core nlohmann_json::nlohmann_json PRIVATE hgrid_warnings)
 target_include_directories(hgrid_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The report records how hgrid was built and finds the plot script through these.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" HGRID_BUILD_TYPE_UPPER)

@@ -15,6 +15,7 @@
 #include "check/hit_check.h"
 #include "check/random_edits.h"
 #include "check/ray_families.h"
+#include "check/timing.h"
 #include "base/check.h"
 #include "cli_args.h"
 #include "geometry/input_check.h"
@@ -119,10 +120,6 @@ CheckOptions parseCheckOptions(const ParsedArgs& args) {
   return o;
 }
 
-double millisecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
-
 struct Candidate {
   AccelKind kind;
   std::unique_ptr<Accelerator> accel;  // null when it failed to build
@@ -160,7 +157,7 @@ Candidate buildCandidate(AccelKind kind, const AccelSettings& settings, const Sc
   } catch (const std::exception& e) {
     c.failure = e.what();
   }
-  c.buildMs = millisecondsSince(start);
+  c.buildMs = 1e3 * secondsSince(start);
   return c;
 }
 
@@ -256,7 +253,7 @@ int check(const CheckOptions& o) {
   const auto oracleStart = std::chrono::steady_clock::now();
   const std::vector<Answer> expected = closestHits(*oracle.accel, rays);
   std::cout << "oracle " << accelName(o.oracle) << ": " << expected.size() << " rays  [build " << std::fixed
-            << std::setprecision(1) << oracle.buildMs << " ms, trace " << millisecondsSince(oracleStart)
+            << std::setprecision(1) << oracle.buildMs << " ms, trace " << 1e3 * secondsSince(oracleStart)
             << " ms]\n"
             << std::defaultfloat;
 
@@ -284,7 +281,7 @@ int check(const CheckOptions& o) {
     const CheckReport r =
         checkAgainstAnswers(scene.geometry, expected, *c.accel, rays, tolerance, true, o.batches);
     totalMismatches += r.mismatches + r.occlusionMismatches;
-    printReport(c, r, tolerance, millisecondsSince(start));
+    printReport(c, r, tolerance, 1e3 * secondsSince(start));
   }
 
   // --dump-hits records the first structure named, the one a user bisecting

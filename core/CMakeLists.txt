@@ -66,6 +66,7 @@ add_library(hgrid_core STATIC
   check/random_edits.cpp
   check/ray_batch.cpp
   check/structure_comparison.cpp
+  check/timing.cpp
 )
 # -ffp-contract=off, which the packet and batch kernels need to equal the
 # scalar ones bit for bit, is set for every target in the top CMakeLists.txt.

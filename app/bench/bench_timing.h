@@ -1,13 +1,15 @@
-// Timing for the benchmarks: every figure is the median of repeated runs
-// after a warm-up, and structures compared in a ratio are timed interleaved
-// (run 1 of each, then run 2 of each, ...) in one process, so a noisy
-// neighbour slows all of them alike. A single absolute time is never a
-// result; the suites report ratios against a baseline timed beside it.
+// Timing for the benchmarks, on the helpers of check/timing.h: every figure
+// is the median of repeated runs after a warm-up, and structures compared in
+// a ratio are timed interleaved (run 1 of each, then run 2 of each, ...) in
+// one process, so a noisy neighbour slows all of them alike. A single
+// absolute time is never a result; the suites report ratios against a
+// baseline timed beside it.
 #pragma once
 
-#include <chrono>
 #include <functional>
 #include <vector>
+
+#include "check/timing.h"
 
 namespace hgrid::bench {
 
@@ -43,13 +45,10 @@ std::vector<Timing> timeInterleaved(const std::vector<std::function<void()>>& jo
 // otherwise shrink every timed run after it.
 int calibrateCount(const std::function<void(int)>& job, double target, int step = 1);
 
-// Seconds since `start`, on the steady clock.
-inline double secondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-// The median of any sample (copied, so the caller's order is kept).
-double median(std::vector<double> values);
-double quantile(std::vector<double> values, double q);
+// The shared helpers (check/timing.h), by the names the suites use.
+using hgrid::median;
+using hgrid::quantile;
+using hgrid::secondsOf;
+using hgrid::secondsSince;
 
 }  // namespace hgrid::bench

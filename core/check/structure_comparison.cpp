@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <memory>
 #include <span>
@@ -13,6 +12,7 @@
 #include "check/hit_check.h"
 #include "check/random_edits.h"
 #include "check/ray_batch.h"
+#include "check/timing.h"
 #include "scene/scene_shapes.h"
 
 namespace hgrid {
@@ -23,19 +23,6 @@ constexpr double kStepOfDiagonal = 0.01;    // the selection's step: 1 % of the 
 constexpr std::size_t kOracleChunk = 2048;  // brute force rays between two polls of the cancel flag
 
 struct Cancelled {};
-
-template <class Job>
-double secondsOf(Job&& job) {
-  const auto start = std::chrono::steady_clock::now();
-  job();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
 
 // Every stride-th ray, from the first.
 std::vector<Ray> everyNth(const std::vector<Ray>& rays, std::uint64_t stride) {
