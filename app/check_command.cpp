@@ -165,9 +165,7 @@ Candidate buildCandidate(AccelKind kind, const AccelSettings& settings, const Sc
 // of the scene as it is after the edits.
 std::vector<Ray> makeRays(const CheckOptions& o, const CheckScene& scene, std::ostream& log) {
   std::vector<Ray> rays = randomRays(scene.geometry.sceneBounds(), o.randomRays, o.seed);
-  const Camera& cam = scene.camera;
-  const std::vector<Ray> camera =
-      cameraRays(cam.from, cam.at, cam.up, cam.fovDegrees, kCameraRaysPerAxis, kCameraRaysPerAxis);
+  const std::vector<Ray> camera = cameraRays(scene.camera, kCameraRaysPerAxis, kCameraRaysPerAxis);
   const std::vector<Ray> hard = hardCaseRays(scene.geometry, o.seed);
   log << "rays: " << rays.size() << " random + " << camera.size() << " camera (" << kCameraRaysPerAxis << "x"
       << kCameraRaysPerAxis << ") + " << hard.size() << " hard cases = " << rays.size() + camera.size() + hard.size()

@@ -291,8 +291,7 @@ BenchReport runConvergenceSuite(const BenchContext& context) {
     // Accuracy beside speed: brute force answers once, every structure
     // against them.
     const Camera& camera = scene.scene.camera;
-    std::vector<Ray> rays = cameraRays(camera.from, camera.at, camera.up, camera.fovDegrees, sizes.accuracySide,
-                                       sizes.accuracySide);
+    std::vector<Ray> rays = cameraRays(camera, sizes.accuracySide, sizes.accuracySide);
     const std::vector<Ray> random = randomRays(scene.geometry().sceneBounds(), sizes.randomRays, kRaySeed);
     const std::vector<Ray> hard = hardCaseRays(scene.geometry(), kRaySeed);
     rays.insert(rays.end(), random.begin(), random.end());
@@ -303,8 +302,7 @@ BenchReport runConvergenceSuite(const BenchContext& context) {
     context.log << "  " << sceneCase.label << ": " << rays.size() << " rays (" << hard.size()
                 << " hard cases) by brute force in " << formatted(secondsSince(bruteStart)) << " s\n";
 
-    const std::vector<Ray> primary = cameraRays(camera.from, camera.at, camera.up, camera.fovDegrees,
-                                                sizes.mraysSide, sizes.mraysSide);
+    const std::vector<Ray> primary = cameraRays(camera, sizes.mraysSide, sizes.mraysSide);
     std::vector<std::function<void()>> jobs;
     for (const auto& accel : accels) jobs.push_back([&, a = accel.get()] { traceClosest(*a, primary, threads); });
     const std::vector<Timing> timings = timeInterleaved(jobs, context.repeats());

@@ -107,8 +107,8 @@ BenchReport runEditFrameSuite(const BenchContext& context) {
 
   const SceneGeometry original = makeScene(1);
   SceneGeometry geometry = original;
-  const std::vector<Ray> rays = cameraRays({0.0f, 38.0f, 62.0f}, {0.0f, 2.0f, 0.0f}, {0.0f, 1.0f, 0.0f}, 60.0f,
-                                           kSide, kSide);
+  const Camera camera{{0.0f, 38.0f, 62.0f}, {0.0f, 2.0f, 0.0f}, {0.0f, 1.0f, 0.0f}, 60.0f};
+  const std::vector<Ray> rays = cameraRays(camera, kSide, kSide);
 
   std::vector<Structure> structures;
   for (const AccelVariant& v :

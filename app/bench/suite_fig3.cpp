@@ -81,9 +81,7 @@ BenchReport runFig3Suite(const BenchContext& context) {
     context.log << "  " << sceneName << ": " << all.size() << " structures, " << side << "x" << side << "\n";
     const std::vector<Timing> timings = timeInterleaved(jobs, context.repeats());
     // The frame's camera rays, one per pixel centre, for the counters.
-    const Camera& camera = scene.scene.camera;
-    const std::vector<Ray> cameraRays =
-        hgrid::cameraRays(camera.from, camera.at, camera.up, camera.fovDegrees, side, side);
+    const std::vector<Ray> cameraRays = hgrid::cameraRays(scene.scene.camera, side, side);
 
     const double gridBest = bestSeconds(all, timings, AccelKind::Grid);
     for (std::size_t i = 0; i < all.size(); ++i) {

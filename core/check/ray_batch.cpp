@@ -49,7 +49,7 @@ RayBatch makeRayBatch(const Scene& scene, const SceneGeometryView& view, const A
                       const Camera& camera, int width, int height) {
   RayBatch batch;
   batch.primary =
-      inTileOrder(cameraRays(camera.from, camera.at, camera.up, camera.fovDegrees, width, height), width, height);
+      inTileOrder(cameraRays(camera, width, height), width, height);
   const Tracer tracer(scene, view, reference);
   std::vector<SurfacePoint> surfaces;
   std::vector<glm::vec3> origins;

@@ -6,6 +6,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "render/pinhole_camera.h"
+
 namespace hgrid {
 
 namespace {
@@ -190,21 +192,12 @@ std::vector<Ray> randomRays(const Aabb& sceneBounds, std::size_t count, std::uin
   return rays;
 }
 
-std::vector<Ray> cameraRays(const glm::vec3& from, const glm::vec3& at, const glm::vec3& up, float fovDegrees,
-                            int width, int height) {
-  const glm::vec3 forward = glm::normalize(at - from);
-  const glm::vec3 right = glm::normalize(glm::cross(forward, up));
-  const glm::vec3 trueUp = glm::cross(right, forward);
-  const float halfHeight = std::tan(0.5f * fovDegrees * std::numbers::pi_v<float> / 180.0f);
-  const float halfWidth = halfHeight * float(width) / float(height);
+std::vector<Ray> cameraRays(const Camera& camera, int width, int height) {
+  const PinholeCamera pinhole(camera, width, height);
   std::vector<Ray> rays;
   rays.reserve(std::size_t(width) * std::size_t(height));
   for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x) {
-      const float u = (2.0f * (float(x) + 0.5f) / float(width) - 1.0f) * halfWidth;
-      const float v = (1.0f - 2.0f * (float(y) + 0.5f) / float(height)) * halfHeight;
-      rays.push_back({from, glm::normalize(forward + u * right + v * trueUp)});
-    }
+    for (int x = 0; x < width; ++x) rays.push_back(pinhole.ray(float(x) + 0.5f, float(y) + 0.5f));
   return rays;
 }
 

@@ -15,6 +15,7 @@
 #include "accel/scene_geometry.h"
 #include "math/aabb.h"
 #include "math/ray.h"
+#include "scene/scene.h"
 
 namespace hgrid {
 
@@ -22,9 +23,9 @@ namespace hgrid {
 // origins in and around the bounds.
 std::vector<Ray> randomRays(const Aabb& sceneBounds, std::size_t count, std::uint64_t seed);
 
-// One primary ray per pixel centre of a pinhole camera.
-std::vector<Ray> cameraRays(const glm::vec3& from, const glm::vec3& at, const glm::vec3& up, float fovDegrees,
-                            int width, int height);
+// One primary ray per pixel centre of the camera, row by row from the top
+// left: the rays the renderer traces (render/pinhole_camera.h).
+std::vector<Ray> cameraRays(const Camera& camera, int width, int height);
 
 // Every hard-case family, deterministic for a seed; a few thousand rays.
 std::vector<Ray> hardCaseRays(const SceneGeometry& geometry, std::uint64_t seed);

@@ -150,7 +150,7 @@ TEST_CASE("Batch queries match single rays: the sphereflake with camera and shad
   const Scene scene = makeSphereflakeScene(2);
   const SceneGeometryView view = buildGeometry(scene);
   const Camera& c = scene.camera;
-  std::vector<Ray> rays = cameraRays(c.from, c.at, c.up, c.fovDegrees, 64, 64);
+  std::vector<Ray> rays = cameraRays(c, 64, 64);
   // Rays from the camera to the first light: segments, as shadow rays are.
   for (std::size_t i = 0; i < rays.size(); i += 3)
     rays.push_back(shadowRayTo(c.from + 0.01f * rays[i].direction, scene.pointLights.at(0).position));

@@ -36,7 +36,7 @@ bool sameBits(float a, float b) { return std::memcmp(&a, &b, sizeof(float)) == 0
 std::vector<Ray> tiledCameraRays(const Aabb& bounds, const glm::vec3& eyeOffset, int side, float fov = 40.0f) {
   const glm::vec3 centre = bounds.center();
   const glm::vec3 eye = centre + eyeOffset * bounds.diagonal();
-  return inTileOrder(cameraRays(eye, centre, {0.0f, 1.0f, 0.0f}, fov, side, side), side, side);
+  return inTileOrder(cameraRays(Camera{eye, centre, {0.0f, 1.0f, 0.0f}, fov}, side, side), side, side);
 }
 
 // Rays from a few eyes aimed exactly at the mesh's vertices and at points on

@@ -50,8 +50,7 @@ bool sameBits(float a, float b) { return std::memcmp(&a, &b, sizeof(float)) == 0
 // The camera's rays in tiles, then shadow rays from the hits to each point
 // light (as the renderer starts them), grouped by light.
 std::vector<Ray> cameraAndShadowRays(const Scene& scene, const SceneGeometryView& view, int side) {
-  const Camera& c = scene.camera;
-  std::vector<Ray> rays = inTileOrder(cameraRays(c.from, c.at, c.up, c.fovDegrees, side, side), side, side);
+  std::vector<Ray> rays = inTileOrder(cameraRays(scene.camera, side, side), side, side);
   BruteForce brute;
   brute.build(view.geometry);
   const Tracer tracer(scene, view, brute);
@@ -294,8 +293,8 @@ TEST_CASE("Grid packets: a real mesh as triangle objects", "[accel][packets][dat
   const Aabb b = view.geometry.sceneBounds();
   const glm::vec3 centre = 0.5f * (b.lo + b.hi);
   constexpr int kSide = test::imageSide(96);
-  const std::vector<Ray> scanlines =
-      cameraRays(centre + glm::vec3(0.3f, 0.4f, 2.2f) * glm::length(b.extent()), centre, {0, 1, 0}, 35.0f, kSide, kSide);
+  const Camera camera{centre + glm::vec3(0.3f, 0.4f, 2.2f) * glm::length(b.extent()), centre, {0, 1, 0}, 35.0f};
+  const std::vector<Ray> scanlines = cameraRays(camera, kSide, kSide);
   std::vector<Ray> rays = inTileOrder(scanlines, kSide, kSide);
   const std::vector<Ray> hard = hardCaseRays(view.geometry, 9);
   rays.insert(rays.end(), hard.begin(), hard.end());

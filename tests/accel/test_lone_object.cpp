@@ -33,7 +33,8 @@ bool sameHit(bool foundA, const Hit& a, bool foundB, const Hit& b) {
 std::vector<Ray> lonelyRays(const SceneGeometry& g) {
   const Aabb b = g.sceneBounds();
   const glm::vec3 eye = b.center() + glm::vec3(0.4f, 0.3f, 1.1f) * std::max(b.diagonal(), 1.0f);
-  std::vector<Ray> rays = inTileOrder(cameraRays(eye, b.center(), {0, 1, 0}, 45.0f, 64, 64), 64, 64);
+  const Camera camera{eye, b.center(), {0, 1, 0}, 45.0f};
+  std::vector<Ray> rays = inTileOrder(cameraRays(camera, 64, 64), 64, 64);
   for (const auto& family : {randomRays(b, 3000, 3), hardCaseRays(g, 4)}) rays.insert(rays.end(), family.begin(), family.end());
   return rays;
 }

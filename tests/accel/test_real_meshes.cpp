@@ -33,7 +33,7 @@ std::vector<Ray> raysFor(const SceneGeometry& g, std::uint64_t seed) {
   std::vector<Ray> rays = randomRays(g.sceneBounds(), test::randomSamples(10000), seed);
   const Aabb b = g.sceneBounds();
   const glm::vec3 eye = b.center() + glm::vec3(0.9f, 0.6f, 1.2f) * b.diagonal();
-  const auto camera = cameraRays(eye, b.center(), {0, 1, 0}, 40.0f, test::imageSide(64), test::imageSide(64));
+  const auto camera = cameraRays(Camera{eye, b.center(), {0, 1, 0}, 40.0f}, test::imageSide(64), test::imageSide(64));
   const auto hard = hardCaseRays(g, seed + 1);
   rays.insert(rays.end(), camera.begin(), camera.end());
   rays.insert(rays.end(), hard.begin(), hard.end());
