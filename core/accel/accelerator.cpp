@@ -47,7 +47,7 @@ std::unique_ptr<Accelerator> makeAccelerator(AccelKind kind, const AccelSettings
     case AccelKind::Bvh: return std::make_unique<Bvh>();
     case AccelKind::Embree: return std::make_unique<EmbreeAccel>(settings);
   }
-  throw std::invalid_argument("unknown accelerator kind");
+  throw std::invalid_argument("unknown structure kind");
 }
 
 std::string_view accelName(AccelKind kind) {

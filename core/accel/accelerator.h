@@ -3,6 +3,12 @@
 // of edits, closest-hit and any-hit queries, and statistics. The renderer,
 // `hgrid check`, the tests and the benchmarks swap structures through it.
 //
+// The word: the concept is a "structure" (an acceleration structure) in
+// prose, messages and the studio; its interface is the type Accelerator, and
+// `accel` is the short form in identifiers (AccelKind, AccelSettings, a
+// variable `accel`) and the key by which users name one (--accel, the
+// project file's "accel").
+//
 // Protocol: the structure keeps a reference to the SceneGeometry it was built
 // from. To add an object, add it to the geometry, then insert(id). To move or
 // scale it, set() it in the geometry, then update(id). To delete it, remove(id)

@@ -1,8 +1,8 @@
 // A binary BVH over an array of primitive boxes: binned SAH build, refit, and
 // a closest-hit / any-hit traversal templated on the primitive test so the
 // inner loop has no virtual call. It serves two masters: the mesh BLAS (a
-// static object-space structure per mesh asset) and the world `bvh`
-// accelerator, the paper's comparison structure.
+// static object-space structure per mesh asset) and the world structure
+// `bvh`, the one the paper compares its grids with.
 #pragma once
 
 #include <cstdint>
