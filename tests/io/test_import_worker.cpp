@@ -7,6 +7,7 @@
 
 #include <fstream>
 
+#include "accel/bvh/mesh_blas.h"
 #include "io/import_worker.h"
 #include "io/imported_scene_codec.h"
 #include "temp_file.h"

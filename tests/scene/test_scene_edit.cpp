@@ -12,6 +12,7 @@
 
 #include <glm/gtc/quaternion.hpp>
 
+#include "accel/bvh/mesh_blas.h"
 #include "geometry/mesh_asset.h"
 #include "scene/scene_edit.h"
 

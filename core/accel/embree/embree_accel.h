@@ -208,7 +208,7 @@ class EmbreeAccel final : public Accelerator {
   std::size_t hostBytes() const;
   float rayRangeOfInstances() const;
 
-  // Embree's device callbacks, defined with Embree's own signatures in the .cpp.
+  // Embree's device callbacks, defined with Embree's own signatures in embree_accel.cpp.
   struct Callbacks;
   friend struct Callbacks;
 
