@@ -36,6 +36,8 @@ add_library(hgrid_core STATIC
   accel/grid/hierarchical_grid.cpp
   accel/bvh/bvh.cpp
   accel/embree/embree_accel.cpp
+  accel/embree/embree_instances.cpp
+  accel/embree/embree_queries.cpp
   accel/embree/trace_isa.cpp
   scene/builtin_scenes.cpp
   scene/scene.cpp
@@ -68,6 +70,7 @@ add_library(hgrid_core STATIC
   check/random_edits.cpp
   check/ray_batch.cpp
   check/structure_comparison.cpp
+  check/timing.cpp
 )
 # -ffp-contract=off, which the packet and batch kernels need to equal the
 # scalar ones bit for bit, is set for every target in the top CMakeLists.txt.

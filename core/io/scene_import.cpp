@@ -17,6 +17,7 @@
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/mat3x3.hpp>
 
+#include "accel/bvh/mesh_blas.h"
 #include "geometry/input_check.h"
 #include "io/mesh_checks.h"
 

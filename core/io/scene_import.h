@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/mesh_asset.h"
 #include "scene/scene.h"
 
 namespace hgrid {
