@@ -16,11 +16,13 @@ add_library(hgrid_core STATIC
   accel/scene_geometry.cpp
   accel/kernels/simd_path.cpp
   accel/kernels/hot_batch.cpp
+  accel/kernels/hot_batch_sse2.cpp
   accel/kernels/hot_batch_avx2.cpp
   accel/kernels/hot_batch_avx512.cpp
   accel/bvh/mesh_blas.cpp
   accel/bvh/mesh_blas_packet.cpp
   accel/accelerator.cpp
+  accel/make_accelerator.cpp
   accel/brute_force.cpp
   accel/grid/grid_lattice.cpp
   accel/grid/grid_homing.cpp

@@ -80,10 +80,6 @@ struct PostRecord {
   SessionClock::time_point at;
 };
 
-double msBetween(SessionClock::time_point from, SessionClock::time_point to) {
-  return std::chrono::duration<double, std::milli>(to - from).count();
-}
-
 // The sphereflake's level-1 sphere (radius 1/6) nearest the camera: always
 // in view, and large enough that its move changes many pixels.
 const SceneObject& draggedSphere(const Scene& scene) {
@@ -185,7 +181,7 @@ BenchReport runSessionSuite(const BenchContext& context) {
   for (std::size_t i = 0; i < posts.size(); ++i) {
     while (f < frames.size() && frames[f].editSeq < posts[i].seq) ++f;
     if (f == frames.size()) break;
-    shown.push_back({i, f, msBetween(posts[i].at, frames[f].at)});
+    shown.push_back({i, f, millisecondsBetween(posts[i].at, frames[f].at)});
   }
   if (shown.empty()) throw std::runtime_error("session bench: no edit was shown");
   const std::size_t unshown = posts.size() - shown.size();
@@ -205,7 +201,7 @@ BenchReport runSessionSuite(const BenchContext& context) {
     const PostRecord& p = posts[shown[k].edit];
     report.addRow({{"edit", shown[k].edit},
                    {"seq", p.seq},
-                   {"t_s", msBetween(dragStart, p.at) / 1000.0},
+                   {"t_s", millisecondsBetween(dragStart, p.at) / 1000.0},
                    {"latency_ms", shown[k].latencyMs},
                    {"cdf", double(rank[k] + 1) / double(shown.size())},
                    {"shown_block", frames[shown[k].frame].blockSize}});
@@ -221,7 +217,7 @@ BenchReport runSessionSuite(const BenchContext& context) {
     ++dragFrames;
     if (r.blockSize == 1) ++fullFrames;
     if (r.failed) ++failed;
-    if (previous) intervals.push_back(msBetween(*previous, r.at));
+    if (previous) intervals.push_back(millisecondsBetween(*previous, r.at));
     previous = r.at;
     traceMs.push_back(r.traceMs);
     if (r.mraysPerSecond > 0.0) mrays.push_back(r.mraysPerSecond);

@@ -3,12 +3,6 @@
 #include <array>
 #include <stdexcept>
 
-#include "accel/brute_force.h"
-#include "accel/bvh/bvh.h"
-#include "accel/embree/embree_accel.h"
-#include "accel/grid/hierarchical_grid.h"
-#include "accel/grid/interactive_grid.h"
-#include "accel/grid/static_grid.h"
 #include "base/check.h"
 
 namespace hgrid {
@@ -36,18 +30,6 @@ void Accelerator::intersectBatch(std::span<const Ray> rays, std::span<Hit> hits,
 void Accelerator::occludedBatch(std::span<const Ray> rays, std::span<std::uint8_t> blocked, RayCoherence) const {
   HGRID_CHECK(blocked.size() == rays.size(), blocked.size() << " answers for " << rays.size() << " rays");
   for (std::size_t i = 0; i < rays.size(); ++i) blocked[i] = std::uint8_t(occluded(rays[i]));
-}
-
-std::unique_ptr<Accelerator> makeAccelerator(AccelKind kind, const AccelSettings& settings) {
-  switch (kind) {
-    case AccelKind::Brute: return std::make_unique<BruteForce>();
-    case AccelKind::Grid: return std::make_unique<StaticGrid>(settings);
-    case AccelKind::InteractiveGrid: return std::make_unique<InteractiveGrid>(settings);
-    case AccelKind::HierarchicalGrid: return std::make_unique<HierarchicalGrid>(settings);
-    case AccelKind::Bvh: return std::make_unique<Bvh>();
-    case AccelKind::Embree: return std::make_unique<EmbreeAccel>(settings);
-  }
-  throw std::invalid_argument("unknown structure kind");
 }
 
 std::string_view accelName(AccelKind kind) {

@@ -133,6 +133,7 @@ class Accelerator {
   virtual void verify() const {}
 };
 
+// A new, empty structure of that kind (defined in make_accelerator.cpp).
 std::unique_ptr<Accelerator> makeAccelerator(AccelKind kind, const AccelSettings& settings = {});
 
 }  // namespace hgrid

@@ -1,7 +1,7 @@
 // The scene camera as a ray generator: a pinhole at `from` looking at `at`
-// with a vertical field of view, image row 0 at the top. The same convention
-// as check/ray_families.h cameraRays(), so `hgrid check` fires the rays the
-// renderer traces.
+// with a vertical field of view, image row 0 at the top. The renderer and
+// `hgrid check`'s camera rays (check/ray_families.h cameraRays()) both
+// generate their rays here, so the check fires the rays the renderer traces.
 #pragma once
 
 #include <cmath>

@@ -78,7 +78,7 @@ using TileProgress = std::function<void(std::size_t tilesDone, std::size_t tiles
 
 class ProgressiveRenderer {
  public:
-  // The view must be the geometry the accelerator was built from; all three
+  // The view must be the geometry the structure was built from; all three
   // must outlive the renderer and stay unchanged while a pass runs.
   ProgressiveRenderer(const Scene& scene, const SceneGeometryView& view, const Accelerator& accel,
                       RenderOptions options);

@@ -78,7 +78,7 @@ std::uint64_t raysTracedOnThisThread();
 
 class Tracer {
  public:
-  // The view must be the geometry the accelerator was built from. Keeps
+  // The view must be the geometry the structure was built from. Keeps
   // references; all three must outlive the tracer.
   Tracer(const Scene& scene, const SceneGeometryView& view, const Accelerator& accel, TraceOptions options = {});
 

@@ -1,15 +1,13 @@
-// The scalar and SSE2 tables of hot_batch.h, and the choice among all four.
-// SSE2 is the baseline, so its lane kernels compile here without a pragma;
-// the AVX2 and AVX-512 tables live in files of their own (hot_batch_avx2.cpp,
-// hot_batch_avx512.cpp) compiled for those sets.
+// The scalar table of hot_batch.h, and the choice among all four. The lane
+// tables live in files of their own, one per instruction set
+// (hot_batch_sse2.cpp, hot_batch_avx2.cpp, hot_batch_avx512.cpp).
 #include "accel/kernels/hot_batch.h"
 
-#include "accel/kernels/hot_batch_lanes.h"
-#include "geometry/lanes_sse2.h"
 #include "geometry/sphere.h"
 
 namespace hgrid {
 
+extern const HotBatchKernels kHotBatchSse2;
 extern const HotBatchKernels kHotBatchAvx2;
 extern const HotBatchKernels kHotBatchAvx512;
 
@@ -48,15 +46,13 @@ bool anyTriangleScalar(const HotShape* hot, const GeometryId* ids, int n, const 
 
 constexpr HotBatchKernels kScalar{SimdPath::Scalar, closestSphereScalar, closestTriangleOneByOne, anySphereScalar,
                                   anyTriangleScalar};
-struct Lanes4 : lanes_sse2::Lanes {};
-constexpr HotBatchKernels kSse2 = hot_batch_detail::kernelsFor<Lanes4>(SimdPath::Sse2);
 
 }  // namespace
 
 const HotBatchKernels& hotBatchKernels(SimdPath path) {
   switch (path) {
     case SimdPath::Scalar: return kScalar;
-    case SimdPath::Sse2: return kSse2;
+    case SimdPath::Sse2: return kHotBatchSse2;
     case SimdPath::Avx2: return kHotBatchAvx2;
     case SimdPath::Avx512: return kHotBatchAvx512;
   }
