@@ -65,6 +65,9 @@ add_library(hgrid_studio STATIC
   studio/document_commands.cpp
   studio/session_host.cpp
   studio/main_window.cpp
+  studio/document_files.cpp
+  studio/overlay_actions.cpp
+  studio/status_line.cpp
   studio/studio_settings.cpp
   studio/autosaver.cpp
   studio/background_job.cpp

@@ -137,6 +137,8 @@ add_executable(hgrid_studio_tests
   studio/test_structure_comparison_dock.cpp
   studio/test_stats_dock.cpp
   studio/test_stats_history.cpp
+  studio/test_viewport_controls.cpp
+  studio/test_viewport_tools.cpp
 )
 set_target_properties(hgrid_studio_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(hgrid_studio_tests PRIVATE hgrid_studio Qt6::Test Catch2::Catch2 hgrid_catch_runner hgrid_warnings)
@@ -144,7 +146,8 @@ hgrid_precompile_catch(hgrid_studio_tests)
 hgrid_precompile_qt(hgrid_studio_tests)
 target_include_directories(hgrid_studio_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(hgrid_studio_tests PRIVATE HGRID_STUDIO_EXECUTABLE="$<TARGET_FILE:hgrid-studio>"
-  HGRID_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+  HGRID_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+  HGRID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # test_viewport_controls.cpp reads README.md there
 add_dependencies(hgrid_studio_tests hgrid-studio)
 catch_discover_tests(hgrid_studio_tests EXTRA_ARGS -w NoTests PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen
   SKIP_REGULAR_EXPRESSION "HGRID_DATA_DIR not found")

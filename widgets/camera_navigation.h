@@ -1,9 +1,9 @@
 // The viewport's camera moves, as Blender and Maya make them by default:
 // orbit about the target, pan the target and the eye together, dolly
 // towards the target, and frame a box. Pure functions on the scene's
-// camera; the viewport turns mouse deltas into their arguments. Moving the
-// camera is not an undo step (as in Blender): the document applies these
-// directly.
+// camera; the camera tool (camera_tool.h) turns mouse deltas into their
+// arguments. Moving the camera is not an undo step (as in Blender): the
+// document applies these directly.
 #pragma once
 
 #include "math/aabb.h"

@@ -1,45 +1,29 @@
 #include "viewport_widget.h"
 
+#include <QAbstractTextDocumentLayout>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
-#include <QPointer>
 #include <QWheelEvent>
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 
-#include "accel/scene_geometry.h"
-#include "camera_navigation.h"
+#include "camera_tool.h"
 #include "frame_image.h"
+#include "gizmo_tool.h"
 #include "render/heat_ramp.h"
 #include "render/pinhole_camera.h"
+#include "scale_tool.h"
 #include "scene/scene_shapes.h"
+#include "select_tool.h"
+#include "viewport_controls.h"
 
 namespace hgrid::studio {
 
 namespace {
-
 constexpr int kResizeDebounceMs = 150;
-constexpr double kClickSlopPixels = 4.0;  // a press that moves less is a click
-constexpr float kOrbitPerPixel = 0.008f;  // radians
-constexpr float kDollyPerPixel = 0.02f;   // wheel steps per pixel of an Alt + right drag
-constexpr double kScalePixels = 150.0;    // mouse pixels per factor e of a scale drag
-
-// The distance along `ray` to the object's surface, tested on the object's
-// own shape (the document's scene, no structure): where a drag's plane lies.
-std::optional<float> hitDistance(const Scene& scene, const SceneObject& object, const Ray& ray) {
-  try {
-    SceneGeometry geometry;
-    const GeometryId id = geometry.add(shapeOf(scene, object));
-    const TraceRay traceRay(ray);
-    Hit hit;
-    if (geometry.intersect(id, traceRay, ray.tMin, ray.tMax, hit, nullptr)) return hit.t;
-  } catch (const std::exception&) {
-  }
-  return std::nullopt;
-}
-
 }  // namespace
 
 ViewportWidget::ViewportWidget(QWidget* parent) : QWidget(parent) {
@@ -51,25 +35,27 @@ ViewportWidget::ViewportWidget(QWidget* parent) : QWidget(parent) {
   m_resizeTimer.setSingleShot(true);
   m_resizeTimer.setInterval(kResizeDebounceMs);
   connect(&m_resizeTimer, &QTimer::timeout, this, [this] { Q_EMIT renderSizeWanted(wantedRenderSize()); });
+  m_selectTool = std::make_unique<SelectTool>(*this);
+  m_gizmoTool = std::make_unique<GizmoTool>(*this);
+  m_scaleTool = std::make_unique<ScaleTool>(*this);
+  m_cameraTool = std::make_unique<CameraTool>(*this);
 }
+
+ViewportWidget::~ViewportWidget() = default;
 
 void ViewportWidget::setScene(const Scene* scene) {
   m_scene = scene;
   // Whatever was going on belonged to the old scene: dropped, not undone
   // (its ids may name other objects now), and late pick answers ignored.
-  m_mode = Mode::Idle;
-  m_dragStart.clear();
-  m_dragAxis.reset();
-  m_clickWaiting = false;
-  ++m_press;
+  m_tool = nullptr;
+  for (ViewportTool* tool : std::initializer_list<ViewportTool*>{m_selectTool.get(), m_gizmoTool.get(),
+                                                                 m_scaleTool.get(), m_cameraTool.get()})
+    tool->reset();
   update();
 }
 
 void ViewportWidget::focusOutEvent(QFocusEvent* event) {
-  if (isObjectDrag())
-    cancelDrag();
-  else if (m_mode != Mode::Pressed)
-    m_mode = Mode::Idle;
+  if (m_tool) m_tool->focusLost();
   QWidget::focusOutEvent(event);
 }
 
@@ -129,10 +115,6 @@ const Camera& ViewportWidget::viewCamera() const {
   return m_scene ? m_scene->camera : kDefault;
 }
 
-bool ViewportWidget::isSelected(SceneObjectId id) const {
-  return std::find(m_selection.begin(), m_selection.end(), id) != m_selection.end();
-}
-
 std::optional<glm::vec3> ViewportWidget::selectionCentre() const {
   if (!m_scene || m_selection.empty()) return std::nullopt;
   glm::vec3 sum(0.0f);
@@ -161,19 +143,45 @@ void ViewportWidget::paintEvent(QPaintEvent*) {
   if (m_image.isNull()) {
     painter.setPen(QColor(200, 200, 200));
     painter.drawText(rect(), Qt::AlignCenter, tr("Rendering…"));
+    if (m_controlsShown) paintControls(painter);
     return;
   }
   const QRectF target = imageRect();
   painter.drawImage(target, m_image);
   m_overlayPainter.paint(painter, *m_frame, target, m_overlayOptions);
   paintSelection(painter, target);
-  if (const auto g = gizmo()) g->paint(painter, m_mode == Mode::MoveAxis ? m_dragAxis : m_hoverPart);
+  if (const auto g = gizmo()) g->paint(painter, m_gizmoTool->highlighted());
   if (m_overlayOptions.costHeatMap) paintCostLegend(painter, target);
   if (!m_frame->error.empty()) {
     painter.setPen(QColor(255, 120, 120));
     painter.drawText(target.adjusted(8, 8, -8, -8), Qt::AlignBottom | Qt::AlignLeft | Qt::TextWordWrap,
                      QString::fromStdString(m_frame->error));
   }
+  if (m_controlsShown) paintControls(painter);
+}
+
+void ViewportWidget::setControlsShown(bool shown) {
+  m_controlsShown = shown;
+  update();
+}
+
+void ViewportWidget::paintControls(QPainter& painter) {
+  if (m_controls.isEmpty()) {
+    m_controls.setDefaultStyleSheet("body, p, td, h3 { color: #f0f0f0; } td { padding-right: 12px; }");
+    QFont font = painter.font();
+    if (font.pointSizeF() > 0.0) font.setPointSizeF(font.pointSizeF() * 0.9);
+    m_controls.setDefaultFont(font);
+    m_controls.setHtml(controlsHtml(false));
+  }
+  constexpr double kMargin = 10.0;
+  m_controls.setTextWidth(std::max(120.0, std::min(560.0, width() - 4.0 * kMargin)));
+  const QRectF box(kMargin, kMargin, m_controls.idealWidth() + 2.0 * kMargin, m_controls.size().height() + kMargin);
+  painter.save();
+  painter.fillRect(box, QColor(0, 0, 0, 190));
+  painter.translate(box.topLeft() + QPointF(kMargin, kMargin / 2.0));
+  painter.setClipRect(QRectF(QPointF(0, 0), box.size()));
+  m_controls.drawContents(&painter);
+  painter.restore();
 }
 
 void ViewportWidget::paintSelection(QPainter& painter, const QRectF& target) const {
@@ -220,292 +228,66 @@ void ViewportWidget::resizeEvent(QResizeEvent* event) {
   m_resizeTimer.start();
 }
 
-// ---- mouse and keys --------------------------------------------------------
+// ---- mouse and keys: to the tools ----------------------------------------------
 
 void ViewportWidget::mousePressEvent(QMouseEvent* event) {
   setFocus(Qt::MouseFocusReason);
-  if (m_mode == Mode::Scale) {  // a scale: left keeps it, another button cancels
-    if (event->button() == Qt::LeftButton && !m_dragAxis)
-      finishDrag();
-    else
-      cancelDrag();
+  if (m_tool) {  // another button during an interaction
+    m_tool->mousePressed(*event);
     return;
   }
-  if (m_mode != Mode::Idle) {  // another button during a drag or a camera move
-    if (isObjectDrag()) cancelDrag();
-    return;
-  }
+  if (m_cameraTool->begin(*event) || event->button() != Qt::LeftButton) return;
   const QPointF pos = event->position();
-  m_pressPos = m_lastPos = pos;
-  m_pressModifiers = event->modifiers();
-  const bool alt = event->modifiers() & Qt::AltModifier;
-  if (event->button() == Qt::MiddleButton || (alt && event->button() == Qt::LeftButton)) {
-    const bool panning = (event->button() == Qt::MiddleButton && (event->modifiers() & Qt::ShiftModifier)) ||
-                         (alt && event->button() == Qt::MiddleButton);
-    const bool dollying = event->button() == Qt::MiddleButton && (event->modifiers() & Qt::ControlModifier);
-    m_mode = dollying ? Mode::Dolly : panning ? Mode::Pan : Mode::Orbit;
-    return;
-  }
-  if (alt && event->button() == Qt::RightButton) {
-    m_mode = Mode::Dolly;
-    return;
-  }
-  if (event->button() != Qt::LeftButton) return;
   if (const auto g = gizmo())
     if (const auto part = g->partAt(pos)) {
-      const bool scale = *part == GizmoPart::Centre;
-      if (scale && !(event->modifiers() & Qt::ShiftModifier)) {
-        // The centre moves the selection in the plane through it.
-        beginObjectDrag(Mode::MovePlane, std::nullopt);
-        const auto c = PinholeCamera(viewCamera(), m_image.width(), m_image.height()).project(*selectionCentre());
-        m_dragDepth = c ? c->depth : 1.0f;
-      } else {
-        beginObjectDrag(scale ? Mode::Scale : Mode::MoveAxis, part);
-      }
+      if (*part == GizmoPart::Centre && (event->modifiers() & Qt::ShiftModifier))
+        m_scaleTool->beginWithButton(pos);
+      else
+        m_gizmoTool->begin(pos, *part);
       return;
     }
-  // A pick decides between a click, a drag of the object and nothing.
-  m_mode = Mode::Pressed;
-  m_pressPick.reset();
-  m_clickWaiting = false;
-  const std::uint64_t press = ++m_press;
-  const auto pixel = renderPixelAt(pos);
-  if (!pixel || !m_pick) {
-    m_pressPick = std::optional<SceneObjectId>();
-    return;
-  }
-  // Of the frame clicked on: its camera and size, whatever renders meanwhile.
-  edit::Pick request{pixel->x(), pixel->y(), {}, viewCamera(), m_image.width(), m_image.height()};
-  QPointer<ViewportWidget> self(this);
-  request.done = [self, press](std::optional<SceneObjectId> id) {
-    if (self) self->onPicked(press, id);
-  };
-  m_pick(std::move(request));
-}
-
-bool ViewportWidget::isObjectDrag() const {
-  return m_mode == Mode::MovePlane || m_mode == Mode::MoveAxis || m_mode == Mode::Scale;
-}
-
-void ViewportWidget::onPicked(std::uint64_t press, std::optional<SceneObjectId> id) {
-  if (press != m_press) return;  // an older press
-  m_pressPick = id;
-  if (m_clickWaiting) {  // released before the answer came
-    m_clickWaiting = false;
-    if (m_mode != Mode::Idle) return;  // something else began since
-    if (QLineF(m_pressPos, m_releasePos).length() <= kClickSlopPixels) {
-      selectFromClick(id, m_pressModifiers);
-    } else {  // a quick flick: the whole move at once, one step
-      m_mode = Mode::Pressed;
-      dragTo(m_releasePos);
-      finishDrag();
-    }
-    return;
-  }
-  // Moved far enough while the answer was on its way: the drag starts now.
-  if (m_mode == Mode::Pressed && QLineF(m_pressPos, m_lastPos).length() > kClickSlopPixels) dragTo(m_lastPos);
-}
-
-void ViewportWidget::beginObjectDrag(Mode mode, std::optional<GizmoPart> axis) {
-  m_dragStart.clear();
-  if (m_scene)
-    for (const SceneObject* o : objectsOf(*m_scene, m_selection)) m_dragStart.push_back({o->id, o->transform});
-  if (m_dragStart.empty()) {
-    m_mode = Mode::Idle;
-    return;
-  }
-  m_mode = mode;
-  m_dragAxis = axis;
-  m_interaction = newInteraction();
+  m_selectTool->begin(pos, event->modifiers());
 }
 
 void ViewportWidget::mouseMoveEvent(QMouseEvent* event) {
-  const QPointF pos = event->position();
-  const QPointF delta = pos - m_lastPos;
-  m_lastPos = pos;
-  // A release that never came (a dialog took it): the drag ends here.
-  const bool held = event->buttons() != Qt::NoButton;
-  if (!held && m_mode != Mode::Idle && !(m_mode == Mode::Scale && !m_dragAxis)) {
-    if (isObjectDrag())
-      finishDrag();
-    else
-      m_mode = Mode::Idle;
-    return;
-  }
-  switch (m_mode) {
-    case Mode::Idle: {
-      const auto g = gizmo();
-      const auto part = g ? g->partAt(pos) : std::nullopt;
-      if (part != m_hoverPart) {
-        m_hoverPart = part;
-        update();
-      }
-      return;
-    }
-    case Mode::Orbit:
-      if (m_scene)
-        Q_EMIT cameraChanged(
-            orbit(m_scene->camera, float(delta.x()) * kOrbitPerPixel, float(delta.y()) * kOrbitPerPixel));
-      return;
-    case Mode::Pan:
-      if (m_scene)
-        Q_EMIT cameraChanged(pan(m_scene->camera, float(delta.x()), float(delta.y()), std::max(1, height())));
-      return;
-    case Mode::Dolly:
-      if (m_scene) Q_EMIT cameraChanged(dolly(m_scene->camera, float(-delta.y()) * kDollyPerPixel));
-      return;
-    default:
-      dragTo(pos);
-  }
-}
-
-void ViewportWidget::dragTo(const QPointF& pos) {
-  if (m_mode == Mode::Pressed) {
-    if (QLineF(m_pressPos, pos).length() <= kClickSlopPixels || !m_pressPick) return;  // a click, or waiting
-    const auto id = *m_pressPick;
-    if (!id || !m_scene) {
-      m_mode = Mode::Idle;  // dragging empty space does nothing
-      return;
-    }
-    if (!isSelected(*id)) {  // dragging an unselected object selects it first
-      m_selection = {*id};
-      Q_EMIT selectionRequested(m_selection);
-    }
-    const SceneObject* object = m_scene->find(*id);
-    if (!object) {
-      m_mode = Mode::Idle;
-      return;
-    }
-    // The plane through the picked point parallel to the image.
-    const PinholeCamera camera(viewCamera(), m_image.width(), m_image.height());
-    const double toRender = m_image.width() / imageRect().width();
-    const QPointF rp = (m_pressPos - imageRect().topLeft()) * toRender;
-    const Ray ray = camera.ray(float(rp.x()), float(rp.y()));
-    const auto t = hitDistance(*m_scene, *object, ray);
-    const glm::vec3 point = t ? ray.origin + *t * ray.direction : object->transform.translation;
-    m_dragDepth = glm::dot(point - camera.eye(), camera.forward());
-    beginObjectDrag(Mode::MovePlane, std::nullopt);
-    if (m_mode == Mode::Idle) return;
-  }
-  if (m_dragStart.empty() || m_image.isNull()) return;
-  const QPointF total = pos - m_pressPos;
-  const PinholeCamera camera(viewCamera(), m_image.width(), m_image.height());
-  const double toRender = m_image.width() / imageRect().width();
-  ObjectTransforms moved = m_dragStart;
-  if (m_mode == Mode::MovePlane) {
-    const float perPixel = camera.worldPerPixel(m_dragDepth) * float(toRender);
-    const glm::vec3 shift = (float(total.x()) * camera.right() - float(total.y()) * camera.up()) * perPixel;
-    for (ObjectTransform& t : moved) t.transform.translation += shift;
-  } else if (m_mode == Mode::MoveAxis) {
-    const auto g = TranslateGizmo(viewCamera(), m_image.width(), m_image.height(), imageRect(), [&] {
-      glm::vec3 c(0.0f);
-      for (const ObjectTransform& t : m_dragStart) c += t.transform.translation;
-      return c / float(m_dragStart.size());
-    }());
-    const glm::vec3 shift = g.axisMove(*m_dragAxis, total);
-    for (ObjectTransform& t : moved) t.transform.translation += shift;
-  } else if (m_mode == Mode::Scale) {
-    const float factor = float(std::exp((pos.x() - m_pressPos.x()) / kScalePixels));
-    for (ObjectTransform& t : moved) t.transform.scale *= factor;
-  } else {
-    return;
-  }
-  Q_EMIT transformsRequested(moved, m_interaction);
+  if (m_tool)
+    m_tool->mouseMoved(*event);
+  else
+    m_gizmoTool->hover(event->position());
 }
 
 void ViewportWidget::mouseReleaseEvent(QMouseEvent* event) {
-  switch (m_mode) {
-    case Mode::Pressed:
-      if (event->button() != Qt::LeftButton) return;
-      m_releasePos = event->position();
-      if (m_pressPick)
-        selectFromClick(*m_pressPick, m_pressModifiers);
-      else
-        m_clickWaiting = true;  // the answer selects when it comes
-      m_mode = Mode::Idle;
-      return;
-    case Mode::Scale:
-      if (m_dragAxis) finishDrag();  // a gizmo scale ends with the button; an S scale with a click
-      return;
-    case Mode::MovePlane:
-    case Mode::MoveAxis:
-      finishDrag();
-      return;
-    default:
-      m_mode = Mode::Idle;
-  }
+  if (m_tool) m_tool->mouseReleased(*event);
 }
 
-void ViewportWidget::finishDrag() {
-  m_mode = Mode::Idle;
-  m_dragStart.clear();
-  m_dragAxis.reset();
-  m_interaction = 0;
-  update();
-}
-
-void ViewportWidget::cancelDrag() {
-  // Back to where the drag began: the merged step is then obsolete and goes.
-  if (isObjectDrag() && !m_dragStart.empty()) Q_EMIT transformsRequested(m_dragStart, m_interaction);
-  finishDrag();
-}
-
-void ViewportWidget::selectFromClick(std::optional<SceneObjectId> id, Qt::KeyboardModifiers modifiers) {
-  const bool adding = modifiers & (Qt::ControlModifier | Qt::ShiftModifier);
-  ObjectIds selection = adding ? m_selection : ObjectIds{};
-  if (id) {
-    const auto at = std::find(selection.begin(), selection.end(), *id);
-    if (adding && at != selection.end())
-      selection.erase(at);
-    else if (at == selection.end())
-      selection.push_back(*id);
-  }
-  if (selection == m_selection) return;
-  m_selection = selection;
-  update();
-  Q_EMIT selectionRequested(m_selection);
-}
-
-void ViewportWidget::wheelEvent(QWheelEvent* event) {
-  if (!m_scene) return;
-  const float steps = float(event->angleDelta().y()) / 120.0f;
-  if (steps != 0.0f) Q_EMIT cameraChanged(dolly(m_scene->camera, steps));
-  event->accept();
-}
+void ViewportWidget::wheelEvent(QWheelEvent* event) { m_cameraTool->wheel(*event); }
 
 void ViewportWidget::keyPressEvent(QKeyEvent* event) {
+  if (event->key() == Qt::Key_Question) {
+    setControlsShown(!m_controlsShown);
+    return;
+  }
   if (!m_scene) return QWidget::keyPressEvent(event);
   switch (event->key()) {
-    case Qt::Key_F: {
-      Aabb box;
-      for (const SceneObject* o : objectsOf(*m_scene, m_selection)) try {
-          box.extend(shapeBounds(shapeOf(*m_scene, *o)));
-        } catch (const std::exception&) {
-        }
-      if (!box.isEmpty()) Q_EMIT cameraChanged(frameBox(m_scene->camera, box));
+    case Qt::Key_F:
+      m_cameraTool->frameSelection();
       return;
-    }
-    case Qt::Key_Home: {
-      Aabb box;
-      for (const SceneObject& o : m_scene->objects) try {
-          box.extend(shapeBounds(shapeOf(*m_scene, o)));
-        } catch (const std::exception&) {
-        }
-      if (!box.isEmpty()) Q_EMIT cameraChanged(frameBox(m_scene->camera, box));
+    case Qt::Key_Home:
+      m_cameraTool->frameScene();
       return;
-    }
     case Qt::Key_S:
-      if (m_mode == Mode::Idle && !m_selection.empty()) {
-        m_pressPos = m_lastPos = mapFromGlobal(QCursor::pos());
-        beginObjectDrag(Mode::Scale, std::nullopt);
-      }
+      if (!m_tool && !m_selection.empty()) m_scaleTool->beginFromKey(mapFromGlobal(QCursor::pos()));
       return;
     case Qt::Key_Escape:
-      cancelDrag();
+      if (m_tool)
+        m_tool->cancel();
+      else
+        m_controlsShown = false;
+      update();
       return;
     case Qt::Key_Delete:
     case Qt::Key_Backspace:
-      if (m_mode == Mode::Idle && !m_selection.empty()) Q_EMIT deleteRequested();
+      if (!m_tool && !m_selection.empty()) Q_EMIT deleteRequested();
       return;
     default:
       QWidget::keyPressEvent(event);

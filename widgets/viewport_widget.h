@@ -1,22 +1,23 @@
 // The studio's central widget: paints the latest Frame of the render session
 // scaled to the widget, with the grid overlays, the selection's bounds and
-// the translate gizmo on top, and turns the mouse and keys into intents
-// (design.md, "Data flow"): a camera move, a selection, transforms of the
-// selection, a delete. It never touches the session or the document: it
-// reads the document's scene and emits signals the main window routes.
+// the translate gizmo on top, and dispatches the mouse and keys to the tools
+// that turn them into intents (design.md, "Data flow"): a camera move, a
+// selection, transforms of the selection, a delete. It never touches the
+// session or the document: it reads the document's scene and emits signals
+// the main window routes.
 //
-// Mouse (Help > Controls): left click picks (through the session's pick
-// request) and selects, Ctrl/Shift-click adds or removes; a left drag on an
-// object moves the selection in the plane through the picked point parallel
-// to the image (the paper's Fig. 6), on a gizmo handle along its axis, on
-// the gizmo's centre with Shift it scales; middle drag (or Alt + left)
-// orbits about the target, Shift + middle (or Alt + middle) pans, the wheel
-// (or Alt + right drag) dollies. Keys: F frames the selection, Home the
-// scene, S scales the selection with the mouse (click to keep, Esc or right
-// click to cancel), Delete deletes it.
+// The interactions are tools (viewport_tool.h): a left press on the gizmo
+// goes to the gizmo tool (gizmo_tool.h), or with Shift on its centre to the
+// scale tool (scale_tool.h, which S starts too); elsewhere to the select
+// tool (select_tool.h); a middle press, or Alt with any button, to the
+// camera tool (camera_tool.h). Keys: F frames the selection, Home the scene,
+// S scales, Delete deletes the selection, Esc cancels a drag, ? shows or
+// hides the controls (viewport_controls.h) over the image. Help > Controls
+// lists them all.
 #pragma once
 
 #include <QImage>
+#include <QTextDocument>
 #include <QTimer>
 #include <QWidget>
 
@@ -31,6 +32,12 @@
 
 namespace hgrid::studio {
 
+class CameraTool;
+class GizmoTool;
+class ScaleTool;
+class SelectTool;
+class ViewportTool;
+
 class ViewportWidget : public QWidget {
   Q_OBJECT
 
@@ -40,6 +47,7 @@ class ViewportWidget : public QWidget {
   using PickFunction = std::function<void(edit::Pick request)>;
 
   explicit ViewportWidget(QWidget* parent = nullptr);
+  ~ViewportWidget() override;
 
   void setScene(const Scene* scene);  // the document's; read only, must outlive the widget's use
   void setSelection(const ObjectIds& ids);
@@ -62,6 +70,10 @@ class ViewportWidget : public QWidget {
   // The render size the widget asks for: its size in device pixels.
   QSize wantedRenderSize() const;
 
+  // The controls drawn over the image (? shows and hides them).
+  bool controlsShown() const { return m_controlsShown; }
+  void setControlsShown(bool shown);
+
   QSize sizeHint() const override { return {800, 600}; }
 
  Q_SIGNALS:
@@ -83,21 +95,14 @@ class ViewportWidget : public QWidget {
   void focusOutEvent(QFocusEvent* event) override;
 
  private:
-  enum class Mode { Idle, Pressed, MovePlane, MoveAxis, Scale, Orbit, Pan, Dolly };
+  friend class ViewportTool;
 
-  void onPicked(std::uint64_t press, std::optional<SceneObjectId> id);
-  void beginObjectDrag(Mode mode, std::optional<GizmoPart> axis);
-  void dragTo(const QPointF& pos);
-  void cancelDrag();
-  bool isObjectDrag() const;
-  void finishDrag();
-  void selectFromClick(std::optional<SceneObjectId> id, Qt::KeyboardModifiers modifiers);
   std::optional<glm::vec3> selectionCentre() const;
   std::optional<TranslateGizmo> gizmo() const;
   const Camera& viewCamera() const;  // the frame's, else the scene's
   void paintSelection(QPainter& painter, const QRectF& target) const;
   void paintCostLegend(QPainter& painter, const QRectF& target) const;
-  bool isSelected(SceneObjectId id) const;
+  void paintControls(QPainter& painter);
 
   const Scene* m_scene = nullptr;
   ObjectIds m_selection;
@@ -107,18 +112,14 @@ class ViewportWidget : public QWidget {
   OverlayOptions m_overlayOptions;
   OverlayPainter m_overlayPainter;
   QTimer m_resizeTimer;
+  bool m_controlsShown = false;
+  QTextDocument m_controls;  // controlsHtml(false), laid out when first shown
 
-  Mode m_mode = Mode::Idle;
-  QPointF m_pressPos, m_lastPos, m_releasePos;
-  Qt::KeyboardModifiers m_pressModifiers;
-  std::uint64_t m_press = 0;                                // counts presses, so a late pick answer is recognised
-  std::optional<std::optional<SceneObjectId>> m_pressPick;  // outer: answered
-  bool m_clickWaiting = false;                              // released before the pick came back
-  ObjectTransforms m_dragStart;
-  std::optional<GizmoPart> m_dragAxis;
-  std::optional<GizmoPart> m_hoverPart;
-  float m_dragDepth = 1.0f;  // depth of the picked point along the view axis
-  std::uint64_t m_interaction = 0;
+  std::unique_ptr<SelectTool> m_selectTool;
+  std::unique_ptr<GizmoTool> m_gizmoTool;
+  std::unique_ptr<ScaleTool> m_scaleTool;
+  std::unique_ptr<CameraTool> m_cameraTool;
+  ViewportTool* m_tool = nullptr;  // the one whose interaction is under way; none when idle
 };
 
 }  // namespace hgrid::studio

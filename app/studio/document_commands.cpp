@@ -2,6 +2,10 @@
 
 #include <QCoreApplication>
 
+#include <glm/geometric.hpp>
+
+#include "render/pinhole_camera.h"
+
 namespace hgrid::studio {
 
 namespace {
@@ -151,6 +155,25 @@ void pushDuplicate(SceneDocument& document, const ObjectIds& ids) {
   }
   const QString text = copies.size() == 1 ? tr("Duplicate") : tr("Duplicate %1 objects").arg(copies.size());
   pushAdd(document, std::move(copies), text);
+}
+
+void pushPrimitive(SceneDocument& document, ShapeKind kind) {
+  const Camera& camera = document.scene().camera;
+  const float size = 0.1f * glm::length(camera.at - camera.from);
+  SceneObject o;
+  o.kind = kind;
+  o.transform.translation = camera.at;
+  if (kind == ShapeKind::Sphere) {
+    o.name = "sphere";
+    o.transform.scale = glm::vec3(size);
+  } else {
+    o.name = "triangle";  // facing the camera
+    const PinholeCamera view(camera, 1, 1);
+    o.vertices[0] = size * (-view.right() - 0.5f * view.up());
+    o.vertices[1] = size * (view.right() - 0.5f * view.up());
+    o.vertices[2] = size * view.up();
+  }
+  pushAdd(document, {o}, kind == ShapeKind::Sphere ? tr("Add sphere") : tr("Add triangle"));
 }
 
 }  // namespace hgrid::studio

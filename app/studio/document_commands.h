@@ -101,5 +101,8 @@ void pushDelete(SceneDocument& document, const ObjectIds& ids);
 // `mesh` as a new mesh of the scene with one instance placed by `transform`; selects it.
 void pushMeshInstance(SceneDocument& document, MeshResource mesh, const Transform& transform);
 void pushDuplicate(SceneDocument& document, const ObjectIds& ids);
+// Add > Sphere, Add > Triangle: one at the camera's target, sized to a tenth
+// of the view's distance (a triangle facing the camera).
+void pushPrimitive(SceneDocument& document, ShapeKind kind);
 
 }  // namespace hgrid::studio

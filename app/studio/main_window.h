@@ -1,39 +1,44 @@
 // The studio's main window: the viewport in the middle, the outliner and the
 // property panel docked, the status bar, the menus and the overlay toolbar.
-// It owns the document and the session host and routes the widgets' intent
-// signals to the document's undo commands; it holds no scene state of its own.
+// It builds them and wires the widgets' intent signals to the document's
+// undo commands; it holds no scene state of its own. The document's files
+// are DocumentFiles' (document_files.h), the overlay toggles OverlayActions'
+// (overlay_actions.h), the status bar's text StatusLine's (status_line.h).
 #pragma once
 
 #include <QMainWindow>
 
+#include <map>
 #include <memory>
 #include <optional>
 
 #include <glm/vec3.hpp>
 
-#include "overlay_painter.h"
 #include "scene_document.h"
 #include "studio_settings.h"
 
 class QAction;
 class QDockWidget;
-class QActionGroup;
-class QLabel;
-class QMenu;
+
+namespace hgrid {
+struct Frame;
+}
 
 namespace hgrid::studio {
 
 class Autosaver;
-class MissingMeshNotice;
 class AnimationControls;
+class DocumentFiles;
+class MissingMeshNotice;
 class OutlinerDock;
-class ProjectWatcher;
-struct Leftover;
+class OverlayActions;
 class PropertyPanel;
 class SessionHost;
-class StructureComparisonDock;
 class StatsDock;
+class StatusLine;
+class StructureComparisonDock;
 class ViewportWidget;
+struct Leftover;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -45,29 +50,20 @@ class MainWindow : public QMainWindow {
 
   SceneDocument& document() { return *m_document; }
   SessionHost& session() { return *m_host; }
+  DocumentFiles& files() { return *m_files; }
   ViewportWidget* viewport() const { return m_viewport; }
   OutlinerDock* outliner() const { return m_outliner; }
   PropertyPanel* propertyPanel() const { return m_panel; }
   MissingMeshNotice* missingMeshNotice() const { return m_missingMeshes; }
   StatsDock* statsDock() const { return m_stats; }
+  StatusLine* statusLine() const { return m_status; }
   QAction* action(const QString& name) const;  // by objectName, for tests
 
-  // Opens SCENE (a project, a mesh file, builtin:NAME) in place of the
-  // document, asking about unsaved changes first. On failure the document is
-  // untouched and `error` (when given) gets why; otherwise a dialog says it.
-  // A project's missing or unreadable meshes open as placeholders, named in
-  // a non-modal warning (missingMeshNotice()).
+  // DocumentFiles' (document_files.h): open a scene, import a mesh file,
+  // recover what a crash left, ask about unsaved changes.
   bool openScene(const QString& spec, QString* error = nullptr);
-  // Imports a mesh file as one instance centred at `centre` (the camera's
-  // target when none), an undo step. The import runs off the GUI thread
-  // behind a progress dialog with Cancel; when it fails or is cancelled
-  // nothing changes and `error` (or a dialog, not for a cancel) says why.
   bool importMesh(const QString& file, QString* error = nullptr, std::optional<glm::vec3> centre = std::nullopt);
-  // Opens what a crash left (recovery_offer.h): the scene as it was at the
-  // last autosave, modified, with its original path. False when it cannot
-  // be read (`error` or a dialog says why) or the user keeps the document.
   bool recover(Leftover& leftover, QString* error = nullptr);
-  // Save, discard or cancel when modified; true when it is fine to go on.
   bool maybeSave();
 
   Autosaver& autosaver() { return *m_autosaver; }
@@ -81,52 +77,32 @@ class MainWindow : public QMainWindow {
   void dropEvent(QDropEvent* event) override;
 
  private:
+  void createDocks();
   void createActions();
   void createMenus();
-  void connectDocument();
+  void connectDocument();  // the document's, the widgets' and the helpers' signals
   void startSession();  // a session on the document as it is now
-  bool loadScene(const QString& spec, QString* error, bool askAboutChanges);
-  // While a file is read in the background (its dialog's nested event loop
-  // lets timers, drops and shortcuts in), nothing else may replace or add to
-  // the document: opening, importing, recovering and closing wait.
-  bool refuseWhileBusy(QString* error);
-  void onProjectChangedOnDisk(const QString& file);
   void onDocumentChanged(const DocumentChange& change);
   void onSelectionChanged(const ObjectIds& ids);
   void onFrame(const std::shared_ptr<const Frame>& frame);
   void updateTitle();
-  void updateOverlays();
-  void rebuildLevelMenu(int levels);
-  bool save();
-  bool saveAs();
-  bool saveTo(const QString& file);  // a dialog says why it failed
-  void exportImage();
-  void addPrimitive(ShapeKind kind);
-  void showControls();
-  void rebuildRecentMenu();
   void showPreferences();
 
   std::unique_ptr<SceneDocument> m_document;
   std::unique_ptr<SessionHost> m_host;
   std::unique_ptr<Autosaver> m_autosaver;
-  ProjectWatcher* m_watcher = nullptr;
   settings::Preferences m_preferences;
-  bool m_busy = false;  // a file is being read (refuseWhileBusy)
+  DocumentFiles* m_files = nullptr;
+  OverlayActions* m_overlays = nullptr;
+  StatusLine* m_status = nullptr;
   ViewportWidget* m_viewport = nullptr;
   OutlinerDock* m_outliner = nullptr;
   PropertyPanel* m_panel = nullptr;
-  QLabel* m_status = nullptr;
-  QLabel* m_error = nullptr;
   MissingMeshNotice* m_missingMeshes = nullptr;
   QDockWidget* m_history = nullptr;
   StructureComparisonDock* m_comparison = nullptr;
   StatsDock* m_stats = nullptr;
   AnimationControls* m_animation = nullptr;
-  QMenu* m_recentMenu = nullptr;
-  QMenu* m_levelMenu = nullptr;
-  QActionGroup* m_levelGroup = nullptr;
-  int m_levelCount = -1;
-  double m_lastMrays = 0.0, m_lastLatencyMs = 0.0;
   std::map<QString, QAction*> m_actions;
 };
 

@@ -190,6 +190,12 @@ void SceneDocument::setSelection(ObjectIds ids) {
   Q_EMIT selectionChanged(m_selection);
 }
 
+void SceneDocument::selectAll() {
+  ObjectIds all;
+  for (const SceneObject& o : m_scene.objects) all.push_back(o.id);
+  setSelection(std::move(all));
+}
+
 void SceneDocument::replace(Scene scene, QString filePath) {
   ObjectPositions positions(scene);  // throws for a scene with an id twice, before anything changes
   m_undoStack.clear();

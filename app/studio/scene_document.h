@@ -93,6 +93,7 @@ class SceneDocument : public QObject {
 
   const ObjectIds& selection() const { return m_selection; }
   void setSelection(ObjectIds ids);  // unknown ids are left out
+  void selectAll();                  // every object, in the scene's order
 
   // New / Open: a new scene and path, the undo history cleared, posted as a load.
   void replace(Scene scene, QString filePath);

@@ -1,7 +1,7 @@
 // What the studio remembers between runs, in QSettings, with its keys in one
 // place: the preferences, the recent files (ten, newest first), the last
 // folder of each file dialog, the window's geometry and dock layout. The
-// overlay toggles keep theirs beside the actions (main_window.cpp,
+// overlay toggles keep theirs beside the actions (overlay_actions.cpp,
 // "overlays/").
 #pragma once
 
