@@ -8,7 +8,6 @@
 
 #include <algorithm>
 
-#include "main_window.h"
 
 namespace hgrid::studio {
 
@@ -74,11 +73,11 @@ RecoveryChoice askAboutLeftover(QWidget* parent, const Leftover& leftover) {
   return box.clickedButton() == discard ? RecoveryChoice::Discard : RecoveryChoice::Later;
 }
 
-bool offerLeftovers(MainWindow& window, const RecoveryChooser& choose) {
+bool offerLeftovers(const LeftoverRecovery& recover, const RecoveryChooser& choose) {
   for (Leftover& leftover : findLeftovers()) {
     switch (choose(leftover)) {
       case RecoveryChoice::Recover:
-        if (leftover.error.isEmpty() && window.recover(leftover)) return true;
+        if (leftover.error.isEmpty() && recover(leftover)) return true;
         break;  // not recovered: the file stays, and the next one is offered
       case RecoveryChoice::Discard:
         discardLeftover(leftover);

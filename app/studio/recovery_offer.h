@@ -20,8 +20,6 @@ class QWidget;
 
 namespace hgrid::studio {
 
-class MainWindow;
-
 struct Leftover {
   RecoveryInfo info;
   QString error;  // set when the file cannot be read: it can only be discarded or left
@@ -40,9 +38,10 @@ using RecoveryChooser = std::function<RecoveryChoice(const Leftover&)>;
 // The dialog the studio asks with (Recover, Discard, Later), over `parent`.
 RecoveryChoice askAboutLeftover(QWidget* parent, const Leftover& leftover);
 
-// Offers every leftover in turn; the first one recovered is opened in
-// `window` and ends the offer (the rest stay for the next start). Returns
-// whether one was recovered.
-bool offerLeftovers(MainWindow& window, const RecoveryChooser& choose);
+// Offers every leftover in turn; the first one `recover` opens (the main
+// window's recover()) ends the offer (the rest stay for the next start).
+// Returns whether one was recovered.
+using LeftoverRecovery = std::function<bool(Leftover&)>;
+bool offerLeftovers(const LeftoverRecovery& recover, const RecoveryChooser& choose);
 
 }  // namespace hgrid::studio

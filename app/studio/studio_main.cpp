@@ -182,9 +182,9 @@ int main(int argc, char** argv) {
     window.missingMeshNotice()->showWarnings(spec, loaded.warnings);
     if (!grabbing)
       QTimer::singleShot(0, &window, [&window] {
-        hgrid::studio::offerLeftovers(window, [&window](const hgrid::studio::Leftover& leftover) {
-          return hgrid::studio::askAboutLeftover(&window, leftover);
-        });
+        hgrid::studio::offerLeftovers(
+            [&window](hgrid::studio::Leftover& leftover) { return window.recover(leftover); },
+            [&window](const hgrid::studio::Leftover& leftover) { return hgrid::studio::askAboutLeftover(&window, leftover); });
       });
     if (parser.isSet(testMoves))
       QTimer::singleShot(0, &window, [&window, n = parser.value(testMoves).toInt()] { moveFirstObjects(window, n); });

@@ -73,6 +73,11 @@ void moveFirstObject(SceneDocument& doc) {
   pushTransforms(doc, {{o.id, moved}}, newInteraction());
 }
 
+// Recovery into `window`, as the studio offers it at start.
+LeftoverRecovery recoverIn(MainWindow& window) {
+  return [&window](Leftover& leftover) { return window.recover(leftover); };
+}
+
 }  // namespace
 
 TEST_CASE("recovery: the autosave writes only when modified and goes when clean or on a clean exit",
@@ -255,7 +260,7 @@ TEST_CASE("recovery: Later keeps a leftover, Discard deletes it, an unreadable o
       return choice;
     };
   };
-  CHECK_FALSE(offerLeftovers(s.window, answer(RecoveryChoice::Later)));
+  CHECK_FALSE(offerLeftovers(recoverIn(s.window), answer(RecoveryChoice::Later)));
   REQUIRE(offered.size() == 2);
   CHECK(offered[0] == "lost");  // readable first
   CHECK(offered[1].contains("broken.hgrid-recovery"));
@@ -265,7 +270,7 @@ TEST_CASE("recovery: Later keeps a leftover, Discard deletes it, an unreadable o
   CHECK(s.doc().scene() == before);
 
   offered.clear();
-  CHECK_FALSE(offerLeftovers(s.window, answer(RecoveryChoice::Discard)));
+  CHECK_FALSE(offerLeftovers(recoverIn(s.window), answer(RecoveryChoice::Discard)));
   CHECK(offered.size() == 2);
   CHECK(recoveryFiles().isEmpty());
   CHECK(s.doc().scene() == before);
