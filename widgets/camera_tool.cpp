@@ -7,7 +7,6 @@
 
 #include "camera_navigation.h"
 #include "scene/scene_shapes.h"
-#include "viewport_widget.h"
 
 namespace hgrid::studio {
 
@@ -48,15 +47,13 @@ void CameraTool::mouseMoved(QMouseEvent& event) {
   if (!s) return;
   switch (m_move) {
     case Move::Orbit:
-      Q_EMIT viewport().cameraChanged(
-          orbit(s->camera, float(delta.x()) * kOrbitPerPixel, float(delta.y()) * kOrbitPerPixel));
+      host().requestCamera(orbit(s->camera, float(delta.x()) * kOrbitPerPixel, float(delta.y()) * kOrbitPerPixel));
       return;
     case Move::Pan:
-      Q_EMIT viewport().cameraChanged(
-          pan(s->camera, float(delta.x()), float(delta.y()), std::max(1, viewport().height())));
+      host().requestCamera(pan(s->camera, float(delta.x()), float(delta.y()), std::max(1, host().viewHeight())));
       return;
     case Move::Dolly:
-      Q_EMIT viewport().cameraChanged(dolly(s->camera, float(-delta.y()) * kDollyPerPixel));
+      host().requestCamera(dolly(s->camera, float(-delta.y()) * kDollyPerPixel));
       return;
   }
 }
@@ -65,7 +62,7 @@ void CameraTool::wheel(QWheelEvent& event) {
   const Scene* s = scene();
   if (!s) return;
   const float steps = float(event.angleDelta().y()) / 120.0f;
-  if (steps != 0.0f) Q_EMIT viewport().cameraChanged(dolly(s->camera, steps));
+  if (steps != 0.0f) host().requestCamera(dolly(s->camera, steps));
   event.accept();
 }
 
@@ -77,7 +74,7 @@ void CameraTool::frameSelection() {
       box.extend(shapeBounds(shapeOf(*s, *o)));
     } catch (const std::exception&) {
     }
-  if (!box.isEmpty()) Q_EMIT viewport().cameraChanged(frameBox(s->camera, box));
+  if (!box.isEmpty()) host().requestCamera(frameBox(s->camera, box));
 }
 
 void CameraTool::frameScene() {
@@ -88,7 +85,7 @@ void CameraTool::frameScene() {
       box.extend(shapeBounds(shapeOf(*s, o)));
     } catch (const std::exception&) {
     }
-  if (!box.isEmpty()) Q_EMIT viewport().cameraChanged(frameBox(s->camera, box));
+  if (!box.isEmpty()) host().requestCamera(frameBox(s->camera, box));
 }
 
 }  // namespace hgrid::studio

@@ -3,7 +3,6 @@
 #include <QMouseEvent>
 
 #include "render/pinhole_camera.h"
-#include "viewport_widget.h"
 
 namespace hgrid::studio {
 
@@ -24,7 +23,7 @@ void GizmoTool::hover(const QPointF& pos) {
   const auto part = g ? g->partAt(pos) : std::nullopt;
   if (part == m_hover) return;
   m_hover = part;
-  viewport().update();
+  host().repaintView();
 }
 
 std::optional<GizmoPart> GizmoTool::highlighted() const { return isActive() && m_axis ? m_axis : m_hover; }

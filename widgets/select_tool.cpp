@@ -2,14 +2,13 @@
 
 #include <QLineF>
 #include <QMouseEvent>
-#include <QPointer>
 
 #include <algorithm>
 
 #include "accel/scene_geometry.h"
 #include "render/pinhole_camera.h"
+#include "render/session_edit.h"
 #include "scene/scene_shapes.h"
-#include "viewport_widget.h"
 
 namespace hgrid::studio {
 
@@ -42,16 +41,15 @@ void SelectTool::begin(const QPointF& pos, Qt::KeyboardModifiers modifiers) {
   m_pick.reset();
   m_clickWaiting = false;
   const std::uint64_t press = ++m_press;
-  const auto pixel = viewport().renderPixelAt(pos);
+  const auto pixel = host().renderPixelAt(pos);
   if (!pixel) {
     m_pick = std::optional<SceneObjectId>();
     return;
   }
   // Of the frame clicked on: its camera and size, whatever renders meanwhile.
   edit::Pick request{pixel->x(), pixel->y(), {}, viewCamera(), imageWidth(), imageHeight()};
-  QPointer<ViewportWidget> alive(&viewport());
-  request.done = [this, alive, press](std::optional<SceneObjectId> id) {
-    if (alive) onPicked(press, id);
+  request.done = [this, alive = std::weak_ptr<const int>(m_alive), press](std::optional<SceneObjectId> id) {
+    if (!alive.expired()) onPicked(press, id);
   };
   if (!pick(std::move(request))) m_pick = std::optional<SceneObjectId>();
 }
@@ -157,7 +155,7 @@ void SelectTool::selectFromClick(std::optional<SceneObjectId> id) {
       chosen.push_back(*id);
   }
   if (chosen == selection()) return;
-  viewport().update();
+  host().repaintView();
   requestSelection(chosen);
 }
 

@@ -10,6 +10,7 @@
 #include <QPointF>
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 
 #include "viewport_tool.h"
@@ -40,6 +41,8 @@ class SelectTool : public ObjectDragTool {
   std::optional<std::optional<SceneObjectId>> m_pick;  // outer: answered
   bool m_clickWaiting = false;                         // released before the pick came back
   float m_depth = 1.0f;                                // of the picked point along the view axis
+  // Expires with the tool: a pick answered after the viewport is gone is ignored.
+  std::shared_ptr<const int> m_alive = std::make_shared<const int>(0);
 };
 
 }  // namespace hgrid::studio

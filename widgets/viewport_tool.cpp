@@ -3,51 +3,22 @@
 #include <algorithm>
 
 #include "render/pinhole_camera.h"
-#include "viewport_widget.h"
+#include "render/session_edit.h"
 
 namespace hgrid::studio {
 
-bool ViewportTool::isActive() const { return m_viewport.m_tool == this; }
-
-void ViewportTool::activate() { m_viewport.m_tool = this; }
+bool ViewportTool::isActive() const { return m_host.activeTool() == this; }
 
 void ViewportTool::deactivate() {
-  if (isActive()) m_viewport.m_tool = nullptr;
+  if (isActive()) m_host.setActiveTool(nullptr);
 }
-
-bool ViewportTool::viewportIdle() const { return m_viewport.m_tool == nullptr; }
-
-const Scene* ViewportTool::scene() const { return m_viewport.m_scene; }
-
-const ObjectIds& ViewportTool::selection() const { return m_viewport.m_selection; }
 
 bool ViewportTool::isSelected(SceneObjectId id) const {
   const ObjectIds& ids = selection();
   return std::find(ids.begin(), ids.end(), id) != ids.end();
 }
 
-const Camera& ViewportTool::viewCamera() const { return m_viewport.viewCamera(); }
-
-int ViewportTool::imageWidth() const { return m_viewport.m_image.width(); }
-
-int ViewportTool::imageHeight() const { return m_viewport.m_image.height(); }
-
-QRectF ViewportTool::imageRect() const { return m_viewport.imageRect(); }
-
-std::optional<glm::vec3> ViewportTool::selectionCentre() const { return m_viewport.selectionCentre(); }
-
-std::optional<TranslateGizmo> ViewportTool::gizmo() const { return m_viewport.gizmo(); }
-
-bool ViewportTool::pick(edit::Pick request) const {
-  if (!m_viewport.m_pick) return false;
-  m_viewport.m_pick(std::move(request));
-  return true;
-}
-
-void ViewportTool::requestSelection(const ObjectIds& ids) {
-  m_viewport.m_selection = ids;
-  Q_EMIT m_viewport.selectionRequested(m_viewport.m_selection);
-}
+bool ViewportTool::pick(edit::Pick request) const { return m_host.pick(std::move(request)); }
 
 // ---- ObjectDragTool ----------------------------------------------------------
 
@@ -82,14 +53,14 @@ void ObjectDragTool::dragInPlane(const QPointF& total, float depth) {
 }
 
 void ObjectDragTool::request(const ObjectTransforms& transforms) {
-  Q_EMIT viewport().transformsRequested(transforms, m_interaction);
+  host().requestTransforms(transforms, m_interaction);
 }
 
 void ObjectDragTool::finishDrag() {
   m_start.clear();
   m_interaction = 0;
   deactivate();
-  viewport().update();
+  host().repaintView();
 }
 
 void ObjectDragTool::cancelDrag() {

@@ -6,13 +6,18 @@
 // idle press goes to the tool whose interaction it starts, which makes
 // itself the active tool; while one is active every mouse event goes to it,
 // until it ends its interaction. A tool reads the viewport's scene,
-// selection and frame and emits the viewport's intent signals; it never
-// changes the scene.
+// selection and frame and asks for the viewport's intents through
+// ViewportToolHost, the little of the viewport a tool needs (the widget
+// implements it, so the tools do not know the widget); it never changes the
+// scene.
 #pragma once
 
+#include <QPoint>
 #include <QPointF>
 #include <QRectF>
+#include <QSize>
 
+#include <cstdint>
 #include <optional>
 
 #include "scene/scene.h"
@@ -27,11 +32,39 @@ struct Pick;
 
 namespace hgrid::studio {
 
-class ViewportWidget;
+class ViewportTool;
+
+// What a tool reads of the viewport and asks of it.
+class ViewportToolHost {
+ public:
+  virtual const Scene* scene() const = 0;
+  virtual const ObjectIds& selection() const = 0;
+  virtual const Camera& viewCamera() const = 0;  // the frame's, else the scene's
+  virtual QSize imageSize() const = 0;           // the frame's image, empty before the first
+  virtual QRectF imageRect() const = 0;          // where the image is painted
+  virtual std::optional<QPoint> renderPixelAt(const QPointF& widgetPos) const = 0;
+  virtual std::optional<glm::vec3> selectionCentre() const = 0;
+  virtual std::optional<TranslateGizmo> gizmo() const = 0;  // on the selection, when it is in view
+  virtual int viewHeight() const = 0;                       // the widget's, in widget pixels
+  // Asks the session which object a pixel shows; false when there is no
+  // pick function (nothing is asked then).
+  virtual bool pick(edit::Pick request) const = 0;
+  // Sets the viewport's selection and asks for it (selectionRequested).
+  virtual void requestSelection(const ObjectIds& ids) = 0;
+  virtual void requestCamera(const Camera& camera) = 0;  // cameraChanged
+  virtual void requestTransforms(const ObjectTransforms& transforms, std::uint64_t interaction) = 0;
+  // The tool whose interaction is under way; none when idle.
+  virtual ViewportTool* activeTool() const = 0;
+  virtual void setActiveTool(ViewportTool* tool) = 0;
+  virtual void repaintView() = 0;  // schedules a repaint
+
+ protected:
+  ~ViewportToolHost() = default;
+};
 
 class ViewportTool {
  public:
-  explicit ViewportTool(ViewportWidget& viewport) : m_viewport(viewport) {}
+  explicit ViewportTool(ViewportToolHost& host) : m_host(host) {}
   virtual ~ViewportTool() = default;
   ViewportTool(const ViewportTool&) = delete;
   ViewportTool& operator=(const ViewportTool&) = delete;
@@ -52,29 +85,26 @@ class ViewportTool {
   bool isActive() const;
 
  protected:
-  ViewportWidget& viewport() const { return m_viewport; }
-  void activate();
+  ViewportToolHost& host() const { return m_host; }
+  void activate() { m_host.setActiveTool(this); }
   void deactivate();
-  bool viewportIdle() const;  // no tool is active
+  bool viewportIdle() const { return m_host.activeTool() == nullptr; }  // no tool is active
 
   // The viewport's state, read only.
-  const Scene* scene() const;
-  const ObjectIds& selection() const;
+  const Scene* scene() const { return m_host.scene(); }
+  const ObjectIds& selection() const { return m_host.selection(); }
   bool isSelected(SceneObjectId id) const;
-  const Camera& viewCamera() const;  // the frame's, else the scene's
-  int imageWidth() const;            // the frame's image, 0 before the first
-  int imageHeight() const;
-  QRectF imageRect() const;
-  std::optional<glm::vec3> selectionCentre() const;
-  std::optional<TranslateGizmo> gizmo() const;  // on the selection, when it is in view
-  // Asks the session which object a pixel shows; false when the viewport
-  // has no pick function (nothing is asked then).
+  const Camera& viewCamera() const { return m_host.viewCamera(); }
+  int imageWidth() const { return m_host.imageSize().width(); }  // 0 before the first frame
+  int imageHeight() const { return m_host.imageSize().height(); }
+  QRectF imageRect() const { return m_host.imageRect(); }
+  std::optional<glm::vec3> selectionCentre() const { return m_host.selectionCentre(); }
+  std::optional<TranslateGizmo> gizmo() const { return m_host.gizmo(); }
   bool pick(edit::Pick request) const;
-  // Sets the viewport's selection and asks for it (selectionRequested).
-  void requestSelection(const ObjectIds& ids);
+  void requestSelection(const ObjectIds& ids) { m_host.requestSelection(ids); }
 
  private:
-  ViewportWidget& m_viewport;
+  ViewportToolHost& m_host;
 };
 
 // A drag of the selection's transforms: what they were when it began, and

@@ -35,10 +35,11 @@ ViewportWidget::ViewportWidget(QWidget* parent) : QWidget(parent) {
   m_resizeTimer.setSingleShot(true);
   m_resizeTimer.setInterval(kResizeDebounceMs);
   connect(&m_resizeTimer, &QTimer::timeout, this, [this] { Q_EMIT renderSizeWanted(wantedRenderSize()); });
-  m_selectTool = std::make_unique<SelectTool>(*this);
-  m_gizmoTool = std::make_unique<GizmoTool>(*this);
-  m_scaleTool = std::make_unique<ScaleTool>(*this);
-  m_cameraTool = std::make_unique<CameraTool>(*this);
+  ViewportToolHost& host = *this;
+  m_selectTool = std::make_unique<SelectTool>(host);
+  m_gizmoTool = std::make_unique<GizmoTool>(host);
+  m_scaleTool = std::make_unique<ScaleTool>(host);
+  m_cameraTool = std::make_unique<CameraTool>(host);
 }
 
 ViewportWidget::~ViewportWidget() = default;
@@ -113,6 +114,17 @@ const Camera& ViewportWidget::viewCamera() const {
   static const Camera kDefault;
   if (m_frame) return m_frame->camera;
   return m_scene ? m_scene->camera : kDefault;
+}
+
+bool ViewportWidget::pick(edit::Pick request) const {
+  if (!m_pick) return false;
+  m_pick(std::move(request));
+  return true;
+}
+
+void ViewportWidget::requestSelection(const ObjectIds& ids) {
+  m_selection = ids;
+  Q_EMIT selectionRequested(m_selection);
 }
 
 std::optional<glm::vec3> ViewportWidget::selectionCentre() const {

@@ -6,14 +6,15 @@
 // session or the document: it reads the document's scene and emits signals
 // the main window routes.
 //
-// The interactions are tools (viewport_tool.h): a left press on the gizmo
-// goes to the gizmo tool (gizmo_tool.h), or with Shift on its centre to the
-// scale tool (scale_tool.h, which S starts too); elsewhere to the select
-// tool (select_tool.h); a middle press, or Alt with any button, to the
-// camera tool (camera_tool.h). Keys: F frames the selection, Home the scene,
-// S scales, Delete deletes the selection, Esc cancels a drag, ? shows or
-// hides the controls (viewport_controls.h) over the image. Help > Controls
-// lists them all.
+// The interactions are tools (viewport_tool.h), which see the widget only as
+// their ViewportToolHost: a left press on the gizmo goes to the gizmo tool
+// (gizmo_tool.h), or with Shift on its centre to the scale tool
+// (scale_tool.h, which S starts too); elsewhere to the select tool
+// (select_tool.h); a middle press, or Alt with any button, to the camera
+// tool (camera_tool.h). Keys: F frames the selection, Home the scene, S
+// scales, Delete deletes the selection, Esc cancels a drag, ? shows or hides
+// the controls (viewport_controls.h) over the image. Help > Controls lists
+// them all.
 #pragma once
 
 #include <QImage>
@@ -30,6 +31,7 @@
 #include "render/session_edit.h"
 #include "studio_types.h"
 #include "translate_gizmo.h"
+#include "viewport_tool.h"
 
 namespace hgrid::studio {
 
@@ -37,9 +39,8 @@ class CameraTool;
 class GizmoTool;
 class ScaleTool;
 class SelectTool;
-class ViewportTool;
 
-class ViewportWidget : public QWidget {
+class ViewportWidget : public QWidget, private ViewportToolHost {
   Q_OBJECT
 
  public:
@@ -62,8 +63,8 @@ class ViewportWidget : public QWidget {
 
   // Where the frame's image is painted (letterboxed into the widget), and the
   // render pixel under a widget position.
-  QRectF imageRect() const;
-  std::optional<QPoint> renderPixelAt(const QPointF& widgetPos) const;
+  QRectF imageRect() const override;
+  std::optional<QPoint> renderPixelAt(const QPointF& widgetPos) const override;
   // Where the view ray through a widget position meets the plane through the
   // camera's target parallel to the image (where a dropped mesh goes);
   // nullopt off the image or before the first frame.
@@ -96,11 +97,24 @@ class ViewportWidget : public QWidget {
   void focusOutEvent(QFocusEvent* event) override;
 
  private:
-  friend class ViewportTool;
+  // ViewportToolHost: what the tools read and ask.
+  const Scene* scene() const override { return m_scene; }
+  const ObjectIds& selection() const override { return m_selection; }
+  const Camera& viewCamera() const override;
+  QSize imageSize() const override { return m_image.size(); }
+  std::optional<glm::vec3> selectionCentre() const override;
+  std::optional<TranslateGizmo> gizmo() const override;
+  int viewHeight() const override { return height(); }
+  bool pick(edit::Pick request) const override;
+  void requestSelection(const ObjectIds& ids) override;
+  void requestCamera(const Camera& camera) override { Q_EMIT cameraChanged(camera); }
+  void requestTransforms(const ObjectTransforms& transforms, std::uint64_t interaction) override {
+    Q_EMIT transformsRequested(transforms, interaction);
+  }
+  ViewportTool* activeTool() const override { return m_tool; }
+  void setActiveTool(ViewportTool* tool) override { m_tool = tool; }
+  void repaintView() override { update(); }
 
-  std::optional<glm::vec3> selectionCentre() const;
-  std::optional<TranslateGizmo> gizmo() const;
-  const Camera& viewCamera() const;  // the frame's, else the scene's
   void paintSelection(QPainter& painter, const QRectF& target) const;
   void paintCostLegend(QPainter& painter, const QRectF& target) const;
   void paintControls(QPainter& painter);
