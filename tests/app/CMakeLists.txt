@@ -1,5 +1,7 @@
 # Tests of the `hgrid` command line through CTest: each runs the real binary
 # and checks its exit code and output the way a script would (run_cli.cmake).
+# What a test writes goes into this build folder under a name of its own:
+# CTest runs the tests in parallel.
 set(run_cli ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
 set(cli_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(checked_line "^checked [0-9]+ rays on [a-z,]+: 0 mismatches$")
@@ -50,9 +52,9 @@ hgrid_cli_test(render_png 0 LAST_LINE "^wrote .*sphereflake1.png$"
 hgrid_cli_test(render_pfm 0 LAST_LINE "^wrote .*cornell.pfm$"
   COMMAND render builtin:cornell -o ${CMAKE_CURRENT_BINARY_DIR}/cornell.pfm --size 16x16 --spp 1 --mode normals)
 hgrid_cli_test(render_bad_mode 2 STDERR "--mode: must be shaded, cost or normals, got 'sketch'"
-  COMMAND render builtin:sphereflake:1 -o ${CMAKE_CURRENT_BINARY_DIR}/x.png --mode sketch)
+  COMMAND render builtin:sphereflake:1 -o ${CMAKE_CURRENT_BINARY_DIR}/render_bad_mode.png --mode sketch)
 hgrid_cli_test(render_bad_size 2 STDERR "--size width: 0 is outside"
-  COMMAND render builtin:sphereflake:1 -o ${CMAKE_CURRENT_BINARY_DIR}/x.png --size 0x10)
+  COMMAND render builtin:sphereflake:1 -o ${CMAKE_CURRENT_BINARY_DIR}/render_bad_size.png --size 0x10)
 # Zero, negative, absurd and overflowing sizes and sample counts (the
 # bad-input matrix): refused with the option and the range, at
 # the limits the render session keeps (kMaxRenderSide, kMaxSamplesPerPixel).
@@ -65,7 +67,7 @@ foreach(bad IN ITEMS "10x0|--size height: 0 is outside" "-5x5|--size width: '-5'
   list(GET bad 1 message)
   string(MAKE_C_IDENTIFIER "render_size_${value}" name)
   hgrid_cli_test(${name} 2 STDERR "${message}"
-    COMMAND render builtin:sphereflake:1 -o ${CMAKE_CURRENT_BINARY_DIR}/x.png --size ${value})
+    COMMAND render builtin:sphereflake:1 -o ${CMAKE_CURRENT_BINARY_DIR}/${name}.png --size ${value})
 endforeach()
 foreach(bad IN ITEMS "0|--spp: 0 is outside \\[1, 1048576\\]" "1048577|--spp: 1048577 is outside"
                      "99999999999999999999|--spp: 99999999999999999999 is outside"
@@ -75,12 +77,12 @@ foreach(bad IN ITEMS "0|--spp: 0 is outside \\[1, 1048576\\]" "1048577|--spp: 10
   list(GET bad 1 message)
   string(MAKE_C_IDENTIFIER "render_spp_${value}" name)
   hgrid_cli_test(${name} 2 STDERR "${message}"
-    COMMAND render builtin:sphereflake:1 -o ${CMAKE_CURRENT_BINARY_DIR}/x.png --spp ${value})
+    COMMAND render builtin:sphereflake:1 -o ${CMAKE_CURRENT_BINARY_DIR}/${name}.png --spp ${value})
 endforeach()
 hgrid_cli_test(render_resolution 0 LAST_LINE "^wrote .*sphereflake1-r64.png$"
   COMMAND render builtin:sphereflake:1 -o ${CMAKE_CURRENT_BINARY_DIR}/sphereflake1-r64.png --size 16x16 --spp 1 --resolution 64)
 hgrid_cli_test(render_bad_resolution 2 STDERR "--resolution: 0 is outside"
-  COMMAND render builtin:sphereflake:1 -o ${CMAKE_CURRENT_BINARY_DIR}/x.png --resolution 0)
+  COMMAND render builtin:sphereflake:1 -o ${CMAKE_CURRENT_BINARY_DIR}/render_bad_resolution.png --resolution 0)
 # A bad or unavailable kernel path (accel/kernels/simd_path.h) is refused before any work.
 hgrid_cli_test(bad_simd_path 2 STDERR "HGRID_SIMD: unknown value 'avx3' \\(expected scalar\\|sse2\\|avx2\\|avx512\\)"
   COMMAND info builtin:cornell)
@@ -91,7 +93,7 @@ set_tests_properties(cli.scalar_simd_path PROPERTIES ENVIRONMENT HGRID_SIMD=scal
 hgrid_cli_test(render_unwritable 2 STDERR "cannot write /nonexistent-dir/x.png"
   COMMAND render builtin:sphereflake:1 -o /nonexistent-dir/x.png)
 hgrid_cli_test(render_unknown_scene 2 STDERR "builtin scene 'nosuch': unknown scene"
-  COMMAND render builtin:nosuch -o ${CMAKE_CURRENT_BINARY_DIR}/x.png)
+  COMMAND render builtin:nosuch -o ${CMAKE_CURRENT_BINARY_DIR}/render_unknown_scene.png)
 hgrid_cli_test(unknown_command 2 STDERR "unknown command 'frobnicate'" COMMAND frobnicate)
 hgrid_cli_test(help 0 COMMAND --help)
 

@@ -71,9 +71,10 @@ TEST_CASE("glTF node transforms are applied: the box lands in its world bounds",
 }
 
 TEST_CASE("A missing mesh file is an ImportError naming the file", "[io][import][input]") {
-  const std::filesystem::path missing = std::filesystem::temp_directory_path() / "hgrid-no-such-mesh.obj";
-  CHECK_THROWS_AS(importMesh(missing), ImportError);
-  CHECK_THROWS_WITH(importMesh(missing), Catch::Contains(missing.string()) && Catch::Contains("no such file"));
+  const TempFile missing("hgrid-no-such-mesh.obj");  // never written
+  CHECK_THROWS_AS(importMesh(missing.path), ImportError);
+  CHECK_THROWS_WITH(importMesh(missing.path),
+                    Catch::Contains(missing.path.string()) && Catch::Contains("no such file"));
 }
 
 TEST_CASE("A truncated or garbage mesh file is an ImportError naming the file", "[io][import][input]") {

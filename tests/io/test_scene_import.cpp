@@ -145,9 +145,9 @@ TEST_CASE("Progress rises to 1, and a false from the callback cancels", "[io][im
 
 TEST_CASE("Bad mesh files are ImportErrors naming the file", "[io][import][input]") {
   SECTION("a missing file") {
-    const std::filesystem::path missing = std::filesystem::temp_directory_path() / "hgrid-no-such-scene.glb";
-    requireImportError(missing);
-    CHECK_THROWS_WITH(importScene(missing), Catch::Contains("no such file"));
+    const TempFile missing("hgrid-no-such-scene.glb");  // never written
+    requireImportError(missing.path);
+    CHECK_THROWS_WITH(importScene(missing.path), Catch::Contains("no such file"));
   }
   SECTION("NaN coordinates in an OBJ") {
     TempFile tmp("hgrid-nan.obj");

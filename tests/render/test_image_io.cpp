@@ -10,14 +10,12 @@
 #include <limits>
 
 #include "io/image_io.h"
+#include "temp_file.h"
 
 using namespace hgrid;
+using hgrid::test::TempFile;
 
 namespace {
-
-std::filesystem::path tempFile(const std::string& name) {
-  return std::filesystem::temp_directory_path() / ("hgrid_test_" + name);
-}
 
 Image gradient(int w, int h) {
   Image image(w, h);
@@ -31,7 +29,8 @@ Image gradient(int w, int h) {
 TEST_CASE("PFM write then read is exact", "[render][io]") {
   Image image = gradient(7, 5);
   image.at(3, 2) = {std::numeric_limits<float>::infinity(), -0.0f, 3.0e38f};
-  const auto file = tempFile("roundtrip.pfm");
+  const TempFile scratch("roundtrip.pfm");
+  const auto& file = scratch.path;
   writeImage(file, image);
   const Image back = readPfm(file);
   REQUIRE(back.width == 7);
@@ -43,13 +42,13 @@ TEST_CASE("PFM write then read is exact", "[render][io]") {
   float first = -1.0f;
   in.read(reinterpret_cast<char*>(&first), sizeof first);
   CHECK(first == image.at(0, 0).x);
-  std::filesystem::remove(file);
 }
 
 TEST_CASE("PNG decodes to the right size and sRGB values", "[render][io]") {
   Image image(9, 4, glm::vec3(0.5f, 0.0f, 1.0f));
   image.at(8, 3) = {2.0f, -1.0f, 0.0031308f};
-  const auto file = tempFile("out.png");
+  const TempFile scratch("out.png");
+  const auto& file = scratch.path;
   writeImage(file, image);
   REQUIRE(std::filesystem::exists(file));
   const Image8 png = readPng(file);
@@ -64,7 +63,6 @@ TEST_CASE("PNG decodes to the right size and sRGB values", "[render][io]") {
   CHECK(int(png.rgb[last]) == 255);
   CHECK(int(png.rgb[last + 1]) == 0);
   CHECK(int(png.rgb[last + 2]) == 10);
-  std::filesystem::remove(file);
 }
 
 TEST_CASE("image files that cannot be written or read name the file", "[render][io]") {
@@ -73,13 +71,11 @@ TEST_CASE("image files that cannot be written or read name the file", "[render][
   CHECK_THROWS_WITH(writeImage(missingDir, image), Catch::Contains(missingDir));
   CHECK_THROWS_AS(writeImage("/nonexistent-hgrid-dir/out.pfm", image), ImageError);
 
-  const auto notPfm = tempFile("bad.pfm");
-  std::ofstream(notPfm) << "P6\n2 2\n255\n";
-  CHECK_THROWS_WITH(readPfm(notPfm), Catch::Contains(notPfm.string()));
-  const auto truncated = tempFile("truncated.pfm");
-  std::ofstream(truncated, std::ios::binary) << "PF\n4 4\n-1.0\n" << std::string(10, '\0');
-  CHECK_THROWS_WITH(readPfm(truncated), Catch::Contains("truncated"));
-  CHECK_THROWS_AS(readPng(notPfm), ImageError);
-  std::filesystem::remove(notPfm);
-  std::filesystem::remove(truncated);
+  const TempFile notPfm("bad.pfm");
+  std::ofstream(notPfm.path) << "P6\n2 2\n255\n";
+  CHECK_THROWS_WITH(readPfm(notPfm.path), Catch::Contains(notPfm.path.string()));
+  const TempFile truncated("truncated.pfm");
+  std::ofstream(truncated.path, std::ios::binary) << "PF\n4 4\n-1.0\n" << std::string(10, '\0');
+  CHECK_THROWS_WITH(readPfm(truncated.path), Catch::Contains("truncated"));
+  CHECK_THROWS_AS(readPng(notPfm.path), ImageError);
 }
