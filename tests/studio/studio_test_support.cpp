@@ -1,6 +1,5 @@
 #include "studio_test_support.h"
 
-#include <QDir>
 #include <QThread>
 
 #include <cmath>
@@ -75,14 +74,6 @@ QPoint widgetPosOfPixel(studio::MainWindow& window, int x, int y) {
   const QRectF target = window.viewport()->imageRect();
   const double scale = target.width() / frame->image.width;
   return QPoint(int(std::floor(target.left() + (x + 0.5) * scale)), int(std::floor(target.top() + (y + 0.5) * scale)));
-}
-
-QProcessEnvironment childStudioEnvironment(const QString& home) {
-  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-  env.insert("QT_QPA_PLATFORM", "offscreen");
-  env.insert("XDG_CONFIG_HOME", QDir(home).filePath("config"));
-  env.insert("XDG_DATA_HOME", QDir(home).filePath("data"));
-  return env;
 }
 
 }  // namespace hgrid::test

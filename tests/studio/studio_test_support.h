@@ -13,7 +13,6 @@
 #include <QTest>
 #include <QElapsedTimer>
 #include <QPoint>
-#include <QProcessEnvironment>
 
 #include <chrono>
 #include <functional>
@@ -24,6 +23,7 @@
 #include "render/render_session.h"
 #include "scene/builtin_scenes.h"
 #include "scene/scene.h"
+#include "studio_folders.h"
 #include "viewport_widget.h"
 
 class QWidget;
@@ -57,11 +57,6 @@ std::shared_ptr<const Frame> waitForConvergedFrame(studio::MainWindow& window);
 
 // The widget position of the centre of render pixel (x, y) in the viewport.
 QPoint widgetPosOfPixel(studio::MainWindow& window, int x, int y);
-
-// The environment of a studio started as a child process: offscreen, its
-// settings in <home>/config and its application data (recovery files) in
-// <home>/data, so that it neither reads nor writes the user's.
-QProcessEnvironment childStudioEnvironment(const QString& home);
 
 // Answers every message box that comes up with `button`, counting them.
 // (each tick is delivered in the innermost event loop: the box's own).

@@ -183,9 +183,7 @@ TEST_CASE("studio: started on a project whose mesh file is missing, it opens it 
   MissingMeshFolder folder;
   const fs::path shot = folder.dir.path / "shot.png";
   QProcess studio;
-  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-  env.insert("QT_QPA_PLATFORM", "offscreen");
-  studio.setProcessEnvironment(env);
+  studio.setProcessEnvironment(test::childStudioEnvironment(QString::fromStdString(folder.dir.path.string())));
   studio.start(HGRID_STUDIO_EXECUTABLE, {QString::fromStdString(folder.project.string()), "--screenshot",
                                          QString::fromStdString(shot.string()), "--spp", "1"});
   REQUIRE(studio.waitForFinished(120'000));

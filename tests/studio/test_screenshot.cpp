@@ -15,23 +15,20 @@
 #include "io/project_file.h"
 #include "scene/builtin_scenes.h"
 #include "studio_test_support.h"
-#include "temp_file.h"
 
 TEST_CASE("studio: --screenshot writes the window with a rendered viewport", "[studio][screenshot]") {
-  hgrid::test::TempFile shot("hgrid_studio_screenshot.png");
+  const QTemporaryDir folder;
+  const QString shot = QDir(folder.path()).filePath("shot.png");
   QProcess studio;
-  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-  env.insert("QT_QPA_PLATFORM", "offscreen");
-  studio.setProcessEnvironment(env);
+  studio.setProcessEnvironment(hgrid::test::childStudioEnvironment(folder.path()));
   // 2 samples per pixel: a rendered viewport, and within the studio's minute
   // in the address build too (8, the default, took longer there).
-  studio.start(HGRID_STUDIO_EXECUTABLE,
-               {"builtin:sphereflake", "--screenshot", QString::fromStdString(shot.path.string()), "--spp", "2"});
+  studio.start(HGRID_STUDIO_EXECUTABLE, {"builtin:sphereflake", "--screenshot", shot, "--spp", "2"});
   REQUIRE(studio.waitForFinished(120'000));
   INFO(studio.readAllStandardError().toStdString());
   REQUIRE(studio.exitStatus() == QProcess::NormalExit);
   REQUIRE(studio.exitCode() == 0);
-  const QImage image(QString::fromStdString(shot.path.string()));
+  const QImage image(shot);
   REQUIRE_FALSE(image.isNull());
   const QRect centre(image.width() * 3 / 10, image.height() * 2 / 10, image.width() * 4 / 10, image.height() * 6 / 10);
   std::unordered_set<QRgb> colours;
@@ -41,11 +38,11 @@ TEST_CASE("studio: --screenshot writes the window with a rendered viewport", "[s
 }
 
 TEST_CASE("studio: --screenshot of a scene that cannot load exits non-zero with a message", "[studio][screenshot]") {
+  const QTemporaryDir folder;
   QProcess studio;
-  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-  env.insert("QT_QPA_PLATFORM", "offscreen");
-  studio.setProcessEnvironment(env);
-  studio.start(HGRID_STUDIO_EXECUTABLE, {"/nonexistent/scene.hgrid", "--screenshot", "/tmp/never.png"});
+  studio.setProcessEnvironment(hgrid::test::childStudioEnvironment(folder.path()));
+  studio.start(HGRID_STUDIO_EXECUTABLE,
+               {"/nonexistent/scene.hgrid", "--screenshot", QDir(folder.path()).filePath("never.png")});
   REQUIRE(studio.waitForFinished(60'000));
   CHECK(studio.exitCode() != 0);
   CHECK(studio.readAllStandardError().contains("/nonexistent/scene.hgrid"));
