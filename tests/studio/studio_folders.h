@@ -1,8 +1,9 @@
 // Where a studio run by a test keeps what it writes: folders inside one of
 // the test's own, named by the XDG variables Qt follows. QSettings reads
 // XDG_CONFIG_HOME; the recovery files go under XDG_DATA_HOME (through
-// QStandardPaths::AppDataLocation); Qt keeps caches under XDG_CACHE_HOME and
-// sockets and locks under XDG_RUNTIME_DIR. So a studio started by a test,
+// QStandardPaths::AppDataLocation); caches (fontconfig's, Qt's) go under
+// XDG_CACHE_HOME, runtime files under XDG_RUNTIME_DIR (else Qt shares
+// /tmp/runtime-USER among all its processes). So a studio started by a test,
 // and the test binary itself, read and write none of the user's files, and
 // two runs at once (two checkouts, or CI beside a developer) share none.
 #pragma once
