@@ -117,10 +117,11 @@ bool DocumentFiles::load(const QString& spec, QString* error, bool askAboutChang
   if (m_busy) return refuseWhileBusy(error);
   const QScopedValueRollback<bool> busy(m_busy, true);
   const std::string path = spec.toStdString();
+  const std::optional<ImportWorker> worker = m_importWorker;  // the job's own copy
   cli::EditableScene loaded;
   const JobOutcome outcome =
       runInBackground(m_window, tr("Opening %1…").arg(QFileInfo(spec).fileName()), [&](const JobProgress&) {
-        loaded = cli::loadSceneForEditing(path, m_importWorker);
+        loaded = cli::loadSceneForEditing(path, worker);
         ObjectPositions check(loaded.scene);  // an id twice: refused before the document is touched
       });
   if (outcome.cancelled) {
@@ -146,10 +147,11 @@ bool DocumentFiles::load(const QString& spec, QString* error, bool askAboutChang
 bool DocumentFiles::recover(Leftover& leftover, QString* error) {
   if (m_busy) return refuseWhileBusy(error);
   const QScopedValueRollback<bool> busy(m_busy, true);
+  const std::optional<ImportWorker> worker = m_importWorker;  // the job's own copy
   LoadedProject loaded;
   const JobOutcome outcome =
       runInBackground(m_window, tr("Recovering %1…").arg(leftover.info.displayName), [&](const JobProgress&) {
-        loaded = loadRecoveredScene(leftover.info, m_importWorker);
+        loaded = loadRecoveredScene(leftover.info, worker);
         ObjectPositions check(loaded.scene);
       });
   if (!outcome.succeeded()) {
@@ -190,11 +192,12 @@ bool DocumentFiles::importMesh(const QString& file, QString* error, std::optiona
   if (m_busy) return refuseWhileBusy(error);
   const QScopedValueRollback<bool> busy(m_busy, true);
   const std::filesystem::path path = std::filesystem::absolute(file.toStdString());
+  const std::optional<ImportWorker> worker = m_importWorker;  // the job's own copy
   MeshResource mesh;
   const JobOutcome outcome =
       runInBackground(m_window, tr("Importing %1…").arg(QFileInfo(file).fileName()), [&](const JobProgress& progress) {
         ImportOptions options;
-        options.worker = m_importWorker;
+        options.worker = worker;
         options.progress = progress;
         mesh = {path.filename().string(), path.string(),
                 std::make_shared<const MeshBlas>(flattenImport(importScene(path, options)))};
