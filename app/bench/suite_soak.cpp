@@ -63,6 +63,7 @@
 #include <vector>
 
 #include "bench/bench_suites.h"
+#include "bench/bench_timing.h"
 #include "bench/process_memory.h"
 #include "bench/soak_edits.h"
 #include "render/render_session.h"
@@ -108,7 +109,7 @@ class Sampler {
   void take(std::uint64_t edits) {
     Sample s;
     s.edits = edits;
-    s.seconds = std::chrono::duration<double>(SessionClock::now() - m_start).count();
+    s.seconds = secondsSince(m_start);
     s.rss = residentBytesInUse().value_or(0);
     s.heap = heapBytesInUse();
     if (const std::shared_ptr<const Frame> frame = m_session.latestFrame()) {
@@ -343,7 +344,7 @@ BenchReport runSoakSuite(const BenchContext& context) {
     for (const std::exception_ptr& e : errors)
       if (e) std::rethrow_exception(e);
     waitUntilShown(session, edits, 0);
-    appliedSeconds = std::chrono::duration<double>(SessionClock::now() - begin).count();
+    appliedSeconds = secondsSince(begin);
     samples = sampler.sorted();
 
     last = session.waitUntilIdle(std::chrono::minutes(10));
@@ -394,7 +395,7 @@ BenchReport runSoakSuite(const BenchContext& context) {
   if (diff.pixels != 0)
     report.addFailure("the converged frame differs from the render from scratch in " + std::to_string(diff.pixels) +
                       " pixels (largest difference " + std::to_string(diff.maxAbs) + ")");
-  const double checkSeconds = std::chrono::duration<double>(SessionClock::now() - replayStart).count();
+  const double checkSeconds = secondsSince(replayStart);
 
   // Memory: the floor of the second tenth against the floor of the last.
   if (samples.empty() || samples.back().edits != edits) throw std::runtime_error("soak: no sample at the last edit");
