@@ -16,9 +16,10 @@ add_library(hgrid_core STATIC
   accel/scene_geometry.cpp
   accel/kernels/simd_path.cpp
   accel/kernels/hot_batch.cpp
-  accel/kernels/hot_batch_sse2.cpp
-  accel/kernels/hot_batch_avx2.cpp
-  accel/kernels/hot_batch_avx512.cpp
+  accel/kernels/packet_slice.cpp
+  accel/kernels/tables_sse2.cpp
+  accel/kernels/tables_avx2.cpp
+  accel/kernels/tables_avx512.cpp
   accel/bvh/mesh_blas.cpp
   accel/bvh/mesh_blas_packet.cpp
   accel/accelerator.cpp
@@ -77,12 +78,12 @@ add_library(hgrid_core STATIC
 # -ffp-contract=off, which the packet and batch kernels need to equal the
 # scalar ones bit for bit, is set for every target in the top CMakeLists.txt.
 # Clang (the libFuzzer build, HGRID_FUZZ) ignores `#pragma GCC target`: the
-# two kernel files get their instruction set on the command line instead,
+# two table files get their instruction set on the command line instead,
 # which also compiles the library code they include for it, so such a build
 # runs only on a CPU with AVX-512F (as the fuzzing machine has).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-  set_source_files_properties(accel/kernels/hot_batch_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-Wno-unknown-pragmas")
-  set_source_files_properties(accel/kernels/hot_batch_avx512.cpp PROPERTIES COMPILE_OPTIONS
+  set_source_files_properties(accel/kernels/tables_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-Wno-unknown-pragmas")
+  set_source_files_properties(accel/kernels/tables_avx512.cpp PROPERTIES COMPILE_OPTIONS
     "-mavx512f;-Wno-unknown-pragmas;-Wno-unknown-warning-option")
 endif()
 # OpenMesh (mesh checks and normals) is used by core alone.

@@ -68,6 +68,7 @@ add_executable(hgrid_core_tests
   accel/test_scene_geometry.cpp
   accel/test_float_environment.cpp
   accel/test_simd_paths.cpp
+  accel/test_packet_slice.cpp
   scene/test_builtin_scenes.cpp
   scene/test_scene_edit.cpp
   io/test_mesh_import.cpp

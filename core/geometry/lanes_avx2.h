@@ -1,6 +1,6 @@
 // Eight float lanes in AVX2, the interface of lanes_sse2.h (read it first).
 // Include this only where `#pragma GCC target("avx2")` is in force (the
-// kernel files of accel/kernels/hot_batch_avx2.cpp): the baseline build has no AVX,
+// kernel tables of accel/kernels/tables_avx2.cpp): the baseline build has no AVX,
 // and code from here runs only after the CPU check of accel/kernels/simd_path.h.
 // No "fma" in the target: the compiler cannot contract a product and a sum.
 #pragma once
@@ -23,6 +23,7 @@ struct Lanes {
 
   HGRID_LANE_OP F set1(float x) { return _mm256_set1_ps(x); }
   HGRID_LANE_OP F zero() { return _mm256_setzero_ps(); }
+  HGRID_LANE_OP F load(const float* p) { return _mm256_load_ps(p); }  // 32-byte aligned
   HGRID_LANE_OP void store(float* p, F x) { _mm256_storeu_ps(p, x); }
   HGRID_LANE_OP F add(F a, F b) { return _mm256_add_ps(a, b); }
   HGRID_LANE_OP F sub(F a, F b) { return _mm256_sub_ps(a, b); }
@@ -32,6 +33,7 @@ struct Lanes {
   HGRID_LANE_OP F signBits(F a) { return _mm256_and_ps(a, _mm256_set1_ps(-0.0f)); }
   HGRID_LANE_OP F abs(F a) { return _mm256_andnot_ps(_mm256_set1_ps(-0.0f), a); }
   HGRID_LANE_OP F max(F a, F b) { return _mm256_max_ps(a, b); }  // a > b ? a : b
+  HGRID_LANE_OP F min(F a, F b) { return _mm256_min_ps(a, b); }  // a < b ? a : b
   HGRID_LANE_OP F xorBits(F a, F b) { return _mm256_xor_ps(a, b); }
   HGRID_LANE_OP F orBits(F a, F b) { return _mm256_or_ps(a, b); }
   // The predicates of the SSE2 comparisons: _CMP_LT_OS is CMPLTPS, _CMP_NLT_US is CMPNLTPS, ...
@@ -48,6 +50,10 @@ struct Lanes {
   HGRID_LANE_OP F select(M m, F a, F b) { return _mm256_blendv_ps(b, a, m); }
   HGRID_LANE_OP F zeroWhere(M m, F a) { return _mm256_andnot_ps(m, a); }
   HGRID_LANE_OP int bits(M m) { return _mm256_movemask_ps(m); }
+  HGRID_LANE_OP M fromBits(int bits) {
+    const __m256i lane = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+    return _mm256_castsi256_ps(_mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(bits), lane), lane));
+  }
 
   // Rows i and i + 4 share a register, one per 128-bit half; the 4x4
   // transpose of each half then leaves lane i holding row i.

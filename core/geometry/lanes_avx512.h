@@ -1,6 +1,6 @@
 // Sixteen float lanes in AVX-512F, the interface of lanes_sse2.h (read it
 // first), with comparisons into mask registers. Include this only where
-// `#pragma GCC target("avx512f")` is in force (accel/kernels/hot_batch_avx512.cpp),
+// `#pragma GCC target("avx512f")` is in force (accel/kernels/tables_avx512.cpp),
 // whose code runs only after the CPU check of accel/kernels/simd_path.h. AVX-512F
 // alone: the bit operations go through the integer unit, since the float
 // ones (and, xor) are AVX-512DQ.
@@ -24,6 +24,7 @@ struct Lanes {
 
   HGRID_LANE_OP F set1(float x) { return _mm512_set1_ps(x); }
   HGRID_LANE_OP F zero() { return _mm512_setzero_ps(); }
+  HGRID_LANE_OP F load(const float* p) { return _mm512_load_ps(p); }  // 64-byte aligned
   HGRID_LANE_OP void store(float* p, F x) { _mm512_storeu_ps(p, x); }
   HGRID_LANE_OP F add(F a, F b) { return _mm512_add_ps(a, b); }
   HGRID_LANE_OP F sub(F a, F b) { return _mm512_sub_ps(a, b); }
@@ -33,6 +34,7 @@ struct Lanes {
   HGRID_LANE_OP F signBits(F a) { return bitAnd(a, _mm512_set1_epi32(int(0x80000000u))); }
   HGRID_LANE_OP F abs(F a) { return bitAnd(a, _mm512_set1_epi32(0x7fffffff)); }
   HGRID_LANE_OP F max(F a, F b) { return _mm512_max_ps(a, b); }  // a > b ? a : b
+  HGRID_LANE_OP F min(F a, F b) { return _mm512_min_ps(a, b); }  // a < b ? a : b
   HGRID_LANE_OP F xorBits(F a, F b) {
     return _mm512_castsi512_ps(_mm512_xor_si512(_mm512_castps_si512(a), _mm512_castps_si512(b)));
   }
@@ -52,6 +54,7 @@ struct Lanes {
   HGRID_LANE_OP F select(M m, F a, F b) { return _mm512_mask_blend_ps(m, b, a); }
   HGRID_LANE_OP F zeroWhere(M m, F a) { return _mm512_maskz_mov_ps(M(~m), a); }
   HGRID_LANE_OP int bits(M m) { return int(m); }
+  HGRID_LANE_OP M fromBits(int bits) { return M(bits); }
 
   // Rows i, i + 4, i + 8 and i + 12 share a register, one per 128-bit
   // block; the 4x4 transpose of each block then leaves lane i holding row i.

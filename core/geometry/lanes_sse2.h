@@ -30,6 +30,7 @@ struct Lanes {
   HGRID_LANE_OP F signBits(F a) { return _mm_and_ps(a, _mm_set1_ps(-0.0f)); }
   HGRID_LANE_OP F abs(F a) { return _mm_andnot_ps(_mm_set1_ps(-0.0f), a); }
   HGRID_LANE_OP F max(F a, F b) { return _mm_max_ps(a, b); }  // a > b ? a : b
+  HGRID_LANE_OP F min(F a, F b) { return _mm_min_ps(a, b); }  // a < b ? a : b
   HGRID_LANE_OP F xorBits(F a, F b) { return _mm_xor_ps(a, b); }
   HGRID_LANE_OP F orBits(F a, F b) { return _mm_or_ps(a, b); }
   // Ordered comparisons are false on NaN; the "n" ones true.
@@ -46,6 +47,11 @@ struct Lanes {
   HGRID_LANE_OP F select(M m, F a, F b) { return _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b)); }  // m ? a : b
   HGRID_LANE_OP F zeroWhere(M m, F a) { return _mm_andnot_ps(m, a); }  // m ? +0 : a
   HGRID_LANE_OP int bits(M m) { return _mm_movemask_ps(m); }
+  // The mask whose lane i is set when bit i of `bits` is.
+  HGRID_LANE_OP M fromBits(int bits) {
+    const __m128i lane = _mm_setr_epi32(1, 2, 4, 8);
+    return _mm_castsi128_ps(_mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32(bits), lane), lane));
+  }
 
   // Rows of four floats (16-byte aligned) to one register per column: lane
   // i of x is rows[i][0], and so on.

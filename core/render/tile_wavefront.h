@@ -1,11 +1,10 @@
 // The renderer's full passes as a wavefront per tile:
 // instead of one pixel's sample to the end after another, each step's rays
 // of the whole tile go to the structure in one batch, so a grid can trace
-// them as coherent packets where those pay (wrapped_grid_packets.cpp,
-// closestPacketsPay, occludedPacketsPay) and Embree as a coherent stream:
-// the camera rays (in 8x8 blocks, a packet each), then the shadow rays of
-// every hit grouped by light point, then the shading; mirror bounces stay
-// ray by ray.
+// them as coherent packets (wrapped_grid_packets.cpp) and Embree as a
+// coherent stream: the camera rays (in 8x8 blocks, a packet each), then the
+// shadow rays of every hit grouped by light point, then the shading; mirror
+// bounces stay ray by ray.
 //
 // The image is the per-pixel path's exactly: each pixel draws the same
 // random numbers in the same order from its own generator (sampleRng of

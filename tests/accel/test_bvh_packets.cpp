@@ -326,21 +326,3 @@ TEST_CASE("BVH packets: the teapot and the bunny as instances through the grids'
   const SceneGeometry world = instanceWorld(assets, 6, 5, 3.0f);
   requireGridPacketsMatch(world, worldRays(world, 96));
 }
-
-TEST_CASE("BVH packets: shadow batches take packets when spheres and instances are most objects",
-          "[accel][bvh][packets]") {
-  const auto sphere = std::make_shared<const MeshBlas>(closedSphere());
-  SceneGeometry g;
-  g.add(makeMeshInstance(sphere, glm::mat4(1.0f)));
-  auto grid = makeAccelerator(AccelKind::HierarchicalGrid);
-  grid->build(g);
-  grid->commit();
-  const auto& wrapped = dynamic_cast<const WrappedGridAccelerator&>(*grid).grid();
-  CHECK(wrapped.occludedPacketsPay());
-  CHECK(wrapped.closestPacketsPay());
-  for (int i = 0; i < 2; ++i) g.add(makeTriangle({float(i), 0, 0}, {float(i), 1, 0}, {float(i), 0, 1}));
-  grid->build(g);
-  grid->commit();
-  CHECK_FALSE(wrapped.occludedPacketsPay());  // two triangles of three objects: ray by ray
-  CHECK(wrapped.closestPacketsPay());         // camera rays: packets whatever the objects
-}

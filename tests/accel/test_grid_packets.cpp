@@ -82,7 +82,7 @@ void requirePacketsMatch(const SceneGeometry& g, std::span<const Ray> rays, std:
       std::vector<std::uint8_t> blocked(rays.size(), 2);
       for (std::size_t first = 0; first < rays.size(); first += batchSize) {
         const std::size_t n = std::min(batchSize, rays.size() - first);
-        // The packet walk itself, whatever closestPacketsPay() / occludedPacketsPay() would choose.
+        // The packet walk itself, as the coherent batch calls take it.
         const WrappedGrid& grid = dynamic_cast<const WrappedGridAccelerator&>(*accel).grid();
         grid.intersectPackets(rays.subspan(first, n), std::span(hits).subspan(first, n));
         grid.occludedPackets(rays.subspan(first, n), std::span(blocked).subspan(first, n));

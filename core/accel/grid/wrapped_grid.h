@@ -89,10 +89,6 @@ class WrappedGrid {
   // each answer is intersect()'s / occluded()'s for that ray.
   void intersectPackets(std::span<const Ray> rays, std::span<Hit> hits) const;
   void occludedPackets(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const;
-  // Whether coherent batches of closest-hit / any-hit queries are faster in
-  // packets than ray by ray here (wrapped_grid_packets.cpp says when, and why).
-  bool closestPacketsPay() const;
-  bool occludedPacketsPay() const;
   AccelStats stats() const;  // O(cells): counts the lists afresh
   // Accelerator::verify: the lists and their back-references, the occupancy
   // bits and counts, the per-level counts, and every object at the level
@@ -160,12 +156,18 @@ class WrappedGrid {
   void intersectLone(GeometryId lone, std::span<const Ray> rays, std::span<Hit> hits) const;
   void occludedLone(GeometryId lone, std::span<const Ray> rays, std::span<std::uint8_t> blocked) const;
 
-  // Packets (wrapped_grid_packets.cpp): the rays members of a batch as
-  // lanes, clipped to the logical box, and the walk of one packet.
-  void preparePacket(std::span<const Ray> rays, std::span<const std::uint32_t> members,
-                     std::span<PacketLane> lanes, RayMask& active) const;
+  // Packets (wrapped_grid_packets.cpp): the rays `members` of a batch made
+  // ready for the kernels and put in their slice frame (packet_slice.h),
+  // clipped to the logical box, and the walk of that packet. Of the rays,
+  // the packet walks those that meet the box and that its frame holds
+  // precisely enough; the others miss, or are answered alone.
+  struct PacketRays {
+    RayMask active = 0;
+    RayMask alone = 0;
+  };
+  PacketRays preparePacket(std::span<const Ray> rays, std::span<const std::uint32_t> members) const;
   template <class Query>
-  void walkPacket(std::span<const PacketLane> lanes, Query& query) const;
+  void walkPacket(Query& query) const;
 
   WrappedGridConfig m_config;
   int m_shiftPerLevel = 0;  // log2(branching): bits of a leaf index per level
@@ -212,16 +214,18 @@ class WrappedGridAccelerator : public Accelerator {
     return m_grid.intersect(ray, hit, counters);
   }
   bool occluded(const Ray& ray) const override { return m_grid.occluded(ray); }
-  // Coherent batches go through packets where they pay, the others ray by ray.
+  // Coherent batches go through packets, the others ray by ray. Packets pay
+  // for closest and any hits, on spheres, triangles and mesh instances
+  // alike (resources/doc/performance.md).
   void intersectBatch(std::span<const Ray> rays, std::span<Hit> hits, RayCoherence coherence) const override {
-    if (coherence == RayCoherence::Coherent && m_grid.closestPacketsPay())
+    if (coherence == RayCoherence::Coherent)
       m_grid.intersectPackets(rays, hits);
     else
       Accelerator::intersectBatch(rays, hits, coherence);
   }
   void occludedBatch(std::span<const Ray> rays, std::span<std::uint8_t> blocked,
                      RayCoherence coherence) const override {
-    if (coherence == RayCoherence::Coherent && m_grid.occludedPacketsPay())
+    if (coherence == RayCoherence::Coherent)
       m_grid.occludedPackets(rays, blocked);
     else
       Accelerator::occludedBatch(rays, blocked, coherence);

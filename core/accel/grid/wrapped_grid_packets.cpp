@@ -5,14 +5,20 @@
 // a slice at a time: along the packet's dominant axis k, in LOGICAL cell
 // coordinates, a slice of the top level, then its children at the level
 // below, depth first in the packet's direction, so slices are met in the
-// order the rays cross their entry planes whatever their level. In a slice,
-// each ray's segment (its entry and exit t, clipped to its interval and to
-// its best hit so far) gives a rectangle of cells on the two other axes,
-// padded by 1e-6 of a cell. A cell some ray's rectangle covers is visited:
-// if its occupancy bit is set its entries are filtered by the outside tags
-// exactly as the single-ray walk does, against that logical cell, and each
-// object is tested against the rays whose rectangles cover the cell and
-// that have not tested it (PacketMailbox). The slice's children are visited
+// order the rays cross their entry planes whatever their level. The rays
+// are held in a frame where every direction component is positive
+// (packet_slice.h), so a slice costs the packet one SIMD pass over its rays
+// rather than a pass of its own per ray: each ray's segment there (its
+// entry and end, clipped to the box and to its best hit so far) gives padded
+// u and v ranges, their union the packet's rectangle of cells, and one SIMD
+// compare per column and per row the rays over it (Wald et al.'s frustum,
+// kept per ray so that a cell is tested only by the rays that cross it). A
+// ray the frame cannot hold to within a quarter of a cell (a far origin, a
+// direction nearly across the slices) is answered by the single-ray walk. A
+// cell some ray covers is visited: if its occupancy bit is set its entries
+// are filtered by the outside tags exactly as the single-ray walk does,
+// against that logical cell, and each object is tested against the rays
+// over the cell that have not tested it (PacketMailbox). The slice's children are visited
 // by the rays over a cell with occupied cells below it (the occupancy
 // counts), and only by those: the empty-space skip, per ray as in the
 // single-ray walk; levels holding no object only lead to their children. A
@@ -31,10 +37,11 @@
 // the same interval, so they agree as they are.
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <limits>
 #include <vector>
 
-#include <emmintrin.h>
-
+#include "accel/kernels/packet_slice.h"
 #include "accel/ray_packet.h"
 #include "accel/grid/grid_packet_triangles.h"
 #include "accel/grid/wrapped_grid.h"
@@ -47,14 +54,15 @@ namespace {
 // Thread-local scratch of a packet walk, so a query allocates nothing once
 // warm: the rays ready for the kernels (as TraceRays for the scalar ones,
 // as components for the sphere kernel, as shear constants for the triangle
-// kernel, and their tMin), and the rays over each column and row of a
-// slice's cells.
+// kernel, and their tMin), the packet in its slice frame, and the rays over
+// each column of a slice's cells.
 struct PacketScratch {
   std::vector<TraceRay> rays;
   SpherePacketRays sphereRays;  // padded to a multiple of 4 rays with copies of the first
   TrianglePacketRays triangleRays;
   alignas(16) float tMin[kMaxPacketRays];
-  std::vector<RayMask> overU, overV;
+  PacketFrame frame;
+  std::vector<RayMask> overU;
 };
 
 PacketScratch& packetScratch() {
@@ -84,7 +92,7 @@ void testSphereLanes(const PacketScratch& scratch, const float* sphere, RayMask 
 // the ray's tMax until it hits, then its best t plus the near-tie margin.
 class ClosestPacket {
  public:
-  ClosestPacket(const SceneGeometry& geometry, const PacketScratch& scratch, RayMask active)
+  ClosestPacket(const SceneGeometry& geometry, PacketScratch& scratch, RayMask active)
       : m_geometry(geometry), m_scratch(scratch), m_active(active) {
     std::fill(std::begin(m_bound), std::end(m_bound), 0.0f);  // the padding lanes
     for (std::size_t r = 0; r < scratch.rays.size(); ++r) {
@@ -96,9 +104,6 @@ class ClosestPacket {
   }
 
   RayMask active() const { return m_active; }
-  double tEnd(int r, double tExit) const {
-    return m_found >> r & 1 ? std::min(tExit, double(m_bound[r]) * (1.0 + 1e-9)) : tExit;
-  }
   void test(GeometryId id, RayMask rays) {
     const HotShape& shape = m_geometry.hot(id);
     if (shape.kind == ShapeKind::Sphere) {
@@ -146,13 +151,14 @@ class ClosestPacket {
       m_hits[r] = h;
       m_found |= RayMask(1) << r;
       m_bound[r] = nearTieBound(h.t, m_scratch.rays[std::size_t(r)].ray.tMax);
+      m_scratch.frame.endAt(r, m_bound[r]);
     } else {
       m_runnerUp[r] = std::min(m_runnerUp[r], h.t);
     }
   }
 
   const SceneGeometry& m_geometry;
-  const PacketScratch& m_scratch;
+  PacketScratch& m_scratch;
   RayMask m_active;
   RayMask m_found = 0;
   float m_best[kMaxPacketRays];
@@ -171,7 +177,6 @@ class OccludedPacket {
   }
 
   RayMask active() const { return m_active; }
-  double tEnd(int, double tExit) const { return tExit; }
   void test(GeometryId id, RayMask rays) {
     const HotShape& shape = m_geometry.hot(id);
     if (shape.kind == ShapeKind::Sphere) {
@@ -207,34 +212,18 @@ class OccludedPacket {
   alignas(16) float m_tMax[kMaxPacketRays];
 };
 
-// The cells of two coordinates along one axis of a level (origin, 1 / cell
-// size): the lower moved down and the upper up by a pad of 1e-6 of a cell
-// plus double rounding of far coordinates, floored and clamped as
-// GridLattice::cellCoordinate does. Both at once in SSE2, which converts two
-// doubles to integers in one instruction: the traversal's hottest step.
-inline void paddedCells(__m128d p, double origin, double invCell, int& lo, int& hi) {
-  __m128d q = _mm_mul_pd(_mm_sub_pd(p, _mm_set1_pd(origin)), _mm_set1_pd(invCell));
-  const __m128d magnitude = _mm_andnot_pd(_mm_set1_pd(-0.0), q);
-  const __m128d pad = _mm_add_pd(_mm_set1_pd(1e-6), _mm_mul_pd(_mm_set1_pd(1e-12), magnitude));
-  q = _mm_add_pd(q, _mm_mul_pd(_mm_setr_pd(-1.0, 1.0), pad));
-  q = _mm_min_pd(_mm_max_pd(q, _mm_set1_pd(-double(kMaxLogicalCell))), _mm_set1_pd(double(kMaxLogicalCell)));
-  const __m128i truncated = _mm_cvttpd_epi32(q);
-  // Floor: one less where truncation rounded up (negative non-integers).
-  const __m128i up = _mm_castpd_si128(_mm_cmpgt_pd(_mm_cvtepi32_pd(truncated), q));
-  const __m128i cells = _mm_add_epi32(truncated, _mm_shuffle_epi32(up, _MM_SHUFFLE(3, 1, 2, 0)));
-  lo = _mm_cvtsi128_si32(cells);
-  hi = _mm_cvtsi128_si32(_mm_shuffle_epi32(cells, _MM_SHUFFLE(1, 1, 1, 1)));
+// floor(x) as an int, x clamped to the logical cells' magnitude, without
+// std::floor (a library call on baseline x86-64, as GridLattice says).
+inline int floorCell(double x) {
+  const double c = std::clamp(x, -double(kMaxLogicalCell), double(kMaxLogicalCell));
+  const int i = int(c);
+  return double(i) > c ? i - 1 : i;
 }
-
-// A ray's cells in one slice along the two other axes.
-struct SliceRect {
-  int u0, u1, v0, v1;
-};
 
 }  // namespace
 
-void WrappedGrid::preparePacket(std::span<const Ray> rays, std::span<const std::uint32_t> members,
-                                std::span<PacketLane> lanes, RayMask& active) const {
+WrappedGrid::PacketRays WrappedGrid::preparePacket(std::span<const Ray> rays,
+                                                   std::span<const std::uint32_t> members) const {
   // The logical box, by the boundary expression the 3D-DDA clips with.
   double lo[3], hi[3];
   for (int a = 0; a < 3; ++a) {
@@ -243,7 +232,8 @@ void WrappedGrid::preparePacket(std::span<const Ray> rays, std::span<const std::
   }
   PacketScratch& scratch = packetScratch();
   scratch.rays.clear();
-  active = 0;
+  PacketLane lanes[kMaxPacketRays];
+  RayMask active = 0;
   for (std::size_t r = 0; r < members.size(); ++r) {
     const Ray& ray = rays[members[r]];
     scratch.rays.emplace_back(ray);
@@ -258,95 +248,153 @@ void WrappedGrid::preparePacket(std::span<const Ray> rays, std::span<const std::
     scratch.tMin[r] = rays[members[0]].tMin;
   }
   scratch.triangleRays.finish(int(members.size()));
+
+  // The frame (packet_slice.h): leaf cells, mirrored where the packet moves
+  // towards negative coordinates, from a reference cell at or below every
+  // ray's entry and aligned to the top level's cells.
+  PacketFrame& f = scratch.frame;
+  f.lanes = int((members.size() + 15) & ~std::size_t(15));
+  f.k = dominantAxis(std::span<const PacketLane>(lanes, members.size()));
+  f.u = f.k == 0 ? 1 : 0;
+  f.v = f.k == 2 ? 1 : 2;
+  const GridLattice& leaf = m_levels[0];
+  double sign[3], scale[3];
+  for (int a = 0; a < 3; ++a) {
+    f.flip[a] = lanes[0].d[a] < 0.0 ? -1 : 0;
+    sign[a] = f.flip[a] ? -1.0 : 1.0;
+    scale[a] = sign[a] / leaf.cellSize()[a];
+  }
+  // Leaf cell coordinate of x along a, mirrored.
+  const auto frameCoordinate = [&](int a, double x) { return (x - leaf.origin()[a]) * scale[a]; };
+  const int topShift = m_shiftPerLevel * (int(m_levels.size()) - 1);
+  double entryMin[3] = {kInfinity, kInfinity, kInfinity};
+  forEachRay(active, [&](int r) {
+    for (int a = 0; a < 3; ++a)
+      entryMin[a] = std::min(entryMin[a], frameCoordinate(a, lanes[r].o[a] + lanes[r].tEnter * lanes[r].d[a]));
+  });
+  for (int a = 0; a < 3; ++a) f.ref[a] = active ? (floorCell(entryMin[a]) >> topShift) << topShift : 0;
+
+  // Each ray's values in the frame are bounded by its magnitude: the sums
+  // and products a slice forms, and the double rounding of its far origin.
+  // A ray of magnitude past 2^16 cells (a far origin, a direction nearly
+  // across the packet's axis) is answered alone, so the pad stays under a
+  // quarter of a cell.
+  constexpr double kMaxMagnitude = 0x1p16;
+  double magnitude = 0.0;
+  RayMask alone = 0;
+  constexpr float kNever = std::numeric_limits<float>::infinity();
+  for (int r = 0; r < f.lanes; ++r) {
+    if (active >> r & 1) {
+      const PacketLane& lane = lanes[r];
+      double o[3], d[3];
+      for (int a = 0; a < 3; ++a) {
+        o[a] = frameCoordinate(a, lane.o[a]) - f.ref[a];
+        d[a] = lane.d[a] * scale[a];  // > 0: the packet's rays share the octant
+      }
+      const double su = d[f.u] / d[f.k], sv = d[f.v] / d[f.k];
+      const double au = o[f.u] - o[f.k] * su, av = o[f.v] - o[f.k] * sv;
+      const double kIn = o[f.k] + lane.tEnter * d[f.k], kExit = o[f.k] + lane.tExit * d[f.k];
+      const double reach = std::fabs(kIn) + std::fabs(kExit);
+      const double far = std::fabs(o[f.u]) + std::fabs(o[f.v]) + std::fabs(o[f.k]) * (1.0 + su + sv);
+      const double m = std::fabs(au) + std::fabs(av) + reach * (1.0 + su + sv) + far * 0x1p-30;
+      if (m <= kMaxMagnitude) {
+        magnitude = std::max(magnitude, m);
+        f.au[r] = float(au);
+        f.su[r] = float(su);
+        f.av[r] = float(av);
+        f.sv[r] = float(sv);
+        f.k0[r] = o[f.k];
+        f.dk[r] = d[f.k];
+        f.kIn[r] = float(kIn);
+        f.kExit[r] = float(kExit);
+        continue;
+      }
+      active &= ~(RayMask(1) << r);
+      alone |= RayMask(1) << r;
+    }
+    f.au[r] = f.su[r] = f.av[r] = f.sv[r] = 0.0f;
+    f.kIn[r] = kNever;
+    f.kEnd[r] = f.kExit[r] = -kNever;
+    f.k0[r] = f.dk[r] = 0.0;
+  }
+  // A thousandth of a leaf cell, and 32 ulps of the largest magnitude for
+  // the rounding of the frame's floats and of the slices' products and sums.
+  f.pad = float(0x1p-10 + magnitude * 0x1p-18);
+  forEachRay(active, [&](int r) {
+    f.kIn[r] -= f.pad;
+    f.kExit[r] += f.pad;
+    f.kEnd[r] = f.kExit[r];
+  });
+  return {active, alone};
 }
 
 template <class Query>
-void WrappedGrid::walkPacket(std::span<const PacketLane> lanes, Query& query) const {
-  const int k = dominantAxis(lanes);
-  const int u = k == 0 ? 1 : 0, v = k == 2 ? 1 : 2;
-  const int step = lanes[0].d[k] > 0.0 ? 1 : -1;
+void WrappedGrid::walkPacket(Query& query) const {
+  PacketScratch& scratch = packetScratch();
+  PacketFrame& f = scratch.frame;
+  const int k = f.k, u = f.u, v = f.v;
   const int top = int(m_levels.size()) - 1;
   const int branching = 1 << m_shiftPerLevel;
-  PacketScratch& scratch = packetScratch();
+  const PacketSliceKernels& kernels = activePacketSliceKernels();
   PacketMailbox mailbox;
-  SliceRect rects[kMaxPacketRays];
+  // Each level's logical cells in frame cells (mirrored axes reversed).
+  CellRange ranges[32];
+  HGRID_DCHECK(m_levels.size() <= std::size(ranges), m_levels.size() << " levels");
+  for (int l = 0; l <= top; ++l) {
+    const CellRange logical = m_logical.shifted(m_shiftPerLevel * l);
+    for (int a = 0; a < 3; ++a) {
+      ranges[l].lo[a] = f.flip[a] ? ~logical.hi[a] : logical.lo[a];
+      ranges[l].hi[a] = f.flip[a] ? ~logical.lo[a] : logical.hi[a];
+    }
+  }
   // Rays not yet past their end. Slices are visited in the order their
   // entry planes are crossed, whatever their level, so a ray past its end
   // at one slice is past it at every later one.
   RayMask live = query.active();
 
-  // Slice i of level l for the rays of `candidates`: the objects of its
-  // cells the rays cover, then its children at level l - 1 in the packet's
-  // order, for the rays over a cell with anything below it. False once no
-  // ray is left.
+  // Slice i (frame cells) of level l for the rays of `candidates`: the
+  // objects of its cells the rays cover, then its children at level l - 1
+  // in the packet's order, for the rays over a cell with anything below it.
+  // False once no ray is left.
   const auto visit = [&](auto&& self, int l, int i, RayMask candidates) -> bool {
     live &= query.active();
     if (live == 0) return false;
-    const GridLattice& lattice = m_levels[std::size_t(l)];
-    const CellRange range = m_logical.shifted(m_shiftPerLevel * l);
-    const glm::dvec3& origin = lattice.origin();
-    const glm::dvec3 invCell = 1.0 / lattice.cellSize();
-    const double entryX = lattice.boundary(k, step > 0 ? i : i + 1);
-    const double exitX = lattice.boundary(k, step > 0 ? i + 1 : i);
-
-    // Each ray's segment in the slice, and the cells it covers.
-    RayMask inSlice = 0;
-    int uLo = range.hi[u] + 1, uHi = range.lo[u] - 1, vLo = range.hi[v] + 1, vHi = range.lo[v] - 1;
-    forEachRay(candidates & live, [&](int r) {
-      const PacketLane& lane = lanes[std::size_t(r)];
-      const double tIn = (entryX - lane.o[k]) * lane.inv[k];
-      const double tEnd = query.tEnd(r, lane.tExit);
-      if (tIn > tEnd) {  // past its end
-        live &= ~(RayMask(1) << r);
-        return;
-      }
-      const double ta = std::max(tIn, lane.tEnter);
-      const double tb = std::min((exitX - lane.o[k]) * lane.inv[k], tEnd);
-      if (ta > tb) return;  // not there yet
-      SliceRect rect;
-      const __m128d t = _mm_setr_pd(ta, tb);
-      const auto span = [&](int a, int& c0, int& c1) {
-        // The segment's ends along a, lower first (the packet shares the
-        // direction's sign), to cells padded outward.
-        __m128d p = _mm_add_pd(_mm_set1_pd(lane.o[a]), _mm_mul_pd(t, _mm_set1_pd(lane.d[a])));
-        if (lane.d[a] < 0.0) p = _mm_shuffle_pd(p, p, 1);
-        paddedCells(p, origin[a], invCell[a], c0, c1);
-        c0 = std::max(c0, range.lo[a]);
-        c1 = std::min(c1, range.hi[a]);
-        return c0 <= c1;
-      };
-      if (!span(u, rect.u0, rect.u1) || !span(v, rect.v0, rect.v1)) return;
-      rects[r] = rect;
-      inSlice |= RayMask(1) << r;
-      uLo = std::min(uLo, rect.u0);
-      uHi = std::max(uHi, rect.u1);
-      vLo = std::min(vLo, rect.v0);
-      vHi = std::max(vHi, rect.v1);
-    });
-    if (inSlice == 0) return live != 0;
-
-    // The rays over each column and row: a cell's rays are those over
-    // both, as each ray's cells form a rectangle.
-    scratch.overU.assign(std::size_t(uHi - uLo + 1), 0);
-    scratch.overV.assign(std::size_t(vHi - vLo + 1), 0);
-    forEachRay(inSlice, [&](int r) {
-      const RayMask bit = RayMask(1) << r;
-      for (int c = rects[r].u0; c <= rects[r].u1; ++c) scratch.overU[std::size_t(c - uLo)] |= bit;
-      for (int c = rects[r].v0; c <= rects[r].v1; ++c) scratch.overV[std::size_t(c - vLo)] |= bit;
-    });
+    const int shift = m_shiftPerLevel * l;
+    const float size = float(1 << shift);  // leaf cells per cell of this level
+    const CellRange& range = ranges[l];
+    const SliceRays slice = kernels.slice(f, float(i * (1 << shift) - f.ref[k]), float((i + 1) * (1 << shift) - f.ref[k]),
+                                          candidates & live);
+    live &= ~slice.past;
+    if (slice.inSlice == 0) return live != 0;
+    // The packet's rectangle of cells (the reference is a multiple of the
+    // cell: scaling by a power of two is exact).
+    const int u0 = std::max(floorCell(slice.uLo / size) + (f.ref[u] >> shift), range.lo[u]);
+    const int u1 = std::min(floorCell(slice.uHi / size) + (f.ref[u] >> shift), range.hi[u]);
+    const int v0 = std::max(floorCell(slice.vLo / size) + (f.ref[v] >> shift), range.lo[v]);
+    const int v1 = std::min(floorCell(slice.vHi / size) + (f.ref[v] >> shift), range.hi[v]);
+    if (u0 > u1 || v0 > v1) return live != 0;
+    // The rays over each column and row: a cell's rays are those over both,
+    // as each ray's cells form a rectangle.
+    const auto raysOver = [&](const float* lo, const float* hi, int c, int origin) {
+      const float a = float(c * (1 << shift) - origin);
+      return kernels.over(lo, hi, f.lanes, a, a + size) & slice.inSlice;
+    };
+    scratch.overU.resize(std::size_t(u1 - u0 + 1));
+    for (int c = u0; c <= u1; ++c)
+      scratch.overU[std::size_t(c - u0)] = u0 == u1 ? slice.inSlice : raysOver(f.uLo, f.uHi, c, f.ref[u]);
 
     const bool hasObjects = m_levelObjects[std::size_t(l)] != 0;
     RayMask raysBelow = 0;  // rays over a cell with occupied cells below it
     glm::ivec3 logical;
-    logical[k] = i;
-    for (int cv = vLo; cv <= vHi; ++cv) {
-      const RayMask rowRays = scratch.overV[std::size_t(cv - vLo)];
+    logical[k] = i ^ f.flip[k];
+    for (int cv = v0; cv <= v1; ++cv) {
+      const RayMask rowRays = v0 == v1 ? slice.inSlice : raysOver(f.vLo, f.vHi, cv, f.ref[v]);
       if (rowRays == 0) continue;
-      logical[v] = cv;
-      for (int cu = uLo; cu <= uHi; ++cu) {
-        const RayMask cellRays = rowRays & scratch.overU[std::size_t(cu - uLo)];
+      logical[v] = cv ^ f.flip[v];
+      for (int cu = u0; cu <= u1; ++cu) {
+        const RayMask cellRays = rowRays & scratch.overU[std::size_t(cu - u0)];
         if (cellRays == 0) continue;
-        logical[u] = cu;
+        logical[u] = cu ^ f.flip[u];
         const LevelCellIndex::Cell cell = m_levelCells.ofLogical(l, logical);
         if (l > 0 && (cellRays & ~raysBelow) != 0 && m_occupied.occupiedBelow(cell.index) != 0) raysBelow |= cellRays;
         if (!hasObjects || !m_occupied.test(cell.index)) continue;
@@ -361,56 +409,20 @@ void WrappedGrid::walkPacket(std::span<const PacketLane> lanes, Query& query) co
     if (raysBelow == 0) return (live & query.active()) != 0;
 
     // The children: the slices of level l - 1 within this one.
-    const CellRange below = m_logical.shifted(m_shiftPerLevel * (l - 1));
-    const int c0 = std::max(i * branching, below.lo[k]), c1 = std::min(i * branching + branching - 1, below.hi[k]);
-    for (int c = step > 0 ? c0 : c1; step > 0 ? c <= c1 : c >= c0; c += step)
+    const int c0 = std::max(i * branching, ranges[l - 1].lo[k]);
+    const int c1 = std::min(i * branching + branching - 1, ranges[l - 1].hi[k]);
+    for (int c = c0; c <= c1; ++c)
       if (!self(self, l - 1, c, raysBelow)) return false;
     return true;
   };
 
   // The top level's slices, from the earliest of the rays' entry cells.
-  const GridLattice& topLattice = m_levels[std::size_t(top)];
-  const CellRange topRange = m_logical.shifted(m_shiftPerLevel * top);
-  const double topInvCell = 1.0 / topLattice.cellSize()[k];
-  int first = step > 0 ? topRange.hi[k] : topRange.lo[k];
-  forEachRay(live, [&](int r) {
-    const PacketLane& lane = lanes[std::size_t(r)];
-    // The entry point's cell, padded back towards where the ray comes from.
-    int below, above;
-    paddedCells(_mm_set1_pd(lane.o[k] + lane.tEnter * lane.d[k]), topLattice.origin()[k], topInvCell, below, above);
-    first = step > 0 ? std::min(first, below) : std::max(first, above);
-  });
-  first = std::clamp(first, topRange.lo[k], topRange.hi[k]);
-  for (int i = first; step > 0 ? i <= topRange.hi[k] : i >= topRange.lo[k]; i += step)
+  const int topShift = m_shiftPerLevel * top;
+  float kFirst = std::numeric_limits<float>::infinity();
+  forEachRay(live, [&](int r) { kFirst = std::min(kFirst, f.kIn[r]); });
+  const int first = std::max(floorCell(kFirst / float(1 << topShift)) + (f.ref[k] >> topShift), ranges[top].lo[k]);
+  for (int i = first; i <= ranges[top].hi[k]; ++i)
     if (!visit(visit, top, i, live)) return;
-}
-
-// Packets test a sphere or a triangle against four rays at once
-// (sphere_packet.h, triangle_ray_packet.h) and walk a mesh instance's BVH
-// with their rays together (wide_bvh_packet.h); single rays batch their
-// candidates through the SIMD kernels (hot_batch.h). Measured at 1 thread
-// on the bench's tiled rays (Mrays/s of thread CPU time, best of 6
-// alternating runs, packets / single rays), camera rays: sphereflake 2.54 /
-// 1.62, triangles 3.25 / 2.51, Cornell 6.17 / 4.65, the teapot and the bunny
-// as triangles 6.60 / 5.14 and 2.97 / 2.52; shadow rays: sphereflake 3.24 /
-// 2.64, triangles 3.59 / 3.64, teapot 2.28 / 2.48, bunny 1.01 / 1.11 (before
-// the triangle kernel, triangles' packets were 2.46, 3.64, 4.74, 2.21 and
-// 2.62, 1.33, 0.63). The triangle scenes' shadow packets stay behind
-// although they test four rays at once: there the packet walk is two thirds
-// to four fifths of their time (a profile), the triangle tests the rest.
-// With mesh instances (three runs, packets over single rays): nine teapot
-// instances 1.08-1.12x primary and 1.13-1.52x shadow, the bunny instance on
-// a ground of two triangles 1.05-1.07x and 1.08-1.14x; an instance alone
-// skips the walk (wrapped_grid_lone.cpp) and its BVH packets take the
-// bunny's rays at 2.03-2.16x and 2.30-2.46x, the teapot's at 2.05-2.29x and
-// 2.49-2.68x. So closest hits always take packets, any hits when spheres
-// and mesh instances are at least half the objects.
-bool WrappedGrid::closestPacketsPay() const { return m_geometry != nullptr; }
-
-bool WrappedGrid::occludedPacketsPay() const {
-  return m_geometry != nullptr &&
-         2 * (m_geometry->liveCount(ShapeKind::Sphere) + m_geometry->liveCount(ShapeKind::Mesh)) >=
-             m_geometry->liveCount();
 }
 
 void WrappedGrid::intersectPackets(std::span<const Ray> rays, std::span<Hit> hits) const {
@@ -425,13 +437,11 @@ void WrappedGrid::intersectPackets(std::span<const Ray> rays, std::span<Hit> hit
     hits[i] = hit;
   };
   formPackets(rays, single, [&](std::span<const std::uint32_t> members) {
-    PacketLane lanes[kMaxPacketRays];
-    RayMask active;
-    preparePacket(rays, members, std::span(lanes, members.size()), active);
-    ClosestPacket packet(*m_geometry, packetScratch(), active);
-    walkPacket(std::span<const PacketLane>(lanes, members.size()), packet);
+    const PacketRays prepared = preparePacket(rays, members);
+    ClosestPacket packet(*m_geometry, packetScratch(), prepared.active);
+    walkPacket(packet);
     for (std::size_t r = 0; r < members.size(); ++r) {
-      if (packet.nearTie(int(r)))
+      if (packet.nearTie(int(r)) || (prepared.alone >> r & 1))
         single(members[r]);
       else
         hits[members[r]] = packet.found(int(r)) ? packet.hit(int(r)) : Hit{};
@@ -447,12 +457,11 @@ void WrappedGrid::occludedPackets(std::span<const Ray> rays, std::span<std::uint
   if (const GeometryId lone = loneObject(); lone != kInvalidGeometry) return occludedLone(lone, rays, blocked);
   const auto single = [&](std::uint32_t i) { blocked[i] = std::uint8_t(occluded(rays[i])); };
   formPackets(rays, single, [&](std::span<const std::uint32_t> members) {
-    PacketLane lanes[kMaxPacketRays];
-    RayMask active;
-    preparePacket(rays, members, std::span(lanes, members.size()), active);
-    OccludedPacket packet(*m_geometry, packetScratch(), active);
-    walkPacket(std::span<const PacketLane>(lanes, members.size()), packet);
-    for (std::size_t r = 0; r < members.size(); ++r) blocked[members[r]] = std::uint8_t(packet.blocked(int(r)));
+    const PacketRays prepared = preparePacket(rays, members);
+    OccludedPacket packet(*m_geometry, packetScratch(), prepared.active);
+    walkPacket(packet);
+    for (std::size_t r = 0; r < members.size(); ++r)
+      blocked[members[r]] = std::uint8_t(prepared.alone >> r & 1 ? occluded(rays[members[r]]) : packet.blocked(int(r)));
   });
 }
 

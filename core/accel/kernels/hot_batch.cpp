@@ -1,6 +1,6 @@
 // The scalar table of hot_batch.h, and the choice among all four. The lane
 // tables live in files of their own, one per instruction set
-// (hot_batch_sse2.cpp, hot_batch_avx2.cpp, hot_batch_avx512.cpp).
+// (tables_sse2.cpp, tables_avx2.cpp, tables_avx512.cpp).
 #include "accel/kernels/hot_batch.h"
 
 #include "geometry/sphere.h"

@@ -4,7 +4,7 @@
 // function pointers per SIMD path (simd_path.h): scalar (one intersectSphere
 // or intersectTriangle after another), and the width-generic lane kernels of
 // geometry/sphere_lanes.h and triangle_lanes.h at 4 (SSE2), 8 (AVX2) and 16
-// (AVX-512) lanes, each compiled in a file of its own for its instruction set
+// (AVX-512) lanes, each compiled in the tables file of its instruction set
 // (hot_batch_lanes.h says how). The path is chosen once per query; the call
 // through the table is paid once per batch, never per object.
 //

@@ -4,7 +4,7 @@
 // against the best so far, as one scalar test after another would take them.
 // A triangle lane whose edge function is exactly 0 gets the scalar test.
 //
-// Only templates, included by each hot_batch_<isa>.cpp after its
+// Only templates, included by each tables_<isa>.cpp after its
 // `#pragma GCC target`, so every instantiation is compiled for that
 // instruction set and inlines the lane operations; the files include
 // everything else (the standard library, glm, the scalar kernels) before
@@ -148,7 +148,7 @@ bool anyTriangle(const HotShape* hot, const GeometryId* ids, int n, const TraceR
 }
 
 // The table of a path whose lane types are Ls, widest first. Each
-// hot_batch_<isa>.cpp passes types of its own (empty structs deriving from
+// tables_<isa>.cpp passes types of its own (empty structs deriving from
 // the Lanes of lanes_*.h, in an unnamed namespace), so every instantiation
 // is local to the file that compiled it for its instruction set.
 template <class... Ls>

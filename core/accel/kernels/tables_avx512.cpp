@@ -1,13 +1,16 @@
-// The AVX-512 table of hot_batch.h: the lane kernels at sixteen lanes (AVX-512F; eight and four for the last few objects of a batch), compiled
-// for AVX-512F (without FMA) by the pragma below and called only on a CPU that
-// has it (simd_path.h). Everything not written for this set is included
-// before the pragma (see hot_batch_lanes.h).
+// The AVX-512 tables of the kernels: the batch kernels of hot_batch.h at
+// sixteen lanes (AVX-512F; eight and four for the last few objects of a
+// batch) and the packet slice kernels of packet_slice.h at sixteen rays,
+// compiled for AVX-512F (without FMA) by the pragma below and called only on
+// a CPU that has it (simd_path.h). Everything not written for this set is
+// included before the pragma (see hot_batch_lanes.h).
 #include <algorithm>
 #include <bit>
 
 #include <immintrin.h>
 
 #include "accel/kernels/hot_batch.h"
+#include "accel/kernels/packet_slice.h"
 
 // GCC 12's AVX-512 intrinsics pass _mm512_undefined_ps() as the unused
 // merge source, which its own -Wuninitialized then reports (fixed in GCC 13).
@@ -20,6 +23,7 @@
 #define HGRID_TARGET_AVX2  // AVX-512F includes AVX2 (for the 8-lane chunks)
 
 #include "accel/kernels/hot_batch_lanes.h"
+#include "accel/kernels/packet_slice_lanes.h"
 #include "geometry/lanes_avx512.h"
 #include "geometry/lanes_avx2.h"
 #include "geometry/lanes_sse2.h"
@@ -34,6 +38,7 @@ struct Lanes4 : lanes_sse2::Lanes {};
 
 extern const HotBatchKernels kHotBatchAvx512 =
     hot_batch_detail::kernelsFor<Lanes16, Lanes8, Lanes4>(SimdPath::Avx512);
+extern const PacketSliceKernels kPacketSliceAvx512 = packet_slice_detail::kernelsFor<Lanes16>(SimdPath::Avx512);
 
 }  // namespace hgrid
 
