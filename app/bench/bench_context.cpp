@@ -88,6 +88,15 @@ void addTraversalCounts(Json& row, const Accelerator& accel, std::span<const Ray
   row["objects_tested_per_ray"] = perItem(double(c.objectsTested), n);
   row["duplicates_skipped_per_ray"] = perItem(double(c.duplicatesSkipped), n);
   row["retests_per_ray"] = perItem(double(c.retests), n);
+  // The same rays as one coherent batch, where the structure walks packets.
+  const TraversalCounters p = accel.countCoherentBatch(rays);
+  if (p.packets == 0) return;
+  const double packets = double(p.packets);
+  row["packet_slices_per_packet"] = perItem(double(p.slices), packets);
+  row["packet_cells_per_packet"] = perItem(double(p.packetCells), packets);
+  row["packet_objects_per_packet"] = perItem(double(p.packetTests), packets);
+  row["packet_tests_per_ray"] = perItem(double(p.rayTests), n);
+  row["packet_lane_fill"] = perItem(double(p.rayTests), double(p.laneSlots));
 }
 
 }  // namespace hgrid::bench

@@ -27,6 +27,17 @@ void Accelerator::intersectBatch(std::span<const Ray> rays, std::span<Hit> hits,
   }
 }
 
+TraversalCounters Accelerator::countCoherentBatch(std::span<const Ray> rays) const {
+  TraversalCounters sum;
+  for (const Ray& ray : rays) {
+    TraversalCounters one;
+    Hit hit;
+    intersect(ray, hit, &one);
+    sum += one;
+  }
+  return sum;
+}
+
 void Accelerator::occludedBatch(std::span<const Ray> rays, std::span<std::uint8_t> blocked, RayCoherence) const {
   HGRID_CHECK(blocked.size() == rays.size(), blocked.size() << " answers for " << rays.size() << " rays");
   for (std::size_t i = 0; i < rays.size(); ++i) blocked[i] = std::uint8_t(occluded(rays[i]));

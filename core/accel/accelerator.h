@@ -107,6 +107,10 @@ class Accelerator {
   virtual void intersectBatch(std::span<const Ray> rays, std::span<Hit> hits, RayCoherence coherence) const;
   virtual void occludedBatch(std::span<const Ray> rays, std::span<std::uint8_t> blocked,
                              RayCoherence coherence) const;
+  // What closest-hit queries of `rays` cost as one coherent batch (not
+  // timed): by default the single-ray counters summed; the grids count
+  // their packet walk.
+  virtual TraversalCounters countCoherentBatch(std::span<const Ray> rays) const;
 
   virtual AccelStats stats() const = 0;
   // The grids' per-level figures of stats().levels, kept up to date as the

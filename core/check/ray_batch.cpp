@@ -102,14 +102,7 @@ std::size_t traceOccluded(const Accelerator& accel, std::span<const Ray> rays, i
 }
 
 TraversalCounters countClosest(const Accelerator& accel, std::span<const Ray> rays) {
-  TraversalCounters sum;
-  for (const Ray& ray : rays) {
-    TraversalCounters one;
-    Hit hit;
-    accel.intersect(ray, hit, &one);
-    sum += one;
-  }
-  return sum;
+  return accel.Accelerator::countCoherentBatch(rays);  // the single-ray counters, whatever the structure
 }
 
 }  // namespace hgrid

@@ -87,3 +87,40 @@ TEST_CASE("counters: the mailbox counts duplicates it caught and retests it let 
   CHECK(fresh.duplicatesSkipped == 8);
   CHECK(fresh.retests == 0);
 }
+
+TEST_CASE("counters: a counted coherent batch answers as the plain one, and its packet counts add up",
+          "[accel][counters][packets]") {
+  SceneGeometry g;
+  addRandomObjects(g, 400, {glm::vec3(0.0f), glm::vec3(10.0f)}, 1e-3f, 1.0f, 93);
+  // Rays from one point: whole packets of 64.
+  std::vector<Ray> rays;
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x)
+      rays.push_back({glm::vec3(5.0f, 5.0f, -10.0f), glm::normalize(glm::vec3(x / 31.0f - 0.5f, y / 31.0f - 0.5f, 1.0f))});
+  for (const GridConfig& config : gridConfigs()) {
+    if (config.kind != AccelKind::InteractiveGrid && config.kind != AccelKind::HierarchicalGrid) continue;
+    DYNAMIC_SECTION(config.label) {
+      auto accel = makeAccelerator(config.kind, config.settings);
+      accel->build(g);
+      accel->commit();
+      std::vector<Hit> plain(rays.size());
+      accel->intersectBatch(rays, plain, RayCoherence::Coherent);
+      std::vector<Hit> counted(rays.size());
+      TraversalCounters c;
+      dynamic_cast<const WrappedGridAccelerator&>(*accel).grid().intersectPackets(rays, counted, &c);
+      std::size_t hits = 0;
+      for (std::size_t i = 0; i < rays.size(); ++i) {
+        REQUIRE(plain[i].valid() == counted[i].valid());
+        hits += plain[i].valid();
+        if (plain[i].valid()) CHECK((plain[i].object == counted[i].object && plain[i].t == counted[i].t));
+      }
+      CHECK(hits > 50);
+      CHECK(c.packets == rays.size() / kMaxPacketRays);
+      CHECK(c.slices >= c.packets);
+      CHECK(c.packetTests <= c.rayTests);
+      CHECK(c.rayTests <= c.laneSlots);           // a group of four holds one to four rays
+      CHECK(c.laneSlots <= 4 * c.rayTests);
+      CHECK(c == accel->countCoherentBatch(rays));
+    }
+  }
+}

@@ -87,7 +87,8 @@ class WrappedGrid {
   bool occluded(const Ray& ray) const;
   // The batch queries for coherent rays, in packets (wrapped_grid_packets.cpp);
   // each answer is intersect()'s / occluded()'s for that ray.
-  void intersectPackets(std::span<const Ray> rays, std::span<Hit> hits) const;
+  // With counters, also what the packets cost (their single rays' walks too).
+  void intersectPackets(std::span<const Ray> rays, std::span<Hit> hits, TraversalCounters* counters = nullptr) const;
   void occludedPackets(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const;
   AccelStats stats() const;  // O(cells): counts the lists afresh
   // Accelerator::verify: the lists and their back-references, the occupancy
@@ -166,8 +167,8 @@ class WrappedGrid {
     RayMask alone = 0;
   };
   PacketRays preparePacket(std::span<const Ray> rays, std::span<const std::uint32_t> members) const;
-  template <class Query>
-  void walkPacket(Query& query) const;
+  template <bool kCount, class Query>
+  void walkPacket(Query& query, TraversalCounters* counters) const;
 
   WrappedGridConfig m_config;
   int m_shiftPerLevel = 0;  // log2(branching): bits of a leaf index per level
@@ -229,6 +230,12 @@ class WrappedGridAccelerator : public Accelerator {
       m_grid.occludedPackets(rays, blocked);
     else
       Accelerator::occludedBatch(rays, blocked, coherence);
+  }
+  TraversalCounters countCoherentBatch(std::span<const Ray> rays) const override {
+    std::vector<Hit> hits(rays.size());
+    TraversalCounters counters;
+    m_grid.intersectPackets(rays, hits, &counters);
+    return counters;
   }
   AccelStats stats() const override { return m_grid.stats(); }
   void verify() const override { m_grid.verify(); }

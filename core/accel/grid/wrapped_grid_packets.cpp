@@ -36,6 +36,7 @@
 // the same way. Any-hit answers are a disjunction over the same tests with
 // the same interval, so they agree as they are.
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <iterator>
 #include <limits>
@@ -291,7 +292,8 @@ WrappedGrid::PacketRays WrappedGrid::preparePacket(std::span<const Ray> rays,
         o[a] = frameCoordinate(a, lane.o[a]) - f.ref[a];
         d[a] = lane.d[a] * scale[a];  // > 0: the packet's rays share the octant
       }
-      const double su = d[f.u] / d[f.k], sv = d[f.v] / d[f.k];
+      const double perK = lane.inv[f.k] * leaf.cellSize()[f.k] * sign[f.k];  // 1 / d[k], without a division
+      const double su = d[f.u] * perK, sv = d[f.v] * perK;
       const double au = o[f.u] - o[f.k] * su, av = o[f.v] - o[f.k] * sv;
       const double kIn = o[f.k] + lane.tEnter * d[f.k], kExit = o[f.k] + lane.tExit * d[f.k];
       const double reach = std::fabs(kIn) + std::fabs(kExit);
@@ -328,8 +330,15 @@ WrappedGrid::PacketRays WrappedGrid::preparePacket(std::span<const Ray> rays,
   return {active, alone};
 }
 
-template <class Query>
-void WrappedGrid::walkPacket(Query& query) const {
+// The lanes of four the packet kernels compute for the rays of a mask: one
+// group per non-empty quarter of a byte.
+inline std::uint64_t groupLanes(RayMask rays) {
+  const RayMask any = (rays | rays >> 1 | rays >> 2 | rays >> 3) & 0x1111111111111111ull;
+  return 4u * std::uint64_t(std::popcount(any));
+}
+
+template <bool kCount, class Query>
+void WrappedGrid::walkPacket(Query& query, TraversalCounters* counters) const {
   PacketScratch& scratch = packetScratch();
   PacketFrame& f = scratch.frame;
   const int k = f.k, u = f.u, v = f.v;
@@ -364,6 +373,7 @@ void WrappedGrid::walkPacket(Query& query) const {
     const CellRange& range = ranges[l];
     const SliceRays slice = kernels.slice(f, float(i * (1 << shift) - f.ref[k]), float((i + 1) * (1 << shift) - f.ref[k]),
                                           candidates & live);
+    if constexpr (kCount) ++counters->slices;
     live &= ~slice.past;
     if (slice.inSlice == 0) return live != 0;
     // The packet's rectangle of cells (the reference is a multiple of the
@@ -394,6 +404,7 @@ void WrappedGrid::walkPacket(Query& query) const {
       for (int cu = u0; cu <= u1; ++cu) {
         const RayMask cellRays = rowRays & scratch.overU[std::size_t(cu - u0)];
         if (cellRays == 0) continue;
+        if constexpr (kCount) ++counters->packetCells;
         logical[u] = cu ^ f.flip[u];
         const LevelCellIndex::Cell cell = m_levelCells.ofLogical(l, logical);
         if (l > 0 && (cellRays & ~raysBelow) != 0 && m_occupied.occupiedBelow(cell.index) != 0) raysBelow |= cellRays;
@@ -402,7 +413,13 @@ void WrappedGrid::walkPacket(Query& query) const {
           // Fig. 1, as in walk(): against the logical cell visited.
           if (entry.outside ? !m_homeRange[entry.id].contains(logical) : !cell.insidePhysical) continue;
           const RayMask todo = mailbox.untested(entry.id, cellRays & query.active());
-          if (todo != 0) query.test(entry.id, todo);
+          if (todo == 0) continue;
+          if constexpr (kCount) {
+            ++counters->packetTests;
+            counters->rayTests += std::uint64_t(std::popcount(todo));
+            counters->laneSlots += groupLanes(todo);
+          }
+          query.test(entry.id, todo);
         }
       }
     }
@@ -425,7 +442,8 @@ void WrappedGrid::walkPacket(Query& query) const {
     if (!visit(visit, top, i, live)) return;
 }
 
-void WrappedGrid::intersectPackets(std::span<const Ray> rays, std::span<Hit> hits) const {
+void WrappedGrid::intersectPackets(std::span<const Ray> rays, std::span<Hit> hits,
+                                   TraversalCounters* counters) const {
   if (m_objectCount == 0) {
     std::fill(hits.begin(), hits.end(), Hit{});
     return;
@@ -433,13 +451,18 @@ void WrappedGrid::intersectPackets(std::span<const Ray> rays, std::span<Hit> hit
   if (const GeometryId lone = loneObject(); lone != kInvalidGeometry) return intersectLone(lone, rays, hits);
   const auto single = [&](std::uint32_t i) {
     Hit hit;
-    if (!intersect(rays[i], hit, nullptr)) hit = Hit{};
+    if (!intersect(rays[i], hit, counters)) hit = Hit{};
     hits[i] = hit;
   };
   formPackets(rays, single, [&](std::span<const std::uint32_t> members) {
     const PacketRays prepared = preparePacket(rays, members);
     ClosestPacket packet(*m_geometry, packetScratch(), prepared.active);
-    walkPacket(packet);
+    if (counters) {
+      ++counters->packets;
+      walkPacket<true>(packet, counters);
+    } else {
+      walkPacket<false>(packet, nullptr);
+    }
     for (std::size_t r = 0; r < members.size(); ++r) {
       if (packet.nearTie(int(r)) || (prepared.alone >> r & 1))
         single(members[r]);
@@ -459,7 +482,7 @@ void WrappedGrid::occludedPackets(std::span<const Ray> rays, std::span<std::uint
   formPackets(rays, single, [&](std::span<const std::uint32_t> members) {
     const PacketRays prepared = preparePacket(rays, members);
     OccludedPacket packet(*m_geometry, packetScratch(), prepared.active);
-    walkPacket(packet);
+    walkPacket<false>(packet, nullptr);
     for (std::size_t r = 0; r < members.size(); ++r)
       blocked[members[r]] = std::uint8_t(prepared.alone >> r & 1 ? occluded(rays[members[r]]) : packet.blocked(int(r)));
   });
