@@ -16,6 +16,7 @@ add_library(hgrid_core STATIC
   accel/scene_geometry.cpp
   accel/kernels/simd_path.cpp
   accel/kernels/hot_batch.cpp
+  accel/kernels/packet_objects.cpp
   accel/kernels/packet_slice.cpp
   accel/kernels/tables_sse2.cpp
   accel/kernels/tables_avx2.cpp

@@ -8,9 +8,9 @@
 // around the aimed-at triangle's hit (tMax at the hit, refused; one float
 // beyond, kept; tMin at it, refused; empty). Lanes with an edge function of
 // exactly 0 are handed back (and do occur); masked lanes never report; and
-// the grids' helper over a whole packet (accel/grid/grid_packet_triangles.h),
+// the grids' helper over a whole packet (accel/kernels/packet_shape_test.h),
 // which decides those lanes by the scalar test, answers as the scalar test
-// for every ray.
+// for every ray on every SIMD path the CPU has.
 #include <catch2/catch.hpp>
 
 #include <array>
@@ -21,7 +21,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "accel/grid/grid_packet_triangles.h"
+#include "accel/kernels/packet_shape_test.h"
 #include "geometry/mesh_asset.h"
 #include "geometry/triangle_ray_packet.h"
 
@@ -178,16 +178,18 @@ Tally compareLanes(const std::vector<Triangle>& tris, const RayCase& c) {
     const int count = int(std::min<std::size_t>(kCap, c.rays.size() - first));
     TrianglePacketRays packet;
     std::vector<TraceRay> traceRays;
-    alignas(16) float tMin[kCap], tMax[kCap];
+    PacketObjectRays objects;  // the same rays, for the helper
+    alignas(64) float tMin[kCap] = {}, tMax[kCap] = {};
     for (int i = 0; i < count; ++i) {
       const Ray& r = c.rays[first + std::size_t(i)];
       traceRays.emplace_back(r);
       packet.set(i, traceRays.back());
+      objects.add(r);
       tMin[i] = r.tMin;
       tMax[i] = r.tMax;
     }
     packet.finish(count);
-    for (int i = count; i % 4 != 0; ++i) tMin[i] = tMax[i] = 0.0f;
+    objects.finish();
     for (int g = 0; 4 * g < count; ++g)
       ++(packet.groupAxes[g] == TrianglePacketRays::kMixedAxes ? tally.mixedGroups : tally.uniformGroups);
 
@@ -222,20 +224,25 @@ Tally compareLanes(const std::vector<Triangle>& tris, const RayCase& c) {
       // The helper over the whole packet, a few rays left out.
       RayMask rays = count == kCap ? ~RayMask(0) : (RayMask(1) << count) - 1;
       rays &= ~(RayMask(0x2481) << (k % 7));
-      std::array<int, kCap> reported{};
-      std::array<TriangleHit, kCap> found{};
-      testTriangleRays(packet, traceRays, hot, rays, tMin, tMax, [&](int r, const TriangleHit& th) {
-        ++reported[std::size_t(r)];
-        found[std::size_t(r)] = th;
-      });
-      for (int r = 0; r < count; ++r) {
-        TriangleHit th;
-        const bool wanted = rays >> r & 1;
-        const bool scalarHit = wanted && intersectTriangle(tris[k], traceRays[std::size_t(r)], tMin[r], tMax[r], th);
-        const TriangleHit& f = found[std::size_t(r)];
-        if (reported[std::size_t(r)] != int(scalarHit) ||
-            (scalarHit && !(sameBits(th.t, f.t) && sameBits(th.u, f.u) && sameBits(th.v, f.v))))
-          ++tally.wrongHelper;
+      for (SimdPath path : availableSimdPaths()) {
+        std::array<int, kCap> reported{};
+        std::array<TriangleHit, kCap> found{};
+        PacketObjectHits scratch;
+        testPacketShape(packetObjectKernels(path), objects, hot, rays, tMax, scratch,
+                        [&](int r, float t, float u, float v) {
+                          ++reported[std::size_t(r)];
+                          found[std::size_t(r)] = TriangleHit{t, u, v};
+                        });
+        for (int r = 0; r < count; ++r) {
+          TriangleHit th;
+          const bool wanted = rays >> r & 1;
+          const bool scalarHit =
+              wanted && intersectTriangle(tris[k], traceRays[std::size_t(r)], tMin[r], tMax[r], th);
+          const TriangleHit& f = found[std::size_t(r)];
+          if (reported[std::size_t(r)] != int(scalarHit) ||
+              (scalarHit && !(sameBits(th.t, f.t) && sameBits(th.u, f.u) && sameBits(th.v, f.v))))
+            ++tally.wrongHelper;
+        }
       }
     }
   }
@@ -290,21 +297,23 @@ TEST_CASE("Triangle ray packet: a closed mesh seen from one point is watertight 
   constexpr int kCap = TrianglePacketRays::kCapacity;
   for (std::size_t first = 0; first < c.rays.size(); first += kCap) {
     const int count = int(std::min<std::size_t>(kCap, c.rays.size() - first));
-    TrianglePacketRays packet;
-    std::vector<TraceRay> traceRays;
-    alignas(16) float tMin[kCap] = {}, tMax[kCap] = {};
+    PacketObjectRays objects;
+    alignas(64) float tMax[kCap] = {};
     for (int i = 0; i < count; ++i) {
-      traceRays.emplace_back(c.rays[first + std::size_t(i)]);
-      packet.set(i, traceRays.back());
+      objects.add(c.rays[first + std::size_t(i)]);
+      objects.tMin[i] = 0.0f;
       tMax[i] = kInfinity;
     }
-    packet.finish(count);
-    RayMask hitAny = 0;
+    objects.finish();
     const RayMask all = count == kCap ? ~RayMask(0) : (RayMask(1) << count) - 1;
-    for (const Triangle& tri : tris)
-      testTriangleRays(packet, traceRays, hotTriangle(tri), all, tMin, tMax,
-                       [&](int r, const TriangleHit&) { hitAny |= RayMask(1) << r; });
-    missed += std::size_t(std::popcount(all & ~hitAny));
+    for (SimdPath path : availableSimdPaths()) {
+      RayMask hitAny = 0;
+      PacketObjectHits scratch;
+      for (const Triangle& tri : tris)
+        testPacketShape(packetObjectKernels(path), objects, hotTriangle(tri), all, tMax, scratch,
+                        [&](int r, float, float, float) { hitAny |= RayMask(1) << r; });
+      missed += std::size_t(std::popcount(all & ~hitAny));
+    }
   }
   CHECK(missed == 0);
 }

@@ -42,11 +42,10 @@
 #include <limits>
 #include <vector>
 
+#include "accel/kernels/packet_shape_test.h"
 #include "accel/kernels/packet_slice.h"
 #include "accel/ray_packet.h"
-#include "accel/grid/grid_packet_triangles.h"
 #include "accel/grid/wrapped_grid.h"
-#include "geometry/sphere_packet.h"
 
 namespace hgrid {
 
@@ -55,38 +54,18 @@ namespace {
 // Thread-local scratch of a packet walk, so a query allocates nothing once
 // warm: the rays ready for the kernels (as TraceRays for the scalar ones,
 // as components for the sphere kernel, as shear constants for the triangle
-// kernel, and their tMin), the packet in its slice frame, and the rays over
-// each column of a slice's cells.
+// kernel, and their tMin), the packet in its slice frame, the rays over
+// each column of a slice's cells, and the kernels' answers.
 struct PacketScratch {
-  std::vector<TraceRay> rays;
-  SpherePacketRays sphereRays;  // padded to a multiple of 4 rays with copies of the first
-  TrianglePacketRays triangleRays;
-  alignas(16) float tMin[kMaxPacketRays];
+  PacketObjectRays rays;
   PacketFrame frame;
   std::vector<RayMask> overU;
+  PacketObjectHits hits;
 };
 
 PacketScratch& packetScratch() {
   thread_local PacketScratch scratch;
   return scratch;
-}
-
-// The rays of `rays` against one sphere (its HotShape), in the packet's
-// groups of four consecutive rays (8x8 camera rays give half rows), each over
-// (tMin[r], tMax[r]); hit(r, t) for each that hits. A group's rays not in
-// `rays` are computed and ignored.
-template <class OnHit>
-void testSphereLanes(const PacketScratch& scratch, const float* sphere, RayMask rays, const float* tMax,
-                     OnHit&& hit) {
-  while (rays != 0) {
-    const int first = std::countr_zero(rays) & ~3;
-    const int group = int(rays >> first & 0xFu);
-    rays &= ~(RayMask(0xF) << first);
-    float t[4];
-    const int hits = intersectSphereRayGroup(scratch.sphereRays, first, sphere, scratch.tMin, tMax, t) & group;
-    for (int j = 0; j < 4; ++j)
-      if (hits >> j & 1) hit(first + j, t[j]);
-  }
 }
 
 // The closest-hit state of a packet's rays. bound[r] is the kernel's tMax:
@@ -96,9 +75,9 @@ class ClosestPacket {
   ClosestPacket(const SceneGeometry& geometry, PacketScratch& scratch, RayMask active)
       : m_geometry(geometry), m_scratch(scratch), m_active(active) {
     std::fill(std::begin(m_bound), std::end(m_bound), 0.0f);  // the padding lanes
-    for (std::size_t r = 0; r < scratch.rays.size(); ++r) {
-      m_best[r] = scratch.rays[r].ray.tMax;
-      m_bound[r] = scratch.rays[r].ray.tMax;
+    for (std::size_t r = 0; r < scratch.rays.trace.size(); ++r) {
+      m_best[r] = scratch.rays.trace[r].ray.tMax;
+      m_bound[r] = scratch.rays.trace[r].ray.tMax;
       m_runnerUp[r] = kInfinity;
       m_hits[r] = Hit{};
     }
@@ -107,20 +86,15 @@ class ClosestPacket {
   RayMask active() const { return m_active; }
   void test(GeometryId id, RayMask rays) {
     const HotShape& shape = m_geometry.hot(id);
-    if (shape.kind == ShapeKind::Sphere) {
-      testSphereLanes(m_scratch, &shape.p0.x, rays, m_bound,
-                      [&](int r, float t) { offer(r, Hit{t, id, 0, 0.0f, 0.0f}); });
-      return;
-    }
-    if (shape.kind == ShapeKind::Triangle) {
-      testTriangleRays(m_scratch.triangleRays, m_scratch.rays, shape, rays, m_scratch.tMin, m_bound,
-                       [&](int r, const TriangleHit& h) { offer(r, Hit{h.t, id, 0, h.u, h.v}); });
+    if (shape.kind == ShapeKind::Sphere || shape.kind == ShapeKind::Triangle) {
+      testPacketShape(m_kernels, m_scratch.rays, shape, rays, m_bound, m_scratch.hits,
+                      [&](int r, float t, float u, float v) { offer(r, Hit{t, id, 0, u, v}); });
       return;
     }
     if (shape.kind == ShapeKind::Mesh) {
       // The instance's BVH walked by these rays together; a second hit of
       // the mesh within the margin is a near tie as another object's is.
-      const std::span<const BlasPacketRay> answers = m_geometry.intersectMeshPacket(id, m_scratch.rays, rays, m_bound);
+      const std::span<const BlasPacketRay> answers = m_geometry.intersectMeshPacket(id, m_scratch.rays.trace, rays, m_bound);
       const BlasPacketRay* answer = answers.data();
       forEachRay(rays, [&](int r) {
         const BlasPacketRay& a = *answer++;
@@ -131,7 +105,7 @@ class ClosestPacket {
       return;
     }
     forEachRay(rays, [&](int r) {
-      const TraceRay& ray = m_scratch.rays[std::size_t(r)];
+      const TraceRay& ray = m_scratch.rays.trace[std::size_t(r)];
       Hit h;
       if (m_geometry.intersect(id, ray, ray.ray.tMin, m_bound[r], h)) offer(r, h);
     });
@@ -151,7 +125,7 @@ class ClosestPacket {
       m_best[r] = h.t;
       m_hits[r] = h;
       m_found |= RayMask(1) << r;
-      m_bound[r] = nearTieBound(h.t, m_scratch.rays[std::size_t(r)].ray.tMax);
+      m_bound[r] = nearTieBound(h.t, m_scratch.rays.trace[std::size_t(r)].ray.tMax);
       m_scratch.frame.endAt(r, m_bound[r]);
     } else {
       m_runnerUp[r] = std::min(m_runnerUp[r], h.t);
@@ -160,10 +134,11 @@ class ClosestPacket {
 
   const SceneGeometry& m_geometry;
   PacketScratch& m_scratch;
+  const PacketObjectKernels& m_kernels = activePacketObjectKernels();
   RayMask m_active;
   RayMask m_found = 0;
   float m_best[kMaxPacketRays];
-  alignas(16) float m_bound[kMaxPacketRays];
+  alignas(64) float m_bound[kMaxPacketRays];
   float m_runnerUp[kMaxPacketRays];
   Hit m_hits[kMaxPacketRays];
 };
@@ -171,30 +146,26 @@ class ClosestPacket {
 // The any-hit state: a ray drops out of the packet once blocked.
 class OccludedPacket {
  public:
-  OccludedPacket(const SceneGeometry& geometry, const PacketScratch& scratch, RayMask active)
+  OccludedPacket(const SceneGeometry& geometry, PacketScratch& scratch, RayMask active)
       : m_geometry(geometry), m_scratch(scratch), m_active(active) {
     std::fill(std::begin(m_tMax), std::end(m_tMax), 0.0f);  // the padding lanes
-    for (std::size_t r = 0; r < scratch.rays.size(); ++r) m_tMax[r] = scratch.rays[r].ray.tMax;
+    for (std::size_t r = 0; r < scratch.rays.trace.size(); ++r) m_tMax[r] = scratch.rays.trace[r].ray.tMax;
   }
 
   RayMask active() const { return m_active; }
   void test(GeometryId id, RayMask rays) {
     const HotShape& shape = m_geometry.hot(id);
-    if (shape.kind == ShapeKind::Sphere) {
-      testSphereLanes(m_scratch, &shape.p0.x, rays, m_tMax, [&](int r, float) { block(r); });
-      return;
-    }
-    if (shape.kind == ShapeKind::Triangle) {
-      testTriangleRays(m_scratch.triangleRays, m_scratch.rays, shape, rays, m_scratch.tMin, m_tMax,
-                       [&](int r, const TriangleHit&) { block(r); });
+    if (shape.kind == ShapeKind::Sphere || shape.kind == ShapeKind::Triangle) {
+      testPacketShape(m_kernels, m_scratch.rays, shape, rays, m_tMax, m_scratch.hits,
+                      [&](int r, float, float, float) { block(r); });
       return;
     }
     if (shape.kind == ShapeKind::Mesh) {
-      forEachRay(m_geometry.occludedMeshPacket(id, m_scratch.rays, rays), [&](int r) { block(r); });
+      forEachRay(m_geometry.occludedMeshPacket(id, m_scratch.rays.trace, rays), [&](int r) { block(r); });
       return;
     }
     forEachRay(rays, [&](int r) {
-      const TraceRay& ray = m_scratch.rays[std::size_t(r)];
+      const TraceRay& ray = m_scratch.rays.trace[std::size_t(r)];
       if (m_geometry.occluded(id, ray, ray.ray.tMin, ray.ray.tMax)) block(r);
     });
   }
@@ -207,10 +178,11 @@ class OccludedPacket {
   }
 
   const SceneGeometry& m_geometry;
-  const PacketScratch& m_scratch;
+  PacketScratch& m_scratch;
+  const PacketObjectKernels& m_kernels = activePacketObjectKernels();
   RayMask m_active;
   RayMask m_blocked = 0;
-  alignas(16) float m_tMax[kMaxPacketRays];
+  alignas(64) float m_tMax[kMaxPacketRays];
 };
 
 // floor(x) as an int, x clamped to the logical cells' magnitude, without
@@ -237,18 +209,11 @@ WrappedGrid::PacketRays WrappedGrid::preparePacket(std::span<const Ray> rays,
   RayMask active = 0;
   for (std::size_t r = 0; r < members.size(); ++r) {
     const Ray& ray = rays[members[r]];
-    scratch.rays.emplace_back(ray);
-    scratch.sphereRays.set(int(r), ray);
-    scratch.triangleRays.set(int(r), scratch.rays.back());
-    scratch.tMin[r] = ray.tMin;
+    scratch.rays.add(ray);
     lanes[r] = makePacketLane(ray, lo, hi);
     if (lanes[r].tEnter <= lanes[r].tExit) active |= RayMask(1) << r;
   }
-  for (std::size_t r = members.size(); r % 4 != 0; ++r) {
-    scratch.sphereRays.set(int(r), rays[members[0]]);
-    scratch.tMin[r] = rays[members[0]].tMin;
-  }
-  scratch.triangleRays.finish(int(members.size()));
+  scratch.rays.finish();
 
   // The frame (packet_slice.h): leaf cells, mirrored where the packet moves
   // towards negative coordinates, from a reference cell at or below every

@@ -10,6 +10,7 @@
 #include <immintrin.h>
 
 #include "accel/kernels/hot_batch.h"
+#include "accel/kernels/packet_objects.h"
 #include "accel/kernels/packet_slice.h"
 
 #pragma GCC push_options
@@ -17,6 +18,7 @@
 #define HGRID_TARGET_AVX2
 
 #include "accel/kernels/hot_batch_lanes.h"
+#include "accel/kernels/packet_objects_lanes.h"
 #include "accel/kernels/packet_slice_lanes.h"
 #include "geometry/lanes_avx2.h"
 #include "geometry/lanes_sse2.h"
@@ -31,6 +33,7 @@ struct Lanes4 : lanes_sse2::Lanes {};
 extern const HotBatchKernels kHotBatchAvx2 =
     hot_batch_detail::kernelsFor<Lanes8, Lanes4>(SimdPath::Avx2);
 extern const PacketSliceKernels kPacketSliceAvx2 = packet_slice_detail::kernelsFor<Lanes8>(SimdPath::Avx2);
+extern const PacketObjectKernels kPacketObjectsAvx2 = packet_objects_detail::kernelsFor<Lanes8>(SimdPath::Avx2);
 
 }  // namespace hgrid
 
