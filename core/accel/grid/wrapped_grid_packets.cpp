@@ -18,12 +18,13 @@
 // cell some ray covers is visited: if its occupancy bit is set its entries
 // are filtered by the outside tags exactly as the single-ray walk does,
 // against that logical cell, and each object is tested against the rays
-// over the cell that have not tested it (PacketMailbox). The slice's children are visited
-// by the rays over a cell with occupied cells below it (the occupancy
-// counts), and only by those: the empty-space skip, per ray as in the
-// single-ray walk; levels holding no object only lead to their children. A
-// ray leaves the packet once a slice's entry lies beyond its end (its best
-// hit, for closest hits); the packet ends when no ray is left.
+// over the cell that have not tested it (PacketMailbox). The slice's
+// children are visited by the rays over a cell with occupied cells below it
+// (the occupancy counts), and only by those: the empty-space skip, per ray
+// as in the single-ray walk. A packet steps over the levels that hold no
+// object, to the slices of the next level down that holds any. A ray leaves
+// the packet once a slice's entry lies beyond its end (its best hit, for
+// closest hits); the packet ends when no ray is left.
 //
 // The answer is the single ray's. Both walks test every object a ray can hit
 // before its closest hit, with the same kernels over (tMin, bound); the
@@ -308,7 +309,6 @@ void WrappedGrid::walkPacket(Query& query, TraversalCounters* counters) const {
   PacketFrame& f = scratch.frame;
   const int k = f.k, u = f.u, v = f.v;
   const int top = int(m_levels.size()) - 1;
-  const int branching = 1 << m_shiftPerLevel;
   const PacketSliceKernels& kernels = activePacketSliceKernels();
   PacketMailbox mailbox;
   // Each level's logical cells in frame cells (mirrored axes reversed).
@@ -320,6 +320,13 @@ void WrappedGrid::walkPacket(Query& query, TraversalCounters* counters) const {
       ranges[l].lo[a] = f.flip[a] ? ~logical.hi[a] : logical.lo[a];
       ranges[l].hi[a] = f.flip[a] ? ~logical.lo[a] : logical.hi[a];
     }
+  }
+  // Per level, the next level down that holds objects (-1: none), to which
+  // the slices of a level lead.
+  int below[32];
+  for (int l = 0, next = -1; l <= top; ++l) {
+    below[l] = next;
+    if (m_levelObjects[std::size_t(l)] != 0) next = l;
   }
   // Rays not yet past their end. Slices are visited in the order their
   // entry planes are crossed, whatever their level, so a ray past its end
@@ -390,11 +397,15 @@ void WrappedGrid::walkPacket(Query& query, TraversalCounters* counters) const {
     }
     if (raysBelow == 0) return (live & query.active()) != 0;
 
-    // The children: the slices of level l - 1 within this one.
-    const int c0 = std::max(i * branching, ranges[l - 1].lo[k]);
-    const int c1 = std::min(i * branching + branching - 1, ranges[l - 1].hi[k]);
+    // The children: the slices within this one of the next level down
+    // that holds objects (the levels between would only lead to it).
+    const int d = below[l];
+    if (d < 0) return (live & query.active()) != 0;
+    const int span = m_shiftPerLevel * (l - d);
+    const int c0 = std::max(i * (1 << span), ranges[d].lo[k]);
+    const int c1 = std::min((i + 1) * (1 << span) - 1, ranges[d].hi[k]);
     for (int c = c0; c <= c1; ++c)
-      if (!self(self, l - 1, c, raysBelow)) return false;
+      if (!self(self, d, c, raysBelow)) return false;
     return true;
   };
 
