@@ -334,9 +334,9 @@ void WrappedGrid::walkPacket(Query& query, TraversalCounters* counters) const {
   RayMask live = query.active();
 
   // Slice i (frame cells) of level l for the rays of `candidates`: the
-  // objects of its cells the rays cover, then its children at level l - 1
-  // in the packet's order, for the rays over a cell with anything below it.
-  // False once no ray is left.
+  // objects of its cells the rays cover, then the slices within it of the
+  // next level down that holds objects, in the packet's order, for the rays
+  // over a cell with anything below it. False once no ray is left.
   const auto visit = [&](auto&& self, int l, int i, RayMask candidates) -> bool {
     live &= query.active();
     if (live == 0) return false;
