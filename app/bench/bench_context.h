@@ -88,8 +88,11 @@ inline double perItem(double total, double count) { return count > 0 ? total / c
 
 // Per-ray averages of a structure's traversal counters (countClosest over
 // `rays`) as row fields: cells, leaf steps, objects tested, duplicates the
-// mailbox skipped, retests it let through. Nothing for a structure that does
-// not count (Embree): its fields stay out of the row.
+// mailbox skipped, retests it let through; and, for a structure that walks
+// packets (the grids), what the same rays cost as one coherent batch:
+// slices, cells and objects per packet, object-ray tests per ray, lane fill.
+// Nothing for a structure that does not count (Embree): its fields stay out
+// of the row.
 void addTraversalCounts(Json& row, const Accelerator& accel, std::span<const Ray> rays);
 
 }  // namespace hgrid::bench
