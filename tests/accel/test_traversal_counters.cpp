@@ -96,7 +96,8 @@ TEST_CASE("counters: a counted coherent batch answers as the plain one, and its 
   std::vector<Ray> rays;
   for (int y = 0; y < 32; ++y)
     for (int x = 0; x < 32; ++x)
-      rays.push_back({glm::vec3(5.0f, 5.0f, -10.0f), glm::normalize(glm::vec3(x / 31.0f - 0.5f, y / 31.0f - 0.5f, 1.0f))});
+      rays.push_back({glm::vec3(5.0f, 5.0f, -10.0f),
+                      glm::normalize(glm::vec3(x / 31.0f - 0.5f, y / 31.0f - 0.5f, 1.0f))});
   for (const GridConfig& config : gridConfigs()) {
     if (config.kind != AccelKind::InteractiveGrid && config.kind != AccelKind::HierarchicalGrid) continue;
     DYNAMIC_SECTION(config.label) {

@@ -95,7 +95,8 @@ class ClosestPacket {
     if (shape.kind == ShapeKind::Mesh) {
       // The instance's BVH walked by these rays together; a second hit of
       // the mesh within the margin is a near tie as another object's is.
-      const std::span<const BlasPacketRay> answers = m_geometry.intersectMeshPacket(id, m_scratch.rays.trace, rays, m_bound);
+      const std::span<const BlasPacketRay> answers =
+          m_geometry.intersectMeshPacket(id, m_scratch.rays.trace, rays, m_bound);
       const BlasPacketRay* answer = answers.data();
       forEachRay(rays, [&](int r) {
         const BlasPacketRay& a = *answer++;
@@ -343,8 +344,8 @@ void WrappedGrid::walkPacket(Query& query, TraversalCounters* counters) const {
     const int shift = m_shiftPerLevel * l;
     const float size = float(1 << shift);  // leaf cells per cell of this level
     const CellRange& range = ranges[l];
-    const SliceRays slice = kernels.slice(f, float(i * (1 << shift) - f.ref[k]), float((i + 1) * (1 << shift) - f.ref[k]),
-                                          candidates & live);
+    const float kLo = float(i * (1 << shift) - f.ref[k]);
+    const SliceRays slice = kernels.slice(f, kLo, kLo + size, candidates & live);
     if constexpr (kCount) ++counters->slices;
     live &= ~slice.past;
     if (slice.inSlice == 0) return live != 0;
