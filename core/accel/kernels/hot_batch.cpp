@@ -50,13 +50,7 @@ constexpr HotBatchKernels kScalar{SimdPath::Scalar, closestSphereScalar, closest
 }  // namespace
 
 const HotBatchKernels& hotBatchKernels(SimdPath path) {
-  switch (path) {
-    case SimdPath::Scalar: return kScalar;
-    case SimdPath::Sse2: return kHotBatchSse2;
-    case SimdPath::Avx2: return kHotBatchAvx2;
-    case SimdPath::Avx512: return kHotBatchAvx512;
-  }
-  return kScalar;
+  return tableOf(path, kScalar, kHotBatchSse2, kHotBatchAvx2, kHotBatchAvx512);
 }
 
 const HotBatchKernels& activeHotBatchKernels() { return hotBatchKernels(activeSimdPath()); }

@@ -37,13 +37,7 @@ constexpr PacketObjectKernels kScalar{SimdPath::Scalar, sphereScalar, triangleSc
 }  // namespace
 
 const PacketObjectKernels& packetObjectKernels(SimdPath path) {
-  switch (path) {
-    case SimdPath::Scalar: return kScalar;
-    case SimdPath::Sse2: return kPacketObjectsSse2;
-    case SimdPath::Avx2: return kPacketObjectsAvx2;
-    case SimdPath::Avx512: return kPacketObjectsAvx512;
-  }
-  return kScalar;
+  return tableOf(path, kScalar, kPacketObjectsSse2, kPacketObjectsAvx2, kPacketObjectsAvx512);
 }
 
 const PacketObjectKernels& activePacketObjectKernels() { return packetObjectKernels(activeSimdPath()); }

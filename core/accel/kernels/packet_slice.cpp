@@ -47,13 +47,7 @@ constexpr PacketSliceKernels kScalar{SimdPath::Scalar, sliceScalar, overScalar};
 }  // namespace
 
 const PacketSliceKernels& packetSliceKernels(SimdPath path) {
-  switch (path) {
-    case SimdPath::Scalar: return kScalar;
-    case SimdPath::Sse2: return kPacketSliceSse2;
-    case SimdPath::Avx2: return kPacketSliceAvx2;
-    case SimdPath::Avx512: return kPacketSliceAvx512;
-  }
-  return kScalar;
+  return tableOf(path, kScalar, kPacketSliceSse2, kPacketSliceAvx2, kPacketSliceAvx512);
 }
 
 const PacketSliceKernels& activePacketSliceKernels() { return packetSliceKernels(activeSimdPath()); }

@@ -41,4 +41,16 @@ void setSimdPath(SimdPath path);
 // "avx2 (8 lanes, forced by HGRID_SIMD)" or "avx512 (16 lanes, widest on this CPU)".
 std::string describeActiveSimdPath();
 
+// Of a family of kernel tables, one per path, the one of `path`.
+template <class Table>
+const Table& tableOf(SimdPath path, const Table& scalar, const Table& sse2, const Table& avx2, const Table& avx512) {
+  switch (path) {
+    case SimdPath::Scalar: return scalar;
+    case SimdPath::Sse2: return sse2;
+    case SimdPath::Avx2: return avx2;
+    case SimdPath::Avx512: return avx512;
+  }
+  return scalar;
+}
+
 }  // namespace hgrid
