@@ -2,9 +2,8 @@
 // lane width (the Lanes types of lanes_sse2.h, lanes_avx2.h,
 // lanes_avx512.h): the transpose of sphere_lanes.h and triangle_lanes.h,
 // whose lanes are objects and one ray. The rays are a packet's, kept as
-// components (SpherePacketRays, TrianglePacketRays); the SSE2 kernels of
-// sphere_packet.h and triangle_ray_packet.h are these at four lanes, and
-// the grids' packets take them at 4, 8 or 16 (accel/kernels/packet_objects.h).
+// components (SpherePacketRays, TrianglePacketRays); the grids' packets
+// take them at 4, 8 or 16 lanes (accel/kernels/packet_objects.h).
 // Each lane performs intersectSphere's or intersectTriangle's float
 // operations in their order, so every lane's answer is bit for bit the
 // scalar one.

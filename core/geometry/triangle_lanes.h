@@ -8,7 +8,7 @@
 // and no target here includes FMA. A lane whose edge function is exactly 0
 // needs the double-precision decision; it is reported in `fallback` and the
 // caller runs the scalar test on it. The steps after the shear are shared
-// with the lanes over rays of triangle_ray_packet.h.
+// with the lanes over rays of ray_lanes.h.
 //
 // Only templates here, and no include of a Lanes header (see sphere_lanes.h).
 #pragma once
@@ -55,7 +55,7 @@ struct TriangleLaneShear {
 };
 
 // The steps after the shear, shared by the lanes over triangles below and
-// the lanes over rays of triangle_ray_packet.h: the scaled barycentrics
+// the lanes over rays of ray_lanes.h: the scaled barycentrics
 // (2D edge functions) of sheared coordinates, and which lanes have an edge
 // function exactly 0 (onEdge: the scalar test decides those in double).
 template <class L>

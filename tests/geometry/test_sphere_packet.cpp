@@ -3,7 +3,7 @@
 // interval, over random spheres and rays and the hard cases (tangent and
 // grazing rays, origins at the centre, on and inside a sphere, tiny spheres
 // far away, huge ones, intervals cutting a sphere). Four rays at a time
-// (geometry/sphere_packet.h), and whole packets with some rays left out
+// (geometry/ray_lanes.h at SSE2's four lanes), and whole packets with some rays left out
 // through the kernels of every SIMD path the CPU has
 // (accel/kernels/packet_objects.h).
 #include <catch2/catch.hpp>
@@ -13,7 +13,8 @@
 #include <vector>
 
 #include "accel/kernels/packet_objects.h"
-#include "geometry/sphere_packet.h"
+#include "geometry/lanes_sse2.h"
+#include "geometry/ray_lanes.h"
 #include "sphere_lane_cases.h"
 
 using namespace hgrid;
@@ -42,7 +43,7 @@ std::size_t compareLanes(const std::vector<PackedSphere>& spheres, const std::ve
     for (const PackedSphere& s : spheres) {
       for (int g = 0; g + 4 <= count; g += 4) {
         float t[4];
-        const int mask = intersectSphereRayGroup(packet, g, &s.x, tMin, tMax, t);
+        const int mask = intersectSphereRayLanes<lanes_sse2::Lanes>(packet, g, &s.x, tMin, tMax, 0xF, t);
         for (int i = 0; i < 4; ++i)
           hits += checkLane(s, rays[first + std::size_t(g + i)], tMin[g + i], tMax[g + i], mask >> i & 1, t[i]);
       }

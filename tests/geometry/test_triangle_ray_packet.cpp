@@ -1,4 +1,4 @@
-// One triangle against four rays (geometry/triangle_ray_packet.h) lane for
+// One triangle against four rays (geometry/ray_lanes.h at four lanes) lane for
 // lane against the scalar intersectTriangle: hit or miss, t, u and v to the
 // bit, each lane over its own interval. The rays come in groups of four:
 // from one point at a triangle's vertices and edges (shared edges of closed
@@ -23,7 +23,8 @@
 
 #include "accel/kernels/packet_shape_test.h"
 #include "geometry/mesh_asset.h"
-#include "geometry/triangle_ray_packet.h"
+#include "geometry/lanes_sse2.h"
+#include "geometry/ray_lanes.h"
 
 using namespace hgrid;
 
@@ -198,8 +199,8 @@ Tally compareLanes(const std::vector<Triangle>& tris, const RayCase& c) {
       for (int g = 0; 4 * g < count; ++g) {
         const int valid = count - 4 * g >= 4 ? 0xF : (1 << (count - 4 * g)) - 1;
         const int lanes = valid & ((g + int(k)) % 3 == 0 ? 0b1010 : 0b1111);
-        TriangleRayGroupHits h;
-        intersectTriangleRayGroup(packet, 4 * g, hot.row(0), tMin, tMax, lanes, h);
+        TriangleRayLanesHits<lanes_sse2::Lanes> h;
+        intersectTriangleRayLanes<lanes_sse2::Lanes>(packet, 4 * g, hot.row(0), tMin, tMax, lanes, h);
         tally.wrongMasked += ((h.hit | h.fallback) & ~lanes) != 0;
         tally.wrongMasked += (h.hit & h.fallback) != 0;
         for (int lane = 0; lane < 4; ++lane) {
