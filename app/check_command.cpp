@@ -42,6 +42,7 @@ constexpr OptionSpec kOptions[] = {
     {"--dump-hits", "F", "write 'hit T' or 'miss' per ray of the first structure checked"},
     {"--resolution", "R", "grid cells along the longest axis (default automatic)"},
     {"--branching", "2|4", "hierarchical grid children per axis (default 2)"},
+    {"--bricks", "on|off", "hierarchical grid: the leaf level's objects in small BVHs (default: the viewport's)"},
     {"--threads", "N", "worker threads (default all cores)"},
     {"--batches", "single|incoherent|coherent",
      "how the structures answer: one call per ray (default), or batch calls with that hint"},
@@ -108,6 +109,10 @@ CheckOptions parseCheckOptions(const ParsedArgs& args) {
   o.settings.resolution = int(args.unsignedOr("--resolution", 0, 1, kMaxAccelResolution));
   o.settings.branching = int(args.unsignedOr("--branching", 2, 2, 4));
   if (!isValidBranching(o.settings.branching)) throw InputError("--branching: must be 2 or 4, got 3");
+  if (const auto bricks = args.value("--bricks")) {
+    if (*bricks != "on" && *bricks != "off") throw InputError("--bricks: must be on or off, got '" + *bricks + "'");
+    o.settings.bricks = *bricks == "on";
+  }
   if (args.has("--threads")) o.threads = args.unsignedOr("--threads", 0, 1, 4096);
   o.asInstance = args.has("--as-instance");
   const std::string batches = args.valueOr("--batches", "single");

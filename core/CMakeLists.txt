@@ -16,6 +16,7 @@ add_library(hgrid_core STATIC
   accel/scene_geometry.cpp
   accel/kernels/simd_path.cpp
   accel/kernels/hot_batch.cpp
+  accel/kernels/packet_boxes.cpp
   accel/kernels/packet_objects.cpp
   accel/kernels/packet_slice.cpp
   accel/kernels/tables_sse2.cpp
@@ -30,9 +31,11 @@ add_library(hgrid_core STATIC
   accel/grid/grid_homing.cpp
   accel/grid/grid_cost_model.cpp
   accel/grid/cell_lists.cpp
+  accel/grid/grid_bricks.cpp
   accel/grid/cell_occupancy.cpp
   accel/grid/grid_overlay.cpp
   accel/grid/wrapped_grid.cpp
+  accel/grid/wrapped_grid_bricks.cpp
   accel/grid/wrapped_grid_packets.cpp
   accel/grid/wrapped_grid_lone.cpp
   accel/grid/static_grid.cpp

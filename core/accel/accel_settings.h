@@ -53,6 +53,9 @@ struct AccelSettings {
   // (performance.md), for 6 % more memory and 1.25 times the cost of
   // inserting the largest object rather than the smallest.
   int cellsPerAxis = 3;
+  // hgrid: the leaf level's objects in bricks, small BVHs under the grid
+  // (grid_bricks.h); off, the paper's pure hierarchical grid.
+  bool bricks = false;
   EmbreeMode embreeMode = EmbreeMode::Rebuild;  // embree: how edits reach Embree
   EmbreeBuild embreeBuild = EmbreeBuild::Dynamic;  // embree: how the world scene is built
   EmbreeRays embreeRays = EmbreeRays::Single;      // embree: how batches are traced

@@ -21,6 +21,9 @@
 // wide(i) (the WideRay), tMin(i), and bound(i) (closest: its current limit;
 // any: its tMax); and leaf(first, count, rays), which tests a leaf for the
 // rays `rays` (closest: lowering their bounds; any: returning those blocked).
+// A query may also supply enterChildren(node, rays, children, tEntry), which
+// decides what enterChildren below does, for all the rays at once (the SIMD
+// kernels of packet_boxes.h).
 #pragma once
 
 #include <emmintrin.h>
@@ -46,9 +49,9 @@ struct Entry {
 };
 static_assert(BvhTree::kMaxDepth < 255, "frame indices fit a byte");
 
-// Each ray's entry distance of a node's four children.
-struct alignas(16) Frame {
-  float t[kMaxPacketRays][WideBvhNode::kWidth];
+// Each ray's entry distance of a node's four children: t[child][ray].
+struct alignas(64) Frame {
+  float t[WideBvhNode::kWidth][kMaxPacketRays];
 };
 
 inline std::vector<Frame>& frames() {
@@ -62,13 +65,21 @@ inline std::vector<Frame>& frames() {
 // rays that entered child c), and, when `frame`, its entry distances there.
 template <class Query>
 inline void enterChildren(const WideBvhNode& node, Query& q, RayMask rays, RayMask (&children)[4], Frame* frame) {
+  if constexpr (requires { q.enterChildren(node, rays, children, frame->t); }) {
+    alignas(64) static thread_local Frame unused;
+    if (q.enterChildren(node, rays, children, frame != nullptr ? frame->t : unused.t)) return;
+  }
   forEachRay(rays, [&](int i) {
     const WideRay& ray = q.wide(i);
     const __m128 tMin = _mm_set1_ps(q.tMin(i)), tMax = _mm_set1_ps(q.bound(i));
     __m128 tEntry;
     const int mask = ray.anyParallel ? intersectChildren<true>(node, ray, tMin, tMax, tEntry)
                                      : intersectChildren<false>(node, ray, tMin, tMax, tEntry);
-    if (frame != nullptr) _mm_store_ps(frame->t[i], tEntry);
+    if (frame != nullptr) {
+      alignas(16) float t[4];
+      _mm_store_ps(t, tEntry);
+      for (int c = 0; c < WideBvhNode::kWidth; ++c) frame->t[c][i] = t[c];
+    }
     for (int c = 0; c < WideBvhNode::kWidth; ++c) children[c] |= RayMask(mask >> c & 1) << i;
   });
 }
@@ -94,13 +105,13 @@ void widePacketClosestHit(const WideBvh& bvh, RayMask rays, Query& q) {
       RayMask children[4] = {0, 0, 0, 0};
       detail::enterChildren(node, q, cur.rays, children, &frame);
       // The first ray's entry order, lane order on ties.
-      const float* key = frame.t[std::countr_zero(cur.rays)];
+      const int lead = std::countr_zero(cur.rays);
       int order[4];
       int n = 0;
       for (int c = 0; c < node.childCount; ++c) {
         if (children[c] == 0) continue;
         int j = n++;
-        for (; j > 0 && key[order[j - 1]] > key[c]; --j) order[j] = order[j - 1];
+        for (; j > 0 && frame.t[order[j - 1]][lead] > frame.t[c][lead]; --j) order[j] = order[j - 1];
         order[j] = c;
       }
       if (n != 0) {
@@ -121,10 +132,10 @@ void widePacketClosestHit(const WideBvh& bvh, RayMask rays, Query& q) {
       if (top == 0) return;
       cur = stack[--top];
       frameTop = cur.frame + 1;  // the frames of the nodes below it are done
-      const float* const t = &frames[cur.frame].t[0][cur.slot];
+      const float* const t = frames[cur.frame].t[cur.slot];
       RayMask live = cur.rays;
       forEachRay(cur.rays, [&](int i) {
-        if (t[i * WideBvhNode::kWidth] > q.bound(i)) live &= ~(RayMask(1) << i);
+        if (t[i] > q.bound(i)) live &= ~(RayMask(1) << i);
       });
       cur.rays = live;
       if (live != 0) break;

@@ -66,6 +66,7 @@ template class PooledArrays<CellRef>;
 void CellLists::reset(std::size_t cellCount) {
   m_cells.reset(cellCount);
   m_refs.reset(m_refs.arrayCount());
+  m_brickRefs.reset(0);
   m_references = 0;
 }
 
@@ -81,31 +82,37 @@ void CellLists::verify() const {
     entries += cell.size();
     for (std::uint32_t slot = 0; slot < cell.size(); ++slot) {
       const CellEntry& entry = cell[slot];
-      HGRID_CHECK(entry.id < m_refs.arrayCount() && entry.refIndex < m_refs.size(entry.id),
-                  "cell " << c << " slot " << slot << ": object " << entry.id << " has no back-reference "
+      const Refs& refs = entry.brick ? m_brickRefs : m_refs;
+      const char* owner = entry.brick ? "brick " : "object ";
+      HGRID_CHECK(entry.id < refs.arrayCount() && entry.refIndex < refs.size(entry.id),
+                  "cell " << c << " slot " << slot << ": " << owner << entry.id << " has no back-reference "
                           << entry.refIndex);
-      const CellRef ref = m_refs[entry.id][entry.refIndex];
-      HGRID_CHECK(ref.cell == c && ref.slot == slot, "cell " << c << " slot " << slot << ": object " << entry.id
+      const CellRef ref = refs[entry.id][entry.refIndex];
+      HGRID_CHECK(ref.cell == c && ref.slot == slot, "cell " << c << " slot " << slot << ": " << owner << entry.id
                                                               << "'s back-reference says cell " << ref.cell
                                                               << " slot " << ref.slot);
     }
   }
-  std::uint64_t refs = 0;
-  for (GeometryId id = 0; id < m_refs.arrayCount(); ++id) {
-    const std::span<const CellRef> places = m_refs[id];
-    refs += places.size();
+  verifyRefs(m_refs, false);
+  verifyRefs(m_brickRefs, true);
+  HGRID_CHECK(entries == m_references, entries << " entries, " << m_references << " counted");
+}
+
+void CellLists::verifyRefs(const Refs& refs, bool brick) const {
+  const char* kind = brick ? "brick " : "object ";
+  for (std::uint32_t owner = 0; owner < refs.arrayCount(); ++owner) {
+    const std::span<const CellRef> places = refs[owner];
     for (std::size_t k = 0; k < places.size(); ++k) {
       const CellRef ref = places[k];
       HGRID_CHECK(ref.cell < m_cells.arrayCount() && ref.slot < m_cells.size(ref.cell) &&
-                      m_cells[ref.cell][ref.slot].id == id && m_cells[ref.cell][ref.slot].refIndex == k,
-                  "object " << id << "'s back-reference " << k << " (cell " << ref.cell << " slot " << ref.slot
-                            << ") does not point at its entry");
+                      m_cells[ref.cell][ref.slot].id == owner && bool(m_cells[ref.cell][ref.slot].brick) == brick &&
+                      m_cells[ref.cell][ref.slot].refIndex == k,
+                  kind << owner << "'s back-reference " << k << " (cell " << ref.cell << " slot " << ref.slot
+                       << ") does not point at its entry");
       for (std::size_t j = 0; j < k; ++j)
-        HGRID_CHECK(places[j].cell != ref.cell, "object " << id << " is twice in cell " << ref.cell);
+        HGRID_CHECK(places[j].cell != ref.cell, kind << owner << " is twice in cell " << ref.cell);
     }
   }
-  HGRID_CHECK(entries == refs && refs == m_references,
-              entries << " entries, " << refs << " back-references, " << m_references << " counted");
 }
 
 }  // namespace hgrid

@@ -8,6 +8,10 @@
 // objects not contained in the physical box, so traversal can skip them
 // without looking anything else up.
 //
+// A hierarchical grid with bricks (grid_bricks.h) also writes its bricks to
+// cells: an entry is then a brick's, its id the brick's index, and the
+// brick's back-references live in a table of their own.
+//
 // The arrays, the cells' and the objects' alike, are blocks of one pool
 // rather than a std::vector each: a cell is 9 bytes (offset, count, size
 // class) instead of 24 plus a heap block, and a block an array outgrows is
@@ -27,9 +31,10 @@
 namespace hgrid {
 
 struct CellEntry {
-  GeometryId id = kInvalidGeometry;
-  std::uint32_t refIndex : 31;  // which of the object's back-references is this entry
-  std::uint32_t outside : 1;    // object not contained in the physical box
+  GeometryId id = kInvalidGeometry;  // the object, or the brick's index
+  std::uint32_t refIndex : 30;       // which of its owner's back-references is this entry
+  std::uint32_t outside : 1;         // owner not contained in the physical box
+  std::uint32_t brick : 1;           // the owner is a brick
 };
 
 // Where an object was written: the cell and the entry's slot in it.
@@ -118,22 +123,21 @@ class CellLists {
 
   // Append id to a cell and remember where. The caller never adds an object
   // to the same cell twice.
-  void add(GeometryId id, std::uint32_t cell, bool outside) {
-    m_refs.ensure(std::size_t(id) + 1);
-    CellEntry entry;
-    entry.id = id;
-    entry.refIndex = m_refs.size(id);
-    entry.outside = outside ? 1u : 0u;
-    const std::uint32_t slot = m_cells.push(cell, entry);
-    m_refs.push(id, {cell, slot});
-    ++m_references;
-  }
+  void add(GeometryId id, std::uint32_t cell, bool outside) { addEntry(m_refs, false, id, cell, outside); }
+  // The same for brick b's entry.
+  void addBrick(std::uint32_t b, std::uint32_t cell, bool outside) { addEntry(m_brickRefs, true, b, cell, outside); }
   // Take id out of every cell it was added to; emptied(cell) for each cell
   // that holds nothing afterwards.
   template <class Emptied>
-  void removeAll(GeometryId id, Emptied&& emptied);
+  void removeAll(GeometryId id, Emptied&& emptied) {
+    removeEntries(m_refs, id, emptied);
+  }
   void removeAll(GeometryId id) {
     removeAll(id, [](std::uint32_t) {});
+  }
+  template <class Emptied>
+  void removeBrick(std::uint32_t b, Emptied&& emptied) {
+    removeEntries(m_brickRefs, b, emptied);
   }
   // Retag every entry of id in place (it stays in the same cells).
   void setOutside(GeometryId id, bool outside);
@@ -145,38 +149,62 @@ class CellLists {
     return id < m_refs.arrayCount() ? m_refs[id] : std::span<const CellRef>{};
   }
   std::size_t cellsOf(GeometryId id) const { return id < m_refs.arrayCount() ? m_refs.size(id) : 0; }
+  std::span<const CellRef> refsOfBrick(std::uint32_t b) const {
+    return b < m_brickRefs.arrayCount() ? m_brickRefs[b] : std::span<const CellRef>{};
+  }
   std::uint64_t references() const { return m_references; }
-  std::uint64_t memoryBytes() const { return m_cells.memoryBytes() + m_refs.memoryBytes(); }
-  // Throws CheckFailure unless every entry and its object's back-reference
-  // point at each other, no object is twice in a cell, and the reference
+  std::uint64_t memoryBytes() const {
+    return m_cells.memoryBytes() + m_refs.memoryBytes() + m_brickRefs.memoryBytes();
+  }
+  // Throws CheckFailure unless every entry and its owner's back-reference
+  // point at each other, no owner is twice in a cell, and the reference
   // count is the number of entries. O(entries).
   void verify() const;
 
  private:
+  using Refs = PooledArrays<CellRef>;
+
+  void addEntry(Refs& refs, bool brick, std::uint32_t owner, std::uint32_t cell, bool outside) {
+    refs.ensure(std::size_t(owner) + 1);
+    CellEntry entry;
+    entry.id = owner;
+    entry.refIndex = refs.size(owner);
+    entry.outside = outside ? 1u : 0u;
+    entry.brick = brick ? 1u : 0u;
+    const std::uint32_t slot = m_cells.push(cell, entry);
+    refs.push(owner, {cell, slot});
+    ++m_references;
+  }
+  template <class Emptied>
+  void removeEntries(Refs& refs, std::uint32_t owner, Emptied&& emptied);
+  void verifyRefs(const Refs& refs, bool brick) const;
+
   PooledArrays<CellEntry> m_cells;  // per cell
-  PooledArrays<CellRef> m_refs;     // per object id
+  Refs m_refs;                      // per object id
+  Refs m_brickRefs;                 // per brick
   std::uint64_t m_references = 0;
 };
 
 template <class Emptied>
-void CellLists::removeAll(GeometryId id, Emptied&& emptied) {
-  if (id >= m_refs.arrayCount()) return;
-  const std::span<const CellRef> refs = m_refs[id];
-  for (const CellRef& ref : refs) {
+void CellLists::removeEntries(Refs& refs, std::uint32_t owner, Emptied&& emptied) {
+  if (owner >= refs.arrayCount()) return;
+  const std::span<const CellRef> places = refs[owner];
+  for (const CellRef& ref : places) {
     CellEntry* entries = m_cells.data(ref.cell);
     const std::uint32_t last = m_cells.size(ref.cell) - 1;
-    HGRID_DCHECK(ref.slot <= last && entries[ref.slot].id == id,
-                 "object " << id << "'s back-reference to cell " << ref.cell << " slot " << ref.slot << " is stale");
-    // Swap-remove, and point the moved entry's object at its new slot (when
-    // the moved entry is id's own, that rewrites the slot it already has).
+    HGRID_DCHECK(ref.slot <= last && entries[ref.slot].id == owner,
+                 "owner " << owner << "'s back-reference to cell " << ref.cell << " slot " << ref.slot << " is stale");
+    // Swap-remove, and point the moved entry's owner at its new slot (when
+    // the moved entry is this owner's own, that rewrites the slot it
+    // already has).
     const CellEntry moved = entries[last];
     entries[ref.slot] = moved;
     m_cells.popBack(ref.cell);
-    m_refs.data(moved.id)[moved.refIndex].slot = ref.slot;
+    (moved.brick ? m_brickRefs : m_refs).data(moved.id)[moved.refIndex].slot = ref.slot;
     if (last == 0) emptied(ref.cell);
   }
-  m_references -= refs.size();
-  m_refs.clear(id);
+  m_references -= places.size();
+  refs.clear(owner);
 }
 
 }  // namespace hgrid

@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <unordered_map>
 
 #include "accel/grid/grid_homing.h"
 #include "accel/grid/grid_lattice.h"
@@ -27,6 +28,12 @@ constexpr double kCachedLeafCellsLog2 = 12.0;
 // never fewer than 4 cells along the longest axis (a lattice of one or two
 // cells is no grid).
 constexpr int kCoarserCandidates = 2;
+constexpr int kCoarserCandidatesWithBricks = 5;
+// A line meeting a brick's box: a walk of its BVH, in object tests.
+double brickTests(double objects) {
+  constexpr double kLeaf = 4.0;  // GridBrick::kLeafSize
+  return objects <= kLeaf ? objects : kLeaf + 1.5 * std::log2(objects / kLeaf);
+}
 constexpr int kMinLongestAxisCells = 4;
 // Finer candidates stop after two in a row that cost more than the cheapest
 // (the cost falls, then rises, with the resolution), before the finest ones,
@@ -94,18 +101,40 @@ ResolutionCost costAt(std::span<const Aabb> objects, const GridLattice& leaf, co
     occupied.emplace_back(resolution.back());
   }
   const CellRange physical = leaf.physicalRange();
+  // An object's or a brick's cost, and its cells marked occupied.
+  const auto count = [&](int level, const CellRange& range, double tests) {
+    const glm::dvec3 cell = levelCellSize(leaf, shift, level);
+    r.objectTests += tests * meets(glm::dvec3(range.size()) * cell);
+    r.entries += double(range.cellCount()) * meets(cell);
+    for (int z = range.lo.z; z <= range.hi.z; ++z)
+      for (int y = range.lo.y; y <= range.hi.y; ++y)
+        for (int x = range.lo.x; x <= range.hi.x; ++x) occupied[std::size_t(level)].set(x, y, z);
+  };
+  struct Brick {
+    CellRange range;
+    double objects = 0.0;
+  };
+  std::unordered_map<std::uint64_t, Brick> bricks;
   for (const Aabb& box : objects) {
     CellRange leafRange = leaf.cellsOverlapping(box);
     if (leafRange.isEmpty()) continue;
     leafRange = {glm::clamp(leafRange.lo, physical.lo, physical.hi), glm::clamp(leafRange.hi, physical.lo, physical.hi)};
     const int level = homeLevel(rule, leaf, box, leafRange);
-    const CellRange range = leafRange.shifted(shift * level);
-    const glm::dvec3 cell = levelCellSize(leaf, shift, level);
-    r.objectTests += meets(glm::dvec3(range.size()) * cell);
-    r.entries += double(range.cellCount()) * meets(cell);
-    for (int z = range.lo.z; z <= range.hi.z; ++z)
-      for (int y = range.lo.y; y <= range.hi.y; ++y)
-        for (int x = range.lo.x; x <= range.hi.x; ++x) occupied[std::size_t(level)].set(x, y, z);
+    if (shape.bricks && level == 0) {
+      const glm::ivec3& k = leafRange.lo;
+      const glm::ivec3& n = leaf.resolution();
+      Brick& brick = bricks[(std::uint64_t(k.z) * std::uint64_t(n.y) + std::uint64_t(k.y)) * std::uint64_t(n.x) +
+                            std::uint64_t(k.x)];
+      if (brick.objects == 0.0) brick.range = leafRange;
+      brick.range.extend(leafRange);
+      brick.objects += 1.0;
+      continue;
+    }
+    count(level, leafRange.shifted(shift * level), 1.0);
+  }
+  for (const auto& [key, brick] : bricks) {
+    count(0, brick.range, brickTests(brick.objects));
+    r.largestBrick = std::max(r.largestBrick, std::size_t(brick.objects));
   }
 
   const double leafMeets = meets(leaf.cellSize());
@@ -160,7 +189,8 @@ std::vector<ResolutionCost> hierarchicalResolutionCosts(std::span<const Aabb> ob
   const int branching = 1 << shape.shiftPerLevel;
   const glm::ivec3 oldRule = fitLattice(box, candidateRequest(objects.size(), shape, 0)).resolution();
   int cells = std::max({oldRule.x, oldRule.y, oldRule.z});
-  for (int i = 0; i < kCoarserCandidates && cells / branching >= kMinLongestAxisCells; ++i) cells /= branching;
+  const int coarser = shape.bricks ? kCoarserCandidatesWithBricks : kCoarserCandidates;
+  for (int i = 0; i < coarser && cells / branching >= kMinLongestAxisCells; ++i) cells /= branching;
   std::size_t previousLeafCells = 0;
   double cheapest = INFINITY;
   int dearer = 0;  // candidates in a row costlier than the cheapest so far
@@ -176,8 +206,11 @@ std::vector<ResolutionCost> hierarchicalResolutionCosts(std::span<const Aabb> ob
 }
 
 int costModelResolution(std::span<const Aabb> objects, const Aabb& box, const HierarchyShape& shape) {
-  const std::vector<ResolutionCost> costs = hierarchicalResolutionCosts(objects, box, shape);
+  std::vector<ResolutionCost> costs = hierarchicalResolutionCosts(objects, box, shape);
   if (costs.empty()) return 0;
+  const auto small = [](const ResolutionCost& c) { return c.largestBrick <= kMaxBrickObjects; };
+  if (std::ranges::any_of(costs, small)) std::erase_if(costs, [&](const ResolutionCost& c) { return !small(c); });
+  else costs.erase(costs.begin(), costs.end() - 1);
   return std::min_element(costs.begin(), costs.end(),
                           [](const ResolutionCost& a, const ResolutionCost& b) { return a.cost < b.cost; })
       ->longestAxisCells;

@@ -19,6 +19,9 @@
 //    it, each met with P(leaf), plus one landing for every maximal block of
 //    cells with nothing occupied below (the walk jumps over it at once,
 //    wrapped_grid.cpp), met with P(block).
+// With bricks, the leaf level's objects are counted per brick instead: a
+// line meeting a brick's box costs a BVH walk, about log2 of its objects,
+// and its cells one entry each.
 // Each object's home level comes from the grid's own homing rule
 // (grid_homing.h), so the model sees the levels the grid will build. The
 // weights are measured on this code: one leaf step (DDA, level walk, skip
@@ -42,6 +45,7 @@ struct HierarchyShape {
   int maxLevels = 0;      // 0: no cap
   int cellsPerAxis = 2;   // the homing rule's k
   bool skipEmptySpace = true;
+  bool bricks = false;  // the leaf level's objects in bricks (grid_bricks.h)
   std::size_t maxLeafCells = std::size_t(1) << 21;
 };
 
@@ -52,7 +56,13 @@ struct ResolutionCost {
   double objectTests = 0.0;
   double entries = 0.0;
   double cost = 0.0;         // in object tests
+  std::size_t largestBrick = 0;  // objects in the largest brick, with bricks
 };
+
+// With bricks, the resolution model picks among the candidates whose
+// largest brick holds at most this many objects (the finest candidate when
+// none does), so rebuilding a brick stays a bounded piece of work.
+inline constexpr std::size_t kMaxBrickObjects = 256;
 
 // The predicted cost of the lattice fitLattice gives for longestAxisCells.
 ResolutionCost resolutionCost(std::span<const Aabb> objects, const Aabb& box, const HierarchyShape& shape,

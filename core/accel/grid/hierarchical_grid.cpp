@@ -10,6 +10,7 @@ HierarchicalGrid::HierarchicalGrid(const AccelSettings& settings)
                                                .resolution = settings.resolution,
                                                .rebuildThreshold = settings.rebuildThreshold,
                                                .skipEmptySpace = settings.skipEmptySpace,
-                                               .cellsPerAxis = settings.cellsPerAxis}) {}
+                                               .cellsPerAxis = settings.cellsPerAxis,
+                                               .bricks = settings.bricks}) {}
 
 }  // namespace hgrid

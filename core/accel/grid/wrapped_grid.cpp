@@ -21,25 +21,8 @@ namespace {
 // list header and a size class (cell_lists.h) rather than one offset.
 constexpr std::size_t kMaxLeafCells = std::size_t(1) << 21;
 
-// Distinct physical coordinates along one axis of a logical range: all N
-// when the range covers N or more cells, else the wrapped run from lo.
-struct WrappedRun {
-  int start;
-  int count;
-  int n;
-  int at(int k) const {  // start < n and k < count <= n: one wrap at most
-    const int i = start + k;
-    return i < n ? i : i - n;
-  }
-};
-
 bool sameRange(const CellRange& a, const CellRange& b) { return a.lo == b.lo && a.hi == b.hi; }
 
-// `start` is lo wrapped (floorMod(lo, n)).
-WrappedRun wrappedRun(int lo, int hi, int start, int n) {
-  const int length = hi - lo + 1;
-  return length >= n ? WrappedRun{0, n, n} : WrappedRun{start, length, n};
-}
 }  // namespace
 
 WrappedGrid::WrappedGrid(const WrappedGridConfig& config) : m_config(config) {
@@ -66,6 +49,7 @@ int WrappedGrid::leafResolutionFor(const Aabb& bounds, std::span<const GeometryI
                               .maxLevels = m_config.maxLevels,
                               .cellsPerAxis = m_config.cellsPerAxis,
                               .skipEmptySpace = m_config.skipEmptySpace,
+                              .bricks = m_config.bricks,
                               .maxLeafCells = kMaxLeafCells});
 }
 
@@ -109,17 +93,19 @@ void WrappedGrid::build(const SceneGeometry& geometry) {
   m_objectCount = 0;
   m_heldIdsXor = 0;
   m_rebuilds = 0;
+  m_bricks.reset();
   const std::vector<GeometryId> ids = geometry.liveIds();
   setUpLevels(geometry.sceneBounds(), ids);
   m_hasLattice = !ids.empty();
-  for (GeometryId id : ids) place(id, locate(id));
+  for (GeometryId id : ids) placeObject(id, locate(id), false);
+  finishBricks();
 }
 
 void WrappedGrid::insert(GeometryId id) {
   if (!m_hasLattice) setUpLevels(m_geometry->bounds(id), std::span(&id, 1));
   const Placement at = locate(id);
   bool grew;
-  if (homeLevel(id) == at.level && sameRange(m_homeRange[id], at.range)) {
+  if (homeLevel(id) == at.level && sameRange(m_homeRange[id], at.range) && !inBrick(id)) {
     // Moved within its cells (a drag's small steps): the lists hold what a
     // remove and insert would write, only the outside tag may change.
     if (m_outside[id] != std::uint8_t(at.outside)) {
@@ -129,13 +115,14 @@ void WrappedGrid::insert(GeometryId id) {
     grew = extendLogical(at.leafRange);
   } else {
     if (homeLevel(id) >= 0) unplace(id);  // inserted twice: treat as a move
-    grew = place(id, at);
+    grew = placeObject(id, at);
   }
   rebuildIfStretched(grew);
   // Cells emptied since the last flush (by this move, or by a remove before
   // this insert) and not refilled by it.
   flushEmptied();
-  m_lastInsertCells = m_cells.cellsOf(id);  // after a rebuild: its cells in the new lattice
+  // After a rebuild: its cells in the new lattice; in a brick, the brick's.
+  m_lastInsertCells = inBrick(id) ? m_cells.refsOfBrick(m_bricks.brickOf(id)).size() : m_cells.cellsOf(id);
 }
 
 void WrappedGrid::update(GeometryId id) { insert(id); }
@@ -164,7 +151,7 @@ WrappedGrid::Placement WrappedGrid::locate(GeometryId id) const {
   return at;
 }
 
-bool WrappedGrid::place(GeometryId id, const Placement& at) {
+void WrappedGrid::recordHome(GeometryId id, const Placement& at) {
   if (m_home.size() <= id) {
     m_home.resize(std::size_t(id) + 1, -1);
     m_homeRange.resize(std::size_t(id) + 1);
@@ -176,7 +163,19 @@ bool WrappedGrid::place(GeometryId id, const Placement& at) {
   ++m_objectCount;
   m_heldIdsXor ^= id;
   countHome(at.level, +1);
+}
 
+void WrappedGrid::forgetHome(GeometryId id) {
+  countHome(m_home[id], -1);
+  m_home[id] = -1;
+  m_homeRange[id] = {};
+  m_outside[id] = 0;
+  --m_objectCount;
+  m_heldIdsXor ^= id;
+}
+
+bool WrappedGrid::place(GeometryId id, const Placement& at) {
+  recordHome(id, at);
   std::uint64_t& occupied = m_levelOccupied[std::size_t(at.level)];
   forEachPhysicalCell(at.level, at.range, [&](std::uint32_t cell) {
     occupied += m_cells.cell(cell).empty();
@@ -193,34 +192,15 @@ bool WrappedGrid::extendLogical(const CellRange& leafRange) {
   return true;
 }
 
-template <class F>
-void WrappedGrid::forEachPhysicalCell(int level, const CellRange& range, F&& f) const {
-  if (range.isEmpty()) return;
-  const GridLattice& lattice = m_levels[std::size_t(level)];
-  const glm::ivec3& n = lattice.resolution();
-  const glm::ivec3 start = lattice.wrap(range.lo);
-  const WrappedRun xs = wrappedRun(range.lo.x, range.hi.x, start.x, n.x);
-  const WrappedRun ys = wrappedRun(range.lo.y, range.hi.y, start.y, n.y);
-  const WrappedRun zs = wrappedRun(range.lo.z, range.hi.z, start.z, n.z);
-  const std::uint32_t base = m_levelStart[std::size_t(level)];
-  for (int k = 0; k < zs.count; ++k)
-    for (int j = 0; j < ys.count; ++j)
-      for (int i = 0; i < xs.count; ++i) f(base + lattice.linearIndex({xs.at(i), ys.at(j), zs.at(k)}));
-}
-
 void WrappedGrid::unplace(GeometryId id) {
+  if (inBrick(id)) return unplaceFromBrick(id);
   const std::size_t home = std::size_t(m_home[id]);
   m_levelReferences[home] -= m_cells.cellsOf(id);
   m_cells.removeAll(id, [&](std::uint32_t emptied) {
     m_occupied.clearLater(emptied);
     --m_levelOccupied[home];
   });
-  countHome(m_home[id], -1);
-  m_home[id] = -1;
-  m_homeRange[id] = {};
-  m_outside[id] = 0;
-  --m_objectCount;
-  m_heldIdsXor ^= id;
+  forgetHome(id);
 }
 
 void WrappedGrid::verify() const {
@@ -250,6 +230,13 @@ void WrappedGrid::verify() const {
     HGRID_CHECK(at.leafRange.isEmpty() || m_logical.contains(at.leafRange),
                 "the logical box does not contain object " << id);
     ++objects[std::size_t(at.level)];
+    const bool brickMember = m_config.bricks && at.level == 0 && !at.leafRange.isEmpty();
+    HGRID_CHECK(brickMember == inBrick(id), "object " << id << (brickMember ? " is in no brick" : " is in a brick"));
+    if (brickMember) {
+      HGRID_CHECK(m_cells.cellsOf(id) == 0 && m_bricks.brick(m_bricks.brickOf(id)).key == at.leafRange.lo,
+                  "object " << id << " is in a brick but not in the brick of its low corner's cell, or in cells too");
+      continue;
+    }
     expected.clear();
     forEachPhysicalCell(at.level, at.range, [&](std::uint32_t cell) { expected.push_back(cell); });
     actual.clear();
@@ -266,6 +253,7 @@ void WrappedGrid::verify() const {
   HGRID_CHECK(held == m_objectCount && held == m_geometry->liveCount(),
               held << " objects held, " << m_objectCount << " counted, " << m_geometry->liveCount() << " live");
   HGRID_CHECK(heldXor == m_heldIdsXor, "the held ids xor to " << heldXor << ", the grid keeps " << m_heldIdsXor);
+  verifyBricks();
   int top = -1;
   for (std::size_t l = 0; l < levels; ++l) {
     for (std::uint32_t c = m_levelStart[l]; c < m_levelStart[l + 1]; ++c) {
@@ -312,15 +300,19 @@ void WrappedGrid::rebuild() {
   }
   m_objectCount = 0;
   m_heldIdsXor = 0;
+  m_bricks.reset();
   setUpLevels(bounds, ids);
-  for (GeometryId id : ids) place(id, locate(id));
+  for (GeometryId id : ids) placeObject(id, locate(id), false);
+  finishBricks();
 }
 
 // The traversal of both grids: the 3D-DDA over the leaf cells of the logical
 // box, and for each leaf the level cells of Fig. 2. test(id) -> bool (stop)
-// is called once per candidate object; done(exitT) -> bool after each leaf.
-template <bool kCount, class TestObject, class Done>
-void WrappedGrid::walk(const Ray& ray, TestObject&& test, Done&& done, TraversalCounters* counters) const {
+// is called once per candidate object, testBrick(brick) -> bool (stop) once
+// per brick; done(exitT) -> bool after each leaf.
+template <bool kCount, class TestObject, class TestBrick, class Done>
+void WrappedGrid::walk(const Ray& ray, TestObject&& test, TestBrick&& testBrick, Done&& done,
+                       TraversalCounters* counters) const {
   RayMailbox<kCount> mailbox(counters);
   const int top = m_topOccupied;
   const unsigned lowBits = (1u << m_shiftPerLevel) - 1u;
@@ -333,7 +325,14 @@ void WrappedGrid::walk(const Ray& ray, TestObject&& test, Done&& done, Traversal
     if (!m_occupied.test(cell.index)) return false;
     for (const CellEntry& entry : m_cells.cell(cell.index)) {
       // Fig. 1: an outside object only where its logical cells are; an
-      // inside one only inside the physical box.
+      // inside one only inside the physical box. A brick alike.
+      if (entry.brick) [[unlikely]] {
+        const GridBrick& brick = m_bricks.brick(entry.id);
+        if (entry.outside ? !brick.range.contains(cell.logical) : !cell.insidePhysical) continue;
+        if (mailbox.testedBefore(brickMailboxKey(entry.id))) continue;
+        if (testBrick(brick)) return true;
+        continue;
+      }
       if (entry.outside ? !m_homeRange[entry.id].contains(cell.logical) : !cell.insidePhysical) continue;
       if (mailbox.testedBefore(entry.id)) continue;
       if (test(entry.id)) return true;
@@ -395,6 +394,10 @@ bool WrappedGrid::closestHit(const Ray& r, Hit& hit, TraversalCounters* counters
         search.test(id);
         return false;
       },
+      [&](const GridBrick& brick) {
+        closestInBrick(brick, ray, search);
+        return false;
+      },
       // Every object overlapping a leaf visited so far has been tested over
       // the whole ray: a hit before this leaf's exit cannot be beaten.
       [&](double exitT) { return search.found() && double(search.best()) <= exitT; }, counters);
@@ -408,7 +411,9 @@ bool WrappedGrid::occluded(const Ray& r) const {
   const TraceRay ray(r);
   AnyHitSearch search(*m_geometry, ray);
   walk<false>(
-      r, [&](GeometryId id) { return search.test(id); }, [&](double) { return search.blocked(); }, nullptr);
+      r, [&](GeometryId id) { return search.test(id); },
+      [&](const GridBrick& brick) { return blockedInBrick(brick, ray, search); },
+      [&](double) { return search.blocked(); }, nullptr);
   return search.blocked();
 }
 
@@ -417,7 +422,7 @@ AccelStats WrappedGrid::stats() const {
   s.objects = m_objectCount;
   s.cells = m_cells.cellCount();
   s.references = m_cells.references();
-  s.memoryBytes = m_cells.memoryBytes() + m_occupied.memoryBytes() + m_home.capacity() * sizeof(std::int8_t) +
+  s.memoryBytes = m_cells.memoryBytes() + m_occupied.memoryBytes() + m_bricks.memoryBytes() + m_home.capacity() * sizeof(std::int8_t) +
                   m_homeRange.capacity() * sizeof(CellRange) + m_outside.capacity() * sizeof(std::uint8_t) +
                   m_levels.capacity() * sizeof(GridLattice) + m_levelStart.capacity() * sizeof(std::uint32_t);
   s.rebuilds = m_rebuilds;
@@ -467,8 +472,11 @@ GridOverlay WrappedGrid::overlay(std::size_t cellCapPerLevel, std::optional<Geom
   // The object's entries name each physical cell it was written to once
   // (forEachPhysicalCell), the wrapped cells of an outside object included.
   out.selectedLevel = home;
+  // An object in a brick is reached through the brick's cells.
   std::vector<std::uint32_t> cells;
-  for (const CellRef& ref : m_cells.refsOf(*selected)) cells.push_back(ref.cell - m_levelStart[std::size_t(home)]);
+  const std::span<const CellRef> refs =
+      inBrick(*selected) ? m_cells.refsOfBrick(m_bricks.brickOf(*selected)) : m_cells.refsOf(*selected);
+  for (const CellRef& ref : refs) cells.push_back(ref.cell - m_levelStart[std::size_t(home)]);
   out.levels[std::size_t(home)].selectedCells = cellBoundsInOrder(m_levels[std::size_t(home)], std::move(cells));
   return out;
 }

@@ -29,6 +29,9 @@
 // (skipEmptySpace), so empty space costs one step per empty ancestor rather
 // than one per leaf; and an object alone in the grid (a mesh imported as one
 // instance) is tested directly, without the walk (wrapped_grid_lone.cpp).
+// With bricks on (also beyond the paper), the leaf level's objects live in
+// small BVHs, one per leaf cell, written to the cells as one entry each
+// (grid_bricks.h, wrapped_grid_bricks.cpp).
 #pragma once
 
 #include <cstddef>
@@ -40,6 +43,7 @@
 #include "accel/accelerator.h"
 #include "accel/grid/cell_lists.h"
 #include "accel/grid/cell_occupancy.h"
+#include "accel/grid/grid_bricks.h"
 #include "accel/grid/grid_homing.h"
 #include "accel/grid/grid_lattice.h"
 #include "accel/ray_packet.h"
@@ -67,6 +71,10 @@ struct WrappedGridConfig {
   // object's extent, which cuts the rays that meet its cells without
   // reaching it, at up to k^3 cells written.
   int cellsPerAxis = 2;
+  // Hierarchical: the leaf level's objects in bricks, small BVHs written to
+  // the cells as one entry each (grid_bricks.h); the cost model then picks
+  // the leaf resolution for bricks. Off, the grid is the paper's.
+  bool bricks = false;
 };
 
 class WrappedGrid {
@@ -79,6 +87,7 @@ class WrappedGrid {
   void update(GeometryId id);
   // With HGRID_DCHECK on (tests, Debug, sanitizers), also verify().
   void commit() {
+    if (m_config.bricks) rebuildEditedBricks();
     flushEmptied();
     if (debugChecksEnabled()) verify();
   }
@@ -112,6 +121,7 @@ class WrappedGrid {
   int homeLevel(GeometryId id) const { return id < m_home.size() ? m_home[id] : -1; }  // -1: not held
   bool isOutside(GeometryId id) const;
   const CellLists& cellLists() const { return m_cells; }
+  const GridBricks& bricks() const { return m_bricks; }
 
  private:
   // Where an object goes: its leaf cells, its level, its logical cells there.
@@ -128,8 +138,26 @@ class WrappedGrid {
   void setUpLevels(const Aabb& bounds, std::span<const GeometryId> ids);
   int leafResolutionFor(const Aabb& bounds, std::span<const GeometryId> ids) const;
   Placement locate(GeometryId id) const;
+  // Into the cells, or into a brick (true when the logical box grew).
+  bool placeObject(GeometryId id, const Placement& at, bool writeBrick = true) {
+    return m_config.bricks && at.level == 0 && !at.leafRange.isEmpty() ? placeInBrick(id, at, writeBrick)
+                                                                       : place(id, at);
+  }
   bool place(GeometryId id, const Placement& at);  // true when the logical box grew
   void unplace(GeometryId id);
+  void recordHome(GeometryId id, const Placement& at);
+  void forgetHome(GeometryId id);
+
+  // Bricks (wrapped_grid_bricks.cpp). writeBrick false: the brick's cells
+  // wait for finishBricks(), which a build calls once every object is in.
+  bool placeInBrick(GeometryId id, const Placement& at, bool writeBrick);
+  void unplaceFromBrick(GeometryId id);
+  bool inBrick(GeometryId id) const { return m_bricks.brickOf(id) != GridBricks::kNone; }
+  void writeBrick(std::uint32_t b);  // to the cells its bounds overlap now
+  void eraseBrick(std::uint32_t b);  // out of its cells
+  void finishBricks();
+  void rebuildEditedBricks();  // commit(): the ones past their bound on loose and dead entries
+  void verifyBricks() const;
   bool extendLogical(const CellRange& leafRange);  // true when the logical box grew
   // Clear the occupancy of cells removals emptied that are still empty.
   void flushEmptied() {
@@ -144,8 +172,8 @@ class WrappedGrid {
   template <class F>
   void forEachPhysicalCell(int level, const CellRange& range, F&& f) const;
 
-  template <bool kCount, class TestObject, class Done>
-  void walk(const Ray& ray, TestObject&& test, Done&& done, TraversalCounters* counters) const;
+  template <bool kCount, class TestObject, class TestBrick, class Done>
+  void walk(const Ray& ray, TestObject&& test, TestBrick&& testBrick, Done&& done, TraversalCounters* counters) const;
   template <bool kCount>
   bool closestHit(const Ray& ray, Hit& hit, TraversalCounters* counters) const;
 
@@ -183,6 +211,7 @@ class WrappedGrid {
   CellRange m_logical;                      // leaf cells; contains the physical range
   CellLists m_cells;
   CellOccupancy m_occupied;                 // per cell of m_cells: non-empty
+  GridBricks m_bricks;
 
   std::vector<std::int8_t> m_home;        // per object id: its level, -1 when not held
   std::vector<CellRange> m_homeRange;     // per object id: logical cells at its level
@@ -256,5 +285,42 @@ class WrappedGridAccelerator : public Accelerator {
   AccelKind m_kind;
   WrappedGrid m_grid;
 };
+
+namespace wrapped_grid_detail {
+
+// Distinct physical coordinates along one axis of a logical range: all N
+// when the range covers N or more cells, else the wrapped run from lo.
+struct WrappedRun {
+  int start;
+  int count;
+  int n;
+  int at(int k) const {  // start < n and k < count <= n: one wrap at most
+    const int i = start + k;
+    return i < n ? i : i - n;
+  }
+};
+
+// `start` is lo wrapped (floorMod(lo, n)).
+inline WrappedRun wrappedRun(int lo, int hi, int start, int n) {
+  const int length = hi - lo + 1;
+  return length >= n ? WrappedRun{0, n, n} : WrappedRun{start, length, n};
+}
+}  // namespace wrapped_grid_detail
+
+template <class F>
+void WrappedGrid::forEachPhysicalCell(int level, const CellRange& range, F&& f) const {
+  if (range.isEmpty()) return;
+  const GridLattice& lattice = m_levels[std::size_t(level)];
+  const glm::ivec3& n = lattice.resolution();
+  const glm::ivec3 start = lattice.wrap(range.lo);
+  using namespace wrapped_grid_detail;
+  const WrappedRun xs = wrappedRun(range.lo.x, range.hi.x, start.x, n.x);
+  const WrappedRun ys = wrappedRun(range.lo.y, range.hi.y, start.y, n.y);
+  const WrappedRun zs = wrappedRun(range.lo.z, range.hi.z, start.z, n.z);
+  const std::uint32_t base = m_levelStart[std::size_t(level)];
+  for (int k = 0; k < zs.count; ++k)
+    for (int j = 0; j < ys.count; ++j)
+      for (int i = 0; i < xs.count; ++i) f(base + lattice.linearIndex({xs.at(i), ys.at(j), zs.at(k)}));
+}
 
 }  // namespace hgrid

@@ -43,6 +43,8 @@
 #include <limits>
 #include <vector>
 
+#include "accel/bvh/wide_bvh_packet.h"
+#include "accel/kernels/packet_boxes.h"
 #include "accel/kernels/packet_shape_test.h"
 #include "accel/kernels/packet_slice.h"
 #include "accel/ray_packet.h"
@@ -62,11 +64,105 @@ struct PacketScratch {
   PacketFrame frame;
   std::vector<RayMask> overU;
   PacketObjectHits hits;
+  // The rays' constants for a BVH walk, made when the packet first meets a
+  // brick.
+  std::vector<WideRay> wide;
+  bool wideReady = false;
+  PacketBoxRays boxes;
+  bool boxesReady = false;
+
+  const std::vector<WideRay>& wideRays() {
+    if (!wideReady) {
+      wide.clear();
+      for (const TraceRay& ray : rays.trace) wide.emplace_back(ray);
+      wideReady = true;
+    }
+    return wide;
+  }
+  const PacketBoxRays& boxRays() {
+    if (!boxesReady) {
+      boxes.set(rays.trace);
+      boxesReady = true;
+    }
+    return boxes;
+  }
 };
 
 PacketScratch& packetScratch() {
   thread_local PacketScratch scratch;
   return scratch;
+}
+
+// The lanes of four the packet kernels compute for the rays of a mask: one
+// group per non-empty quarter of a byte.
+inline std::uint64_t groupLanes(RayMask rays) {
+  const RayMask any = (rays | rays >> 1 | rays >> 2 | rays >> 3) & 0x1111111111111111ull;
+  return 4u * std::uint64_t(std::popcount(any));
+}
+
+// What testing an object against the rays `rays` of a packet counts.
+inline void countPacketTest(TraversalCounters* counters, RayMask rays) {
+  if (counters == nullptr) return;
+  ++counters->packetTests;
+  counters->rayTests += std::uint64_t(std::popcount(rays));
+  counters->laneSlots += groupLanes(rays);
+}
+
+// A brick's objects against the rays `rays` of a packet (grid_bricks.h):
+// the rays walk its BVH together (wide_bvh_packet.h), each entering the
+// children its own slab test enters within its bound, decided for 4 to 16
+// rays per instruction (packet_boxes.h) unless a ray needs its own test;
+// its loose objects come after. Packet is ClosestPacket or OccludedPacket
+// below.
+template <class Packet>
+struct BrickPacketQuery {
+  Packet& packet;
+  const GridBrick& brick;
+  const std::vector<WideRay>& rays;
+  const PacketBoxRays* boxes;  // null: the per-ray node test
+  TraversalCounters* counters;
+  const PacketBoxKernels& kernels = activePacketBoxKernels();
+
+  bool enterChildren(const WideBvhNode& node, RayMask which, RayMask (&children)[4],
+                     float (*tEntry)[kMaxPacketRays]) const {
+    if (boxes == nullptr) return false;
+    kernels.enter(*boxes, node, packet.bounds(), which, children, tEntry);
+    return true;
+  }
+
+  const WideRay& wide(int i) const { return rays[std::size_t(i)]; }
+  float tMin(int i) const { return packet.tMin(i); }
+  float bound(int i) const { return packet.bound(i); }
+  void testMembers(std::uint32_t first, std::uint32_t end, RayMask which) {
+    for (std::uint32_t i = first; i < end; ++i) {
+      if (brick.dead[i]) continue;
+      const RayMask todo = which & packet.active();
+      if (todo == 0) return;
+      countPacketTest(counters, todo);
+      packet.test(brick.members[i], todo);
+    }
+  }
+  auto leaf(std::uint32_t first, std::uint32_t count, RayMask which) {
+    testMembers(first, first + count, which);
+    if constexpr (Packet::kAnyHit) return which & ~packet.active();
+  }
+};
+
+template <class Packet>
+void testBrickPacket(Packet& packet, PacketScratch& scratch, const GridBrick& brick, RayMask rays,
+                     TraversalCounters* counters) {
+  if (brick.built != 0) {
+    const PacketBoxRays& boxes = scratch.boxRays();
+    const bool simd = boxes.valid && activePacketBoxKernels().enter != nullptr;
+    BrickPacketQuery<Packet> query{packet, brick, simd ? scratch.wide : scratch.wideRays(), simd ? &boxes : nullptr,
+                                   counters};
+    if constexpr (Packet::kAnyHit)
+      widePacketAnyHit(brick.bvh, rays, query);
+    else
+      widePacketClosestHit(brick.bvh, rays, query);
+  }
+  BrickPacketQuery<Packet> query{packet, brick, scratch.wide, nullptr, counters};
+  query.testMembers(brick.built, std::uint32_t(brick.members.size()), rays);
 }
 
 // The closest-hit state of a packet's rays. bound[r] is the kernel's tMax:
@@ -84,7 +180,14 @@ class ClosestPacket {
     }
   }
 
+  static constexpr bool kAnyHit = false;
   RayMask active() const { return m_active; }
+  float tMin(int r) const { return m_scratch.rays.trace[std::size_t(r)].ray.tMin; }
+  float bound(int r) const { return m_bound[r]; }
+  const float* bounds() const { return m_bound; }
+  void testBrick(const GridBrick& brick, RayMask rays, TraversalCounters* counters) {
+    testBrickPacket(*this, m_scratch, brick, rays, counters);
+  }
   void test(GeometryId id, RayMask rays) {
     const HotShape& shape = m_geometry.hot(id);
     if (shape.kind == ShapeKind::Sphere || shape.kind == ShapeKind::Triangle) {
@@ -154,7 +257,14 @@ class OccludedPacket {
     for (std::size_t r = 0; r < scratch.rays.trace.size(); ++r) m_tMax[r] = scratch.rays.trace[r].ray.tMax;
   }
 
+  static constexpr bool kAnyHit = true;
   RayMask active() const { return m_active; }
+  float tMin(int r) const { return m_scratch.rays.trace[std::size_t(r)].ray.tMin; }
+  float bound(int r) const { return m_tMax[r]; }
+  const float* bounds() const { return m_tMax; }
+  void testBrick(const GridBrick& brick, RayMask rays, TraversalCounters* counters) {
+    testBrickPacket(*this, m_scratch, brick, rays, counters);
+  }
   void test(GeometryId id, RayMask rays) {
     const HotShape& shape = m_geometry.hot(id);
     if (shape.kind == ShapeKind::Sphere || shape.kind == ShapeKind::Triangle) {
@@ -207,6 +317,8 @@ WrappedGrid::PacketRays WrappedGrid::preparePacket(std::span<const Ray> rays,
   }
   PacketScratch& scratch = packetScratch();
   scratch.rays.clear();
+  scratch.wideReady = false;
+  scratch.boxesReady = false;
   PacketLane lanes[kMaxPacketRays];
   RayMask active = 0;
   for (std::size_t r = 0; r < members.size(); ++r) {
@@ -297,13 +409,6 @@ WrappedGrid::PacketRays WrappedGrid::preparePacket(std::span<const Ray> rays,
   return {active, alone};
 }
 
-// The lanes of four the packet kernels compute for the rays of a mask: one
-// group per non-empty quarter of a byte.
-inline std::uint64_t groupLanes(RayMask rays) {
-  const RayMask any = (rays | rays >> 1 | rays >> 2 | rays >> 3) & 0x1111111111111111ull;
-  return 4u * std::uint64_t(std::popcount(any));
-}
-
 template <bool kCount, class Query>
 void WrappedGrid::walkPacket(Query& query, TraversalCounters* counters) const {
   PacketScratch& scratch = packetScratch();
@@ -384,14 +489,17 @@ void WrappedGrid::walkPacket(Query& query, TraversalCounters* counters) const {
         if (!hasObjects || !m_occupied.test(cell.index)) continue;
         for (const CellEntry& entry : m_cells.cell(cell.index)) {
           // Fig. 1, as in walk(): against the logical cell visited.
+          if (entry.brick) [[unlikely]] {
+            const GridBrick& brick = m_bricks.brick(entry.id);
+            if (entry.outside ? !brick.range.contains(logical) : !cell.insidePhysical) continue;
+            const RayMask todo = mailbox.untested(brickMailboxKey(entry.id), cellRays & query.active());
+            if (todo != 0) query.testBrick(brick, todo, kCount ? counters : nullptr);
+            continue;
+          }
           if (entry.outside ? !m_homeRange[entry.id].contains(logical) : !cell.insidePhysical) continue;
           const RayMask todo = mailbox.untested(entry.id, cellRays & query.active());
           if (todo == 0) continue;
-          if constexpr (kCount) {
-            ++counters->packetTests;
-            counters->rayTests += std::uint64_t(std::popcount(todo));
-            counters->laneSlots += groupLanes(todo);
-          }
+          if constexpr (kCount) countPacketTest(counters, todo);
           query.test(entry.id, todo);
         }
       }

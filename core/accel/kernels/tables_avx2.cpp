@@ -10,6 +10,7 @@
 #include <immintrin.h>
 
 #include "accel/kernels/hot_batch.h"
+#include "accel/kernels/packet_boxes.h"
 #include "accel/kernels/packet_objects.h"
 #include "accel/kernels/packet_slice.h"
 
@@ -18,6 +19,7 @@
 #define HGRID_TARGET_AVX2
 
 #include "accel/kernels/hot_batch_lanes.h"
+#include "accel/kernels/packet_boxes_lanes.h"
 #include "accel/kernels/packet_objects_lanes.h"
 #include "accel/kernels/packet_slice_lanes.h"
 #include "geometry/lanes_avx2.h"
@@ -33,6 +35,7 @@ struct Lanes4 : lanes_sse2::Lanes {};
 extern const HotBatchKernels kHotBatchAvx2 =
     hot_batch_detail::kernelsFor<Lanes8, Lanes4>(SimdPath::Avx2);
 extern const PacketSliceKernels kPacketSliceAvx2 = packet_slice_detail::kernelsFor<Lanes8>(SimdPath::Avx2);
+extern const PacketBoxKernels kPacketBoxesAvx2 = packet_boxes_detail::kernelsFor<Lanes8>(SimdPath::Avx2);
 extern const PacketObjectKernels kPacketObjectsAvx2 = packet_objects_detail::kernelsFor<Lanes8>(SimdPath::Avx2);
 
 }  // namespace hgrid

@@ -10,6 +10,7 @@
 #include <immintrin.h>
 
 #include "accel/kernels/hot_batch.h"
+#include "accel/kernels/packet_boxes.h"
 #include "accel/kernels/packet_objects.h"
 #include "accel/kernels/packet_slice.h"
 
@@ -24,6 +25,7 @@
 #define HGRID_TARGET_AVX2  // AVX-512F includes AVX2 (for the 8-lane chunks)
 
 #include "accel/kernels/hot_batch_lanes.h"
+#include "accel/kernels/packet_boxes_lanes.h"
 #include "accel/kernels/packet_objects_lanes.h"
 #include "accel/kernels/packet_slice_lanes.h"
 #include "geometry/lanes_avx512.h"
@@ -41,6 +43,7 @@ struct Lanes4 : lanes_sse2::Lanes {};
 extern const HotBatchKernels kHotBatchAvx512 =
     hot_batch_detail::kernelsFor<Lanes16, Lanes8, Lanes4>(SimdPath::Avx512);
 extern const PacketSliceKernels kPacketSliceAvx512 = packet_slice_detail::kernelsFor<Lanes16>(SimdPath::Avx512);
+extern const PacketBoxKernels kPacketBoxesAvx512 = packet_boxes_detail::kernelsFor<Lanes16>(SimdPath::Avx512);
 extern const PacketObjectKernels kPacketObjectsAvx512 = packet_objects_detail::kernelsFor<Lanes16>(SimdPath::Avx512);
 
 }  // namespace hgrid
