@@ -51,6 +51,7 @@ add_executable(hgrid_core_tests
   accel/test_grid_lattice.cpp
   accel/test_static_grid.cpp
   accel/test_interactive_grid.cpp
+  accel/test_grid_bricks.cpp
   accel/test_hierarchical_grid.cpp
   accel/test_traversal_counters.cpp
   accel/test_grid_cost_model.cpp

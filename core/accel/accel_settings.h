@@ -55,7 +55,7 @@ struct AccelSettings {
   int cellsPerAxis = 3;
   // hgrid: the leaf level's objects in bricks, small BVHs under the grid
   // (grid_bricks.h); off, the paper's pure hierarchical grid.
-  bool bricks = false;
+  bool bricks = true;
   EmbreeMode embreeMode = EmbreeMode::Rebuild;  // embree: how edits reach Embree
   EmbreeBuild embreeBuild = EmbreeBuild::Dynamic;  // embree: how the world scene is built
   EmbreeRays embreeRays = EmbreeRays::Single;      // embree: how batches are traced

@@ -34,20 +34,29 @@ inline AccelSettings withBranching(int branching) {
   return s;
 }
 
-// hgrid under the paper's rule: objects overlap at most 2 cells per axis.
-inline AccelSettings paperHoming(int branching) {
+// The paper's pure hgrid: every object in the cells, none in bricks.
+inline AccelSettings pureGrid(int branching) {
   AccelSettings s = withBranching(branching);
+  s.bricks = false;
+  return s;
+}
+
+// hgrid under the paper's rule, pure: objects overlap at most 2 cells per
+// axis.
+inline AccelSettings paperHoming(int branching) {
+  AccelSettings s = pureGrid(branching);
   s.cellsPerAxis = 2;
   return s;
 }
 
-// The three grids, hgrid with both branching factors, homing objects by our
-// default rule and by the paper's.
+// The three grids; hgrid with both branching factors, with bricks (the
+// default) and pure, homing objects by our default rule and by the paper's.
 inline std::vector<GridConfig> gridConfigs() {
   return {{AccelKind::Grid, {}, "grid"},
           {AccelKind::InteractiveGrid, {}, "igrid"},
           {AccelKind::HierarchicalGrid, withBranching(2), "hgrid b2"},
           {AccelKind::HierarchicalGrid, withBranching(4), "hgrid b4"},
+          {AccelKind::HierarchicalGrid, pureGrid(2), "hgrid b2 pure"},
           {AccelKind::HierarchicalGrid, paperHoming(2), "hgrid b2 paper homing"},
           {AccelKind::HierarchicalGrid, paperHoming(4), "hgrid b4 paper homing"}};
 }

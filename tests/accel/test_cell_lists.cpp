@@ -31,8 +31,9 @@ Entries sortedEntries(std::span<const CellEntry> cell) {
   return entries;
 }
 
-// Every entry is found again through its object's back-reference, and the
-// references count is the sum of the cells' sizes.
+// Every entry is found again through its owner's back-reference (an
+// object's, or a brick's: grid_bricks.h), and the references count is the
+// sum of the cells' sizes.
 void requireConsistent(const CellLists& lists) {
   std::uint64_t references = 0;
   for (std::uint32_t c = 0; c < lists.cellCount(); ++c) {
@@ -40,7 +41,7 @@ void requireConsistent(const CellLists& lists) {
     references += cell.size();
     for (std::uint32_t slot = 0; slot < cell.size(); ++slot) {
       const CellEntry& e = cell[slot];
-      const auto refs = lists.refsOf(e.id);
+      const auto refs = e.brick ? lists.refsOfBrick(e.id) : lists.refsOf(e.id);
       REQUIRE(e.refIndex < refs.size());
       REQUIRE(refs[e.refIndex].cell == c);
       REQUIRE(refs[e.refIndex].slot == slot);

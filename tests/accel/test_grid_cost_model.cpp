@@ -80,7 +80,7 @@ TEST_CASE("grid cost model: predicted tests and leaf steps are what random lines
   for (int branching : {2, 4})
     for (int resolution : {16, 64}) {
       DYNAMIC_SECTION("branching " << branching << ", " << resolution << " leaf cells a side") {
-        AccelSettings settings = gridtest::withBranching(branching);
+        AccelSettings settings = gridtest::pureGrid(branching);
         settings.resolution = resolution;
         HierarchicalGrid grid(settings);
         grid.build(g);

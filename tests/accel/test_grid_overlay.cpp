@@ -97,6 +97,15 @@ bool insidePhysical(const Aabb& cell, const Aabb& physical, const GridLattice& l
   return true;
 }
 
+// The box whose cells lead a ray to an object: its bounds, or, for an object
+// in a brick of the hierarchical grid, the brick's (grid_bricks.h).
+Aabb reachingBox(const Accelerator& accel, const GridConfig& config, const SceneGeometry& g, GeometryId id) {
+  if (config.kind != AccelKind::HierarchicalGrid) return g.bounds(id);
+  const GridBricks& bricks = wrappedGrid(accel).bricks();
+  const std::uint32_t b = bricks.brickOf(id);
+  return b == GridBricks::kNone ? g.bounds(id) : bricks.brick(b).bounds;
+}
+
 // The boxes, the occupied cells of every level against the union of the
 // objects' expected cells and against stats().
 void checkOccupied(const Accelerator& accel, const GridConfig& config, const SceneGeometry& g) {
@@ -122,7 +131,7 @@ void checkOccupied(const Accelerator& accel, const GridConfig& config, const Sce
   for (GeometryId id : g.liveIds()) {
     const int level = homeLevelOf(accel, config, id);
     REQUIRE(level >= 0);
-    expected[std::size_t(level)].merge(expectedCells(accel, config, g.bounds(id), level));
+    expected[std::size_t(level)].merge(expectedCells(accel, config, reachingBox(accel, config, g, id), level));
   }
   std::uint64_t occupied = 0;
   for (std::size_t l = 0; l < overlay->levels.size(); ++l) {
@@ -157,7 +166,8 @@ void checkSelected(const Accelerator& accel, const GridConfig& config, const Sce
   for (std::size_t l = 0; l < overlay->levels.size(); ++l)
     if (int(l) != level) CHECK(overlay->levels[l].selectedCells.empty());
   const std::vector<Aabb>& cells = overlay->levels[std::size_t(level)].selectedCells;
-  const CellMap expected = expectedCells(accel, config, g.bounds(id), level);
+  const Aabb reaching = reachingBox(accel, config, g, id);
+  const CellMap expected = expectedCells(accel, config, reaching, level);
   CHECK(cells.size() == expected.size());
   CHECK(keysOf(cells) == keysOf(latticeOf(accel, config, level), expected));
   const std::vector<BoxKey> keys = keysOf(cells);
@@ -168,7 +178,7 @@ void checkSelected(const Accelerator& accel, const GridConfig& config, const Sce
   if (!overlay->physical.contains(bounds)) return;
   // Inside: every cell touches the (padded) object, and the cells cover it.
   const float margin = 1e-3f * overlay->levels[std::size_t(level)].cellSize;
-  for (const Aabb& cell : cells) CHECK(cell.overlaps(bounds.padded(margin)));
+  for (const Aabb& cell : cells) CHECK(cell.overlaps(reaching.padded(margin)));
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<float> u(0.0f, 1.0f);
   for (int k = 0; k < 40; ++k) {

@@ -42,6 +42,7 @@ std::vector<GridConfig> wrappedGrids() {
   return {{AccelKind::HierarchicalGrid, {}, "hgrid (branching 2)"},
           {AccelKind::HierarchicalGrid, {.branching = 4}, "hgrid (branching 4)"},
           {AccelKind::HierarchicalGrid, {.cellsPerAxis = 2}, "hgrid (2 cells per axis)"},
+          {AccelKind::HierarchicalGrid, {.bricks = false}, "hgrid (pure)"},
           {AccelKind::InteractiveGrid, {}, "igrid"}};
 }
 

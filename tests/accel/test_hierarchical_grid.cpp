@@ -93,7 +93,7 @@ TEST_CASE("hgrid: levels are powers of the branching factor, cell size leaf * b^
       // A flat scene: a 40 x 40 x 1 slab.
       SceneGeometry g;
       addRandomObjects(g, 3000, {glm::vec3(0.0f), glm::vec3(40.0f, 40.0f, 1.0f)}, 1e-3f, 8.0f, 73);
-      HierarchicalGrid grid(withBranching(branching));
+      HierarchicalGrid grid(pureGrid(branching));
       grid.build(g);
       const WrappedGrid& w = grid.grid();
       const GridLattice& leaf = w.level(0);

@@ -28,6 +28,7 @@
 
 #include <emmintrin.h>
 
+#include <memory>
 #include <vector>
 
 #include "accel/ray_packet.h"
@@ -54,12 +55,33 @@ struct alignas(64) Frame {
   float t[WideBvhNode::kWidth][kMaxPacketRays];
 };
 
-inline std::vector<Frame>& frames() {
-  // One frame per node on the current path: at most the tree's depth, and
-  // a collapsed tree is no deeper than its binary tree (test_wide_bvh.cpp).
-  thread_local std::vector<Frame> storage(BvhTree::kMaxDepth + 1);
-  return storage;
-}
+// The frames of one traversal: one per node on the current path, at most
+// the tree's depth (a collapsed tree is no deeper than its binary tree,
+// test_wide_bvh.cpp). A traversal may run inside another's leaf test (a
+// mesh instance in a brick of the grid, grid_bricks.h), so each nesting
+// depth of a thread has frames of its own.
+class FrameLease {
+ public:
+  FrameLease() {
+    if (std::size_t(depth()) == levels().size()) levels().push_back(std::make_unique<Frame[]>(BvhTree::kMaxDepth + 1));
+    m_frames = levels()[std::size_t(depth()++)].get();
+  }
+  ~FrameLease() { --depth(); }
+  FrameLease(const FrameLease&) = delete;
+  FrameLease& operator=(const FrameLease&) = delete;
+  Frame& operator[](std::size_t i) const { return m_frames[i]; }
+
+ private:
+  static std::vector<std::unique_ptr<Frame[]>>& levels() {
+    thread_local std::vector<std::unique_ptr<Frame[]>> storage;
+    return storage;
+  }
+  static int& depth() {
+    thread_local int nesting = 0;
+    return nesting;
+  }
+  Frame* m_frames;
+};
 
 // Per ray of `rays`: its children of `node` as bits (children[c] gets the
 // rays that entered child c), and, when `frame`, its entry distances there.
@@ -92,7 +114,7 @@ void widePacketClosestHit(const WideBvh& bvh, RayMask rays, Query& q) {
   namespace detail = wide_bvh_packet_detail;
   if (bvh.empty() || rays == 0) return;
   const WideBvhNode* nodes = bvh.nodes().data();
-  std::vector<detail::Frame>& frames = detail::frames();
+  const detail::FrameLease frames;
   detail::Entry stack[wide_bvh_detail::kStackSize];
   int top = 0;
   int frameTop = 0;  // frames [0, frameTop) belong to nodes on the current path
