@@ -67,6 +67,13 @@ QWidget* ScenePage::makeStructureBox() {
   });
   m_cellsPerAxis->setToolTip(tr("An object lives at the finest level where it spans at most this many cells per axis"));
   sform->addRow(tr("Cells per object axis"), m_cellsPerAxis);
+  // Where the leaf level's objects live (hgrid).
+  m_bricks = addChoice("bricks", {{tr("on"), 1}, {tr("off (the paper)"), 0}}, [this](int v) {
+    editSettings([&](SceneSettings& s) { s.accelSettings.bricks = v != 0; });
+  });
+  m_bricks->setToolTip(tr("The smallest objects in small BVHs under the grid, one per leaf cell; off, every object "
+                          "is in the grid's cells as the paper has it"));
+  sform->addRow(tr("Bricks"), m_bricks);
   m_rebuildThreshold = addField("rebuildThreshold", kMinRebuildThreshold, kMaxRebuildThreshold, 0.25);
   connect(m_rebuildThreshold, &NumberField::valueEdited, this, [this](double v, quint64) {
     editSettings([&](SceneSettings& s) { s.accelSettings.rebuildThreshold = float(v); });
@@ -115,12 +122,14 @@ void ScenePage::refreshFields() {
   m_levels->setValue(s.accelSettings.levels);
   m_branching->setCurrentIndex(m_branching->findData(s.accelSettings.branching));
   m_cellsPerAxis->setCurrentIndex(m_cellsPerAxis->findData(s.accelSettings.cellsPerAxis));
+  m_bricks->setCurrentIndex(m_bricks->findData(int(s.accelSettings.bricks)));
   m_rebuildThreshold->setValue(s.accelSettings.rebuildThreshold);
   const bool grid = s.accel == AccelKind::Grid || isWrappedGrid(s.accel);
   m_resolution->setEnabled(grid);
   m_levels->setEnabled(s.accel == AccelKind::HierarchicalGrid);
   m_branching->setEnabled(s.accel == AccelKind::HierarchicalGrid);
   m_cellsPerAxis->setEnabled(s.accel == AccelKind::HierarchicalGrid);
+  m_bricks->setEnabled(s.accel == AccelKind::HierarchicalGrid);
   m_rebuildThreshold->setEnabled(isWrappedGrid(s.accel));
   m_spp->setValue(m_options->spp);
   m_depth->setValue(m_options->trace.maxDepth);

@@ -59,6 +59,7 @@ class ScenePage : public PropertyPage {
   QSpinBox* m_levels = nullptr;
   QComboBox* m_branching = nullptr;
   QComboBox* m_cellsPerAxis = nullptr;
+  QComboBox* m_bricks = nullptr;
   NumberField* m_rebuildThreshold = nullptr;
   QSpinBox* m_spp = nullptr;
   QSpinBox* m_depth = nullptr;

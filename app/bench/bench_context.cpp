@@ -54,6 +54,8 @@ std::vector<AccelVariant> withEmbreeModes(std::initializer_list<AccelKind> kinds
   return variants;
 }
 
+AccelVariant pureHgridVariant() { return {"hgrid-pure", AccelKind::HierarchicalGrid, paperSettings()}; }
+
 std::string headlineName(std::string label) {
   std::replace(label.begin(), label.end(), '-', '_');
   return label;

@@ -72,6 +72,14 @@ struct AccelVariant {
   AccelSettings settings;
 };
 
+// The paper's pure hierarchical grid, without bricks, labelled "hgrid-pure".
+AccelVariant pureHgridVariant();
+// The settings the paper's figures use: every default, the hgrid pure.
+inline AccelSettings paperSettings(AccelSettings s = {}) {
+  s.bricks = false;
+  return s;
+}
+
 // `kinds` with their default settings, in that order, then Embree in each of
 // its edit modes (embree_accel.h): the structures of the edit benchmarks.
 std::vector<AccelVariant> withEmbreeModes(std::initializer_list<AccelKind> kinds);

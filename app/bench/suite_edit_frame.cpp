@@ -110,11 +110,12 @@ class MoveStream {
   std::vector<Move> m_frame;
 };
 
-// Every structure of the curve: ours, then Embree's edit modes with single
+// Every structure of the curve: ours (hgrid with bricks, then pure), then Embree's edit modes with single
 // rays (as the viewport traces) and with coherent streams.
 std::vector<AccelVariant> frameVariants() {
   std::vector<AccelVariant> variants =
       withEmbreeModes({AccelKind::HierarchicalGrid, AccelKind::InteractiveGrid, AccelKind::Bvh});
+  variants.insert(variants.begin() + 1, pureHgridVariant());
   for (EmbreeMode mode : allEmbreeModes()) {
     const AccelSettings settings{.embreeMode = mode, .embreeRays = EmbreeRays::Stream};
     variants.push_back({embreeConfigLabel(settings), AccelKind::Embree, settings});

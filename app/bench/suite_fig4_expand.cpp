@@ -66,7 +66,7 @@ BenchReport runFig4ExpandSuite(const BenchContext& context) {
   std::vector<std::unique_ptr<Accelerator>> accels;
   std::vector<std::function<void()>> renders;
   for (AccelKind kind : kinds) {
-    accels.push_back(buildAccel(kind, scene.geometry()));
+    accels.push_back(buildAccel(kind, scene.geometry(), paperSettings()));
     renders.push_back([&, a = accels.back().get()] { renderFrame(scene, *a, options); });
   }
   context.log << "  " << moving.size() << " moving triangles, " << frames << " frames of " << dt << " s, " << side

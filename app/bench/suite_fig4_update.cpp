@@ -113,7 +113,7 @@ BenchReport runFig4UpdateSuite(const BenchContext& context) {
     std::vector<std::unique_ptr<Accelerator>> accels;
     std::vector<Job> plan;
     for (std::size_t k = 0; k < kinds.size(); ++k) {
-      accels.push_back(buildAccel(kinds[k], geometry, {.resolution = resolution}));
+      accels.push_back(buildAccel(kinds[k], geometry, paperSettings({.resolution = resolution})));
       Accelerator* accel = accels.back().get();
       for (Edit edit : {Edit::Reinsert, Edit::Drag})
         for (const MovedObject& object : objects) {

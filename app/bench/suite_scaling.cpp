@@ -36,10 +36,12 @@ struct Variant : AccelVariant {
   std::size_t maxObjects = 0;  // largest N of the N sweep; 0 = all
 };
 
-// The grids first (the slopes are theirs), the BVH, and Embree in each of its
-// edit modes.
+// The grids first (the slopes are theirs): igrid, hgrid with bricks and the
+// paper's pure hgrid; the BVH, and Embree in each of its edit modes.
+constexpr std::size_t kGridVariants = 3;
 std::vector<Variant> variants() {
   std::vector<Variant> vs;
+  vs.push_back({pureHgridVariant(), 0});
   // An instanced Embree object is a scene of its own, some 1.4 kB: at 10^6
   // objects that is beyond what a benchmark should take of a shared machine.
   for (const AccelVariant& v :
@@ -47,6 +49,7 @@ std::vector<Variant> variants() {
     const bool instanced = v.kind == AccelKind::Embree && v.settings.embreeMode == EmbreeMode::Instanced;
     vs.push_back({v, instanced ? std::size_t(100'000) : 0});
   }
+  std::rotate(vs.begin(), vs.begin() + 1, vs.begin() + kGridVariants);  // igrid, hgrid, hgrid-pure
   return vs;
 }
 
@@ -83,17 +86,20 @@ std::vector<GeometryId> addObjects(SceneGeometry& geometry, std::mt19937_64& rng
   return ids;
 }
 
-// Seconds spent inserting and removing, per run of a job.
+// Seconds spent inserting and removing, per run of a job: the edits with
+// their commit() (the maintenance amortised over them), and the insert
+// calls alone (the work before a grid shows the object).
 struct PhaseTimes {
-  std::vector<double> insert, remove;
+  std::vector<double> insert, remove, insertCalls;
 };
 
 // `rounds` rounds of: insert the probes, commit; remove them, commit.
 void insertRemoveRounds(Accelerator& accel, const std::vector<GeometryId>& probes, int rounds, PhaseTimes* times) {
-  double insertSeconds = 0.0, removeSeconds = 0.0;
+  double insertSeconds = 0.0, removeSeconds = 0.0, callSeconds = 0.0;
   for (int r = 0; r < rounds; ++r) {
     auto start = std::chrono::steady_clock::now();
     for (GeometryId id : probes) accel.insert(id);
+    callSeconds += secondsSince(start);
     accel.commit();
     insertSeconds += secondsSince(start);
     start = std::chrono::steady_clock::now();
@@ -104,6 +110,7 @@ void insertRemoveRounds(Accelerator& accel, const std::vector<GeometryId>& probe
   if (times) {
     times->insert.push_back(insertSeconds);
     times->remove.push_back(removeSeconds);
+    times->insertCalls.push_back(callSeconds);
   }
 }
 
@@ -122,6 +129,7 @@ double meanCellsWritten(Accelerator& accel, const std::vector<GeometryId>& probe
 
 struct OpResult {
   double insertUs = 0.0, removeUs = 0.0;
+  double insertCallUs = 0.0;  // the insert calls without commit()
   int rounds = 0;
   double cellsPerInsert = 0.0;
   std::uint64_t rebuilds = 0;
@@ -147,6 +155,7 @@ std::vector<OpResult> timeInsertRemove(const std::vector<std::unique_ptr<Acceler
     const double perOp = 1e6 / (double(results[a].rounds) * double(probes.size()));
     results[a].insertUs = median(timed(times[a].insert)) * perOp;
     results[a].removeUs = median(timed(times[a].remove)) * perOp;
+    results[a].insertCallUs = median(timed(times[a].insertCalls)) * perOp;
     const AccelKind kind = accels[a]->kind();
     if (isWrappedGrid(kind))
       results[a].cellsPerInsert = meanCellsWritten(*accels[a], probes);
@@ -176,7 +185,7 @@ void sweepN(const BenchContext& context, BenchReport& report) {
   for (std::size_t n = 100; n <= largest; n *= 10) counts.push_back(n);
   const double target = context.quick ? 0.01 : 0.03;
   const std::vector<Variant> all = variants();
-  std::vector<std::vector<double>> insertUs(2), removeUs(2);  // the grids, for the slopes
+  std::vector<std::vector<double>> insertUs(kGridVariants), removeUs(kGridVariants);  // the grids, for the slopes
   std::vector<double> ns;
   for (std::size_t n : counts) {
     std::vector<Variant> vs;
@@ -216,7 +225,7 @@ void sweepN(const BenchContext& context, BenchReport& report) {
     const std::vector<OpResult> results = timeInsertRemove(accels, probes, target, policy);
     ns.push_back(double(n));
     for (std::size_t a = 0; a < vs.size(); ++a) {
-      if (a < 2) {
+      if (a < kGridVariants) {
         insertUs[a].push_back(results[a].insertUs);
         removeUs[a].push_back(results[a].removeUs);
       }
@@ -228,17 +237,20 @@ void sweepN(const BenchContext& context, BenchReport& report) {
                        {"batch", batch},
                        {"rounds", results[a].rounds},
                        {"us_per_op", insert ? results[a].insertUs : results[a].removeUs},
+                       {"us_per_call", insert ? results[a].insertCallUs : results[a].removeUs},
                        {"cells_per_insert", results[a].cellsPerInsert},
                        {"rebuilds", results[a].rebuilds}});
       if (n == lastN(vs[a], largest)) {
         report.setHeadline(headlineKey(vs[a], largest, "_insert_us"), results[a].insertUs);
+        if (isWrappedGrid(vs[a].kind))
+          report.setHeadline(headlineKey(vs[a], largest, "_insert_call_us"), results[a].insertCallUs);
         report.setHeadline(headlineKey(vs[a], largest, "_delete_us"), results[a].removeUs);
       }
     }
     context.log << "  N = " << n << ": hgrid insert " << results[1].insertUs << " us, delete " << results[1].removeUs
                 << " us; igrid " << results[0].insertUs << " / " << results[0].removeUs << " us\n";
   }
-  for (std::size_t a = 0; a < 2; ++a) {  // the grids: the constant-time claim
+  for (std::size_t a = 0; a < kGridVariants; ++a) {  // the grids: the constant-time claim
     report.setHeadline(all[a].label + "_insert_slope", logLogSlope(ns, insertUs[a]));
     report.setHeadline(all[a].label + "_delete_slope", logLogSlope(ns, removeUs[a]));
   }

@@ -304,6 +304,7 @@ void readSettings(const Node& node, SceneSettings& settings) {
   });
   node.optional("cellsPerAxis",
                 [&](const Node& n) { a.cellsPerAxis = int(n.integer(kMinCellsPerAxis, kMaxCellsPerAxis)); });
+  node.optional("bricks", [&](const Node& n) { a.bricks = n.boolean(); });
   node.optional("rebuildThreshold", [&](const Node& n) {
     a.rebuildThreshold = n.number(kMinRebuildThreshold, kMaxRebuildThreshold);
   });

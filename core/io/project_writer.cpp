@@ -99,6 +99,7 @@ std::string serializeProject(const Scene& scene, const fs::path& file) {
                  {"levels", a.levels},
                  {"branching", a.branching},
                  {"cellsPerAxis", a.cellsPerAxis},
+                 {"bricks", a.bricks},
                  {"rebuildThreshold", shortest(a.rebuildThreshold)}}},
                {"camera",
                 {{"from", toJson(scene.camera.from)},

@@ -92,9 +92,11 @@ TEST_CASE("Projects round-trip: save, load, save is byte-identical and the geome
     CHECK(loaded.nextId == original.nextId);
     CHECK(loaded.background == original.background);
   }
-  // The structure's settings come back, a non-default homing rule included.
+  // The structure's settings come back, a non-default homing rule and the
+  // paper's pure grid (no bricks) included.
   Scene paper = makeBuiltinScene("sphereflake:1");
   paper.settings.accelSettings.cellsPerAxis = 2;
+  paper.settings.accelSettings.bricks = false;
   paper.settings.accelSettings.branching = 4;
   saveProject(paper, dir.path / "paper.hgrid");
   CHECK(loadProject(dir.path / "paper.hgrid").settings == paper.settings);
@@ -209,6 +211,7 @@ TEST_CASE("A bad project is an error naming the file and the JSON path", "[io][p
        "/objects/0/transform/rotation: rotation is not a unit quaternion"},
       {R"("accel": "hgrid" })", R"("accel": "hgrid", "branching": 3 })", "/settings/branching: branching must be 2 or 4"},
       {R"("accel": "hgrid" })", R"("accel": "hgrid", "cellsPerAxis": 5 })", "/settings/cellsPerAxis: value 5 is outside"},
+      {R"("accel": "hgrid" })", R"("accel": "hgrid", "bricks": 1 })", "/settings/bricks: expected true or false"},
       {R"("phongExponent": 40)", R"("phongExponent": 2e6)", "/materials/1/phongExponent: value"},
       {R"("translation": [-1, 0, 1])", R"("translation": [-1, 0, 1e39])",
        "/objects/0/transform/translation/2: number is not finite or out of float range"},
