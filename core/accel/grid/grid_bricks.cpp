@@ -47,6 +47,7 @@ std::uint32_t GridBricks::add(GeometryId id, const glm::ivec3& key, const Aabb& 
   brick.dead.push_back(0);
   brick.bounds.extend(box);
   ++brick.live;
+  ++brick.liveLoose;
   markEdited(b);
   return b;
 }
@@ -58,6 +59,7 @@ std::uint32_t GridBricks::remove(GeometryId id) {
   brick.dead[m_slotOf[id]] = 1;
   ++brick.deadCount;
   --brick.live;
+  if (m_slotOf[id] >= brick.built) --brick.liveLoose;
   m_brickOf[id] = kNone;
   markEdited(b);
   return b;
@@ -101,6 +103,7 @@ void GridBricks::rebuild(std::uint32_t b, const SceneGeometry& geometry) {
   brick.dead.assign(brick.members.size(), 0);
   brick.deadCount = 0;
   brick.live = std::uint32_t(brick.members.size());
+  brick.liveLoose = brick.live - brick.built;
   for (std::uint32_t i = 0; i < brick.members.size(); ++i) m_slotOf[brick.members[i]] = i;
 }
 
@@ -138,7 +141,7 @@ void GridBricks::verify(const SceneGeometry& geometry) const {
     HGRID_CHECK(brick.members.size() == brick.dead.size() && brick.built <= brick.members.size(),
                 "brick " << b << " has " << brick.members.size() << " members, " << brick.dead.size()
                          << " tombstones and " << brick.built << " built");
-    std::uint32_t alive = 0, dead = 0;
+    std::uint32_t alive = 0, dead = 0, aliveLoose = 0;
     for (std::uint32_t i = 0; i < brick.members.size(); ++i) {
       const GeometryId id = brick.members[i];
       if (brick.dead[i]) {
@@ -146,14 +149,16 @@ void GridBricks::verify(const SceneGeometry& geometry) const {
         continue;
       }
       ++alive;
+      aliveLoose += i >= brick.built;
       HGRID_CHECK(brickOf(id) == b && m_slotOf[id] == i, "brick " << b << " slot " << i << " holds object " << id
                                                                   << ", which is not filed there");
       HGRID_CHECK(brick.bounds.contains(geometry.bounds(id)),
                   "brick " << b << "'s bounds do not contain object " << id);
     }
-    HGRID_CHECK(alive == brick.live && dead == brick.deadCount && alive > 0,
-                "brick " << b << " counts " << brick.live << " live and " << brick.deadCount << " dead; a recount gives "
-                         << alive << " and " << dead);
+    HGRID_CHECK(alive == brick.live && dead == brick.deadCount && aliveLoose == brick.liveLoose && alive > 0,
+                "brick " << b << " counts " << brick.live << " live (" << brick.liveLoose << " loose) and "
+                         << brick.deadCount << " dead; a recount gives " << alive << " (" << aliveLoose << ") and "
+                         << dead);
     live += alive;
     for (const WideBvhNode& node : brick.bvh.nodes())
       for (int c = 0; c < node.childCount; ++c) {

@@ -14,8 +14,9 @@
 // brick's bounds; a removal sets the object's tombstone, which rays skip.
 // A move is both. The brick's bounds never shrink between rebuilds, so its
 // cells stay a superset of its members'. At commit() the grid rebuilds each
-// edited brick whose loose and dead entries outnumber a quarter of its BVH
-// (needsRebuild): a binned SAH build over its live members, which are few,
+// edited brick whose live loose objects outnumber a quarter of its BVH, or
+// whose slots pass twice its live objects (needsRebuild): a binned SAH
+// build over its live members, which are few,
 // at an amortised cost per edit independent of the scene's size and of
 // the object's.
 #pragma once
@@ -40,8 +41,8 @@ struct GridBrick {
   // BVH leaves hold at most this many objects; a brick of at most this many
   // live objects has no BVH and tests them all.
   static constexpr int kLeafSize = 4;
-  // Loose and dead entries allowed over a quarter of the BVH's before a
-  // rebuild: a small brick stays a list.
+  // Live loose objects allowed over a quarter of the BVH's, and slots over
+  // twice the live objects, before a rebuild: a small brick stays a list.
   static constexpr std::uint32_t kRebuildSlack = 16;
 
   glm::ivec3 key{0};  // the logical leaf cell holding its members' low corners
@@ -56,10 +57,17 @@ struct GridBrick {
   std::uint32_t built = 0;
   std::uint32_t live = 0;
   std::uint32_t deadCount = 0;
+  std::uint32_t liveLoose = 0;  // live members past the BVH
   bool edited = false;  // in GridBricks' list of bricks edited since the last takeEdited()
 
   std::uint32_t loose() const { return std::uint32_t(members.size()) - built; }
-  bool needsRebuild() const { return 4 * (loose() + deadCount) > built + kRebuildSlack; }
+  // A live loose object costs every ray that meets the brick a test; a dead
+  // slot only a skipped byte, and memory. So a drag, whose object leaves a
+  // dead slot and a new loose one each step, rebuilds its brick once every
+  // live + 32 steps or so, and a brick filling up once per quarter.
+  bool needsRebuild() const {
+    return 4 * liveLoose > built + kRebuildSlack || members.size() > 2 * std::size_t(live) + 2 * kRebuildSlack;
+  }
 };
 
 class GridBricks {

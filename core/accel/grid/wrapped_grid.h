@@ -156,7 +156,7 @@ class WrappedGrid {
   void writeBrick(std::uint32_t b);  // to the cells its bounds overlap now
   void eraseBrick(std::uint32_t b);  // out of its cells
   void finishBricks();
-  void rebuildEditedBricks();  // commit(): the ones past their bound on loose and dead entries
+  void rebuildEditedBricks();  // commit(): the ones past their bound on loose objects and dead slots
   void verifyBricks() const;
   bool extendLogical(const CellRange& leafRange);  // true when the logical box grew
   // Clear the occupancy of cells removals emptied that are still empty.
