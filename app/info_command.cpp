@@ -63,8 +63,11 @@ Json describeAccel(AccelKind kind, const Scene& scene, const SceneGeometry& geom
                       {"references", l.references},
                       {"objects", l.objects},
                       {"cell_size", l.cellSize}});
-  return {{"name", accelName(kind)}, {"objects", s.objects},          {"cells", s.cells},
-          {"references", s.references}, {"memory_bytes", s.memoryBytes}, {"levels", levels}};
+  Json out = {{"name", accelName(kind)}, {"objects", s.objects},          {"cells", s.cells},
+              {"references", s.references}, {"memory_bytes", s.memoryBytes}, {"levels", levels}};
+  if (s.bricks > 0)
+    out["bricks"] = {{"count", s.bricks}, {"objects", s.brickObjects}, {"largest", s.largestBrick}};
+  return out;
 }
 
 Json describeMeshes(const Scene& scene) {
@@ -122,6 +125,9 @@ void printText(const Json& info, std::ostream& out) {
     out << "  level " << l["level"] << ": " << l["occupied_cells"] << " of " << l["cells"] << " cells occupied ("
         << 100.0 * l["occupancy"].get<double>() << " %), " << l["references"] << " references, " << l["objects"]
         << " objects, cell size " << l["cell_size"].get<float>() << "\n";
+  if (a.contains("bricks"))
+    out << "  bricks: " << a["bricks"]["count"] << ", holding " << a["bricks"]["objects"]
+        << " of the leaf level's objects, at most " << a["bricks"]["largest"] << " each\n";
   for (const Json& m : info["meshes"])
     out << "mesh " << m["name"].get<std::string>() << ": " << m["vertices"] << " vertices, " << m["triangles"]
         << " triangles, " << m["degenerate_faces"] << " degenerate, " << m["boundary_edges"] << " boundary edges, "

@@ -60,6 +60,11 @@ struct AccelStats {
   std::uint64_t rebuilds = 0;    // automatic rebuilds since build()
   float logicalOverPhysicalDiagonal = 1.0f;
   std::vector<LevelStats> levels;  // grids only; one entry for a flat grid
+  // hgrid with bricks (grid_bricks.h): the bricks, the objects in them, and
+  // the most one holds.
+  std::uint64_t bricks = 0;
+  std::uint64_t brickObjects = 0;
+  std::uint64_t largestBrick = 0;
 };
 
 // What the studio draws over the viewport for a grid: its physical and

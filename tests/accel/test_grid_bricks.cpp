@@ -92,6 +92,10 @@ TEST_CASE("bricks: the leaf level's objects are in bricks, each written to at mo
         CHECK((brick.live > std::uint32_t(GridBrick::kLeafSize)) == (brick.built != 0));
       });
       CHECK(members == inBricks);
+      const AccelStats stats = grid.stats();
+      CHECK(stats.bricks == w.bricks().count());
+      CHECK(stats.brickObjects == inBricks);
+      CHECK(stats.largestBrick > 0);
       requireAllPathsMatchBrute(g, grid, raysAt(g, {}, 42));
     }
 }

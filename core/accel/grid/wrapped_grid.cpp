@@ -426,6 +426,11 @@ AccelStats WrappedGrid::stats() const {
                   m_homeRange.capacity() * sizeof(CellRange) + m_outside.capacity() * sizeof(std::uint8_t) +
                   m_levels.capacity() * sizeof(GridLattice) + m_levelStart.capacity() * sizeof(std::uint32_t);
   s.rebuilds = m_rebuilds;
+  m_bricks.forEachBrick([&](std::uint32_t, const GridBrick& brick) {
+    ++s.bricks;
+    s.brickObjects += brick.live;
+    s.largestBrick = std::max<std::uint64_t>(s.largestBrick, brick.live);
+  });
   s.logicalOverPhysicalDiagonal = float(logicalOverPhysicalDiagonal());
   for (std::size_t l = 0; l < m_levels.size(); ++l) {
     LevelStats level;
