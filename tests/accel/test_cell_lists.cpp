@@ -149,6 +149,10 @@ TEST_CASE("WrappedGrid: an update onto the same cells leaves the lists a remove 
       DYNAMIC_SECTION(base.label << ", rebuild threshold " << threshold) {
         GridConfig config = base;
         config.settings.rebuildThreshold = threshold;
+        // In a brick, a move refits where remove + insert leaves a tombstone
+        // and a loose entry, by design (test_grid_bricks.cpp): this is the
+        // pure grid's property.
+        config.settings.bricks = false;
         config.settings.resolution = 16;
         // A flat scene, so that some axes of the upper levels have a single
         // cell: there an object can leave the physical box (its tag flips)

@@ -100,45 +100,75 @@ TEST_CASE("bricks: the leaf level's objects are in bricks, each written to at mo
     }
 }
 
-TEST_CASE("bricks: a move is a tombstone and a loose entry until commit() rebuilds the brick", "[accel][hgrid][bricks]") {
+namespace {
+
+// The brick holding the most objects.
+std::uint32_t largestBrick(const WrappedGrid& w) {
+  std::uint32_t largest = GridBricks::kNone;
+  w.bricks().forEachBrick([&](std::uint32_t b, const GridBrick& brick) {
+    if (largest == GridBricks::kNone || brick.live > w.bricks().brick(largest).live) largest = b;
+  });
+  return largest;
+}
+
+}  // namespace
+
+TEST_CASE("bricks: moves refit, removals and inserts leave tombstones and loose entries, until commit() rebuilds",
+          "[accel][hgrid][bricks]") {
   SceneGeometry g;
   addRandomObjects(g, 3000, {glm::vec3(0.0f), glm::vec3(20.0f)}, 1e-3f, 0.5f, 43);
   HierarchicalGrid grid(AccelSettings{});
   grid.build(g);
   grid.commit();
   const WrappedGrid& w = gridOf(grid);
-  // The largest brick's members, moved one by one by a fraction of their size.
-  std::uint32_t largest = GridBricks::kNone;
-  w.bricks().forEachBrick([&](std::uint32_t b, const GridBrick& brick) {
-    if (largest == GridBricks::kNone || brick.live > w.bricks().brick(largest).live) largest = b;
-  });
-  REQUIRE(largest != GridBricks::kNone);
-  const GridBrick& brick = w.bricks().brick(largest);
+  const std::uint32_t b = largestBrick(w);
+  REQUIRE(b != GridBricks::kNone);
+  const GridBrick& brick = w.bricks().brick(b);
   REQUIRE(brick.built > 2 * GridBrick::kRebuildSlack);
-  std::vector<GeometryId> moved;
-  for (std::uint32_t i = 0; i < brick.built && !brick.needsRebuild(); ++i) moved.push_back(brick.members[i]);
+  const std::vector<GeometryId> members(brick.members.begin(), brick.members.begin() + brick.built);
   const std::uint32_t built = brick.built;
-  for (GeometryId id : moved) {
-    const glm::vec3 step = 0.05f * g.bounds(id).extent();
-    g.set(id, movedBy(g.shape(id), step));
-    grid.update(id);
-    if (w.bricks().brickOf(id) != largest) break;  // it left for a neighbour's brick: fine, but stop counting
-  }
-  const GridBrick& edited = w.bricks().brick(largest);
-  CHECK(edited.built == built);  // no rebuild before commit()
-  CHECK(edited.deadCount > 0);
-  CHECK(edited.loose() > 0);
-  CHECK(edited.needsRebuild());
-  // Exact before the rebuild: tombstones skipped, loose entries tested.
-  requireAllPathsMatchBrute(g, grid, raysAt(g, moved, 44));
 
+  SECTION("a move by a fraction of the object's size stays in the brick: a refit") {
+    std::vector<GeometryId> moved;
+    for (int round = 0; !w.bricks().brick(b).needsRebuild(); ++round)
+      for (GeometryId id : members) {
+        if (w.bricks().brickOf(id) != b) continue;  // it left for a neighbour's brick
+        g.set(id, movedBy(g.shape(id), 0.02f * g.bounds(id).extent()));
+        grid.update(id);
+        if (w.bricks().brickOf(id) == b && round == 0) moved.push_back(id);
+        if (w.bricks().brick(b).needsRebuild()) break;
+      }
+    const GridBrick& edited = w.bricks().brick(b);
+    CHECK(edited.built == built);  // no rebuild before commit()
+    CHECK(edited.refits > built);
+    CHECK(edited.deadCount <= built - std::uint32_t(moved.size()));  // the refit ones left no tombstone
+    CHECK(moved.size() > built / 2);
+    grid.verify();  // the grown boxes contain the moved objects
+    requireAllPathsMatchBrute(g, grid, raysAt(g, moved, 44));
+  }
+  SECTION("a removal and an insert: a tombstone and a loose entry") {
+    std::vector<GeometryId> reinserted;
+    for (GeometryId id : members) {
+      if (w.bricks().brick(b).needsRebuild()) break;
+      grid.remove(id);
+      grid.insert(id);
+      reinserted.push_back(id);
+    }
+    const GridBrick& edited = w.bricks().brick(b);
+    CHECK(edited.built == built);
+    CHECK(edited.deadCount == reinserted.size());
+    CHECK(edited.liveLoose == reinserted.size());
+    CHECK(edited.needsRebuild());
+    requireAllPathsMatchBrute(g, grid, raysAt(g, reinserted, 44));
+  }
   grid.commit();  // verify() too, with checks on
   grid.verify();
-  const GridBrick& rebuilt = w.bricks().brick(largest);
+  const GridBrick& rebuilt = w.bricks().brick(b);
   CHECK(rebuilt.deadCount == 0);
   CHECK(rebuilt.loose() == 0);
+  CHECK(rebuilt.refits == 0);
   CHECK(rebuilt.built == rebuilt.live);
-  requireAllPathsMatchBrute(g, grid, raysAt(g, moved, 45));
+  requireAllPathsMatchBrute(g, grid, raysAt(g, members, 45));
 }
 
 TEST_CASE("bricks: inserts, far moves that wrap and removals keep every answer", "[accel][hgrid][bricks]") {

@@ -10,6 +10,7 @@
 // order.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -46,6 +47,17 @@ class WideBvh {
 
   bool empty() const { return m_nodes.empty(); }
   std::span<const WideBvhNode> nodes() const { return m_nodes; }
+  // Grow child `child` of node `node` to contain box; false when it did
+  // already. A refit of the caller's (grid_bricks.h) walks up from a leaf.
+  bool growChild(std::uint32_t node, int child, const Aabb& box) {
+    WideBvhNode& n = m_nodes[node];
+    if (n.childBounds(child).contains(box)) return false;
+    for (int a = 0; a < 3; ++a) {
+      n.planes[a][child] = std::min(n.planes[a][child], box.lo[a]);
+      n.planes[3 + a][child] = std::max(n.planes[3 + a][child], box.hi[a]);
+    }
+    return true;
+  }
   std::size_t memoryBytes() const { return m_nodes.capacity() * sizeof(WideBvhNode); }
   // The deepest chain of nodes, root included; the traversal stack is sized
   // from the binary tree's depth bound, which this never exceeds.

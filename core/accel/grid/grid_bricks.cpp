@@ -65,6 +65,25 @@ std::uint32_t GridBricks::remove(GeometryId id) {
   return b;
 }
 
+std::uint32_t GridBricks::refit(GeometryId id, const Aabb& box) {
+  const std::uint32_t b = brickOf(id);
+  HGRID_DCHECK(b != kNone, "object " << id << " is in no brick");
+  GridBrick& brick = m_bricks[b];
+  brick.bounds.extend(box);
+  const std::uint32_t slot = m_slotOf[id];
+  if (slot < brick.built) {
+    ++brick.refits;
+    // Up from the leaf while a box grows.
+    for (std::uint32_t place = brick.leafOf[slot]; place != GridBrick::kNoParent;) {
+      const std::uint32_t node = place / WideBvhNode::kWidth;
+      if (!brick.bvh.growChild(node, int(place % WideBvhNode::kWidth), box)) break;
+      place = brick.parentOf[node];
+    }
+  }
+  markEdited(b);
+  return b;
+}
+
 void GridBricks::release(std::uint32_t b) {
   GridBrick& brick = m_bricks[b];
   HGRID_DCHECK(brick.live == 0, "brick " << b << " still holds " << brick.live << " objects");
@@ -100,6 +119,19 @@ void GridBricks::rebuild(std::uint32_t b, const SceneGeometry& geometry) {
     brick.bvh = WideBvh();
     brick.built = 0;
   }
+  brick.leafOf.assign(brick.built, 0);
+  brick.parentOf.assign(brick.bvh.nodes().size(), GridBrick::kNoParent);
+  for (std::uint32_t n = 0; n < brick.bvh.nodes().size(); ++n) {
+    const WideBvhNode& node = brick.bvh.nodes()[n];
+    for (int c = 0; c < node.childCount; ++c) {
+      const std::uint32_t place = n * WideBvhNode::kWidth + std::uint32_t(c);
+      if (!node.isLeaf(c))
+        brick.parentOf[node.child[c]] = place;
+      else
+        for (std::uint32_t i = node.child[c]; i < node.child[c] + node.count[c]; ++i) brick.leafOf[i] = place;
+    }
+  }
+  brick.refits = 0;
   brick.dead.assign(brick.members.size(), 0);
   brick.deadCount = 0;
   brick.live = std::uint32_t(brick.members.size());
@@ -160,10 +192,16 @@ void GridBricks::verify(const SceneGeometry& geometry) const {
                          << brick.deadCount << " dead; a recount gives " << alive << " (" << aliveLoose << ") and "
                          << dead);
     live += alive;
-    for (const WideBvhNode& node : brick.bvh.nodes())
+    const std::span<const WideBvhNode> nodes = brick.bvh.nodes();
+    for (const WideBvhNode& node : nodes)
       for (int c = 0; c < node.childCount; ++c) {
-        if (!node.isLeaf(c)) continue;
         const Aabb box = node.childBounds(c);
+        if (!node.isLeaf(c)) {
+          const WideBvhNode& below = nodes[node.child[c]];
+          for (int k = 0; k < below.childCount; ++k)
+            HGRID_CHECK(box.contains(below.childBounds(k)), "brick " << b << "'s BVH node does not contain a child");
+          continue;
+        }
         for (std::uint32_t i = node.child[c]; i < node.child[c] + node.count[c]; ++i)
           HGRID_CHECK(i < brick.built && (brick.dead[i] || box.contains(geometry.bounds(brick.members[i]))),
                       "brick " << b << "'s BVH leaf does not contain its object in slot " << i);

@@ -12,7 +12,9 @@
 // Edits stay constant time. An insert appends the object to its brick's
 // loose list, which rays test one by one after the BVH, and grows the
 // brick's bounds; a removal sets the object's tombstone, which rays skip.
-// A move is both. The brick's bounds never shrink between rebuilds, so its
+// A move that keeps the object in its brick refits: its BVH leaf's box and
+// the boxes above it grow to contain it (a loose one only grows the
+// brick's bounds); any other move is a removal and an insert. The brick's bounds never shrink between rebuilds, so its
 // cells stay a superset of its members'. At commit() the grid rebuilds each
 // edited brick whose live loose objects outnumber a quarter of its BVH, or
 // whose slots pass twice its live objects (needsRebuild): a binned SAH
@@ -58,6 +60,12 @@ struct GridBrick {
   std::uint32_t live = 0;
   std::uint32_t deadCount = 0;
   std::uint32_t liveLoose = 0;  // live members past the BVH
+  std::uint32_t refits = 0;     // moves within the brick since the build
+  // The BVH's shape, for refits: per built slot, its leaf (node * 4 +
+  // child); per node, its place in its parent (kNoParent for the root).
+  static constexpr std::uint32_t kNoParent = ~std::uint32_t(0);
+  std::vector<std::uint32_t> leafOf;
+  std::vector<std::uint32_t> parentOf;
   bool edited = false;  // in GridBricks' list of bricks edited since the last takeEdited()
 
   std::uint32_t loose() const { return std::uint32_t(members.size()) - built; }
@@ -65,8 +73,11 @@ struct GridBrick {
   // slot only a skipped byte, and memory. So a drag, whose object leaves a
   // dead slot and a new loose one each step, rebuilds its brick once every
   // live + 32 steps or so, and a brick filling up once per quarter.
+  // Refits only grow boxes: after as many as the BVH has objects, it is
+  // rebuilt too.
   bool needsRebuild() const {
-    return 4 * liveLoose > built + kRebuildSlack || members.size() > 2 * std::size_t(live) + 2 * kRebuildSlack;
+    return 4 * liveLoose > built + kRebuildSlack || members.size() > 2 * std::size_t(live) + 2 * kRebuildSlack ||
+           refits > built + kRebuildSlack;
   }
 };
 
@@ -80,6 +91,10 @@ class GridBricks {
   std::uint32_t add(GeometryId id, const glm::ivec3& key, const Aabb& box);
   // Take id out of its brick (a tombstone); returns the brick.
   std::uint32_t remove(GeometryId id);
+  // id, in its brick still, now has bounds `box`: the brick and, for an
+  // object in its BVH, the leaf's box and its ancestors' grow to contain
+  // it. Returns the brick.
+  std::uint32_t refit(GeometryId id, const Aabb& box);
   // Forget brick b, which holds no live object any more (the grid has taken
   // its entries out of the cells).
   void release(std::uint32_t b);

@@ -105,7 +105,14 @@ void WrappedGrid::insert(GeometryId id) {
   if (!m_hasLattice) setUpLevels(m_geometry->bounds(id), std::span(&id, 1));
   const Placement at = locate(id);
   bool grew;
-  if (homeLevel(id) == at.level && sameRange(m_homeRange[id], at.range) && !inBrick(id)) {
+  if (inBrick(id) && at.level == 0 && !at.leafRange.isEmpty() &&
+      m_bricks.brick(m_bricks.brickOf(id)).key == at.leafRange.lo) {
+    // Moved within its brick: refit it there.
+    writeBrick(m_bricks.refit(id, m_geometry->bounds(id)));
+    m_homeRange[id] = at.range;
+    m_outside[id] = at.outside;
+    grew = extendLogical(at.leafRange);
+  } else if (homeLevel(id) == at.level && sameRange(m_homeRange[id], at.range) && !inBrick(id)) {
     // Moved within its cells (a drag's small steps): the lists hold what a
     // remove and insert would write, only the outside tag may change.
     if (m_outside[id] != std::uint8_t(at.outside)) {
