@@ -75,7 +75,8 @@ BenchReport runFig3Suite(const BenchContext& context) {
     std::vector<std::unique_ptr<Accelerator>> accels;
     std::vector<std::function<void()>> jobs;
     for (const Setting& s : all) {
-      accels.push_back(buildAccel(s.kind, scene.geometry(), paperSettings({.resolution = s.resolution, .levels = s.levels})));
+      accels.push_back(
+          buildAccel(s.kind, scene.geometry(), paperSettings({.resolution = s.resolution, .levels = s.levels})));
       jobs.push_back([&, a = accels.back().get()] { renderFrame(scene, *a, options); });
     }
     context.log << "  " << sceneName << ": " << all.size() << " structures, " << side << "x" << side << "\n";

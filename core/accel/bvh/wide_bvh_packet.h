@@ -63,7 +63,8 @@ struct alignas(64) Frame {
 class FrameLease {
  public:
   FrameLease() {
-    if (std::size_t(depth()) == levels().size()) levels().push_back(std::make_unique<Frame[]>(BvhTree::kMaxDepth + 1));
+    if (std::size_t(depth()) == levels().size())
+      levels().push_back(std::make_unique<Frame[]>(BvhTree::kMaxDepth + 1));
     m_frames = levels()[std::size_t(depth()++)].get();
   }
   ~FrameLease() { --depth(); }

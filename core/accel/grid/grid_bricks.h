@@ -139,19 +139,18 @@ class GridBricks {
 };
 
 // The objects of a brick one ray may hit, given to a search: the BVH's leaves
-// the ray enters before the search's best hit so far, then the loose ones;
-// dead entries skipped. Search is ClosestHitSearch (its best() bounds the
-// walk) or AnyHitSearch (a blocked ray stops it); the return value is
-// whether the ray is blocked so far (any hits only).
+// the ray enters, then the loose ones; dead entries skipped. closestInBrick
+// takes a ClosestHitSearch, whose best hit so far bounds the walk;
+// blockedInBrick an AnyHitSearch, and says whether the ray is blocked so far.
 template <class Search>
 void closestInBrick(const GridBrick& brick, const TraceRay& ray, Search& search) {
-  if (brick.built != 0)
-    wideClosestHit(brick.bvh, ray, ray.ray.tMin, search.best(), [&](std::uint32_t first, std::uint32_t count, float& tMax) {
-      for (std::uint32_t i = first; i < first + count; ++i)
-        if (!brick.dead[i]) search.test(brick.members[i]);
-      tMax = search.best();
-      return false;
-    });
+  const auto leaf = [&](std::uint32_t first, std::uint32_t count, float& tMax) {
+    for (std::uint32_t i = first; i < first + count; ++i)
+      if (!brick.dead[i]) search.test(brick.members[i]);
+    tMax = search.best();
+    return false;
+  };
+  if (brick.built != 0) wideClosestHit(brick.bvh, ray, ray.ray.tMin, search.best(), leaf);
   for (std::uint32_t i = brick.built; i < brick.members.size(); ++i)
     if (!brick.dead[i]) search.test(brick.members[i]);
 }

@@ -28,13 +28,14 @@ constexpr double kCachedLeafCellsLog2 = 12.0;
 // never fewer than 4 cells along the longest axis (a lattice of one or two
 // cells is no grid).
 constexpr int kCoarserCandidates = 2;
+constexpr int kMinLongestAxisCells = 4;
+// With bricks, down to 1/32 of it: a brick's BVH serves a coarse cell well.
 constexpr int kCoarserCandidatesWithBricks = 5;
 // A line meeting a brick's box: a walk of its BVH, in object tests.
 double brickTests(double objects) {
   constexpr double kLeaf = 4.0;  // GridBrick::kLeafSize
   return objects <= kLeaf ? objects : kLeaf + 1.5 * std::log2(objects / kLeaf);
 }
-constexpr int kMinLongestAxisCells = 4;
 // Finer candidates stop after two in a row that cost more than the cheapest
 // (the cost falls, then rises, with the resolution), before the finest ones,
 // which cost the most to evaluate.
@@ -118,7 +119,8 @@ ResolutionCost costAt(std::span<const Aabb> objects, const GridLattice& leaf, co
   for (const Aabb& box : objects) {
     CellRange leafRange = leaf.cellsOverlapping(box);
     if (leafRange.isEmpty()) continue;
-    leafRange = {glm::clamp(leafRange.lo, physical.lo, physical.hi), glm::clamp(leafRange.hi, physical.lo, physical.hi)};
+    leafRange = {glm::clamp(leafRange.lo, physical.lo, physical.hi),
+                 glm::clamp(leafRange.hi, physical.lo, physical.hi)};
     const int level = homeLevel(rule, leaf, box, leafRange);
     if (shape.bricks && level == 0) {
       const glm::ivec3& k = leafRange.lo;

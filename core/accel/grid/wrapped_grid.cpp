@@ -333,7 +333,7 @@ void WrappedGrid::walk(const Ray& ray, TestObject&& test, TestBrick&& testBrick,
     for (const CellEntry& entry : m_cells.cell(cell.index)) {
       // Fig. 1: an outside object only where its logical cells are; an
       // inside one only inside the physical box. A brick alike.
-      if (entry.brick) [[unlikely]] {
+      if (entry.brick) {
         const GridBrick& brick = m_bricks.brick(entry.id);
         if (entry.outside ? !brick.range.contains(cell.logical) : !cell.insidePhysical) continue;
         if (mailbox.testedBefore(brickMailboxKey(entry.id))) continue;
@@ -429,7 +429,8 @@ AccelStats WrappedGrid::stats() const {
   s.objects = m_objectCount;
   s.cells = m_cells.cellCount();
   s.references = m_cells.references();
-  s.memoryBytes = m_cells.memoryBytes() + m_occupied.memoryBytes() + m_bricks.memoryBytes() + m_home.capacity() * sizeof(std::int8_t) +
+  s.memoryBytes = m_cells.memoryBytes() + m_occupied.memoryBytes() + m_bricks.memoryBytes() +
+                  m_home.capacity() * sizeof(std::int8_t) +
                   m_homeRange.capacity() * sizeof(CellRange) + m_outside.capacity() * sizeof(std::uint8_t) +
                   m_levels.capacity() * sizeof(GridLattice) + m_levelStart.capacity() * sizeof(std::uint32_t);
   s.rebuilds = m_rebuilds;

@@ -22,9 +22,11 @@
 // children are visited by the rays over a cell with occupied cells below it
 // (the occupancy counts), and only by those: the empty-space skip, per ray
 // as in the single-ray walk. A packet steps over the levels that hold no
-// object, to the slices of the next level down that holds any. A ray leaves
-// the packet once a slice's entry lies beyond its end (its best hit, for
-// closest hits); the packet ends when no ray is left.
+// object, to the slices of the next level down that holds any. A brick
+// (grid_bricks.h) is one entry of a cell: the rays over the cell that have
+// not met it walk its BVH together, and its objects are tested as a cell's
+// are. A ray leaves the packet once a slice's entry lies beyond its end (its
+// best hit, for closest hits); the packet ends when no ray is left.
 //
 // The answer is the single ray's. Both walks test every object a ray can hit
 // before its closest hit, with the same kernels over (tMin, bound); the
@@ -489,7 +491,7 @@ void WrappedGrid::walkPacket(Query& query, TraversalCounters* counters) const {
         if (!hasObjects || !m_occupied.test(cell.index)) continue;
         for (const CellEntry& entry : m_cells.cell(cell.index)) {
           // Fig. 1, as in walk(): against the logical cell visited.
-          if (entry.brick) [[unlikely]] {
+          if (entry.brick) {
             const GridBrick& brick = m_bricks.brick(entry.id);
             if (entry.outside ? !brick.range.contains(logical) : !cell.insidePhysical) continue;
             const RayMask todo = mailbox.untested(brickMailboxKey(entry.id), cellRays & query.active());
