@@ -765,6 +765,9 @@ TEST_CASE("RenderSession frames carry the per-level counts of the live structure
   // No background rebuild: the session's structure keeps its lattice, so a
   // world given the same edits one by one holds the same placements.
   model.settings.accelSettings.rebuildThreshold = 1e6f;  // the largest the scene checks allow
+  // The pure grid: a brick's cells depend on when commit() rebuilt it, and
+  // the session commits per batch where the oracle commits once.
+  model.settings.accelSettings.bricks = false;
   SessionWorld oracle(model);
   RenderSession session(model, smallOptions());
   auto frame = idle(session);
