@@ -182,6 +182,7 @@ class EditStream {
     s.cellsPerAxis = int(m_bytes.byte() % 6);
     s.rebuildThreshold = m_bytes.value();
     s.skipEmptySpace = m_bytes.byte() % 2;
+    s.bricks = m_bytes.byte() % 2;
     return edit::SwitchAccel{AccelKind::HierarchicalGrid, s};
   }
 
