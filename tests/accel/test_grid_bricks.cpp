@@ -20,8 +20,6 @@ using hgrid::test::oracleRays;
 
 namespace {
 
-const WrappedGrid& gridOf(const HierarchicalGrid& h) { return h.grid(); }
-
 // Rays at each object of `ids` (from outside its bounds, through its centre)
 // and the random and hard-case rays of the oracle check.
 std::vector<Ray> raysAt(const SceneGeometry& g, std::span<const GeometryId> ids, std::uint64_t seed) {
@@ -75,7 +73,7 @@ TEST_CASE("bricks: the leaf level's objects are in bricks, each written to at mo
       grid.build(g);
       grid.commit();
       grid.verify();
-      const WrappedGrid& w = gridOf(grid);
+      const WrappedGrid& w = wrappedGrid(grid);
       REQUIRE(!w.bricks().empty());
       std::size_t inBricks = 0;
       for (GeometryId id : g.liveIds()) {
@@ -120,7 +118,7 @@ TEST_CASE("bricks: moves refit, removals and inserts leave tombstones and loose 
   HierarchicalGrid grid(AccelSettings{});
   grid.build(g);
   grid.commit();
-  const WrappedGrid& w = gridOf(grid);
+  const WrappedGrid& w = wrappedGrid(grid);
   const std::uint32_t b = largestBrick(w);
   REQUIRE(b != GridBricks::kNone);
   const GridBrick& brick = w.bricks().brick(b);
@@ -205,7 +203,7 @@ TEST_CASE("bricks: inserts, far moves that wrap and removals keep every answer",
     if (step % 150 == 149) grid.commit();
   }
   std::erase_if(touched, [&](GeometryId id) { return !g.alive(id); });
-  CHECK(gridOf(grid).logicalOverPhysicalDiagonal() > 1.0);  // something wrapped: the check is not vacuous
+  CHECK(wrappedGrid(grid).logicalOverPhysicalDiagonal() > 1.0);  // something wrapped: the check is not vacuous
   requireAllPathsMatchBrute(g, grid, raysAt(g, std::span(touched).first(std::min<std::size_t>(touched.size(), 100)), 49));
   grid.commit();
   grid.verify();
@@ -218,12 +216,12 @@ TEST_CASE("bricks: the resolution model keeps bricks small, and off gives the pa
   HierarchicalGrid bricked(AccelSettings{});
   bricked.build(g);
   std::uint32_t most = 0;
-  gridOf(bricked).bricks().forEachBrick([&](std::uint32_t, const GridBrick& b) { most = std::max(most, b.live); });
+  wrappedGrid(bricked).bricks().forEachBrick([&](std::uint32_t, const GridBrick& b) { most = std::max(most, b.live); });
   CHECK(most > 0);
   CHECK(most <= 2 * kMaxBrickObjects);  // the model counts them clamped to the box: about the bound
 
   HierarchicalGrid pure(pureGrid(2));
   pure.build(g);
-  CHECK(gridOf(pure).bricks().empty());
-  for (GeometryId id : g.liveIds()) CHECK(gridOf(pure).cellLists().cellsOf(id) > 0);
+  CHECK(wrappedGrid(pure).bricks().empty());
+  for (GeometryId id : g.liveIds()) CHECK(wrappedGrid(pure).cellLists().cellsOf(id) > 0);
 }

@@ -105,8 +105,7 @@ void WrappedGrid::insert(GeometryId id) {
   if (!m_hasLattice) setUpLevels(m_geometry->bounds(id), std::span(&id, 1));
   const Placement at = locate(id);
   bool grew;
-  if (inBrick(id) && at.level == 0 && !at.leafRange.isEmpty() &&
-      m_bricks.brick(m_bricks.brickOf(id)).key == at.leafRange.lo) {
+  if (inBrick(id) && belongsInBrick(at) && m_bricks.brick(m_bricks.brickOf(id)).key == at.leafRange.lo) {
     // Moved within its brick: refit it there.
     writeBrick(m_bricks.refit(id, m_geometry->bounds(id)));
     m_homeRange[id] = at.range;
@@ -237,7 +236,7 @@ void WrappedGrid::verify() const {
     HGRID_CHECK(at.leafRange.isEmpty() || m_logical.contains(at.leafRange),
                 "the logical box does not contain object " << id);
     ++objects[std::size_t(at.level)];
-    const bool brickMember = m_config.bricks && at.level == 0 && !at.leafRange.isEmpty();
+    const bool brickMember = belongsInBrick(at);
     HGRID_CHECK(brickMember == inBrick(id), "object " << id << (brickMember ? " is in no brick" : " is in a brick"));
     if (brickMember) {
       HGRID_CHECK(m_cells.cellsOf(id) == 0 && m_bricks.brick(m_bricks.brickOf(id)).key == at.leafRange.lo,

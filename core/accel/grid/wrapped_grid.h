@@ -138,10 +138,13 @@ class WrappedGrid {
   void setUpLevels(const Aabb& bounds, std::span<const GeometryId> ids);
   int leafResolutionFor(const Aabb& bounds, std::span<const GeometryId> ids) const;
   Placement locate(GeometryId id) const;
+  // With bricks, an object placed at the leaf level lives in a brick.
+  bool belongsInBrick(const Placement& at) const {
+    return m_config.bricks && at.level == 0 && !at.leafRange.isEmpty();
+  }
   // Into the cells, or into a brick (true when the logical box grew).
   bool placeObject(GeometryId id, const Placement& at, bool writeBrick = true) {
-    return m_config.bricks && at.level == 0 && !at.leafRange.isEmpty() ? placeInBrick(id, at, writeBrick)
-                                                                       : place(id, at);
+    return belongsInBrick(at) ? placeInBrick(id, at, writeBrick) : place(id, at);
   }
   bool place(GeometryId id, const Placement& at);  // true when the logical box grew
   void unplace(GeometryId id);

@@ -110,6 +110,20 @@ inline void countPacketTest(TraversalCounters* counters, RayMask rays) {
   counters->laneSlots += groupLanes(rays);
 }
 
+// The live objects of a brick's slots [first, end) against the rays `which`
+// of a packet still active.
+template <class Packet>
+void testBrickMembers(Packet& packet, const GridBrick& brick, std::uint32_t first, std::uint32_t end, RayMask which,
+                      TraversalCounters* counters) {
+  for (std::uint32_t i = first; i < end; ++i) {
+    if (brick.dead[i]) continue;
+    const RayMask todo = which & packet.active();
+    if (todo == 0) return;
+    countPacketTest(counters, todo);
+    packet.test(brick.members[i], todo);
+  }
+}
+
 // A brick's objects against the rays `rays` of a packet (grid_bricks.h):
 // the rays walk its BVH together (wide_bvh_packet.h), each entering the
 // children its own slab test enters within its bound, decided for 4 to 16
@@ -135,17 +149,8 @@ struct BrickPacketQuery {
   const WideRay& wide(int i) const { return rays[std::size_t(i)]; }
   float tMin(int i) const { return packet.tMin(i); }
   float bound(int i) const { return packet.bound(i); }
-  void testMembers(std::uint32_t first, std::uint32_t end, RayMask which) {
-    for (std::uint32_t i = first; i < end; ++i) {
-      if (brick.dead[i]) continue;
-      const RayMask todo = which & packet.active();
-      if (todo == 0) return;
-      countPacketTest(counters, todo);
-      packet.test(brick.members[i], todo);
-    }
-  }
   auto leaf(std::uint32_t first, std::uint32_t count, RayMask which) {
-    testMembers(first, first + count, which);
+    testBrickMembers(packet, brick, first, first + count, which, counters);
     if constexpr (Packet::kAnyHit) return which & ~packet.active();
   }
 };
@@ -163,8 +168,7 @@ void testBrickPacket(Packet& packet, PacketScratch& scratch, const GridBrick& br
     else
       widePacketClosestHit(brick.bvh, rays, query);
   }
-  BrickPacketQuery<Packet> query{packet, brick, scratch.wide, nullptr, counters};
-  query.testMembers(brick.built, std::uint32_t(brick.members.size()), rays);
+  testBrickMembers(packet, brick, brick.built, std::uint32_t(brick.members.size()), rays, counters);
 }
 
 // The closest-hit state of a packet's rays. bound[r] is the kernel's tMax:
