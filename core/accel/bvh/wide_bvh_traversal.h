@@ -201,12 +201,13 @@ bool anyHit(const WideBvh& bvh, const WideRay& ray, float tMin, float tMax, Prim
 // test(first, count, tMax&) -> bool: intersect a leaf's primitives (first is
 // the leaf's child reference, see WideBvh::relocateLeaves), shrinking tMax on
 // a hit. Returns whether anything was hit.
+// The WideRay overloads are for a caller that walks many BVHs with one ray
+// (a grid's bricks) and broadcasts it once.
 template <class PrimTest>
-bool wideClosestHit(const WideBvh& bvh, const TraceRay& ray, float tMin, float tMax, PrimTest&& test,
+bool wideClosestHit(const WideBvh& bvh, const WideRay& wide, float tMin, float tMax, PrimTest&& test,
                     TraversalCounters* counters = nullptr) {
   namespace detail = wide_bvh_detail;
   if (bvh.empty()) return false;
-  const WideRay wide(ray);
   return dispatchCounting(counters, [&]<bool kCount>() {
     return wide.anyParallel ? detail::closestHit<kCount, true>(bvh, wide, tMin, tMax, test, counters)
                             : detail::closestHit<kCount, false>(bvh, wide, tMin, tMax, test, counters);
@@ -215,15 +216,26 @@ bool wideClosestHit(const WideBvh& bvh, const TraceRay& ray, float tMin, float t
 
 // test(first, count) -> bool: any hit of a leaf's primitives within (tMin, tMax).
 template <class PrimTest>
-bool wideAnyHit(const WideBvh& bvh, const TraceRay& ray, float tMin, float tMax, PrimTest&& test,
+bool wideAnyHit(const WideBvh& bvh, const WideRay& wide, float tMin, float tMax, PrimTest&& test,
                 TraversalCounters* counters = nullptr) {
   namespace detail = wide_bvh_detail;
   if (bvh.empty()) return false;
-  const WideRay wide(ray);
   return dispatchCounting(counters, [&]<bool kCount>() {
     return wide.anyParallel ? detail::anyHit<kCount, true>(bvh, wide, tMin, tMax, test, counters)
                             : detail::anyHit<kCount, false>(bvh, wide, tMin, tMax, test, counters);
   });
+}
+
+template <class PrimTest>
+bool wideClosestHit(const WideBvh& bvh, const TraceRay& ray, float tMin, float tMax, PrimTest&& test,
+                    TraversalCounters* counters = nullptr) {
+  return !bvh.empty() && wideClosestHit(bvh, WideRay(ray), tMin, tMax, test, counters);
+}
+
+template <class PrimTest>
+bool wideAnyHit(const WideBvh& bvh, const TraceRay& ray, float tMin, float tMax, PrimTest&& test,
+                TraversalCounters* counters = nullptr) {
+  return !bvh.empty() && wideAnyHit(bvh, WideRay(ray), tMin, tMax, test, counters);
 }
 
 }  // namespace hgrid

@@ -143,22 +143,22 @@ class GridBricks {
 // takes a ClosestHitSearch, whose best hit so far bounds the walk;
 // blockedInBrick an AnyHitSearch, and says whether the ray is blocked so far.
 template <class Search>
-void closestInBrick(const GridBrick& brick, const TraceRay& ray, Search& search) {
+void closestInBrick(const GridBrick& brick, const TraceRay& ray, const WideRay& wide, Search& search) {
   const auto leaf = [&](std::uint32_t first, std::uint32_t count, float& tMax) {
     for (std::uint32_t i = first; i < first + count; ++i)
       if (!brick.dead[i]) search.test(brick.members[i]);
     tMax = search.best();
     return false;
   };
-  if (brick.built != 0) wideClosestHit(brick.bvh, ray, ray.ray.tMin, search.best(), leaf);
+  if (brick.built != 0) wideClosestHit(brick.bvh, wide, ray.ray.tMin, search.best(), leaf);
   for (std::uint32_t i = brick.built; i < brick.members.size(); ++i)
     if (!brick.dead[i]) search.test(brick.members[i]);
 }
 
 template <class Search>
-bool blockedInBrick(const GridBrick& brick, const TraceRay& ray, Search& search) {
+bool blockedInBrick(const GridBrick& brick, const TraceRay& ray, const WideRay& wide, Search& search) {
   if (brick.built != 0 &&
-      wideAnyHit(brick.bvh, ray, ray.ray.tMin, ray.ray.tMax, [&](std::uint32_t first, std::uint32_t count) {
+      wideAnyHit(brick.bvh, wide, ray.ray.tMin, ray.ray.tMax, [&](std::uint32_t first, std::uint32_t count) {
         for (std::uint32_t i = first; i < first + count; ++i)
           if (!brick.dead[i] && search.test(brick.members[i])) return true;
         return search.blocked();

@@ -324,11 +324,13 @@ void WrappedGrid::walk(const Ray& ray, TestObject&& test, TestBrick&& testBrick,
   const unsigned lowBits = (1u << m_shiftPerLevel) - 1u;
 
   // Test the objects of the level-l cell above a leaf that may meet the ray
-  // there; true when test() asked to stop.
-  const auto visitLevelCell = [&](int l, const glm::ivec3& leaf) {
+  // there; true when test() asked to stop. `occupied` says whether the cell
+  // holds anything.
+  const auto visitLevelCell = [&](int l, const glm::ivec3& leaf, bool& occupied) {
     const LevelCellIndex::Cell cell = m_levelCells.at(l, leaf);
     if constexpr (kCount) ++counters->cellsVisited;
-    if (!m_occupied.test(cell.index)) return false;
+    occupied = m_occupied.test(cell.index);
+    if (!occupied) return false;
     for (const CellEntry& entry : m_cells.cell(cell.index)) {
       // Fig. 1: an outside object only where its logical cells are; an
       // inside one only inside the physical box. A brick alike.
@@ -357,8 +359,11 @@ void WrappedGrid::walk(const Ray& ray, TestObject&& test, TestBrick&& testBrick,
     if constexpr (kCount) ++counters->leafSteps;
     const bool jumped = c.axis < 0 && started;
     unsigned changed = c.axis < 0 ? 0u : unsigned(c.step > 0 ? c.cell[c.axis] : c.cell[c.axis] + 1);
+    bool leafOccupied = false;
     for (int l = 0; l <= top; ++l) {
-      if (m_levelObjects[std::size_t(l)] != 0 && visitLevelCell(l, c.cell)) return DdaAction::stop();
+      bool occupied = false;
+      if (m_levelObjects[std::size_t(l)] != 0 && visitLevelCell(l, c.cell, occupied)) return DdaAction::stop();
+      if (l == 0) leafOccupied = occupied;
       if (c.axis >= 0) {
         if (changed & lowBits) break;
         changed >>= m_shiftPerLevel;
@@ -372,9 +377,10 @@ void WrappedGrid::walk(const Ray& ray, TestObject&& test, TestBrick&& testBrick,
     if (done(c.exitT)) return DdaAction::stop();
     // Empty space: the highest ancestor with nothing occupied below it has
     // had its own objects (and those of the levels above) tested here, and
-    // no cell under it holds anything, so the walk may jump past it.
+    // no cell under it holds anything, so the walk may jump past it. An
+    // occupied leaf is counted below every ancestor: no jump.
     int skipLevel = 0;
-    if (m_config.skipEmptySpace && m_occupied.hasCountsAbove())
+    if (m_config.skipEmptySpace && m_occupied.hasCountsAbove() && !leafOccupied)
       for (int l = 1; l < int(m_levels.size()); ++l) {
         if (m_occupied.occupiedBelow(m_levelCells.at(l, c.cell).index) != 0) break;
         skipLevel = l;
@@ -393,6 +399,7 @@ bool WrappedGrid::intersect(const Ray& r, Hit& hit, TraversalCounters* counters)
 template <bool kCount>
 bool WrappedGrid::closestHit(const Ray& r, Hit& hit, TraversalCounters* counters) const {
   const TraceRay ray(r);
+  const WideRay wide(ray);
   ClosestHitSearch<kCount> search(*m_geometry, ray, counters);
   walk<kCount>(
       r,
@@ -401,7 +408,7 @@ bool WrappedGrid::closestHit(const Ray& r, Hit& hit, TraversalCounters* counters
         return false;
       },
       [&](const GridBrick& brick) {
-        closestInBrick(brick, ray, search);
+        closestInBrick(brick, ray, wide, search);
         return false;
       },
       // Every object overlapping a leaf visited so far has been tested over
@@ -415,10 +422,11 @@ bool WrappedGrid::occluded(const Ray& r) const {
   if (m_objectCount == 0) return false;
   if (const GeometryId lone = loneObject(); lone != kInvalidGeometry) return occludedLone(lone, r);
   const TraceRay ray(r);
+  const WideRay wide(ray);
   AnyHitSearch search(*m_geometry, ray);
   walk<false>(
       r, [&](GeometryId id) { return search.test(id); },
-      [&](const GridBrick& brick) { return blockedInBrick(brick, ray, search); },
+      [&](const GridBrick& brick) { return blockedInBrick(brick, ray, wide, search); },
       [&](double) { return search.blocked(); }, nullptr);
   return search.blocked();
 }
