@@ -3,8 +3,9 @@
 // of the whole tile go to the structure in one batch, so a grid can trace
 // them as coherent packets (wrapped_grid_packets.cpp) and Embree as a
 // coherent stream: the camera rays (in 8x8 blocks, a packet each), then the
-// shadow rays of every hit grouped by light point, then the shading; mirror
-// bounces stay ray by ray.
+// shadow rays of every hit grouped by light point, then the shading; and
+// so on for every mirror bounce, the mirror rays of the paths still
+// bouncing in one batch, in tile order, and their hits' shadow rays.
 //
 // The image is the per-pixel path's exactly: each pixel draws the same
 // random numbers in the same order from its own generator (sampleRng of

@@ -129,8 +129,12 @@ glm::vec3 Tracer::directLight(const SurfacePoint& s, const glm::vec3& toEye, Pcg
   return sum;
 }
 
-bool Tracer::addBounce(const SurfacePoint& s, const glm::vec3& direct, int depth, Ray& ray, glm::vec3& result,
-                       glm::vec3& throughput) const {
+bool Tracer::addBounce(const Hit& hit, const SurfacePoint& s, const glm::vec3& direct, int depth, Ray& ray,
+                       glm::vec3& result, glm::vec3& throughput) const {
+  if (!hit.valid()) {
+    result += throughput * m_scene.background;
+    return false;
+  }
   const Material& m = *s.material;
   result += throughput * (m.emission + m.ambient * m.baseColor + direct);
   if (m.mirror <= 0.0f || depth >= m_options.maxDepth) return false;
@@ -145,9 +149,10 @@ glm::vec3 Tracer::radianceFrom(Ray ray, int depth, glm::vec3 result, glm::vec3 t
   for (;; ++depth) {
     Hit hit;
     ++t_raysTraced;
-    if (!m_accel.intersect(ray, hit)) return result + throughput * m_scene.background;
-    const SurfacePoint s = surfaceAt(ray, hit);
-    if (!addBounce(s, directLight(s, -ray.direction, rng), depth, ray, result, throughput)) return result;
+    if (!m_accel.intersect(ray, hit)) hit = Hit{};
+    const SurfacePoint s = hit.valid() ? surfaceAt(ray, hit) : SurfacePoint{};
+    const glm::vec3 direct = hit.valid() ? directLight(s, -ray.direction, rng) : glm::vec3(0.0f);
+    if (!addBounce(hit, s, direct, depth, ray, result, throughput)) return result;
   }
 }
 
@@ -155,15 +160,12 @@ glm::vec3 Tracer::radiance(const Ray& primary, Pcg32& rng) const {
   return radianceFrom(primary, 0, glm::vec3(0.0f), glm::vec3(1.0f), rng);
 }
 
-glm::vec3 Tracer::radiance(const Ray& primary, const Hit& hit, const glm::vec3& direct, Pcg32& rng) const {
-  glm::vec3 result(0.0f), throughput(1.0f);
-  if (!hit.valid()) return result + throughput * m_scene.background;
-  Ray ray = primary;
-  if (!addBounce(surfaceAt(primary, hit), direct, 0, ray, result, throughput)) return result;
-  return radianceFrom(ray, 1, result, throughput, rng);
+void Tracer::primaryHits(std::span<const Ray> rays, std::span<Hit> hits) const {
+  t_raysTraced += rays.size();
+  m_accel.intersectBatch(rays, hits, RayCoherence::Coherent);
 }
 
-void Tracer::primaryHits(std::span<const Ray> rays, std::span<Hit> hits) const {
+void Tracer::mirrorHits(std::span<const Ray> rays, std::span<Hit> hits) const {
   t_raysTraced += rays.size();
   m_accel.intersectBatch(rays, hits, RayCoherence::Coherent);
 }

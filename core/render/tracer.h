@@ -104,16 +104,18 @@ class Tracer {
   void lightSamples(const SurfacePoint& s, const glm::vec3& toEye, Pcg32& rng, std::vector<LightSample>& out) const;
   void shadowRaysBlocked(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const;
   static glm::vec3 directLight(std::span<const LightSample> samples, std::span<const std::uint8_t> blocked);
-  //  * the radiance of a camera ray from its hit (or miss) and that hit's
-  //    direct light, with any mirror bounces traced ray by ray.
-  glm::vec3 radiance(const Ray& ray, const Hit& hit, const glm::vec3& direct, Pcg32& rng) const;
+  //  * one bounce of a path: a miss adds the background to `result` and
+  //    ends the path; a hit adds its emitted, ambient and direct light and
+  //    returns whether a mirror ray follows, `ray` then the mirror ray and
+  //    `throughput` its weight (s: surfaceAt(ray, hit) for a hit);
+  bool addBounce(const Hit& hit, const SurfacePoint& s, const glm::vec3& direct, int depth, Ray& ray,
+                 glm::vec3& result, glm::vec3& throughput) const;
+  //  * the closest hits of the mirror rays of a bounce (counted), as a
+  //    coherent batch: in tile order, neighbours leave the same surface,
+  //    and the grids' packets are faster on them than single rays.
+  void mirrorHits(std::span<const Ray> rays, std::span<Hit> hits) const;
 
  private:
-  // One bounce of radiance(): add a hit's emitted, ambient and direct light
-  // to `result`; false when no mirror ray follows, else the mirror ray and
-  // its throughput.
-  bool addBounce(const SurfacePoint& s, const glm::vec3& direct, int depth, Ray& ray, glm::vec3& result,
-                 glm::vec3& throughput) const;
   // The bounces from `ray` on, depth `depth`, with what came before.
   glm::vec3 radianceFrom(Ray ray, int depth, glm::vec3 result, glm::vec3 throughput, Pcg32& rng) const;
   glm::vec3 directLight(const SurfacePoint& s, const glm::vec3& toEye, Pcg32& rng) const;
