@@ -218,6 +218,9 @@ class ClosestHitSearch {
     flush();
     return m_best;
   }
+  // The best of the objects tested so far, without testing those that wait
+  // in a batch: a bound that is never below best().
+  float bestTested() const { return m_best; }
   const Hit& hit() {
     flush();
     return m_hit;

@@ -147,7 +147,7 @@ void closestInBrick(const GridBrick& brick, const TraceRay& ray, const WideRay& 
   const auto leaf = [&](std::uint32_t first, std::uint32_t count, float& tMax) {
     for (std::uint32_t i = first; i < first + count; ++i)
       if (!brick.dead[i]) search.test(brick.members[i]);
-    tMax = search.best();
+    tMax = search.bestTested();
     return false;
   };
   if (brick.built != 0) wideClosestHit(brick.bvh, wide, ray.ray.tMin, search.best(), leaf);
