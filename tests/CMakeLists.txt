@@ -105,6 +105,7 @@ catch_discover_tests(hgrid_core_tests EXTRA_ARGS -w NoTests PROPERTIES SKIP_REGU
 # own, so the ThreadSanitizer build of .ci/bootstrap builds just core and this.
 add_executable(hgrid_session_tests
   render/render_fixtures.cpp
+  render/test_frame_board.cpp
   render/test_session_world.cpp
   render/test_render_session.cpp
   render/test_session_bad_input.cpp

@@ -17,9 +17,16 @@ void Film::clear() {
 }
 
 Image Film::resolve() const {
-  Image image(m_width, m_height);
-  for (std::size_t i = 0; i < m_sum.size(); ++i) image.pixels[i] = mean(i);
+  Image image;
+  resolveInto(image);
   return image;
+}
+
+void Film::resolveInto(Image& out) const {
+  out.width = m_width;
+  out.height = m_height;
+  out.pixels.resize(m_sum.size());
+  for (std::size_t i = 0; i < m_sum.size(); ++i) out.pixels[i] = mean(i);
 }
 
 }  // namespace hgrid

@@ -35,6 +35,7 @@ class Film {
   }
 
   Image resolve() const;  // the mean of every pixel
+  void resolveInto(Image& out) const;  // the same into out, its storage reused
 
  private:
   int m_width = 0, m_height = 0;

@@ -32,7 +32,26 @@ void FrameBoard::editsApplied(SessionClock::time_point oldestPostedAt, SessionCl
 }
 
 std::shared_ptr<Frame> FrameBoard::next() {
-  auto frame = std::make_shared<Frame>();
+  std::unique_ptr<Frame> reused;
+  {
+    std::lock_guard lock(m_spare->mutex);
+    if (!m_spare->frames.empty()) {
+      reused = std::move(m_spare->frames.back());
+      m_spare->frames.pop_back();
+    }
+  }
+  if (reused) {
+    Image image = std::move(reused->image);
+    *reused = Frame{};
+    reused->image = std::move(image);
+  } else {
+    reused = std::make_unique<Frame>();
+  }
+  std::shared_ptr<Frame> frame(reused.release(), [spare = m_spare](Frame* done) {
+    std::unique_ptr<Frame> owned(done);
+    std::lock_guard lock(spare->mutex);
+    if (spare->frames.size() < kSpareFrames) spare->frames.push_back(std::move(owned));
+  });
   frame->publishedAt = SessionClock::now();
   frame->number = ++m_count;
   return frame;
@@ -44,9 +63,10 @@ void FrameBoard::publish(std::shared_ptr<Frame> frame) {
   stats.editLatencyMs = m_unshown ? millisecondsBetween(m_oldestUnshown, frame->publishedAt) : 0.0;
   stats.newestEditLatencyMs = m_unshown ? millisecondsBetween(m_newestUnshown, frame->publishedAt) : 0.0;
   m_unshown = false;
+  std::shared_ptr<const Frame> previous;  // let go outside the lock: it may go to the spares
   std::lock_guard lock(m_mutex);
   m_samples[frame->number % kFrameSamples] = sampleOf(*frame);
-  m_frame = std::move(frame);
+  previous = std::exchange(m_frame, std::move(frame));
 }
 
 }  // namespace hgrid

@@ -22,6 +22,8 @@ namespace hgrid {
 
 class FrameBoard {
  public:
+  static constexpr std::size_t kSpareFrames = 3;
+
   std::shared_ptr<const Frame> latest() const;
   // The figures of the frames published after frame `afterNumber`, oldest
   // first, at most the last kFrameSamples.
@@ -32,7 +34,10 @@ class FrameBoard {
   // A batch of edits posted between these times was applied: the next frame shows them.
   void editsApplied(SessionClock::time_point oldestPostedAt, SessionClock::time_point newestPostedAt);
 
-  // A new frame with the next number, published now.
+  // A new frame with the next number, published now. It is a frame
+  // published before that its last reader has let go, when there is one:
+  // its image's storage is reused (ProgressiveRenderer::imageInto), as a
+  // new image of a megapixel costs page faults worth several passes.
   std::shared_ptr<Frame> next();
   // Gives the frame from next() the error text and the edit latencies since
   // the last frame, and publishes it.
@@ -41,6 +46,15 @@ class FrameBoard {
  private:
   mutable std::mutex m_mutex;
   std::shared_ptr<const Frame> m_frame;
+  // Where a frame goes when its last holder lets go, on whatever thread
+  // that is, for next() to reuse; shared with the frames' deleters, as a
+  // reader may hold a frame past the board's end.
+  struct SpareFrames {
+    SpareFrames() { frames.reserve(kSpareFrames); }  // a deleter's push_back never allocates
+    std::mutex mutex;
+    std::vector<std::unique_ptr<Frame>> frames;  // at most kSpareFrames
+  };
+  std::shared_ptr<SpareFrames> m_spare = std::make_shared<SpareFrames>();
   std::vector<FrameSample> m_samples = std::vector<FrameSample>(kFrameSamples);  // frame n at n % kFrameSamples
 
   // The worker's own.

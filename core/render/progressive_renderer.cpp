@@ -179,19 +179,30 @@ PassResult ProgressiveRenderer::renderPass(const std::atomic<bool>* cancel, cons
 Image ProgressiveRenderer::rawImage() const { return m_fullPasses > 0 ? m_film.resolve() : m_preview; }
 
 Image ProgressiveRenderer::image() const {
-  Image raw = rawImage();
-  return m_options.mode == RenderMode::Cost ? costHeatMap(raw, m_options.costScale) : raw;
-}
-
-Image costHeatMap(const Image& raw, float scale) {
-  if (!(scale > 0.0f)) {
-    scale = 0.0f;
-    for (const glm::vec3& p : raw.pixels) scale = std::max(scale, p.z);
-  }
-  Image out(raw.width, raw.height);
-  for (std::size_t i = 0; i < raw.pixels.size(); ++i) out.pixels[i] = heatRamp(scale > 0.0f ? raw.pixels[i].z / scale : 0.0f);
+  Image out;
+  imageInto(out);
   return out;
 }
+
+void ProgressiveRenderer::imageInto(Image& out) const {
+  if (m_fullPasses > 0) {
+    m_film.resolveInto(out);
+  } else {
+    out.width = m_preview.width;
+    out.height = m_preview.height;
+    out.pixels.assign(m_preview.pixels.begin(), m_preview.pixels.end());
+  }
+  if (m_options.mode == RenderMode::Cost) applyCostHeatMap(out, m_options.costScale);
+}
+
+void applyCostHeatMap(Image& image, float scale) {
+  if (!(scale > 0.0f)) {
+    scale = 0.0f;
+    for (const glm::vec3& p : image.pixels) scale = std::max(scale, p.z);
+  }
+  for (glm::vec3& p : image.pixels) p = heatRamp(scale > 0.0f ? p.z / scale : 0.0f);
+}
+
 
 Image render(const Scene& scene, const SceneGeometryView& view, const Accelerator& accel, RenderOptions options,
              const std::atomic<bool>* cancel, const TileProgress& progress) {

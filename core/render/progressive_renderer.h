@@ -99,6 +99,9 @@ class ProgressiveRenderer {
   // The displayable image so far: the latest preview until the first full
   // pass, then the film's mean; in cost mode, mapped through the heat ramp.
   Image image() const;
+  // The same into `out`, reusing its storage: a session publishes a frame
+  // per pass, and a new image of a megapixel would cost more than the pass.
+  void imageInto(Image& out) const;
   // The raw film mean (cost mode: cells, objects, their sum per pixel).
   Image rawImage() const;
 
@@ -126,7 +129,8 @@ class ProgressiveRenderer {
 Image render(const Scene& scene, const SceneGeometryView& view, const Accelerator& accel, RenderOptions options,
              const std::atomic<bool>* cancel = nullptr, const TileProgress& progress = {});
 
-// Cost mode: raw per-pixel counts (channel z = cells + objects) to colours.
-Image costHeatMap(const Image& raw, float scale);
+// Cost mode: raw per-pixel counts (channel z = cells + objects) to colours,
+// in place.
+void applyCostHeatMap(Image& image, float scale);
 
 }  // namespace hgrid

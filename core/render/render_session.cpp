@@ -466,7 +466,7 @@ void RenderSession::Worker::publish(const PassResult& pass, double traceMs, bool
       frame->camera = last->camera;
     }
   } else {
-    frame->image = m_renderer->image();
+    m_renderer->imageInto(frame->image);
     frame->camera = m_world.scene().camera;
   }
   frame->samplesPerPixel = m_renderer->samplesPerPixel();
