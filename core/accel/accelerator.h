@@ -89,9 +89,12 @@ struct GridOverlay {
 
 // Whether the rays of a batch are coherent: neighbours in the batch start
 // close together and point alike, as camera rays in pixel order and the
-// shadow rays from their hits to one light do. A hint for the traversal
-// (Embree's RTC_INTERSECT_CONTEXT_FLAG_COHERENT); it never changes an answer.
-enum class RayCoherence { Incoherent, Coherent };
+// shadow rays from their hits to one light do; or divergent: neighbours
+// start close together but point apart, as a bounce's mirror rays off
+// curved surfaces and their hits' shadow rays do. A hint for the traversal
+// (Embree's RTC_INTERSECT_CONTEXT_FLAG_COHERENT for coherent batches only);
+// it never changes an answer.
+enum class RayCoherence { Incoherent, Coherent, Divergent };
 
 class Accelerator {
  public:

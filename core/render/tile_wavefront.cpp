@@ -48,7 +48,7 @@ void groupByLight(WavefrontScratch& w) {
 
 // Every live hit's light samples, then their shadow rays light by light:
 // w.blocked[i] for sample i.
-void traceShadowRays(const Tracer& tracer, WavefrontScratch& w) {
+void traceShadowRays(const Tracer& tracer, int depth, WavefrontScratch& w) {
   const std::size_t n = w.live.size();
   w.samples.clear();
   w.firstSample.resize(n + 1);
@@ -63,7 +63,7 @@ void traceShadowRays(const Tracer& tracer, WavefrontScratch& w) {
   w.shadowRays.resize(w.samples.size());
   for (std::size_t j = 0; j < w.byLight.size(); ++j) w.shadowRays[j] = w.samples[w.byLight[j]].shadowRay;
   w.shadowBlocked.resize(w.samples.size());
-  tracer.shadowRaysBlocked(w.shadowRays, w.shadowBlocked);
+  tracer.shadowRaysBlocked(w.shadowRays, w.shadowBlocked, depth);
   w.blocked.resize(w.samples.size());
   for (std::size_t j = 0; j < w.byLight.size(); ++j) w.blocked[w.byLight[j]] = w.shadowBlocked[j];
 }
@@ -125,7 +125,7 @@ void traceTileWavefront(const Tracer& tracer, const PinholeCamera& camera, bool 
   w.live.resize(n);
   for (std::uint32_t i = 0; i < n; ++i) w.live[i] = i;
   for (int depth = 0;; ++depth) {
-    traceShadowRays(tracer, w);
+    traceShadowRays(tracer, depth, w);
     shadeBounce(tracer, depth, w);
     if (w.live.empty()) break;
     w.hits.resize(w.live.size());

@@ -105,9 +105,9 @@ void Tracer::lightSamples(const SurfacePoint& s, const glm::vec3& toEye, Pcg32& 
   }
 }
 
-void Tracer::shadowRaysBlocked(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const {
+void Tracer::shadowRaysBlocked(std::span<const Ray> rays, std::span<std::uint8_t> blocked, int depth) const {
   t_raysTraced += rays.size();
-  m_accel.occludedBatch(rays, blocked, RayCoherence::Coherent);
+  m_accel.occludedBatch(rays, blocked, depth == 0 ? RayCoherence::Coherent : RayCoherence::Divergent);
 }
 
 glm::vec3 Tracer::directLight(std::span<const LightSample> samples, std::span<const std::uint8_t> blocked) {
@@ -167,7 +167,7 @@ void Tracer::primaryHits(std::span<const Ray> rays, std::span<Hit> hits) const {
 
 void Tracer::mirrorHits(std::span<const Ray> rays, std::span<Hit> hits) const {
   t_raysTraced += rays.size();
-  m_accel.intersectBatch(rays, hits, RayCoherence::Coherent);
+  m_accel.intersectBatch(rays, hits, RayCoherence::Divergent);
 }
 
 glm::vec3 Tracer::normalColor(const Ray& ray, const Hit& hit) const {

@@ -99,10 +99,12 @@ class Tracer {
   //  * normals mode's colour of a camera ray's hit (or miss);
   glm::vec3 normalColor(const Ray& ray, const Hit& hit) const;
   //  * the light samples of a hit (appended to `out`, drawing on rng as
-  //    radiance() does), the any-hits of their shadow rays (counted), and
-  //    the direct light they sum to, blocked[i] for sample i;
+  //    radiance() does), the any-hits of their shadow rays (counted; from
+  //    the camera rays' hits, depth 0, a coherent batch, from a bounce's a
+  //    divergent one), and the direct light they sum to, blocked[i] for
+  //    sample i;
   void lightSamples(const SurfacePoint& s, const glm::vec3& toEye, Pcg32& rng, std::vector<LightSample>& out) const;
-  void shadowRaysBlocked(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const;
+  void shadowRaysBlocked(std::span<const Ray> rays, std::span<std::uint8_t> blocked, int depth) const;
   static glm::vec3 directLight(std::span<const LightSample> samples, std::span<const std::uint8_t> blocked);
   //  * one bounce of a path: a miss adds the background to `result` and
   //    ends the path; a hit adds its emitted, ambient and direct light and
@@ -111,8 +113,8 @@ class Tracer {
   bool addBounce(const Hit& hit, const SurfacePoint& s, const glm::vec3& direct, int depth, Ray& ray,
                  glm::vec3& result, glm::vec3& throughput) const;
   //  * the closest hits of the mirror rays of a bounce (counted), as a
-  //    coherent batch: in tile order, neighbours leave the same surface,
-  //    and the grids' packets are faster on them than single rays.
+  //    divergent batch: in tile order, neighbours leave the same surface,
+  //    in directions a curved one spreads apart.
   void mirrorHits(std::span<const Ray> rays, std::span<Hit> hits) const;
 
  private:

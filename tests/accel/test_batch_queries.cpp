@@ -137,8 +137,8 @@ void requireEveryStructureMatches(const SceneGeometry& g, std::span<const Ray> r
 
 TEST_CASE("Batch queries match single rays: random scenes with random and hard-case rays", "[accel][batch]") {
   const ShapeMix mix = GENERATE(ShapeMix::Mixed, ShapeMix::Spheres, ShapeMix::Triangles);
-  const RayCoherence coherence = GENERATE(RayCoherence::Incoherent, RayCoherence::Coherent);
-  INFO("mix " << int(mix) << ", coherent " << (coherence == RayCoherence::Coherent));
+  const RayCoherence coherence = GENERATE(RayCoherence::Incoherent, RayCoherence::Coherent, RayCoherence::Divergent);
+  INFO("mix " << int(mix) << ", coherence " << int(coherence));
   SceneGeometry g;
   populate(g, {.mix = mix, .count = 300, .minRelativeSize = 1e-3f, .maxRelativeSize = 0.3f, .seed = 7});
   constexpr std::size_t kRandomRays = test::randomSamples(3000);

@@ -200,9 +200,8 @@ bool anyHit(const WideBvh& bvh, const WideRay& ray, float tMin, float tMax, Prim
 
 // test(first, count, tMax&) -> bool: intersect a leaf's primitives (first is
 // the leaf's child reference, see WideBvh::relocateLeaves), shrinking tMax on
-// a hit. Returns whether anything was hit.
-// The WideRay overloads are for a caller that walks many BVHs with one ray
-// (a grid's bricks) and broadcasts it once.
+// a hit. Returns whether anything was hit. With the ray broadcast already,
+// for a caller that walks many BVHs with one ray (a grid's bricks).
 template <class PrimTest>
 bool wideClosestHit(const WideBvh& bvh, const WideRay& wide, float tMin, float tMax, PrimTest&& test,
                     TraversalCounters* counters = nullptr) {
@@ -215,6 +214,7 @@ bool wideClosestHit(const WideBvh& bvh, const WideRay& wide, float tMin, float t
 }
 
 // test(first, count) -> bool: any hit of a leaf's primitives within (tMin, tMax).
+// With the ray broadcast already.
 template <class PrimTest>
 bool wideAnyHit(const WideBvh& bvh, const WideRay& wide, float tMin, float tMax, PrimTest&& test,
                 TraversalCounters* counters = nullptr) {
@@ -226,6 +226,7 @@ bool wideAnyHit(const WideBvh& bvh, const WideRay& wide, float tMin, float tMax,
   });
 }
 
+// The same two, the ray broadcast here (not for an empty tree).
 template <class PrimTest>
 bool wideClosestHit(const WideBvh& bvh, const TraceRay& ray, float tMin, float tMax, PrimTest&& test,
                     TraversalCounters* counters = nullptr) {

@@ -139,9 +139,11 @@ class GridBricks {
 };
 
 // The objects of a brick one ray may hit, given to a search: the BVH's leaves
-// the ray enters, then the loose ones; dead entries skipped. closestInBrick
-// takes a ClosestHitSearch, whose best hit so far bounds the walk;
-// blockedInBrick an AnyHitSearch, and says whether the ray is blocked so far.
+// the ray enters, then the loose ones; dead entries skipped; `wide` is the
+// ray broadcast for the BVH walk. closestInBrick takes a ClosestHitSearch,
+// whose best hit among the objects it has tested bounds the walk (a leaf's
+// objects wait in its batch with the next leaf's); blockedInBrick an
+// AnyHitSearch, and says whether the ray is blocked so far.
 template <class Search>
 void closestInBrick(const GridBrick& brick, const TraceRay& ray, const WideRay& wide, Search& search) {
   const auto leaf = [&](std::uint32_t first, std::uint32_t count, float& tMax) {

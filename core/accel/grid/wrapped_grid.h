@@ -121,6 +121,7 @@ class WrappedGrid {
   int homeLevel(GeometryId id) const { return id < m_home.size() ? m_home[id] : -1; }  // -1: not held
   bool isOutside(GeometryId id) const;
   const CellLists& cellLists() const { return m_cells; }
+  const WrappedGridConfig& config() const { return m_config; }
   const GridBricks& bricks() const { return m_bricks; }
 
  private:
@@ -247,18 +248,19 @@ class WrappedGridAccelerator : public Accelerator {
     return m_grid.intersect(ray, hit, counters);
   }
   bool occluded(const Ray& ray) const override { return m_grid.occluded(ray); }
-  // Coherent batches go through packets, the others ray by ray. Packets pay
-  // for closest and any hits, on spheres, triangles and mesh instances
-  // alike (resources/doc/performance.md).
+  // Coherent batches go through packets, and divergent ones with bricks;
+  // the others ray by ray. Packets pay for closest and any hits, on spheres,
+  // triangles and mesh instances alike; divergent ones only through the
+  // bricks' BVHs (resources/doc/performance.md).
   void intersectBatch(std::span<const Ray> rays, std::span<Hit> hits, RayCoherence coherence) const override {
-    if (coherence == RayCoherence::Coherent)
+    if (inPackets(coherence))
       m_grid.intersectPackets(rays, hits);
     else
       Accelerator::intersectBatch(rays, hits, coherence);
   }
   void occludedBatch(std::span<const Ray> rays, std::span<std::uint8_t> blocked,
                      RayCoherence coherence) const override {
-    if (coherence == RayCoherence::Coherent)
+    if (inPackets(coherence))
       m_grid.occludedPackets(rays, blocked);
     else
       Accelerator::occludedBatch(rays, blocked, coherence);
@@ -285,6 +287,11 @@ class WrappedGridAccelerator : public Accelerator {
   WrappedGridAccelerator(AccelKind kind, const WrappedGridConfig& config) : m_kind(kind), m_grid(config) {}
 
  private:
+  bool inPackets(RayCoherence coherence) const {
+    return coherence == RayCoherence::Coherent ||
+           (coherence == RayCoherence::Divergent && m_grid.config().bricks);
+  }
+
   AccelKind m_kind;
   WrappedGrid m_grid;
 };
