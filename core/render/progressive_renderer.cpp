@@ -39,7 +39,7 @@ std::optional<RenderMode> parseRenderMode(std::string_view name) {
 }
 
 void checkRenderOptions(const RenderOptions& options) {
-  if (options.width <= 0 || options.height <= 0 || options.spp <= 0 || options.tileSize <= 0 ||
+  if (options.width <= 0 || options.height <= 0 || options.spp <= 0 || options.tileSize <= 0 || options.previewTileSize <= 0 ||
       options.trace.areaLightSamplesPerAxis <= 0 || options.trace.maxDepth < 0 || options.previewMaxDepth < 0)
     throw std::invalid_argument("render options: size, spp, tile size and light samples must be positive (got " +
                                 std::to_string(options.width) + "x" + std::to_string(options.height) + ", " +
@@ -113,9 +113,7 @@ PassResult ProgressiveRenderer::renderPass(const std::atomic<bool>* cancel, cons
   const int block = currentBlockSize();
   const int W = m_options.width, H = m_options.height;
   const int passW = ceilDiv(W, block), passH = ceilDiv(H, block);
-  // Previews in tiles of half the side: the 1/16 pass of a 512 image is
-  // 32 x 32 and would otherwise be 4 tiles for all the threads.
-  const int tile = block > 1 ? std::max(1, m_options.tileSize / 2) : m_options.tileSize;
+  const int tile = block > 1 ? m_options.previewTileSize : m_options.tileSize;
   if (block == 1 && m_filmStale) {
     m_film.clear();
     m_filmStale = false;

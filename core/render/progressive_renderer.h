@@ -47,7 +47,12 @@ struct RenderOptions {
   bool previews = true;    // run the 1/32, 1/16, 1/8, 1/4, 1/2 passes first
   int previewMaxDepth = 1;  // mirror bounces in previews (at most trace.maxDepth): a drag's frames come sooner
   float costScale = 0.0f;  // cost mode: the cost at the top of the ramp; 0 = the image's largest
-  int tileSize = 16;       // pixels of the pass per tile side
+  // Pixels per tile side of a full pass: a tile is one batch of the
+  // wavefront, and a bounce's mirror rays fill their packets better from
+  // more pixels; and of a preview pass: small, so an edit cuts one short
+  // soon, and a coarse pass still has tiles for every thread.
+  int tileSize = 32;
+  int previewTileSize = 8;
   // Full passes in shaded and normals mode as a wavefront per tile
   // (tile_wavefront.h), the same image as pixel by pixel (false), faster.
   bool wavefront = true;

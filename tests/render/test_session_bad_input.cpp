@@ -42,6 +42,7 @@ const std::vector<BadOptions>& badOptions() {
       {"spp is more than", [](RenderOptions& o) { o.spp = kMaxSamplesPerPixel + 1; }},
       {"spp is more than", [](RenderOptions& o) { o.spp = INT_MAX; }},
       {"must be positive", [](RenderOptions& o) { o.tileSize = 0; }},
+      {"must be positive", [](RenderOptions& o) { o.previewTileSize = 0; }},
       {"must be positive", [](RenderOptions& o) { o.trace.areaLightSamplesPerAxis = 0; }},
       {"must be positive", [](RenderOptions& o) { o.trace.maxDepth = -1; }},
       {"must be positive", [](RenderOptions& o) { o.previewMaxDepth = -1; }},
