@@ -39,7 +39,8 @@ std::optional<RenderMode> parseRenderMode(std::string_view name) {
 }
 
 void checkRenderOptions(const RenderOptions& options) {
-  if (options.width <= 0 || options.height <= 0 || options.spp <= 0 || options.tileSize <= 0 || options.previewTileSize <= 0 ||
+  if (options.width <= 0 || options.height <= 0 || options.spp <= 0 || options.tileSize <= 0 ||
+      options.previewTileSize <= 0 ||
       options.trace.areaLightSamplesPerAxis <= 0 || options.trace.maxDepth < 0 || options.previewMaxDepth < 0)
     throw std::invalid_argument("render options: size, spp, tile size and light samples must be positive (got " +
                                 std::to_string(options.width) + "x" + std::to_string(options.height) + ", " +
