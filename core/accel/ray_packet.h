@@ -134,18 +134,27 @@ void formPackets(std::span<const Ray> rays, Single&& single, Packet&& packet) {
   }
 }
 
+// Slots stamped with the number of the packet walk that wrote them, so a
+// walk starts with an empty mailbox without clearing 512 slots: one mailbox
+// per thread, reused walk after walk.
 class PacketMailbox {
  public:
   static constexpr int kSlotBits = 9;
 
-  PacketMailbox() { m_slots.fill(Slot{}); }
+  // Empty, for a new packet walk.
+  void start() {
+    if (++m_walk == 0) {  // the stamps wrapped: forget them all
+      m_slots.fill(Slot{});
+      m_walk = 1;
+    }
+  }
 
-  // The rays of `rays` that have not tested id yet; they count as tested
-  // from now on.
+  // The rays of `rays` that have not tested id yet in this walk; they count
+  // as tested from now on.
   RayMask untested(GeometryId id, RayMask rays) {
     Slot& slot = m_slots[(id * 0x9E3779B1u) >> (32 - kSlotBits)];
-    if (slot.id != id) {
-      slot = {id, rays};
+    if (slot.id != id || slot.walk != m_walk) {
+      slot = {id, m_walk, rays};
       return rays;
     }
     const RayMask fresh = rays & ~slot.tested;
@@ -156,9 +165,11 @@ class PacketMailbox {
  private:
   struct Slot {
     GeometryId id = kInvalidGeometry;
+    std::uint32_t walk = 0;  // 0: never written
     RayMask tested = 0;
   };
-  std::array<Slot, std::size_t(1) << kSlotBits> m_slots;
+  std::array<Slot, std::size_t(1) << kSlotBits> m_slots{};
+  std::uint32_t m_walk = 0;
 };
 
 }  // namespace hgrid

@@ -60,12 +60,13 @@ namespace {
 // warm: the rays ready for the kernels (as TraceRays for the scalar ones,
 // as components for the sphere kernel, as shear constants for the triangle
 // kernel, and their tMin), the packet in its slice frame, the rays over
-// each column of a slice's cells, and the kernels' answers.
+// each column of a slice's cells, the kernels' answers, and the mailbox.
 struct PacketScratch {
   PacketObjectRays rays;
   PacketFrame frame;
   std::vector<RayMask> overU;
   PacketObjectHits hits;
+  PacketMailbox mailbox;
   // The rays' constants for a BVH walk, made when the packet first meets a
   // brick.
   std::vector<WideRay> wide;
@@ -422,7 +423,8 @@ void WrappedGrid::walkPacket(Query& query, TraversalCounters* counters) const {
   const int k = f.k, u = f.u, v = f.v;
   const int top = int(m_levels.size()) - 1;
   const PacketSliceKernels& kernels = activePacketSliceKernels();
-  PacketMailbox mailbox;
+  PacketMailbox& mailbox = scratch.mailbox;
+  mailbox.start();
   // Each level's logical cells in frame cells (mirrored axes reversed).
   CellRange ranges[32];
   HGRID_DCHECK(m_levels.size() <= std::size(ranges), m_levels.size() << " levels");
