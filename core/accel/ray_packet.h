@@ -1,8 +1,9 @@
 // The pieces of coherent grid traversal (Wald, Ize, Kensler, Knoll, Parker,
 // "Ray Tracing Animated Scenes using Coherent Grid Traversal", SIGGRAPH 2006)
 // that do not depend on the grid: which rays of a batch may travel together,
-// each ray's constants in double (the 3D-DDA's precision, grid_dda.h), and
-// the per-packet mailbox.
+// and the per-packet mailbox. Each ray's constants in double (the 3D-DDA's
+// precision, grid_dda.h) are set up with the packet's frame
+// (kernels/packet_frame_setup.h).
 //
 // A packet is up to 64 rays whose direction components all have the same
 // signs, none of them negligible (0, -0, denormal): then every ray crosses
@@ -66,45 +67,6 @@ inline void forEachRay(RayMask mask, F&& f) {
     f(std::countr_zero(mask));
     mask &= mask - 1;
   }
-}
-
-// One ray of a packet in double: origin, direction, reciprocal, and its
-// interval clipped to a box (the logical box), padded outward by a few
-// ulps of double so the clip can only add cells.
-struct PacketLane {
-  double o[3];
-  double d[3];
-  double inv[3];
-  double tEnter = 0.0;
-  double tExit = -1.0;  // < tEnter: the ray misses the box
-};
-
-inline PacketLane makePacketLane(const Ray& ray, const double boxLo[3], const double boxHi[3]) {
-  PacketLane lane;
-  double tEnter = ray.tMin, tExit = ray.tMax;
-  for (int a = 0; a < 3; ++a) {
-    lane.o[a] = ray.origin[a];
-    lane.d[a] = ray.direction[a];
-    lane.inv[a] = 1.0 / lane.d[a];
-    double tNear = (boxLo[a] - lane.o[a]) * lane.inv[a];
-    double tFar = (boxHi[a] - lane.o[a]) * lane.inv[a];
-    if (tNear > tFar) std::swap(tNear, tFar);
-    tEnter = std::max(tEnter, tNear);
-    tExit = std::min(tExit, tFar);
-  }
-  constexpr double kPad = 1e-9;
-  lane.tEnter = tEnter - std::fabs(tEnter) * kPad;
-  lane.tExit = tExit + std::fabs(tExit) * kPad;
-  return lane;
-}
-
-// The axis along which the packet's rays move most, summed over the rays:
-// the one it is sliced along.
-inline int dominantAxis(std::span<const PacketLane> lanes) {
-  double sum[3] = {0.0, 0.0, 0.0};
-  for (const PacketLane& lane : lanes)
-    for (int a = 0; a < 3; ++a) sum[a] += std::fabs(lane.d[a]);
-  return sum[0] >= sum[1] ? (sum[0] >= sum[2] ? 0 : 2) : (sum[1] >= sum[2] ? 1 : 2);
 }
 
 // Cut a batch into packets: rays of one octant gather, in batch order, until

@@ -63,6 +63,7 @@ namespace {
 // each column of a slice's cells, the kernels' answers, and the mailbox.
 struct PacketScratch {
   PacketObjectRays rays;
+  PacketDoubleRays doubles;
   PacketFrame frame;
   std::vector<RayMask> overU;
   PacketObjectHits hits;
@@ -304,116 +305,39 @@ class OccludedPacket {
   alignas(64) float m_tMax[kMaxPacketRays];
 };
 
-// floor(x) as an int, x clamped to the logical cells' magnitude, without
-// std::floor (a library call on baseline x86-64, as GridLattice says).
-inline int floorCell(double x) {
-  const double c = std::clamp(x, -double(kMaxLogicalCell), double(kMaxLogicalCell));
-  const int i = int(c);
-  return double(i) > c ? i - 1 : i;
-}
+// floor(x) as an int, x clamped to the logical cells' magnitude.
+inline int floorCell(double x) { return floorClamped(x, double(kMaxLogicalCell)); }
 
 }  // namespace
 
 WrappedGrid::PacketRays WrappedGrid::preparePacket(std::span<const Ray> rays,
                                                    std::span<const std::uint32_t> members) const {
-  // The logical box, by the boundary expression the 3D-DDA clips with.
-  double lo[3], hi[3];
-  for (int a = 0; a < 3; ++a) {
-    lo[a] = m_levels[0].boundary(a, m_logical.lo[a]);
-    hi[a] = m_levels[0].boundary(a, m_logical.hi[a] + 1);
-  }
   PacketScratch& scratch = packetScratch();
   scratch.rays.clear();
   scratch.wideReady = false;
   scratch.boxesReady = false;
-  PacketLane lanes[kMaxPacketRays];
-  RayMask active = 0;
+  PacketDoubleRays& doubles = scratch.doubles;
+  doubles.count = int(members.size());
   for (std::size_t r = 0; r < members.size(); ++r) {
     const Ray& ray = rays[members[r]];
     scratch.rays.add(ray);
-    lanes[r] = makePacketLane(ray, lo, hi);
-    if (lanes[r].tEnter <= lanes[r].tExit) active |= RayMask(1) << r;
+    doubles.set(int(r), ray);
   }
   scratch.rays.finish();
+  doubles.pad();
 
-  // The frame (packet_slice.h): leaf cells, mirrored where the packet moves
-  // towards negative coordinates, from a reference cell at or below every
-  // ray's entry and aligned to the top level's cells.
-  PacketFrame& f = scratch.frame;
-  f.lanes = int((members.size() + 15) & ~std::size_t(15));
-  f.k = dominantAxis(std::span<const PacketLane>(lanes, members.size()));
-  f.u = f.k == 0 ? 1 : 0;
-  f.v = f.k == 2 ? 1 : 2;
+  FrameLattice lattice;
   const GridLattice& leaf = m_levels[0];
-  double sign[3], scale[3];
   for (int a = 0; a < 3; ++a) {
-    f.flip[a] = lanes[0].d[a] < 0.0 ? -1 : 0;
-    sign[a] = f.flip[a] ? -1.0 : 1.0;
-    scale[a] = sign[a] / leaf.cellSize()[a];
+    lattice.boxLo[a] = leaf.boundary(a, m_logical.lo[a]);
+    lattice.boxHi[a] = leaf.boundary(a, m_logical.hi[a] + 1);
+    lattice.origin[a] = leaf.origin()[a];
+    lattice.cellSize[a] = leaf.cellSize()[a];
   }
-  // Leaf cell coordinate of x along a, mirrored.
-  const auto frameCoordinate = [&](int a, double x) { return (x - leaf.origin()[a]) * scale[a]; };
-  const int topShift = m_shiftPerLevel * (int(m_levels.size()) - 1);
-  double entryMin[3] = {kInfinity, kInfinity, kInfinity};
-  forEachRay(active, [&](int r) {
-    for (int a = 0; a < 3; ++a)
-      entryMin[a] = std::min(entryMin[a], frameCoordinate(a, lanes[r].o[a] + lanes[r].tEnter * lanes[r].d[a]));
-  });
-  for (int a = 0; a < 3; ++a) f.ref[a] = active ? (floorCell(entryMin[a]) >> topShift) << topShift : 0;
-
-  // Each ray's values in the frame are bounded by its magnitude: the sums
-  // and products a slice forms, and the double rounding of its far origin.
-  // A ray of magnitude past 2^16 cells (a far origin, a direction nearly
-  // across the packet's axis) is answered alone, so the pad stays under a
-  // quarter of a cell.
-  constexpr double kMaxMagnitude = 0x1p16;
-  double magnitude = 0.0;
-  RayMask alone = 0;
-  constexpr float kNever = std::numeric_limits<float>::infinity();
-  for (int r = 0; r < f.lanes; ++r) {
-    if (active >> r & 1) {
-      const PacketLane& lane = lanes[r];
-      double o[3], d[3];
-      for (int a = 0; a < 3; ++a) {
-        o[a] = frameCoordinate(a, lane.o[a]) - f.ref[a];
-        d[a] = lane.d[a] * scale[a];  // > 0: the packet's rays share the octant
-      }
-      const double perK = lane.inv[f.k] * leaf.cellSize()[f.k] * sign[f.k];  // 1 / d[k], without a division
-      const double su = d[f.u] * perK, sv = d[f.v] * perK;
-      const double au = o[f.u] - o[f.k] * su, av = o[f.v] - o[f.k] * sv;
-      const double kIn = o[f.k] + lane.tEnter * d[f.k], kExit = o[f.k] + lane.tExit * d[f.k];
-      const double reach = std::fabs(kIn) + std::fabs(kExit);
-      const double far = std::fabs(o[f.u]) + std::fabs(o[f.v]) + std::fabs(o[f.k]) * (1.0 + su + sv);
-      const double m = std::fabs(au) + std::fabs(av) + reach * (1.0 + su + sv) + far * 0x1p-30;
-      if (m <= kMaxMagnitude) {
-        magnitude = std::max(magnitude, m);
-        f.au[r] = float(au);
-        f.su[r] = float(su);
-        f.av[r] = float(av);
-        f.sv[r] = float(sv);
-        f.k0[r] = o[f.k];
-        f.dk[r] = d[f.k];
-        f.kIn[r] = float(kIn);
-        f.kExit[r] = float(kExit);
-        continue;
-      }
-      active &= ~(RayMask(1) << r);
-      alone |= RayMask(1) << r;
-    }
-    f.au[r] = f.su[r] = f.av[r] = f.sv[r] = 0.0f;
-    f.kIn[r] = kNever;
-    f.kEnd[r] = f.kExit[r] = -kNever;
-    f.k0[r] = f.dk[r] = 0.0;
-  }
-  // A thousandth of a leaf cell, and 32 ulps of the largest magnitude for
-  // the rounding of the frame's floats and of the slices' products and sums.
-  f.pad = float(0x1p-10 + magnitude * 0x1p-18);
-  forEachRay(active, [&](int r) {
-    f.kIn[r] -= f.pad;
-    f.kExit[r] += f.pad;
-    f.kEnd[r] = f.kExit[r];
-  });
-  return {active, alone};
+  lattice.topShift = m_shiftPerLevel * (int(m_levels.size()) - 1);
+  lattice.maxCell = double(kMaxLogicalCell);
+  const FramedRays framed = activePacketSliceKernels().frame(doubles, lattice, scratch.frame);
+  return {framed.active, framed.alone};
 }
 
 template <bool kCount, class Query>

@@ -3,6 +3,8 @@
 // (tables_sse2.cpp, tables_avx2.cpp, tables_avx512.cpp).
 #include "accel/kernels/packet_slice.h"
 
+#include "accel/kernels/packet_frame_setup.h"
+
 #include <algorithm>
 #include <limits>
 
@@ -42,7 +44,10 @@ RayMask overScalar(const float* lo, const float* hi, int lanes, float a, float b
   return rays;
 }
 
-constexpr PacketSliceKernels kScalar{SimdPath::Scalar, sliceScalar, overScalar};
+struct ScalarTag {};
+
+constexpr PacketSliceKernels kScalar{SimdPath::Scalar, packet_frame_detail::setUpFrame<ScalarTag>, sliceScalar,
+                                     overScalar};
 
 }  // namespace
 

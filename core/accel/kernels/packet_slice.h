@@ -65,8 +65,64 @@ struct SliceRays {
   float uLo, uHi, vLo, vHi;
 };
 
+// A packet's rays in double, as the frame set-up reads them: components by
+// axis, the arrays padded to a multiple of 16 rays with copies of the first
+// over an empty interval.
+struct alignas(64) PacketDoubleRays {
+  alignas(64) double o[3][kMaxPacketRays];
+  alignas(64) double d[3][kMaxPacketRays];
+  alignas(64) double tMin[kMaxPacketRays], tMax[kMaxPacketRays];
+  int count = 0;
+
+  static int lanesFor(int count) { return (count + 15) & ~15; }
+  void set(int r, const Ray& ray) {
+    for (int a = 0; a < 3; ++a) {
+      o[a][r] = ray.origin[a];
+      d[a][r] = ray.direction[a];
+    }
+    tMin[r] = ray.tMin;
+    tMax[r] = ray.tMax;
+  }
+  // After set() of rays 0 .. count - 1.
+  void pad() {
+    for (int r = count; r < lanesFor(count); ++r) {
+      for (int a = 0; a < 3; ++a) {
+        o[a][r] = o[a][0];
+        d[a][r] = d[a][0];
+      }
+      tMin[r] = 1.0;
+      tMax[r] = 0.0;
+    }
+  }
+};
+
+// The leaf lattice as the frame needs it.
+struct FrameLattice {
+  double boxLo[3], boxHi[3];  // the logical box, by the boundaries the 3D-DDA clips with
+  double origin[3], cellSize[3];
+  int topShift = 0;           // the reference cell is aligned to cells of 2^topShift leaves
+  double maxCell = 0.0;       // cell coordinates are clamped to +-maxCell
+};
+
+// Of a packet's rays: those the frame holds, and those in the box that it
+// cannot hold precisely enough, to be answered alone.
+struct FramedRays {
+  RayMask active = 0;
+  RayMask alone = 0;
+};
+
+// floor(x) as an int, x clamped to +-limit first, without std::floor (a
+// library call on baseline x86-64, as GridLattice says).
+inline int floorClamped(double x, double limit) {
+  const double c = std::clamp(x, -limit, limit);
+  const int i = int(c);
+  return double(i) > c ? i - 1 : i;
+}
+
 struct PacketSliceKernels {
   SimdPath path;
+  // The packet's frame (packet_frame_setup.h).
+  FramedRays (*frame)(const PacketDoubleRays& rays, const FrameLattice& lattice, PacketFrame& frame);
   // Fills frame.uLo .. vHi for the rays in the slice.
   SliceRays (*slice)(PacketFrame& frame, float kLo, float kHi, RayMask candidates);
   // The rays r of the first `lanes` whose range [lo[r], hi[r]] meets [a, b].

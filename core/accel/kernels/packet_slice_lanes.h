@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "accel/kernels/packet_frame_setup.h"
 #include "accel/kernels/packet_slice.h"
 
 namespace hgrid::packet_slice_detail {
@@ -64,7 +65,7 @@ RayMask over(const float* lo, const float* hi, int lanes, float a, float b) {
 
 template <class L>
 constexpr PacketSliceKernels kernelsFor(SimdPath path) {
-  return {path, slice<L>, over<L>};
+  return {path, packet_frame_detail::setUpFrame<L>, slice<L>, over<L>};
 }
 
 }  // namespace hgrid::packet_slice_detail
