@@ -12,23 +12,6 @@ int Aabb::longestAxis() const {
   return e.y >= e.z ? 1 : 2;
 }
 
-WatertightShear makeWatertightShear(const glm::vec3& d) {
-  WatertightShear s;
-  const glm::vec3 a = glm::abs(d);
-  s.kz = a.x > a.y ? (a.x > a.z ? 0 : 2) : (a.y > a.z ? 1 : 2);
-  s.kx = (s.kz + 1) % 3;
-  s.ky = (s.kx + 1) % 3;
-  // Swap kx and ky to keep the winding when the dominant component is negative.
-  if (d[s.kz] < 0.0f) std::swap(s.kx, s.ky);
-  s.sx = d[s.kx] / d[s.kz];
-  s.sy = d[s.ky] / d[s.kz];
-  s.sz = 1.0f / d[s.kz];
-  return s;
-}
-
-TraceRay::TraceRay(const Ray& r)
-    : ray(r), invDirection(safeReciprocal(r.direction)), shear(makeWatertightShear(r.direction)) {}
-
 bool intersectSlabs(const Aabb& box, const TraceRay& r, float tMin, float tMax, float& t0, float& t1) {
   constexpr float kWiden = 2.0f * gamma(3);
   const float tFrom = tMin, tTo = tMax;  // the interval asked about, before the axes narrow it

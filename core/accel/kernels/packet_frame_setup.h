@@ -4,13 +4,13 @@
 //
 // The per-ray work is plain loops over the rays' components, every lane
 // computed and the lanes left out reset afterwards, with no branch in the
-// loops, so the compiler vectorizes them; the
-// template parameter only gives each table's file (tables_<isa>.cpp for the
-// lane paths, packet_slice.cpp for the scalar one) a copy of its own,
-// compiled for its instruction set. Every loop does the same IEEE double
-// operations in the same order on every path, and the reductions over the
-// rays (the dominant axis, the reference cell, the largest magnitude) are
-// sequential loops, so every path makes the same frame to the bit.
+// loops, so the compiler vectorizes them; the template parameter only gives
+// each table's file (tables_<isa>.cpp for the lane paths, packet_slice.cpp
+// for the scalar one) a copy of its own, compiled for its instruction set.
+// Every loop does the same IEEE double operations in the same order on
+// every path; the sums that pick the dominant axis are sequential loops,
+// and the minima and maxima do not depend on the order. So every path makes
+// the same frame to the bit.
 #pragma once
 
 #include <algorithm>
@@ -67,13 +67,25 @@ FramedRays setUpFrame(const PacketDoubleRays& rays, const FrameLattice& g, Packe
     sign[a] = f.flip[a] ? -1.0 : 1.0;
     scale[a] = sign[a] / g.cellSize[a];
   }
+  // The lowest entry per axis over the rays in the box: in 8 lanes, then
+  // across them (the least of some numbers does not depend on their order),
+  // with no branch per ray.
+  constexpr double kInf = std::numeric_limits<double>::infinity();
   alignas(64) double entry[3][kMax];
   for (int a = 0; a < 3; ++a)
-    for (int r = 0; r < lanes; ++r) entry[a][r] = (rays.o[a][r] + tEnter[r] * rays.d[a][r] - g.origin[a]) * scale[a];
+    for (int r = 0; r < lanes; ++r) {
+      const double x = (rays.o[a][r] + tEnter[r] * rays.d[a][r] - g.origin[a]) * scale[a];
+      entry[a][r] = tEnter[r] <= tExit[r] ? x : kInf;
+    }
   for (int a = 0; a < 3; ++a) {
-    double lowest = std::numeric_limits<double>::infinity();
-    forEachRay(inBox, [&](int r) { lowest = std::min(lowest, entry[a][r]); });
-    f.ref[a] = inBox ? (floorClamped(lowest, g.maxCell) >> g.topShift) << g.topShift : 0;
+    double lowest[8] = {kInf, kInf, kInf, kInf, kInf, kInf, kInf, kInf};
+    for (int first = 0; first < lanes; first += 8)
+      for (int j = 0; j < 8; ++j) {
+        const double e = entry[a][first + j];
+        lowest[j] = e < lowest[j] ? e : lowest[j];
+      }
+    const double low = *std::min_element(lowest, lowest + 8);
+    f.ref[a] = inBox ? (floorClamped(low, g.maxCell) >> g.topShift) << g.topShift : 0;
   }
 
   // Each ray's values in the frame are bounded by its magnitude: the sums
