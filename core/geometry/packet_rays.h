@@ -25,13 +25,17 @@ struct SpherePacketRays {
   alignas(64) float a[kCapacity];
 
   void set(int i, const Ray& ray) {
+    setComponents(i, ray);
+    a[i] = glm::dot(ray.direction, ray.direction);
+  }
+  // The components alone; a[i] is then the caller's to set.
+  void setComponents(int i, const Ray& ray) {
     ox[i] = ray.origin.x;
     oy[i] = ray.origin.y;
     oz[i] = ray.origin.z;
     dx[i] = ray.direction.x;
     dy[i] = ray.direction.y;
     dz[i] = ray.direction.z;
-    a[i] = glm::dot(ray.direction, ray.direction);
   }
 };
 

@@ -57,9 +57,8 @@ namespace hgrid {
 namespace {
 
 // Thread-local scratch of a packet walk, so a query allocates nothing once
-// warm: the rays ready for the kernels (as TraceRays for the scalar ones,
-// as components for the sphere kernel, as shear constants for the triangle
-// kernel, and their tMin), the packet in its slice frame, the rays over
+// warm: the rays ready for the kernels (packet_objects.h), the packet in
+// double for its frame and in its slice frame, the rays over
 // each column of a slice's cells, the kernels' answers, and the mailbox.
 struct PacketScratch {
   PacketObjectRays rays;
@@ -78,14 +77,14 @@ struct PacketScratch {
   const std::vector<WideRay>& wideRays() {
     if (!wideReady) {
       wide.clear();
-      for (const TraceRay& ray : rays.trace) wide.emplace_back(ray);
+      for (const TraceRay& ray : rays.trace()) wide.emplace_back(ray);
       wideReady = true;
     }
     return wide;
   }
   const PacketBoxRays& boxRays() {
     if (!boxesReady) {
-      boxes.set(rays.trace);
+      boxes.set(rays.spheres, rays.tMin, rays.count());
       boxesReady = true;
     }
     return boxes;
@@ -180,9 +179,9 @@ class ClosestPacket {
   ClosestPacket(const SceneGeometry& geometry, PacketScratch& scratch, RayMask active)
       : m_geometry(geometry), m_scratch(scratch), m_active(active) {
     std::fill(std::begin(m_bound), std::end(m_bound), 0.0f);  // the padding lanes
-    for (std::size_t r = 0; r < scratch.rays.trace.size(); ++r) {
-      m_best[r] = scratch.rays.trace[r].ray.tMax;
-      m_bound[r] = scratch.rays.trace[r].ray.tMax;
+    for (int r = 0; r < scratch.rays.count(); ++r) {
+      m_best[r] = scratch.rays.tMax[r];
+      m_bound[r] = scratch.rays.tMax[r];
       m_runnerUp[r] = kInfinity;
       m_hits[r] = Hit{};
     }
@@ -190,7 +189,7 @@ class ClosestPacket {
 
   static constexpr bool kAnyHit = false;
   RayMask active() const { return m_active; }
-  float tMin(int r) const { return m_scratch.rays.trace[std::size_t(r)].ray.tMin; }
+  float tMin(int r) const { return m_scratch.rays.tMin[r]; }
   float bound(int r) const { return m_bound[r]; }
   const float* bounds() const { return m_bound; }
   void testBrick(const GridBrick& brick, RayMask rays, TraversalCounters* counters) {
@@ -207,7 +206,7 @@ class ClosestPacket {
       // The instance's BVH walked by these rays together; a second hit of
       // the mesh within the margin is a near tie as another object's is.
       const std::span<const BlasPacketRay> answers =
-          m_geometry.intersectMeshPacket(id, m_scratch.rays.trace, rays, m_bound);
+          m_geometry.intersectMeshPacket(id, m_scratch.rays.trace(), rays, m_bound);
       const BlasPacketRay* answer = answers.data();
       forEachRay(rays, [&](int r) {
         const BlasPacketRay& a = *answer++;
@@ -217,8 +216,9 @@ class ClosestPacket {
       });
       return;
     }
+    const std::span<const TraceRay> trace = m_scratch.rays.trace();
     forEachRay(rays, [&](int r) {
-      const TraceRay& ray = m_scratch.rays.trace[std::size_t(r)];
+      const TraceRay& ray = trace[std::size_t(r)];
       Hit h;
       if (m_geometry.intersect(id, ray, ray.ray.tMin, m_bound[r], h)) offer(r, h);
     });
@@ -238,7 +238,7 @@ class ClosestPacket {
       m_best[r] = h.t;
       m_hits[r] = h;
       m_found |= RayMask(1) << r;
-      m_bound[r] = nearTieBound(h.t, m_scratch.rays.trace[std::size_t(r)].ray.tMax);
+      m_bound[r] = nearTieBound(h.t, m_scratch.rays.tMax[r]);
       m_scratch.frame.endAt(r, m_bound[r]);
     } else {
       m_runnerUp[r] = std::min(m_runnerUp[r], h.t);
@@ -262,12 +262,12 @@ class OccludedPacket {
   OccludedPacket(const SceneGeometry& geometry, PacketScratch& scratch, RayMask active)
       : m_geometry(geometry), m_scratch(scratch), m_active(active) {
     std::fill(std::begin(m_tMax), std::end(m_tMax), 0.0f);  // the padding lanes
-    for (std::size_t r = 0; r < scratch.rays.trace.size(); ++r) m_tMax[r] = scratch.rays.trace[r].ray.tMax;
+    for (int r = 0; r < scratch.rays.count(); ++r) m_tMax[r] = scratch.rays.tMax[r];
   }
 
   static constexpr bool kAnyHit = true;
   RayMask active() const { return m_active; }
-  float tMin(int r) const { return m_scratch.rays.trace[std::size_t(r)].ray.tMin; }
+  float tMin(int r) const { return m_scratch.rays.tMin[r]; }
   float bound(int r) const { return m_tMax[r]; }
   const float* bounds() const { return m_tMax; }
   void testBrick(const GridBrick& brick, RayMask rays, TraversalCounters* counters) {
@@ -281,11 +281,12 @@ class OccludedPacket {
       return;
     }
     if (shape.kind == ShapeKind::Mesh) {
-      forEachRay(m_geometry.occludedMeshPacket(id, m_scratch.rays.trace, rays), [&](int r) { block(r); });
+      forEachRay(m_geometry.occludedMeshPacket(id, m_scratch.rays.trace(), rays), [&](int r) { block(r); });
       return;
     }
+    const std::span<const TraceRay> trace = m_scratch.rays.trace();
     forEachRay(rays, [&](int r) {
-      const TraceRay& ray = m_scratch.rays.trace[std::size_t(r)];
+      const TraceRay& ray = trace[std::size_t(r)];
       if (m_geometry.occluded(id, ray, ray.ray.tMin, ray.ray.tMax)) block(r);
     });
   }

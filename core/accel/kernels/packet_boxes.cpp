@@ -10,31 +10,31 @@ namespace {
 constexpr PacketBoxKernels kScalar{SimdPath::Scalar, nullptr};
 }  // namespace
 
-void PacketBoxRays::set(std::span<const TraceRay> rays) {
-  lanes = int((rays.size() + 15) & ~std::size_t(15));
-  valid = !rays.empty();
+void PacketBoxRays::set(const SpherePacketRays& rays, const float* rayTMin, int count) {
+  lanes = (count + 15) & ~15;
+  valid = count > 0;
   if (!valid) return;
-  bool negative[3];
+  const float* const components[3] = {rays.dx, rays.dy, rays.dz};
+  const float* const origins[3] = {rays.ox, rays.oy, rays.oz};
   for (int a = 0; a < 3; ++a) {
-    negative[a] = rays[0].invDirection[a] < 0.0f;
-    nearPlane[a] = negative[a] ? 3 + a : a;
-    farPlane[a] = negative[a] ? a : 3 + a;
-  }
-  for (std::size_t r = 0; r < std::size_t(lanes); ++r) {
-    if (r >= rays.size()) {  // padding: never enters (tMin = +inf)
-      for (int a = 0; a < 3; ++a) origin[a][r] = inv[a][r] = 0.0f;
-      tMin[r] = kInfinity;
-      continue;
+    // As WideRay decides the near plane: by the sign of the inverse.
+    const bool negative = safeReciprocal(components[a][0]) < 0.0f;
+    nearPlane[a] = negative ? 3 + a : a;
+    farPlane[a] = negative ? a : 3 + a;
+    // Every ray on the first one's side, and none with a negligible
+    // component (its planes' t would overflow), or the per-ray walk.
+    bool same = true;
+    for (int r = 0; r < count; ++r) {
+      const float d = components[a][r];
+      inv[a][r] = safeReciprocal(d);
+      origin[a][r] = origins[a][r];
+      same &= ((inv[a][r] < 0.0f) == negative) & !isNegligibleDirection(d);
     }
-    const TraceRay& ray = rays[r];
-    for (int a = 0; a < 3; ++a) {
-      origin[a][r] = ray.ray.origin[a];
-      inv[a][r] = ray.invDirection[a];
-      // As WideRay decides the near plane by the sign of the inverse.
-      valid = valid && (ray.invDirection[a] < 0.0f) == negative[a] && !isNegligibleDirection(ray.ray.direction[a]);
-    }
-    tMin[r] = ray.ray.tMin;
+    valid = valid && same;
+    for (int r = count; r < lanes; ++r) origin[a][r] = inv[a][r] = 0.0f;
   }
+  for (int r = 0; r < count; ++r) tMin[r] = rayTMin[r];
+  for (int r = count; r < lanes; ++r) tMin[r] = kInfinity;  // padding: never enters
 }
 
 const PacketBoxKernels& packetBoxKernels(SimdPath path) {

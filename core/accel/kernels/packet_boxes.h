@@ -17,7 +17,7 @@
 #include "accel/bvh/wide_bvh.h"
 #include "accel/kernels/simd_path.h"
 #include "accel/ray_packet.h"
-#include "math/ray.h"
+#include "geometry/packet_rays.h"
 
 namespace hgrid {
 
@@ -29,7 +29,9 @@ struct alignas(64) PacketBoxRays {
   int lanes = 0;                                          // the rays rounded up to 16
   bool valid = false;
 
-  void set(std::span<const TraceRay> rays);
+  // From the first `count` rays' components (as the sphere kernel takes
+  // them, geometry/packet_rays.h) and their tMin.
+  void set(const SpherePacketRays& rays, const float* tMin, int count);
 };
 
 struct PacketBoxKernels {

@@ -7,6 +7,7 @@
 // answer over its own interval, to the bit.
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "accel/kernels/simd_path.h"
@@ -15,32 +16,48 @@
 
 namespace hgrid {
 
-// A packet's rays for the kernels: as components for spheres, as shear
-// constants for triangles, as TraceRays for the scalar tests, and their
-// tMin; the arrays padded to a multiple of 16 rays with copies of the first.
+// A packet's rays for the kernels: as components for spheres (and the
+// node kernels of packet_boxes.h), as shear constants for triangles, and
+// their intervals; the arrays padded to a multiple of 16 rays with copies
+// of the first (the triangles' with copies of the last, so padding never
+// mixes a group). The constants are made for all the rays at once by
+// finish(), in loops the compiler vectorises; the TraceRays of the scalar
+// tests only when a test asks for them.
 struct PacketObjectRays {
-  std::vector<TraceRay> trace;
   SpherePacketRays spheres;
   TrianglePacketRays triangles;
   alignas(64) float tMin[kMaxPacketRays];
+  alignas(64) float tMax[kMaxPacketRays];
 
-  int count() const { return int(trace.size()); }
-  void clear() { trace.clear(); }
+  int count() const { return m_count; }
+  void clear() {
+    m_count = 0;
+    m_traceReady = false;
+  }
   void add(const Ray& ray) {
-    const int r = count();
-    trace.emplace_back(ray);
-    spheres.set(r, ray);
-    triangles.set(r, trace.back());
-    tMin[r] = ray.tMin;
+    spheres.setComponents(m_count, ray);
+    tMin[m_count] = ray.tMin;
+    tMax[m_count] = ray.tMax;
+    ++m_count;
   }
-  void finish() {
-    const int count = this->count();
-    for (int r = count; r % 16 != 0; ++r) {
-      spheres.set(r, trace[0].ray);
-      tMin[r] = trace[0].ray.tMin;
-    }
-    triangles.finish(count);
+  // After add() of every ray: the constants and the padding.
+  void finish();
+  // The rays as the scalar tests take them.
+  std::span<const TraceRay> trace() const {
+    if (!m_traceReady) makeTrace();
+    return m_trace;
   }
+  Ray ray(int r) const {
+    return {{spheres.ox[r], spheres.oy[r], spheres.oz[r]}, {spheres.dx[r], spheres.dy[r], spheres.dz[r]}, tMin[r],
+            tMax[r]};
+  }
+
+ private:
+  void makeTrace() const;
+
+  int m_count = 0;
+  mutable std::vector<TraceRay> m_trace;
+  mutable bool m_traceReady = false;
 };
 
 // Per ray of the packet: the hits, with t (and the barycentrics of v1 and

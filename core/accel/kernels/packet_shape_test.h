@@ -25,7 +25,7 @@ void testPacketShape(const PacketObjectKernels& kernels, const PacketObjectRays&
   forEachRay(hits.hit, [&](int r) { hit(r, hits.t[r], hits.u[r], hits.v[r]); });
   forEachRay(hits.fallback, [&](int r) {
     TriangleHit th;
-    if (intersectTriangle(shape.p0, shape.p1, shape.p2, rays.trace[std::size_t(r)], rays.tMin[r], tMax[r], th))
+    if (intersectTriangle(shape.p0, shape.p1, shape.p2, rays.trace()[std::size_t(r)], rays.tMin[r], tMax[r], th))
       hit(r, th.t, th.u, th.v);
   });
 }
