@@ -1,8 +1,9 @@
 // Bricks under the hierarchical grid (grid_bricks.h, wrapped_grid_bricks.cpp)
 // against two oracles: brute force, ray by ray, for single rays and for the
-// packets on every SIMD path (after moves that leave tombstones and loose
-// entries, before and after commit() rebuilds them), and the grid's own
-// verify(), which recounts each brick's members, bounds, cells and BVH.
+// packets on every SIMD path (after moves that leave tombstones and put
+// objects in the leaf cells as strays, before and after commit() rebuilds
+// the bricks and takes the strays back), and the grid's own verify(), which
+// recounts each brick's members, strays, bounds, cells and BVH.
 #include <catch2/catch.hpp>
 
 #include <random>
@@ -111,7 +112,7 @@ std::uint32_t largestBrick(const WrappedGrid& w) {
 
 }  // namespace
 
-TEST_CASE("bricks: moves refit, removals and inserts leave tombstones and loose entries, until commit() rebuilds",
+TEST_CASE("bricks: moves refit, removals and inserts leave tombstones and strays, until commit() rebuilds",
           "[accel][hgrid][bricks]") {
   SceneGeometry g;
   addRandomObjects(g, 3000, {glm::vec3(0.0f), glm::vec3(20.0f)}, 1e-3f, 0.5f, 43);
@@ -144,7 +145,7 @@ TEST_CASE("bricks: moves refit, removals and inserts leave tombstones and loose 
     grid.verify();  // the grown boxes contain the moved objects
     requireAllPathsMatchBrute(g, grid, raysAt(g, moved, 44));
   }
-  SECTION("a removal and an insert: a tombstone and a loose entry") {
+  SECTION("a removal and an insert: a tombstone, and the object in the leaf cells as a stray") {
     std::vector<GeometryId> reinserted;
     for (GeometryId id : members) {
       if (w.bricks().brick(b).needsRebuild()) break;
@@ -155,9 +156,20 @@ TEST_CASE("bricks: moves refit, removals and inserts leave tombstones and loose 
     const GridBrick& edited = w.bricks().brick(b);
     CHECK(edited.built == built);
     CHECK(edited.deadCount == reinserted.size());
-    CHECK(edited.liveLoose == reinserted.size());
+    CHECK(edited.liveLoose == 0);
+    CHECK(edited.strays == reinserted.size());
     CHECK(edited.needsRebuild());
+    for (GeometryId id : reinserted) {
+      CHECK(w.bricks().brickOf(id) == GridBricks::kNone);
+      CHECK(w.cellLists().cellsOf(id) > 0);
+    }
     requireAllPathsMatchBrute(g, grid, raysAt(g, reinserted, 44));
+    grid.commit();
+    // The rebuild took its strays back from the cells.
+    for (GeometryId id : reinserted) {
+      CHECK(w.bricks().brickOf(id) == b);
+      CHECK(w.cellLists().cellsOf(id) == 0);
+    }
   }
   grid.commit();  // verify() too, with checks on
   grid.verify();
@@ -165,6 +177,7 @@ TEST_CASE("bricks: moves refit, removals and inserts leave tombstones and loose 
   CHECK(rebuilt.deadCount == 0);
   CHECK(rebuilt.loose() == 0);
   CHECK(rebuilt.refits == 0);
+  CHECK(rebuilt.strays == 0);
   CHECK(rebuilt.built == rebuilt.live);
   requireAllPathsMatchBrute(g, grid, raysAt(g, members, 45));
 }

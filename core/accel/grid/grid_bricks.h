@@ -9,18 +9,21 @@
 // rather than a test per object; the objects above the leaves stay in the
 // grid's cells as the paper has them.
 //
-// Edits stay constant time. An insert appends the object to its brick's
-// loose list, which rays test one by one after the BVH, and grows the
-// brick's bounds; a removal sets the object's tombstone, which rays skip.
-// A move that keeps the object in its brick refits: its BVH leaf's box and
-// the boxes above it grow to contain it (a loose one only grows the
-// brick's bounds); any other move is a removal and an insert. The brick's bounds never shrink between rebuilds, so its
+// Edits stay constant time. A build puts every leaf object into its brick
+// (the loose list holds them until the build's BVH is made). A move that
+// keeps the object in its brick refits: its BVH leaf's box and the boxes
+// above it grow to contain it. A removal sets the object's tombstone, which
+// rays skip. An insert, and any other move (a removal and an insert), puts
+// the object into the grid's leaf cells as the pure grid does, so a ray
+// tests it only where it crosses those cells, not wherever it meets the
+// brick; if a brick has the object's key cell, the object counts as one of
+// its strays. The brick's bounds never shrink between rebuilds, so its
 // cells stay a superset of its members'. At commit() the grid rebuilds each
-// edited brick whose live loose objects outnumber a quarter of its BVH, or
-// whose slots pass twice its live objects (needsRebuild): a binned SAH
-// build over its live members, which are few,
-// at an amortised cost per edit independent of the scene's size and of
-// the object's.
+// edited brick whose dead slots, strays, refits or live loose objects pass
+// a quarter of its BVH (needsRebuild), taking its strays back from the
+// cells first: a binned SAH build over its live members, which are few, at
+// an amortised cost per edit independent of the scene's size and of the
+// object's.
 #pragma once
 
 #include <cstdint>
@@ -61,6 +64,9 @@ struct GridBrick {
   std::uint32_t deadCount = 0;
   std::uint32_t liveLoose = 0;  // live members past the BVH
   std::uint32_t refits = 0;     // moves within the brick since the build
+  // Leaf objects of its key cell that edits put in the grid's cells
+  // (WrappedGrid::insert); a rebuild takes them in.
+  std::uint32_t strays = 0;
   // The BVH's shape, for refits: per built slot, its leaf (node * 4 +
   // child); per node, its place in its parent (kNoParent for the root).
   static constexpr std::uint32_t kNoParent = ~std::uint32_t(0);
@@ -69,14 +75,14 @@ struct GridBrick {
   bool edited = false;  // in GridBricks' list of bricks edited since the last takeEdited()
 
   std::uint32_t loose() const { return std::uint32_t(members.size()) - built; }
-  // A live loose object costs every ray that meets the brick a test; a dead
-  // slot only a skipped byte, and memory. So a drag, whose object leaves a
-  // dead slot and a new loose one each step, rebuilds its brick once every
-  // live + 32 steps or so, and a brick filling up once per quarter.
-  // Refits only grow boxes: after as many as the BVH has objects, it is
-  // rebuilt too.
+  // Dead slots keep the BVH's nodes as large as before, strays are tested
+  // at the leaf lattice the model chose for bricks (coarse for single
+  // objects), and refits only grow boxes: past a quarter of the BVH's
+  // objects (refits: as many), the brick is rebuilt. So is a brick whose
+  // slots pass twice its live objects, for memory.
   bool needsRebuild() const {
-    return 4 * liveLoose > built + kRebuildSlack || members.size() > 2 * std::size_t(live) + 2 * kRebuildSlack ||
+    return 4 * liveLoose > built + kRebuildSlack || 4 * deadCount > built + kRebuildSlack ||
+           4 * strays > built + kRebuildSlack || members.size() > 2 * std::size_t(live) + 2 * kRebuildSlack ||
            refits > built + kRebuildSlack;
   }
 };
@@ -104,7 +110,19 @@ class GridBricks {
   // The bricks edited since the last call (released ones included).
   std::vector<std::uint32_t> takeEdited();
 
+  // A leaf object of b's key cell went into the grid's cells, or left them.
+  void addStray(std::uint32_t b) {
+    ++m_bricks[b].strays;
+    markEdited(b);
+  }
+  void removeStray(std::uint32_t b) { --m_bricks[b].strays; }
+
   std::uint32_t brickOf(GeometryId id) const { return id < m_brickOf.size() ? m_brickOf[id] : kNone; }
+  // The brick of the logical leaf cell `key`, or kNone.
+  std::uint32_t find(const glm::ivec3& key) const {
+    const auto at = m_byKey.find(key);
+    return at == m_byKey.end() ? kNone : at->second;
+  }
   const GridBrick& brick(std::uint32_t b) const { return m_bricks[b]; }
   GridBrick& brick(std::uint32_t b) { return m_bricks[b]; }
   std::size_t slotCount() const { return m_bricks.size(); }  // bricks past and present

@@ -121,7 +121,7 @@ void WrappedGrid::insert(GeometryId id) {
     grew = extendLogical(at.leafRange);
   } else {
     if (homeLevel(id) >= 0) unplace(id);  // inserted twice: treat as a move
-    grew = placeObject(id, at);
+    grew = place(id, at);
   }
   rebuildIfStretched(grew);
   // Cells emptied since the last flush (by this move, or by a remove before
@@ -189,6 +189,7 @@ bool WrappedGrid::place(GeometryId id, const Placement& at) {
     m_occupied.set(cell);
   });
   m_levelReferences[std::size_t(at.level)] += m_cells.cellsOf(id);
+  if (const std::uint32_t b = strayBrickOf(id); b != GridBricks::kNone) m_bricks.addStray(b);
   return extendLogical(at.leafRange);
 }
 
@@ -200,6 +201,7 @@ bool WrappedGrid::extendLogical(const CellRange& leafRange) {
 
 void WrappedGrid::unplace(GeometryId id) {
   if (inBrick(id)) return unplaceFromBrick(id);
+  if (const std::uint32_t b = strayBrickOf(id); b != GridBricks::kNone) m_bricks.removeStray(b);
   const std::size_t home = std::size_t(m_home[id]);
   m_levelReferences[home] -= m_cells.cellsOf(id);
   m_cells.removeAll(id, [&](std::uint32_t emptied) {
@@ -236,9 +238,8 @@ void WrappedGrid::verify() const {
     HGRID_CHECK(at.leafRange.isEmpty() || m_logical.contains(at.leafRange),
                 "the logical box does not contain object " << id);
     ++objects[std::size_t(at.level)];
-    const bool brickMember = belongsInBrick(at);
-    HGRID_CHECK(brickMember == inBrick(id), "object " << id << (brickMember ? " is in no brick" : " is in a brick"));
-    if (brickMember) {
+    if (inBrick(id)) {
+      HGRID_CHECK(belongsInBrick(at), "object " << id << " is in a brick but not at the leaf level");
       HGRID_CHECK(m_cells.cellsOf(id) == 0 && m_bricks.brick(m_bricks.brickOf(id)).key == at.leafRange.lo,
                   "object " << id << " is in a brick but not in the brick of its low corner's cell, or in cells too");
       continue;

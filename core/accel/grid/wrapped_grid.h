@@ -30,8 +30,9 @@
 // than one per leaf; and an object alone in the grid (a mesh imported as one
 // instance) is tested directly, without the walk (wrapped_grid_lone.cpp).
 // With bricks on (also beyond the paper), the leaf level's objects live in
-// small BVHs, one per leaf cell, written to the cells as one entry each
-// (grid_bricks.h, wrapped_grid_bricks.cpp).
+// small BVHs, one per leaf cell, written to the cells as one entry each; an
+// object an edit placed waits in the leaf cells until its brick's next
+// rebuild (grid_bricks.h, wrapped_grid_bricks.cpp).
 #pragma once
 
 #include <cstddef>
@@ -139,11 +140,12 @@ class WrappedGrid {
   void setUpLevels(const Aabb& bounds, std::span<const GeometryId> ids);
   int leafResolutionFor(const Aabb& bounds, std::span<const GeometryId> ids) const;
   Placement locate(GeometryId id) const;
-  // With bricks, an object placed at the leaf level lives in a brick.
+  // With bricks, a leaf-level object a build or a brick's rebuild places
+  // lives in a brick (an edit puts it in the cells, as a stray).
   bool belongsInBrick(const Placement& at) const {
     return m_config.bricks && at.level == 0 && !at.leafRange.isEmpty();
   }
-  // Into the cells, or into a brick (true when the logical box grew).
+  // At a build: into the cells, or into a brick (true when the logical box grew).
   bool placeObject(GeometryId id, const Placement& at, bool writeBrick = true) {
     return belongsInBrick(at) ? placeInBrick(id, at, writeBrick) : place(id, at);
   }
@@ -160,7 +162,11 @@ class WrappedGrid {
   void writeBrick(std::uint32_t b);  // to the cells its bounds overlap now
   void eraseBrick(std::uint32_t b);  // out of its cells
   void finishBricks();
-  void rebuildEditedBricks();  // commit(): the ones past their bound on loose objects and dead slots
+  void rebuildEditedBricks();  // commit(): the ones past a bound on loose objects, dead slots, refits or strays
+  // The brick of a leaf object the grid holds in cells, if one is at its
+  // key: the object is one of its strays (grid_bricks.h).
+  std::uint32_t strayBrickOf(GeometryId id) const;
+  void absorbStrays(std::uint32_t b);  // out of the cells, into brick b (before its rebuild)
   void verifyBricks() const;
   bool extendLogical(const CellRange& leafRange);  // true when the logical box grew
   // Clear the occupancy of cells removals emptied that are still empty.

@@ -8,6 +8,8 @@
 // logical box contains them all (each member's extended it when it came),
 // so a ray that reaches a member's cells reaches the brick there.
 #include <algorithm>
+#include <unordered_map>
+#include <vector>
 
 #include "accel/grid/wrapped_grid.h"
 
@@ -68,14 +70,44 @@ void WrappedGrid::rebuildEditedBricks() {
   for (std::uint32_t b : m_bricks.takeEdited()) {
     const GridBrick& brick = m_bricks.brick(b);
     if (brick.live == 0 || !brick.needsRebuild()) continue;
+    absorbStrays(b);
     // Its bounds shrink to its live members': it may leave cells.
     m_bricks.rebuild(b, *m_geometry);
     writeBrick(b);
   }
 }
 
+std::uint32_t WrappedGrid::strayBrickOf(GeometryId id) const {
+  if (!m_config.bricks || m_home[id] != 0 || m_homeRange[id].isEmpty()) return GridBricks::kNone;
+  return m_bricks.find(m_homeRange[id].lo);
+}
+
+void WrappedGrid::absorbStrays(std::uint32_t b) {
+  if (m_bricks.brick(b).strays == 0) return;
+  // A stray is in the cells of its logical range, so in its key's physical cell.
+  const glm::ivec3 key = m_bricks.brick(b).key;
+  std::vector<GeometryId> strays;
+  for (const CellEntry& entry : m_cells.cell(m_levelCells.ofLogical(0, key).index))
+    if (!entry.brick && strayBrickOf(entry.id) == b) strays.push_back(entry.id);
+  for (GeometryId id : strays) {
+    unplace(id);
+    placeInBrick(id, locate(id), false);
+  }
+  HGRID_DCHECK(m_bricks.brick(b).strays == 0, "brick " << b << " keeps " << m_bricks.brick(b).strays << " strays");
+}
+
 void WrappedGrid::verifyBricks() const {
   m_bricks.verify(*m_geometry);
+  std::unordered_map<std::uint32_t, std::uint32_t> strays;
+  for (GeometryId id = 0; id < m_home.size(); ++id)
+    if (m_home[id] >= 0 && !inBrick(id))
+      if (const std::uint32_t b = strayBrickOf(id); b != GridBricks::kNone) ++strays[b];
+  m_bricks.forEachBrick([&](std::uint32_t b, const GridBrick& brick) {
+    const auto counted = strays.find(b);
+    HGRID_CHECK(brick.strays == (counted == strays.end() ? 0u : counted->second),
+                "brick " << b << " counts " << brick.strays << " strays, the cells hold "
+                         << (counted == strays.end() ? 0u : counted->second));
+  });
   HGRID_CHECK(m_config.bricks || m_bricks.empty(), "a grid without bricks holds " << m_bricks.count());
   std::vector<std::uint32_t> expected, actual;
   m_bricks.forEachBrick([&](std::uint32_t b, const GridBrick& brick) {
