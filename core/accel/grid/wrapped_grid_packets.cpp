@@ -57,9 +57,10 @@ namespace hgrid {
 namespace {
 
 // Thread-local scratch of a packet walk, so a query allocates nothing once
-// warm: the rays ready for the kernels (packet_objects.h), the packet in
-// double for its frame and in its slice frame, the rays over
-// each column of a slice's cells, the kernels' answers, and the mailbox.
+// warm: the rays ready for the kernels (packet_objects.h), the rays in
+// double for the frame's set-up, the packet in its slice frame, the rays
+// over each column of a slice's cells, the kernels' answers, and the
+// mailbox.
 struct PacketScratch {
   PacketObjectRays rays;
   PacketDoubleRays doubles;
