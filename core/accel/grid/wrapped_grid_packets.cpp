@@ -318,15 +318,12 @@ WrappedGrid::PacketRays WrappedGrid::preparePacket(std::span<const Ray> rays,
   scratch.rays.clear();
   scratch.wideReady = false;
   scratch.boxesReady = false;
-  PacketDoubleRays& doubles = scratch.doubles;
-  doubles.count = int(members.size());
-  for (std::size_t r = 0; r < members.size(); ++r) {
-    const Ray& ray = rays[members[r]];
-    scratch.rays.add(ray);
-    doubles.set(int(r), ray);
-  }
+  for (const std::uint32_t i : members) scratch.rays.add(rays[i]);
   scratch.rays.finish();
-  doubles.pad();
+  const SpherePacketRays& c = scratch.rays.spheres;
+  const float* const origins[3] = {c.ox, c.oy, c.oz};
+  const float* const directions[3] = {c.dx, c.dy, c.dz};
+  scratch.doubles.convert(origins, directions, scratch.rays.tMin, scratch.rays.tMax, scratch.rays.count());
 
   FrameLattice lattice;
   const GridLattice& leaf = m_levels[0];
@@ -338,7 +335,7 @@ WrappedGrid::PacketRays WrappedGrid::preparePacket(std::span<const Ray> rays,
   }
   lattice.topShift = m_shiftPerLevel * (int(m_levels.size()) - 1);
   lattice.maxCell = double(kMaxLogicalCell);
-  const FramedRays framed = activePacketSliceKernels().frame(doubles, lattice, scratch.frame);
+  const FramedRays framed = activePacketSliceKernels().frame(scratch.doubles, lattice, scratch.frame);
   return {framed.active, framed.alone};
 }
 

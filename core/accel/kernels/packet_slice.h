@@ -66,8 +66,7 @@ struct SliceRays {
 };
 
 // A packet's rays in double, as the frame set-up reads them: components by
-// axis, the arrays padded to a multiple of 16 rays with copies of the first
-// over an empty interval.
+// axis, the arrays padded to a multiple of 16 rays over an empty interval.
 struct alignas(64) PacketDoubleRays {
   alignas(64) double o[3][kMaxPacketRays];
   alignas(64) double d[3][kMaxPacketRays];
@@ -75,21 +74,22 @@ struct alignas(64) PacketDoubleRays {
   int count = 0;
 
   static int lanesFor(int count) { return (count + 15) & ~15; }
-  void set(int r, const Ray& ray) {
-    for (int a = 0; a < 3; ++a) {
-      o[a][r] = ray.origin[a];
-      d[a][r] = ray.direction[a];
-    }
-    tMin[r] = ray.tMin;
-    tMax[r] = ray.tMax;
-  }
-  // After set() of rays 0 .. count - 1.
-  void pad() {
-    for (int r = count; r < lanesFor(count); ++r) {
-      for (int a = 0; a < 3; ++a) {
-        o[a][r] = o[a][0];
-        d[a][r] = d[a][0];
+  // From float arrays of `rays` rays padded to a multiple of 16, in loops
+  // that convert 16 at a time; the padding's interval made empty.
+  void convert(const float* const origin[3], const float* const direction[3], const float* rayTMin,
+               const float* rayTMax, int rays) {
+    count = rays;
+    const int lanes = lanesFor(rays);
+    for (int a = 0; a < 3; ++a)
+      for (int r = 0; r < lanes; ++r) {
+        o[a][r] = origin[a][r];
+        d[a][r] = direction[a][r];
       }
+    for (int r = 0; r < lanes; ++r) {
+      tMin[r] = rayTMin[r];
+      tMax[r] = rayTMax[r];
+    }
+    for (int r = rays; r < lanes; ++r) {
       tMin[r] = 1.0;
       tMax[r] = 0.0;
     }
